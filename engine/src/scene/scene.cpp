@@ -69,8 +69,8 @@ void Scene::dropBehavioursOf(TransformHandle node) {
 
 void Scene::destroy(const Transform& node) {
     checkOwnNode(node, "Scene::destroy()");
-    const bool anyComponents =
-        !meshes_.empty() || !cameras_.empty() || !lights_.empty() || !behaviours_.empty();
+    const bool anyComponents = !meshes_.empty() || !cameras_.empty() || !lights_.empty() ||
+                               !punctualLights_.empty() || !skins_.empty() || !behaviours_.empty();
     if (anyComponents) {
         // Walk the subtree through its links: unlike hierarchyOrder() this never relayouts, so a
         // destroy stays O(subtree) as TransformTree::destroy is.
@@ -82,6 +82,8 @@ void Scene::destroy(const Transform& node) {
             meshes_.remove(handle);
             cameras_.remove(handle);
             lights_.remove(handle);
+            punctualLights_.remove(handle);
+            skins_.remove(handle);
             dropBehavioursOf(handle);
             for (Transform child : t.children())
                 pending.push_back(child);

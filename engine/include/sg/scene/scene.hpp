@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 #include <utility>
@@ -23,6 +24,7 @@
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/scene/component_store.hpp"
+#include "sg/scene/mesh.hpp"
 #include "sg/scene/transform.hpp"
 #include "sg/scene/transform_tree.hpp"
 
@@ -30,23 +32,46 @@ namespace sg {
 
 // Colours in scenes are sRGB, as colour pickers and Unity's inspector show them; renderers
 // convert them to linear before lighting.
+// A node shows either a built-in shape in one colour (scene files) or, when `asset` is set, a
+// Mesh of its own with its materials (glTF); then `mesh`, `color` and `doubleSided` are unused.
 struct MeshComponent {
     BuiltinMesh mesh = BuiltinMesh::Cube;
     glm::vec3 color{1.0f};
     bool doubleSided = false;  // draw the back side too (quads and planes seen from behind)
+    std::shared_ptr<const Mesh> asset;
+    // This node's morph weights (glTF node.weights, animated); empty means asset->defaultWeights.
+    std::vector<float> morphWeights;
 };
 
-// A perspective camera looking down its node's local -Z, +Y up (OpenGL, glTF). Unity's defaults.
+// A camera looking down its node's local -Z, +Y up (OpenGL, glTF). Unity's defaults.
+// Perspective uses verticalFov; orthographic shows orthoHalfHeight above and below the axis
+// (glTF's ymag). aspect 0 means "the image's"; glTF's aspectRatio sets it.
 struct CameraComponent {
+    enum class Projection : std::uint8_t { Perspective, Orthographic };
+    Projection projection = Projection::Perspective;
     float verticalFov = radians(60.0f);
+    float orthoHalfHeight = 1.0f;
+    float aspect = 0.0f;
     float nearPlane = 0.3f;
-    float farPlane = 1000.0f;
+    float farPlane = 1000.0f;  // glTF's infinite perspective is imported as a large finite far
 };
 
 // Light from infinitely far away travelling along its node's local -Z (glTF's convention).
 struct DirectionalLightComponent {
     glm::vec3 color{1.0f};  // sRGB
     float intensity = 1.0f;
+};
+
+// KHR_lights_punctual point and spot lights, at their node's world position; a spot shines
+// along the node's local -Z. Intensity in candela as glTF defines it; range 0 means unlimited.
+struct PunctualLightComponent {
+    enum class Type : std::uint8_t { Point, Spot };
+    Type type = Type::Point;
+    glm::vec3 color{1.0f};  // linear RGB (glTF's), unlike the sRGB of scene-file colours
+    float intensity = 1.0f;
+    float range = 0.0f;
+    float innerConeAngle = 0.0f;            // radians, spot only
+    float outerConeAngle = radians(45.0f);  // radians, spot only
 };
 
 class Scene {
@@ -74,6 +99,10 @@ class Scene {
     const ComponentStore<CameraComponent>& cameras() const { return cameras_; }
     ComponentStore<DirectionalLightComponent>& lights() { return lights_; }
     const ComponentStore<DirectionalLightComponent>& lights() const { return lights_; }
+    ComponentStore<PunctualLightComponent>& punctualLights() { return punctualLights_; }
+    const ComponentStore<PunctualLightComponent>& punctualLights() const { return punctualLights_; }
+    ComponentStore<SkinComponent>& skins() { return skins_; }
+    const ComponentStore<SkinComponent>& skins() const { return skins_; }
     // Unity's Camera.main: the first camera in hierarchy order; null when there is none. O(1) for
     // one camera; with several, a walk of the hierarchy up to the first of them.
     Transform mainCamera();
@@ -118,6 +147,8 @@ class Scene {
     ComponentStore<MeshComponent> meshes_;
     ComponentStore<CameraComponent> cameras_;
     ComponentStore<DirectionalLightComponent> lights_;
+    ComponentStore<PunctualLightComponent> punctualLights_;
+    ComponentStore<SkinComponent> skins_;
     // Behaviours per node, and a per-slot-index filter that lets the frame's hierarchy walk skip
     // nodes without behaviours without a hash lookup (it may be stale-true, never stale-false).
     ComponentStore<SlotList> behaviours_;
