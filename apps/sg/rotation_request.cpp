@@ -1,13 +1,16 @@
 #include "rotation_request.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "json_line_writer.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
@@ -180,12 +183,9 @@ Quat parseRotation(const Json& request) {
          "' (expected euler, quat, matrix, axis_angle or rotvec)");
 }
 
-Json jsonArray(const glm::dvec3& v) {
-    return Json::array({v.x, v.y, v.z});
-}
-
 // "euler[:ORDER[:FRAME[:UNIT]]]" -> its angles.
-Json eulerTarget(const Quat& q, std::string_view target, const std::string& where) {
+void writeEuler(JsonLineWriter& out, const Quat& q, std::string_view target,
+                const std::string& where) {
     std::array<std::string_view, 4> parts{"euler", "ZXY", "extrinsic", "deg"};
     std::size_t count = 0;
     for (std::size_t start = 0; start <= target.size();) {
@@ -198,31 +198,36 @@ Json eulerTarget(const Quat& q, std::string_view target, const std::string& wher
     const EulerConvention convention{parseOrder(parts[1], where), parseFrame(parts[2], where)};
     const Unit unit = parseUnit(parts[3], where);
     const glm::dvec3 a = toEuler(q, convention).angles;
-    return jsonArray({fromRadians(a.x, unit), fromRadians(a.y, unit), fromRadians(a.z, unit)});
+    out.key(target).numbers(
+        {fromRadians(a.x, unit), fromRadians(a.y, unit), fromRadians(a.z, unit)});
 }
 
-Json convertTo(const Quat& q, std::string_view target, const std::string& where) {
+void writeTarget(JsonLineWriter& out, const Quat& q, std::string_view target,
+                 const std::string& where) {
     if (target == "quat") {
         const Quat c = q.w < 0.0 ? -q : q;
-        return Json::array({c.x, c.y, c.z, c.w});
-    }
-    if (target == "matrix") {
+        out.key(target).numbers({c.x, c.y, c.z, c.w});
+    } else if (target == "matrix") {
         const glm::dmat3 m = toMat3(q);
-        Json rows = Json::array();
+        out.key(target).beginArray();
         for (int row = 0; row < 3; ++row)
-            rows.push_back(Json::array({m[0][row], m[1][row], m[2][row]}));
-        return rows;
-    }
-    if (target == "axis_angle") {
+            out.numbers({m[0][row], m[1][row], m[2][row]});
+        out.endArray();
+    } else if (target == "axis_angle") {
         const AxisAngle<double> a = toAxisAngle(q);
-        return Json{{"axis", jsonArray(a.axis)}, {"angle", a.angle}};
+        out.key(target).beginObject();
+        out.key("axis").numbers({a.axis.x, a.axis.y, a.axis.z});
+        out.key("angle").number(a.angle);
+        out.endObject();
+    } else if (target == "rotvec") {
+        const glm::dvec3 v = toRotationVector(q).value;
+        out.key(target).numbers({v.x, v.y, v.z});
+    } else if (target == "euler" || target.starts_with("euler:")) {
+        writeEuler(out, q, target, where);
+    } else {
+        fail(where + ": unknown target '" + std::string(target) +
+             "' (expected quat, matrix, axis_angle, rotvec or euler:ORDER:FRAME:UNIT)");
     }
-    if (target == "rotvec")
-        return jsonArray(toRotationVector(q).value);
-    if (target == "euler" || target.starts_with("euler:"))
-        return eulerTarget(q, target, where);
-    fail(where + ": unknown target '" + std::string(target) +
-         "' (expected quat, matrix, axis_angle, rotvec or euler:ORDER:FRAME:UNIT)");
 }
 
 Json parseLine(std::string_view line) {
@@ -247,34 +252,39 @@ std::string dumpLine(const Json& json) {
 }  // namespace
 
 RotationResponse answerRotationRequest(std::string_view line) {
-    Json response = Json::object();
-    response["id"] = nullptr;
+    std::string id = "null";
     try {
         const Json request = parseLine(line);
         if (!request.is_object())
             fail("line is not a JSON object");
-        if (const Json* id = optionalField(request, "id"))
-            response["id"] = *id;
+        if (const Json* field = optionalField(request, "id"))
+            id = dumpLine(*field);
         const Json* targets = optionalField(request, "to");
         if (targets == nullptr)
             fail("field 'to': missing");
         if (!targets->is_array())
             fail("field 'to': expected an array of target names");
         const Quat q = parseRotation(request);
-        Json results = Json::object();
+        JsonLineWriter out;
+        out.key("id").rawValue(id);
+        // A target asked for twice is answered once, where it first appears, as a JSON object
+        // cannot hold a key twice.
+        std::vector<std::string_view> written;
         for (std::size_t i = 0; i < targets->size(); ++i) {
             const std::string where = "field 'to'[" + std::to_string(i) + "]";
             if (!(*targets)[i].is_string())
                 fail(where + ": expected a string");
-            const std::string target = (*targets)[i].get<std::string>();
-            results[target] = convertTo(q, target, where);
+            const std::string_view target = (*targets)[i].get_ref<const std::string&>();
+            if (std::find(written.begin(), written.end(), target) != written.end())
+                continue;
+            writeTarget(out, q, target, where);
+            written.push_back(target);
         }
-        for (auto& [key, value] : results.items())
-            response[key] = std::move(value);
-        return {dumpLine(response), false};
+        return {std::move(out).finish(), false};
     } catch (const RequestError& error) {
-        response["error"] = error.message;
-        return {dumpLine(response), true};
+        JsonLineWriter out;
+        out.key("id").rawValue(id).key("error").rawValue(dumpLine(Json(error.message)));
+        return {std::move(out).finish(), true};
     }
 }
 
