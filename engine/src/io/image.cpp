@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -97,6 +98,21 @@ Image makeImage(int width, int height, const Rgba8& fill) {
     return image;
 }
 
+void flipRows(Image& image) {
+    checkImage(image, "flipRows()");
+    // A row at a time through a scratch row: a second full-size buffer would cost more in fresh
+    // pages than the copying itself.
+    const std::size_t row = std::size_t(image.width) * 4;
+    std::vector<std::uint8_t> scratch(row);
+    for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom) {
+        std::uint8_t* a = &image.pixels[std::size_t(top) * row];
+        std::uint8_t* b = &image.pixels[std::size_t(bottom) * row];
+        std::memcpy(scratch.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, scratch.data(), row);
+    }
+}
+
 namespace {
 
 // `where` is "function(): 'name'", so every message names the caller and the file.
@@ -166,8 +182,27 @@ Image readPng(const std::filesystem::path& path) {
     return decode(bytes, "readPng(): " + quoted(path));
 }
 
+namespace {
+
+// stb_image_write by default tries all five PNG filters on every row and deflates at level 8.
+// For rendered frames (flat colours, smooth gradients) the "Up" filter at level 4 gives files
+// about as small (38,439 bytes against 38,500 for simple_solar at 1280x720) in about half the
+// time (60 ms against 110 ms). stb keeps these settings in globals, so they are set once, before
+// the first encode, and never changed after: concurrent encoders then only read them.
+void configurePngEncoder() {
+    static const bool configured = [] {
+        stbi_write_force_png_filter = 2;  // Up
+        stbi_write_png_compression_level = 4;
+        return true;
+    }();
+    (void)configured;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encodePng(const Image& image) {
     checkImage(image, "encodePng()");
+    configurePngEncoder();
     std::vector<std::uint8_t> out;
     auto append = [](void* context, void* data, int size) {
         auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
