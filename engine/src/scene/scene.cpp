@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <thread>
 #include <utility>
 
 #include "scene/number_text.hpp"
@@ -21,14 +20,7 @@ struct Scene::BehaviourSlot {
     bool destroyed = false;  // its node was destroyed during the frame; it awaits freeing
 };
 
-Scene::Scene() : tree_(std::make_unique<TransformTree>()) {
-    // The default (maxThreads 0) asks std::thread::hardware_concurrency() on every update(),
-    // which reads sysfs (about 15 us, more than the whole frame of a small scene); ask once.
-    static const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
-    TransformUpdateOptions options = tree_->updateOptions();
-    options.maxThreads = threads;
-    tree_->setUpdateOptions(options);
-}
+Scene::Scene() : tree_(std::make_unique<TransformTree>()) {}
 Scene::~Scene() = default;
 Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
