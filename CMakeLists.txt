@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SG_WERROR "Treat compiler warnings as errors" OFF)
 option(SG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SG_BUILD_TESTS "Build the unit tests" ON)
+option(SG_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; ctest -L fuzz)" OFF)
 option(SG_BUILD_BENCHMARKS "Build the benchmarks (label 'benchmark', not in the default run)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -26,6 +27,11 @@ if(SG_SANITIZE)
     target_compile_options(sg_build_flags INTERFACE
         -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(sg_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+# Fuzzing: coverage instrumentation for everything of ours, so libFuzzer sees into the engine.
+if(SG_BUILD_FUZZERS)
+    target_compile_options(sg_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+    target_link_options(sg_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 
 include(GNUInstallDirs)

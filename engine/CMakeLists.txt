@@ -43,6 +43,10 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # Installed, the static library needs -lstb at the consumer's link; naming the library there
 # (instead of the pkg-config target) spares SceneGraphConfig.cmake a pkg-config dependency.
 target_link_libraries(sg_engine PRIVATE $<BUILD_INTERFACE:PkgConfig::STB> $<INSTALL_INTERFACE:stb>)
+# glTF import parses with Debian's tinygltf (a shared library built with its own nlohmann-json and
+# stb_image; never define TINYGLTF_IMPLEMENTATION here). Named like stb for installed users.
+pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
+target_link_libraries(sg_engine PRIVATE $<BUILD_INTERFACE:PkgConfig::TINYGLTF> $<INSTALL_INTERFACE:tinygltf>)
 
 sg_engine_sources(SG_RENDER_FILES render)
 if(SG_RENDER_FILES)

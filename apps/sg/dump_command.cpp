@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
@@ -18,6 +19,7 @@
 #include "sg/core/error.hpp"
 #include "sg/io/input_script.hpp"
 #include "sg/io/scene_file.hpp"
+#include "sg/io/scene_loader.hpp"
 #include "sg/scene/simulation.hpp"
 
 namespace sg::tool {
@@ -30,9 +32,10 @@ constexpr int kUsage = 2;
 constexpr double kMaxSteps = 1e7;
 
 constexpr std::string_view kHelp =
-    R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt]
+    R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt] [--scene S]
+       sg dump MODEL.gltf|MODEL.glb [same options]
 
-Loads a scene file, runs its behaviours from time 0 to T in steps of S seconds (the last step
+Loads a scene file or a glTF 2.0 model (whose animations play as scene time passes), runs its behaviours from time 0 to T in steps of S seconds (the last step
 shortened to land exactly on T) and prints JSON: the time, and every node in hierarchy order
 (parents before children, siblings in file order) with its path, its local position, rotation
 (quaternion x, y, z, w) and scale, and its world matrix (16 numbers, column-major: the
@@ -42,6 +45,10 @@ translation is numbers 13 to 15).
   --dt S        time step in seconds, S > 0 (default 1/60)
   --input FILE  key presses to replay, one a line: `<seconds> <down|up|tap> <KEY>`
                 (e.g. `0 down W`, `1 up W`, `0.5 tap Space`)
+  --scene S     glTF only: the scene to load, by index or name (default: the file's
+                default scene, else scene 0)
+
+Warnings (e.g. unsupported optional glTF extensions) go to stderr, one a line.
 
 Numbers have the fewest digits that read back as the same float. Options may also be written
 --time=T.
@@ -57,6 +64,7 @@ struct Options {
     double time = 0.0;
     double dt = kDefaultTimeStep;
     std::optional<std::string> input;
+    std::string gltfScene;
 };
 
 double parseSeconds(std::string_view option, std::string_view text, bool zeroAllowed) {
@@ -96,6 +104,10 @@ Options parseArguments(Arguments args) {
             options.dt = parseSeconds(arg, value(), false);
         } else if (arg == "--input") {
             options.input = std::string(value());
+        } else if (arg == "--scene") {
+            options.gltfScene = std::string(value());
+            if (options.gltfScene.empty())
+                throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
         } else if (arg.starts_with("-") && arg.size() > 1) {
             throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(arg) + "'");
         } else if (!haveScene) {
@@ -185,7 +197,13 @@ int runDump(Arguments args) {
         return kUsage;
     const Options& options = *parsed;
     try {
-        Scene scene = loadSceneFile(options.scene, BehaviourRegistry::withBuiltins());
+        std::vector<std::string> warnings;
+        SceneLoadOptions load;
+        load.scene = parseGltfSceneChoice(options.gltfScene);
+        load.warnings = &warnings;
+        Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
+        for (const std::string& warning : warnings)
+            std::fprintf(stderr, "sg dump: warning: %s\n", warning.c_str());
         std::optional<InputScript> script;
         if (options.input)
             script = InputScript::load(*options.input);

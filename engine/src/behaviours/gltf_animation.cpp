@@ -1,0 +1,148 @@
+#include "sg/behaviours/gltf_animation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sg/core/error.hpp"
+#include "sg/math/quaternion.hpp"
+#include "sg/scene/scene.hpp"
+
+namespace sg {
+namespace {
+
+glm::quat quatAt(const float* v) {
+    return quatXYZW(v[0], v[1], v[2], v[3]);
+}
+
+void storeQuat(const glm::quat& q, std::span<float> out) {
+    out[0] = q.x;
+    out[1] = q.y;
+    out[2] = q.z;
+    out[3] = q.w;
+}
+
+}  // namespace
+
+void sampleAnimation(const AnimationSampler& sampler, bool rotation, double time,
+                     std::span<float> out) {
+    const std::size_t keys = sampler.times.size();
+    const std::size_t width = sampler.width;
+    const bool cubic = sampler.interpolation == AnimationInterpolation::CubicSpline;
+    const std::size_t perKey = cubic ? 3 * width : width;
+    if (keys == 0 || width == 0 || out.size() != width || sampler.values.size() != keys * perKey ||
+        (rotation && width != 4)) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "sampleAnimation(): " + std::to_string(keys) + " keys, " +
+                        std::to_string(sampler.values.size()) + " values of width " +
+                        std::to_string(width) + ", output of " + std::to_string(out.size()));
+    }
+    // The value (not a tangent) of key k.
+    const auto value = [&](std::size_t k) {
+        return sampler.values.data() + k * perKey + (cubic ? width : 0);
+    };
+    const auto copyKey = [&](std::size_t k) { std::copy(value(k), value(k) + width, out.begin()); };
+    if (!(time > double(sampler.times.front()))) {
+        copyKey(0);
+        return;
+    }
+    if (time >= double(sampler.times.back())) {
+        copyKey(keys - 1);
+        return;
+    }
+    // The segment [k, k + 1] that holds `time`: times[k] <= time < times[k + 1].
+    const std::size_t k =
+        std::size_t(std::upper_bound(sampler.times.begin(), sampler.times.end(), time,
+                                     [](double t, float key) { return t < double(key); }) -
+                    sampler.times.begin()) -
+        1;
+    const double t0 = sampler.times[k];
+    const double t1 = sampler.times[k + 1];
+    const double interval = t1 - t0;
+    const float u = float((time - t0) / interval);
+    switch (sampler.interpolation) {
+        case AnimationInterpolation::Step:
+            copyKey(k);
+            return;
+        case AnimationInterpolation::Linear:
+            if (rotation) {
+                storeQuat(sg::slerp(sg::normalize(quatAt(value(k))),
+                                    sg::normalize(quatAt(value(k + 1))), u),
+                          out);
+            } else {
+                for (std::size_t c = 0; c < width; ++c)
+                    out[c] = value(k)[c] + (value(k + 1)[c] - value(k)[c]) * u;
+            }
+            return;
+        case AnimationInterpolation::CubicSpline: {
+            const float u2 = u * u;
+            const float u3 = u2 * u;
+            const float d = float(interval);
+            const float* p0 = value(k);
+            const float* b0 = p0 + width;  // out-tangent of key k
+            const float* p1 = value(k + 1);
+            const float* a1 = p1 - width;  // in-tangent of key k + 1
+            for (std::size_t c = 0; c < width; ++c) {
+                out[c] = (2 * u3 - 3 * u2 + 1) * p0[c] + (u3 - 2 * u2 + u) * d * b0[c] +
+                         (-2 * u3 + 3 * u2) * p1[c] + (u3 - u2) * d * a1[c];
+            }
+            if (rotation)
+                storeQuat(sg::normalize(quatAt(out.data())), out);
+            return;
+        }
+    }
+}
+
+std::vector<Parameter> GltfAnimation::parameters() {
+    return {
+        {"loop", &loop, "each clip repeats over its duration (off: holds its last values)"},
+        {"speed", &speed, "animation seconds per scene second"},
+    };
+}
+
+void GltfAnimation::update(BehaviourContext& context) {
+    apply(context.scene, context.frame.time);
+}
+
+void GltfAnimation::apply(Scene& scene, double time) const {
+    const double scaled = time * double(speed);
+    std::vector<float> value;
+    for (const AnimationClip& clip : clips) {
+        double local = scaled;
+        if (loop && clip.duration > 0.0) {
+            local = std::fmod(scaled, clip.duration);
+            if (local < 0.0)
+                local += clip.duration;
+        }
+        for (const AnimationChannel& channel : clip.channels) {
+            if (!channel.node.alive() || channel.sampler >= clip.samplers.size())
+                continue;
+            const AnimationSampler& sampler = clip.samplers[channel.sampler];
+            value.resize(sampler.width);
+            const bool rotation = channel.path == AnimationPath::Rotation;
+            sampleAnimation(sampler, rotation, local, value);
+            // Finite keys can still overflow in a cubic spline; keep the last good pose then.
+            if (!std::all_of(value.begin(), value.end(), [](float v) { return std::isfinite(v); }))
+                continue;
+            Transform node = channel.node;
+            switch (channel.path) {
+                case AnimationPath::Translation:
+                    node.setLocalPosition({value[0], value[1], value[2]});
+                    break;
+                case AnimationPath::Rotation:
+                    node.setLocalRotation(
+                        sg::normalize(quatAt(value.data())));  // a zero key: identity
+                    break;
+                case AnimationPath::Scale:
+                    node.setLocalScale({value[0], value[1], value[2]});
+                    break;
+                case AnimationPath::Weights:
+                    if (MeshComponent* mesh = scene.meshes().find(node.handle()))
+                        mesh->morphWeights = value;
+                    break;
+            }
+        }
+    }
+}
+
+}  // namespace sg

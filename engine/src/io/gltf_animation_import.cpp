@@ -1,0 +1,118 @@
+// glTF animations and skins' inverse bind matrices, read and checked: times finite, >= 0 and
+// strictly increasing, values and matrices finite.
+#include <cmath>
+#include <cstring>
+
+#include "io/gltf_accessor.hpp"
+#include "io/gltf_prepare.hpp"
+#include "io/gltf_validate.hpp"
+
+namespace sg::gltf {
+namespace {
+
+bool finiteFloat(float v) {
+    return std::isfinite(v);
+}
+
+AnimationSampler prepareSampler(const tinygltf::Model& model, std::size_t a, std::size_t s,
+                                std::size_t width, const Context& context) {
+    const tinygltf::AnimationSampler& source = model.animations[a].samplers[s];
+    const std::string at = ptr("animations", a, "samplers", s);
+    AnimationSampler sampler;
+    sampler.width = width;
+    sampler.interpolation = source.interpolation == "STEP" ? AnimationInterpolation::Step
+                            : source.interpolation == "CUBICSPLINE"
+                                ? AnimationInterpolation::CubicSpline
+                                : AnimationInterpolation::Linear;
+    sampler.times = readFloats(model, source.input, context);
+    for (std::size_t k = 0; k < sampler.times.size(); ++k) {
+        const float t = sampler.times[k];
+        if (!finiteFloat(t) || t < 0.0f) {
+            context.fail(at + "/input", "time " + std::to_string(t) + " (key " + str(k) +
+                                            ") is not a finite number >= 0");
+        }
+        if (k > 0 && !(t > sampler.times[k - 1])) {
+            context.fail(at + "/input", "time " + std::to_string(t) + " (key " + str(k) +
+                                            ") is not after the previous key's " +
+                                            std::to_string(sampler.times[k - 1]));
+        }
+    }
+    sampler.values = readFloats(model, source.output, context);
+    for (std::size_t v = 0; v < sampler.values.size(); ++v) {
+        if (!finiteFloat(sampler.values[v]))
+            context.fail(at + "/output", "value " + str(v) + " is NaN or infinite");
+    }
+    return sampler;
+}
+
+}  // namespace
+
+std::vector<PreparedClip> prepareAnimations(const tinygltf::Model& model, const Context& context) {
+    std::vector<PreparedClip> clips;
+    for (std::size_t a = 0; a < model.animations.size(); ++a) {
+        const tinygltf::Animation& animation = model.animations[a];
+        PreparedClip& clip = clips.emplace_back();
+        clip.name = animation.name.empty() ? "animation" + std::to_string(a) : animation.name;
+        // A sampler's width comes from the channel that uses it (validated to agree in type).
+        std::vector<std::size_t> width(animation.samplers.size(), 0);
+        for (const tinygltf::AnimationChannel& channel : animation.channels) {
+            PreparedChannel& prepared = clip.channels.emplace_back();
+            prepared.node = channel.target_node;
+            prepared.sampler = std::size_t(channel.sampler);
+            const std::string& path = channel.target_path;
+            prepared.path = path == "rotation"  ? AnimationPath::Rotation
+                            : path == "scale"   ? AnimationPath::Scale
+                            : path == "weights" ? AnimationPath::Weights
+                                                : AnimationPath::Translation;
+            std::size_t w = prepared.path == AnimationPath::Rotation ? 4 : 3;
+            if (prepared.path == AnimationPath::Weights) {
+                w = morphTargetCount(
+                    model.meshes[std::size_t(model.nodes[std::size_t(channel.target_node)].mesh)]);
+            }
+            if (width[prepared.sampler] != 0 && width[prepared.sampler] != w) {
+                context.fail(ptr("animations", a, "channels", &channel - animation.channels.data(),
+                                 "sampler"),
+                             "sampler " + str(prepared.sampler) +
+                                 " is shared by channels that need values of different sizes");
+            }
+            width[prepared.sampler] = w;
+        }
+        for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
+            // An unused sampler is still checked; its width is whatever divides its values.
+            const std::size_t w =
+                width[s] != 0
+                    ? width[s]
+                    : componentCount(
+                          model.accessors[std::size_t(animation.samplers[s].output)].type);
+            clip.samplers.push_back(prepareSampler(model, a, s, w, context));
+            clip.duration = std::max(clip.duration, double(clip.samplers.back().times.back()));
+        }
+        std::erase_if(clip.channels, [](const PreparedChannel& c) { return c.node < 0; });
+    }
+    return clips;
+}
+
+std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const tinygltf::Model& model,
+                                                        const Context& context) {
+    std::vector<std::vector<glm::mat4>> skins;
+    for (std::size_t s = 0; s < model.skins.size(); ++s) {
+        const tinygltf::Skin& skin = model.skins[s];
+        std::vector<glm::mat4>& matrices = skins.emplace_back(skin.joints.size(), glm::mat4(1.0f));
+        if (skin.inverseBindMatrices < 0)
+            continue;
+        const std::vector<float> flat = readFloats(model, skin.inverseBindMatrices, context);
+        for (std::size_t j = 0; j < matrices.size(); ++j) {
+            for (std::size_t c = 0; c < 16; ++c) {
+                const float v = flat[16 * j + c];
+                if (!finiteFloat(v)) {
+                    context.fail(ptr("skins", s, "inverseBindMatrices"),
+                                 "matrix " + str(j) + " has a NaN or infinite entry");
+                }
+            }
+            std::memcpy(&matrices[j][0][0], &flat[16 * j], 16 * sizeof(float));
+        }
+    }
+    return skins;
+}
+
+}  // namespace sg::gltf

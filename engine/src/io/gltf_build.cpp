@@ -1,0 +1,281 @@
+#include "io/gltf_build.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "io/gltf_validate.hpp"
+#include "sg/math/rotation_matrix.hpp"
+#include "sg/math/trs.hpp"
+
+namespace sg::gltf {
+namespace {
+
+// -1 when the file has no scene to show.
+int chooseScene(const tinygltf::Model& model, const GltfSceneChoice& choice,
+                const Context& context) {
+    const std::size_t count = model.scenes.size();
+    if (const auto* index = std::get_if<std::size_t>(&choice)) {
+        if (*index >= count) {
+            context.fail("/scenes", "no scene " + str(*index) + " (there are " + str(count) + ")",
+                         ErrorCode::NotFound);
+        }
+        return int(*index);
+    }
+    if (const auto* name = std::get_if<std::string>(&choice)) {
+        std::string names;
+        for (std::size_t s = 0; s < count; ++s) {
+            if (model.scenes[s].name == *name)
+                return int(s);
+            names += (names.empty() ? "'" : ", '") + model.scenes[s].name + "'";
+        }
+        context.fail(
+            "/scenes",
+            "no scene named '" + *name + "' (scenes: " + (names.empty() ? "none" : names) + ")",
+            ErrorCode::NotFound);
+    }
+    if (model.defaultScene >= 0)
+        return model.defaultScene;
+    if (count == 0) {
+        context.warn("/scenes", "the file has no scenes; nothing is imported");
+        return -1;
+    }
+    return 0;
+}
+
+// The nodes of the scene in preorder (parents first, children in file order), without recursion.
+std::vector<int> sceneNodes(const tinygltf::Model& model, int scene) {
+    std::vector<int> order;
+    if (scene < 0)
+        return order;
+    std::vector<int> stack(model.scenes[std::size_t(scene)].nodes.rbegin(),
+                           model.scenes[std::size_t(scene)].nodes.rend());
+    while (!stack.empty()) {
+        const int node = stack.back();
+        stack.pop_back();
+        order.push_back(node);
+        const std::vector<int>& children = model.nodes[std::size_t(node)].children;
+        stack.insert(stack.end(), children.rbegin(), children.rend());
+    }
+    return order;
+}
+
+// Skins used in the scene: every joint in the scene, every JOINTS_0 value below the joint count.
+void checkSkins(const tinygltf::Model& model, const std::vector<int>& nodes,
+                const PreparedGltf& prepared, const Context& context) {
+    std::vector<char> inScene(model.nodes.size(), 0);
+    for (int node : nodes)
+        inScene[std::size_t(node)] = 1;
+    for (int node : nodes) {
+        const tinygltf::Node& n = model.nodes[std::size_t(node)];
+        if (n.skin < 0)
+            continue;
+        const tinygltf::Skin& skin = model.skins[std::size_t(n.skin)];
+        for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+            if (!inScene[std::size_t(skin.joints[j])]) {
+                context.fail(ptr("skins", n.skin, "joints", j),
+                             "joint node " + std::to_string(skin.joints[j]) +
+                                 " is not in the scene of node " + std::to_string(node));
+            }
+        }
+        const Mesh& mesh = *prepared.meshes[std::size_t(n.mesh)];
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            for (const glm::u16vec4& joints : mesh.primitives[p].geometry.joints) {
+                const std::size_t top = std::max({joints.x, joints.y, joints.z, joints.w});
+                if (top >= skin.joints.size()) {
+                    context.fail(ptr("meshes", n.mesh, "primitives", p, "attributes", "JOINTS_0"),
+                                 "joint " + str(top) + " is not below the " +
+                                     str(skin.joints.size()) + " joints of skin " +
+                                     std::to_string(n.skin) + " (node " + std::to_string(node) +
+                                     ")");
+                }
+            }
+        }
+    }
+}
+
+// The TRS nearest to a matrix that is none (shear, projection, a zero axis): translation, axis
+// lengths as the scale (the first negated for a mirror), and the rotation of the Gram-Schmidt
+// orthonormalized axes.
+TRS<float> closestTrs(const glm::mat4& m) {
+    TRS<float> trs;
+    trs.translation = glm::vec3(m[3]);
+    glm::vec3 axes[3] = {glm::vec3(m[0]), glm::vec3(m[1]), glm::vec3(m[2])};
+    for (int i = 0; i < 3; ++i)
+        trs.scale[i] = glm::length(axes[i]);
+    if (glm::dot(glm::cross(axes[0], axes[1]), axes[2]) < 0.0f) {
+        trs.scale.x = -trs.scale.x;
+        axes[0] = -axes[0];
+    }
+    const auto unit = [](glm::vec3 v, glm::vec3 fallback) {
+        const float length = glm::length(v);
+        return length > 1e-20f && std::isfinite(length) ? v / length : fallback;
+    };
+    const glm::vec3 x = unit(axes[0], {1, 0, 0});
+    glm::vec3 y = unit(axes[1] - glm::dot(axes[1], x) * x, glm::vec3(0.0f));
+    if (y == glm::vec3(0.0f))
+        y = unit(glm::cross(std::abs(x.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), x),
+                 {0, 1, 0});
+    const glm::vec3 z = glm::cross(x, y);
+    trs.rotation = toQuat(glm::mat3(x, y, z));
+    return trs;
+}
+
+void setTransform(Transform node, const tinygltf::Model& model, int index, const Context& context) {
+    const tinygltf::Node& n = model.nodes[std::size_t(index)];
+    if (!n.matrix.empty()) {
+        glm::mat4 m;
+        for (int c = 0; c < 16; ++c)
+            glm::value_ptr(m)[c] = float(n.matrix[std::size_t(c)]);
+        const TrsDecomposition<float> decomposed = decompose(m);
+        TRS<float> trs = decomposed.trs;
+        if (!decomposed) {
+            trs = closestTrs(m);
+            context.warn(ptr("nodes", index, "matrix"),
+                         "not a translation-rotation-scale (" +
+                             std::string(trsStatusMessage(decomposed.status)) +
+                             "); replaced by the closest one");
+        }
+        node.setLocalPosition(trs.translation);
+        node.setLocalRotation(trs.rotation);
+        node.setLocalScale(trs.scale);
+        return;
+    }
+    if (n.translation.size() == 3)
+        node.setLocalPosition(
+            {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])});
+    if (n.rotation.size() == 4)
+        node.setLocalRotation(quatXYZW(float(n.rotation[0]), float(n.rotation[1]),
+                                       float(n.rotation[2]), float(n.rotation[3])));
+    if (n.scale.size() == 3)
+        node.setLocalScale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
+}
+
+float toSrgb(double linear) {
+    const double c = std::clamp(linear, 0.0, 1.0);
+    return float(c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+}
+
+void addComponents(Scene& scene, Transform node, const tinygltf::Model& model, int index,
+                   const PreparedGltf& prepared) {
+    const tinygltf::Node& n = model.nodes[std::size_t(index)];
+    if (n.mesh >= 0) {
+        MeshComponent mesh;
+        mesh.asset = prepared.meshes[std::size_t(n.mesh)];
+        for (double w : n.weights)
+            mesh.morphWeights.push_back(float(w));
+        scene.meshes().set(node.handle(), std::move(mesh));
+    }
+    if (n.camera >= 0) {
+        const tinygltf::Camera& source = model.cameras[std::size_t(n.camera)];
+        CameraComponent camera;
+        if (source.type == "orthographic") {
+            camera.projection = CameraComponent::Projection::Orthographic;
+            camera.orthoHalfHeight = float(std::abs(source.orthographic.ymag));
+            camera.aspect = float(std::abs(source.orthographic.xmag / source.orthographic.ymag));
+            camera.nearPlane = float(source.orthographic.znear);
+            camera.farPlane = float(source.orthographic.zfar);
+        } else {
+            camera.verticalFov = float(source.perspective.yfov);
+            camera.aspect = float(source.perspective.aspectRatio);
+            camera.nearPlane = float(source.perspective.znear);
+            // Infinite (no zfar): a far plane 1e6 near planes away keeps depth usable.
+            camera.farPlane = source.perspective.zfar > 0.0 ? float(source.perspective.zfar)
+                                                            : camera.nearPlane * 1e6f;
+        }
+        scene.cameras().set(node.handle(), camera);
+    }
+    if (const auto ext = n.extensions.find("KHR_lights_punctual"); ext != n.extensions.end()) {
+        const tinygltf::Light& light =
+            model.lights[std::size_t(ext->second.Get("light").Get<int>())];
+        glm::dvec3 color(1.0);
+        for (std::size_t c = 0; c < light.color.size(); ++c)
+            color[int(c)] = light.color[c];
+        if (light.type == "directional") {
+            // Our directional lights take sRGB colours (as scene files do); glTF's are linear.
+            scene.lights().set(node.handle(), {{toSrgb(color.r), toSrgb(color.g), toSrgb(color.b)},
+                                               float(light.intensity)});
+        } else {
+            PunctualLightComponent punctual;
+            punctual.type = light.type == "spot" ? PunctualLightComponent::Type::Spot
+                                                 : PunctualLightComponent::Type::Point;
+            punctual.color = glm::vec3(color);
+            punctual.intensity = float(light.intensity);
+            punctual.range = float(light.range);
+            punctual.innerConeAngle = float(light.spot.innerConeAngle);
+            punctual.outerConeAngle = float(light.spot.outerConeAngle);
+            scene.punctualLights().set(node.handle(), punctual);
+        }
+    }
+}
+
+std::string nodeName(const tinygltf::Node& node, int index) {
+    std::string name = node.name.empty() ? "node" + std::to_string(index) : node.name;
+    std::replace(name.begin(), name.end(), '/', '_');
+    return name;
+}
+
+}  // namespace
+
+void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
+                    const GltfSceneChoice& choice, const Context& context) {
+    const tinygltf::Model& model = loaded.parsed.model;
+    const PreparedGltf& prepared = loaded.prepared;
+    const int chosen = chooseScene(model, choice, context);
+    const std::vector<int> order = sceneNodes(model, chosen);
+    checkSkins(model, order, prepared, context);
+
+    std::vector<Transform> made(model.nodes.size());
+    std::vector<int> parents(model.nodes.size(), -1);
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+        for (int child : model.nodes[i].children)
+            parents[std::size_t(child)] = int(i);
+    }
+    std::vector<Transform> roots;
+    try {
+        for (int index : order) {
+            const int up = parents[std::size_t(index)];
+            Transform node = scene.create(nodeName(model.nodes[std::size_t(index)], index),
+                                          up >= 0 ? made[std::size_t(up)] : parent);
+            if (up < 0)
+                roots.push_back(node);
+            made[std::size_t(index)] = node;
+            setTransform(node, model, index, context);
+            addComponents(scene, node, model, index, prepared);
+        }
+        for (int index : order) {
+            const tinygltf::Node& n = model.nodes[std::size_t(index)];
+            if (n.skin < 0)
+                continue;
+            SkinComponent skin;
+            for (int joint : model.skins[std::size_t(n.skin)].joints)
+                skin.joints.push_back(made[std::size_t(joint)].handle());
+            skin.inverseBindMatrices = prepared.skinMatrices[std::size_t(n.skin)];
+            scene.skins().set(made[std::size_t(index)].handle(), std::move(skin));
+        }
+        if (!prepared.clips.empty()) {
+            auto animation = std::make_unique<GltfAnimation>();
+            for (const PreparedClip& source : prepared.clips) {
+                AnimationClip& clip = animation->clips.emplace_back();
+                clip.name = source.name;
+                clip.samplers = source.samplers;
+                clip.duration = source.duration;
+                for (const PreparedChannel& channel : source.channels) {
+                    if (made[std::size_t(channel.node)])  // nodes of other scenes stay out
+                        clip.channels.push_back(
+                            {made[std::size_t(channel.node)], channel.path, channel.sampler});
+                }
+            }
+            animation->apply(scene, scene.time());
+            scene.addBehaviour(parent, std::move(animation));
+        }
+    } catch (...) {
+        for (Transform& root : roots)
+            scene.destroy(root);
+        throw;
+    }
+    scene.transforms().update();
+}
+
+}  // namespace sg::gltf

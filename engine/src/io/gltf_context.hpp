@@ -1,0 +1,77 @@
+// Private: what every stage of the glTF import shares: the file's name for messages, where its
+// external files may come from, the warning sink, and JSON pointers built from indices.
+//
+// tinygltf keeps every array in file order, so "/accessors/3" is model.accessors[3]: the
+// validator names positions by index without having the JSON at hand.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "io/json_reader.hpp"
+#include "sg/core/error.hpp"
+
+namespace sg::gltf {
+
+struct Context {
+    std::string source;                   // the file's name, as messages start
+    std::filesystem::path baseDirectory;  // empty: external files are refused
+    std::vector<std::string>* warnings = nullptr;
+
+    // ParseError "<source>: <pointer>: <what>" (the empty pointer prints as "(root)").
+    [[noreturn]] void fail(const std::string& pointer, std::string_view what,
+                           ErrorCode code = ErrorCode::ParseError) const {
+        throw Error(code, message(pointer, what));
+    }
+    void warn(const std::string& pointer, std::string_view what) const {
+        if (warnings != nullptr)
+            warnings->push_back(message(pointer, what));
+    }
+    std::string message(const std::string& pointer, std::string_view what) const {
+        return source + ": " + json::displayPointer(pointer) + ": " + std::string(what);
+    }
+};
+
+// ptr("nodes", 3, "children", 0) is "/nodes/3/children/0"; string tokens are escaped.
+inline void appendToken(std::string& out, std::string_view token) {
+    out += '/';
+    out += json::escapePointerToken(token);
+}
+template <typename T>
+requires std::is_integral_v<T>
+void appendToken(std::string& out, T index) {
+    out += '/';
+    out += std::to_string(index);
+}
+inline void appendToken(std::string& out, const char* token) {
+    appendToken(out, std::string_view(token));
+}
+inline void appendToken(std::string& out, const std::string& token) {
+    appendToken(out, std::string_view(token));
+}
+template <typename... T>
+std::string ptr(const T&... tokens) {
+    std::string out;
+    (appendToken(out, tokens), ...);
+    return out;
+}
+
+// Overflow-checked size arithmetic: false when the exact result does not fit.
+inline bool addSize(std::size_t a, std::size_t b, std::size_t& out) {
+    return !__builtin_add_overflow(a, b, &out);
+}
+inline bool mulSize(std::size_t a, std::size_t b, std::size_t& out) {
+    return !__builtin_mul_overflow(a, b, &out);
+}
+
+// "3 (the count is 3)": numbers in messages.
+inline std::string str(std::size_t n) {
+    return std::to_string(n);
+}
+
+}  // namespace sg::gltf

@@ -1,0 +1,274 @@
+#include "io/gltf_parse.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <string_view>
+#include <system_error>
+
+#include "sg/io/gltf_import.hpp"
+
+namespace sg::gltf {
+namespace {
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+
+std::uint32_t readU32(std::span<const std::uint8_t> bytes, std::size_t at) {
+    return std::uint32_t(bytes[at]) | std::uint32_t(bytes[at + 1]) << 8 |
+           std::uint32_t(bytes[at + 2]) << 16 | std::uint32_t(bytes[at + 3]) << 24;
+}
+
+struct GlbChunks {
+    std::string_view json;
+};
+
+// The GLB container, checked on the raw bytes: header, then chunks that each fit.
+GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) {
+    const auto failGlb = [&](const std::string& what) { context.fail("", "GLB: " + what); };
+    if (bytes.size() < 12)
+        failGlb("file of " + str(bytes.size()) + " bytes is shorter than the 12-byte header");
+    const std::uint32_t version = readU32(bytes, 4);
+    if (version != 2)
+        failGlb("version " + str(version) + " is not 2");
+    const std::uint32_t length = readU32(bytes, 8);
+    if (length != bytes.size()) {
+        failGlb("header length " + str(length) + " does not match the file size " +
+                str(bytes.size()));
+    }
+    GlbChunks chunks;
+    std::size_t at = 12;
+    for (int index = 0; at < bytes.size(); ++index) {
+        const std::string which = "chunk " + std::to_string(index) + " at byte " + str(at);
+        if (bytes.size() - at < 8)
+            failGlb(which + ": " + str(bytes.size() - at) + " bytes left for an 8-byte header");
+        const std::uint32_t chunkLength = readU32(bytes, at);
+        const std::uint32_t type = readU32(bytes, at + 4);
+        if (chunkLength > bytes.size() - at - 8) {
+            failGlb(which + ": length " + str(chunkLength) + " runs past the end of the file (" +
+                    str(bytes.size() - at - 8) + " bytes left)");
+        }
+        if (index == 0 && (type != kChunkJson || chunkLength == 0))
+            failGlb(which + ": the first chunk must be a non-empty JSON chunk");
+        if (index == 1 && type != kChunkBin)
+            failGlb(which + ": the second chunk must be the BIN chunk");
+        if (index == 1 && (chunkLength < 4 || chunkLength % 4 != 0))
+            failGlb(which + ": BIN chunk length " + str(chunkLength) +
+                    " is not a positive multiple of 4");
+        if (index == 0)
+            chunks.json = {reinterpret_cast<const char*>(bytes.data() + at + 8), chunkLength};
+        at += 8 + std::size_t(chunkLength);
+    }
+    if (chunks.json.data() == nullptr)
+        failGlb("no JSON chunk");
+    return chunks;
+}
+
+// data: URIs are tinygltf's; everything else must be a relative path to a regular file inside
+// the model's folder (symbolic links included), no larger than the cap.
+void checkUri(const json::Json& document, std::string_view array, const Context& context) {
+    const auto found = document.find(array);
+    if (found == document.end() || !found->is_array())
+        return;
+    for (std::size_t i = 0; i < found->size(); ++i) {
+        const json::Json& item = (*found)[i];
+        if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string())
+            continue;
+        const std::string pointer = ptr(array, i, "uri");
+        const std::string uri = item["uri"].get<std::string>();
+        if (uri.starts_with("data:"))
+            continue;
+        const auto fail = [&](const std::string& what) {
+            context.fail(pointer, "'" + uri + "': " + what);
+        };
+        if (uri.empty())
+            fail("empty URI");
+        if (uri.find("://") != std::string::npos)
+            fail("only data: URIs and relative file paths are allowed");
+        if (uri[0] == '/' || uri[0] == '\\' || (uri.size() > 1 && uri[1] == ':'))
+            fail("absolute paths are not allowed");
+        if (uri.find('%') != std::string::npos)
+            fail("percent-encoded file names are not supported");
+        std::size_t start = 0;
+        while (start <= uri.size()) {
+            std::size_t end = uri.find_first_of("/\\", start);
+            if (end == std::string::npos)
+                end = uri.size();
+            if (uri.compare(start, end - start, "..") == 0)
+                fail("'..' is not allowed: files must stay inside the model's folder");
+            start = end + 1;
+        }
+        if (context.baseDirectory.empty())
+            fail("external files cannot be loaded from memory");
+        std::error_code error;
+        const std::filesystem::path base =
+            std::filesystem::weakly_canonical(context.baseDirectory, error);
+        const std::filesystem::path file =
+            std::filesystem::weakly_canonical(context.baseDirectory / uri, error);
+        const auto [baseEnd, fileAt] =
+            std::mismatch(base.begin(), base.end(), file.begin(), file.end());
+        if (error || baseEnd != base.end())
+            fail("resolves outside the model's folder");
+        const auto status = std::filesystem::status(file, error);
+        if (!std::filesystem::exists(status))
+            fail("no such file");
+        if (!std::filesystem::is_regular_file(status))
+            fail("not a regular file");
+        const std::uintmax_t size = std::filesystem::file_size(file, error);
+        if (error || size > kMaxGltfFileBytes)
+            fail("file is larger than " + str(kMaxGltfFileBytes) + " bytes");
+    }
+}
+
+// Rules tinygltf enforces itself with messages that name no place (or ignores, as a matrix next to
+// a TRS): checked first on the JSON, so that the error has its pointer.
+void checkBeforeTinygltf(const json::Json& document, const Context& context) {
+    const auto each = [&](std::string_view array, auto&& check) {
+        const auto found = document.find(array);
+        if (found == document.end() || !found->is_array())
+            return;
+        for (std::size_t i = 0; i < found->size(); ++i) {
+            if ((*found)[i].is_object())
+                check((*found)[i], i);
+        }
+    };
+    each("nodes", [&](const json::Json& node, std::size_t i) {
+        if (node.contains("matrix") &&
+            (node.contains("translation") || node.contains("rotation") || node.contains("scale")))
+            context.fail(ptr("nodes", i, "matrix"),
+                         "matrix excludes translation, rotation and scale");
+    });
+    each("bufferViews", [&](const json::Json& view, std::size_t i) {
+        const auto stride = view.find("byteStride");
+        if (stride == view.end())
+            return;
+        const bool ok = stride->is_number_unsigned() && stride->get<std::uint64_t>() >= 4 &&
+                        stride->get<std::uint64_t>() <= 252 &&
+                        stride->get<std::uint64_t>() % 4 == 0;
+        if (!ok) {
+            context.fail(ptr("bufferViews", i, "byteStride"),
+                         "byteStride " + stride->dump() + " is not a multiple of 4 in 4..252");
+        }
+    });
+    each("cameras", [&](const json::Json& camera, std::size_t i) {
+        const auto type = camera.find("type");
+        if (type == camera.end() || !type->is_string() ||
+            (*type != "perspective" && *type != "orthographic")) {
+            context.fail(ptr("cameras", i, "type"),
+                         (type == camera.end() ? std::string("missing") : "type " + type->dump()) +
+                             ": expected \"perspective\" or \"orthographic\"");
+        }
+    });
+}
+
+// tinygltf's file callbacks: the URIs were checked above; these only read, with the cap again.
+bool fileExists(const std::string& path, void*) {
+    std::error_code error;
+    return std::filesystem::is_regular_file(path, error);
+}
+std::string expandFilePath(const std::string& path, void*) {
+    return path;
+}
+bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    try {
+        *out = readWholeFile(path, "parseGltf");
+        return true;
+    } catch (const Error& e) {
+        *err += e.what();
+        return false;
+    }
+}
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    *err += "writing is not supported";
+    return false;
+}
+
+// URI images: keep the encoded bytes (decoded after validation). bufferView images: tinygltf's
+// pointer is unchecked, so do not touch it; the validator takes the bytes from the view.
+bool keepImageBytes(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void* user) {
+    auto& table = *static_cast<std::vector<std::vector<std::uint8_t>>*>(user);
+    if (index < 0)
+        return false;
+    if (table.size() <= std::size_t(index))
+        table.resize(std::size_t(index) + 1);
+    if (image->bufferView < 0 && bytes != nullptr && size > 0) {
+        table[std::size_t(index)].assign(bytes, bytes + size);
+        // tinygltf keeps the uri of external images only; for a data URI it passes the decoded
+        // bytes and leaves uri empty, which the validator would read as "no source given".
+        if (image->uri.empty())
+            image->uri = "data:";
+    }
+    return true;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw Error(ErrorCode::IoError, std::string(function) + "(): cannot open '" +
+                                            path.string() + "': " + std::strerror(errno));
+    }
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error || !std::filesystem::is_regular_file(path, error)) {
+        throw Error(ErrorCode::IoError,
+                    std::string(function) + "(): '" + path.string() + "' is not a regular file");
+    }
+    if (size > kMaxGltfFileBytes) {
+        throw Error(ErrorCode::IoError, std::string(function) + "(): '" + path.string() +
+                                            "' is larger than " + str(kMaxGltfFileBytes) +
+                                            " bytes");
+    }
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()))) {
+        throw Error(ErrorCode::IoError,
+                    std::string(function) + "(): cannot read '" + path.string() + "'");
+    }
+    return bytes;
+}
+
+ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context) {
+    if (bytes.size() > kMaxGltfFileBytes)
+        context.fail("", "file is larger than " + str(kMaxGltfFileBytes) + " bytes");
+    const bool binary = bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic;
+    const std::string_view text =
+        binary ? checkGlb(bytes, context).json
+               : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
+    // parser of extras, which recurses per level, sees the text.
+    const json::Json document =
+        json::parseJsonDocument(text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth});
+    if (!document.is_object())
+        context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
+    checkUri(document, "buffers", context);
+    checkUri(document, "images", context);
+    checkBeforeTinygltf(document, context);
+
+    ParsedGltf parsed;
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&fileExists, &expandFilePath, &readFile, &refuseWrite, nullptr});
+    loader.SetImageLoader(&keepImageBytes, &parsed.imageBytes);
+    std::string err;
+    std::string warn;
+    const std::string base = context.baseDirectory.string();
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&parsed.model, &err, &warn, bytes.data(),
+                                                         unsigned(bytes.size()), base)
+                           : loader.LoadASCIIFromString(&parsed.model, &err, &warn, text.data(),
+                                                        unsigned(text.size()), base);
+    if (!ok) {
+        while (!err.empty() && (err.back() == '\n' || err.back() == ' '))
+            err.pop_back();
+        for (char& c : err) {
+            if (c == '\n')
+                c = ' ';
+        }
+        context.fail("", "tinygltf: " + (err.empty() ? std::string("could not parse") : err));
+    }
+    parsed.imageBytes.resize(parsed.model.images.size());
+    return parsed;
+}
+
+}  // namespace sg::gltf

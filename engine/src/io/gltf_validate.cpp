@@ -1,0 +1,482 @@
+// The validator's entry point and its passes over the node graph, scenes, meshes, skins and
+// animations; buffers, materials, cameras and lights are in gltf_validate_objects.cpp.
+#include "io/gltf_validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+
+namespace sg::gltf {
+namespace {
+
+std::string quote(std::string_view text) {
+    return "'" + std::string(text) + "'";
+}
+
+void validateExtensions(const tinygltf::Model& model, const Context& context) {
+    const auto supported = [](const std::string& name) {
+        return std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), name) !=
+               std::end(kSupportedExtensions);
+    };
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
+        if (!supported(model.extensionsRequired[i])) {
+            context.fail(
+                ptr("extensionsRequired", i),
+                "required extension " + quote(model.extensionsRequired[i]) + " is not supported",
+                ErrorCode::Unsupported);
+        }
+    }
+    for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
+        if (!supported(model.extensionsUsed[i])) {
+            context.warn(ptr("extensionsUsed", i), "extension " + quote(model.extensionsUsed[i]) +
+                                                       " is not supported; ignored");
+        }
+    }
+    if (!model.asset.version.starts_with("2."))
+        context.fail("/asset/version", "version " + quote(model.asset.version) + " is not 2.x");
+}
+
+void validateNode(const tinygltf::Model& model, std::size_t i, const Context& context) {
+    const tinygltf::Node& node = model.nodes[i];
+    checkNumbers(node.translation, 3, ptr("nodes", i, "translation"), context);
+    checkNumbers(node.rotation, 4, ptr("nodes", i, "rotation"), context);
+    checkNumbers(node.scale, 3, ptr("nodes", i, "scale"), context);
+    checkNumbers(node.matrix, 16, ptr("nodes", i, "matrix"), context);
+    if (node.rotation.size() == 4) {
+        double length = 0.0;
+        for (double c : node.rotation)
+            length += c * c;
+        if (!(length > 1e-12))
+            context.fail(ptr("nodes", i, "rotation"), "rotation is a zero quaternion");
+    }
+    checkIndex(node.mesh, model.meshes.size(), ptr("nodes", i, "mesh"), "mesh", context);
+    checkIndex(node.camera, model.cameras.size(), ptr("nodes", i, "camera"), "camera", context);
+    checkIndex(node.skin, model.skins.size(), ptr("nodes", i, "skin"), "skin", context);
+    if (node.skin >= 0 && node.mesh < 0)
+        context.fail(ptr("nodes", i, "skin"), "a skin needs a mesh on the same node");
+    checkNumbers(node.weights, node.weights.size(), ptr("nodes", i, "weights"), context);
+    if (!node.weights.empty()) {
+        const std::size_t targets =
+            node.mesh >= 0 ? morphTargetCount(model.meshes[std::size_t(node.mesh)]) : 0;
+        if (node.weights.size() != targets) {
+            context.fail(ptr("nodes", i, "weights"), str(node.weights.size()) + " weights for " +
+                                                         str(targets) + " morph targets");
+        }
+    }
+    if (const auto light = node.extensions.find("KHR_lights_punctual");
+        light != node.extensions.end()) {
+        const std::string at = ptr("nodes", i, "extensions", "KHR_lights_punctual", "light");
+        const tinygltf::Value& index = light->second.Get("light");
+        if (!index.IsInt())
+            context.fail(at, "expected a light index");
+        checkIndex(index.Get<int>(), model.lights.size(), at, "light", context, false);
+    }
+}
+
+// Children links in range, no node with two parents, no cycles, scene roots that are roots.
+void validateGraph(const tinygltf::Model& model, const Context& context) {
+    const std::size_t n = model.nodes.size();
+    std::vector<int> parent(n, -1);
+    std::vector<std::size_t> link(n, 0);  // the position in the parent's children list
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::vector<int>& children = model.nodes[i].children;
+        for (std::size_t k = 0; k < children.size(); ++k) {
+            const std::string at = ptr("nodes", i, "children", k);
+            checkIndex(children[k], n, at, "node", context, false);
+            const std::size_t child = std::size_t(children[k]);
+            if (child == i)
+                context.fail(at, "node " + str(i) + " is its own child");
+            if (parent[child] >= 0) {
+                context.fail(at, "node " + str(child) + " already has parent " +
+                                     std::to_string(parent[child]));
+            }
+            parent[child] = int(i);
+            link[child] = k;
+        }
+    }
+    // Each node has at most one parent, so a cycle is a walk up that comes back to itself.
+    std::vector<char> state(n, 0);  // 0 unseen, 1 on the current walk, 2 known acyclic
+    std::vector<std::size_t> walk;
+    for (std::size_t start = 0; start < n; ++start) {
+        walk.clear();
+        std::size_t at = start;
+        bool cycle = false;
+        while (state[at] != 2) {
+            if (state[at] == 1) {
+                cycle = true;
+                break;
+            }
+            state[at] = 1;
+            walk.push_back(at);
+            if (parent[at] < 0)
+                break;
+            at = std::size_t(parent[at]);
+        }
+        if (cycle) {
+            context.fail(ptr("nodes", parent[at], "children", link[at]),
+                         "node " + str(at) + " is its own ancestor (the children form a cycle)");
+        }
+        for (std::size_t visited : walk)
+            state[visited] = 2;
+    }
+    checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context);
+    for (std::size_t s = 0; s < model.scenes.size(); ++s) {
+        std::set<int> seen;
+        const std::vector<int>& roots = model.scenes[s].nodes;
+        for (std::size_t k = 0; k < roots.size(); ++k) {
+            const std::string at = ptr("scenes", s, "nodes", k);
+            checkIndex(roots[k], n, at, "node", context, false);
+            if (parent[std::size_t(roots[k])] >= 0) {
+                context.fail(at, "node " + std::to_string(roots[k]) + " is a child of node " +
+                                     std::to_string(parent[std::size_t(roots[k])]) +
+                                     ", so it cannot be a scene root");
+            }
+            if (!seen.insert(roots[k]).second)
+                context.fail(at, "node " + std::to_string(roots[k]) + " is listed twice");
+        }
+    }
+}
+
+// The element types each attribute may have (any component type except 32-bit ints, as
+// KHR_mesh_quantization allows; joints must be unsigned bytes or shorts).
+int expectedType(const std::string& semantic) {
+    if (semantic == "POSITION" || semantic == "NORMAL")
+        return TINYGLTF_TYPE_VEC3;
+    if (semantic == "TANGENT" || semantic == "JOINTS_0" || semantic == "WEIGHTS_0")
+        return TINYGLTF_TYPE_VEC4;
+    if (semantic == "TEXCOORD_0" || semantic == "TEXCOORD_1")
+        return TINYGLTF_TYPE_VEC2;
+    if (semantic == "COLOR_0")
+        return -2;  // VEC3 or VEC4
+    return -1;      // not imported
+}
+
+void validateAttribute(const tinygltf::Model& model, const std::string& semantic, int index,
+                       const std::string& at, const Context& context) {
+    checkIndex(index, model.accessors.size(), at, "accessor", context, false);
+    const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
+    const int type = expectedType(semantic);
+    const bool typeOk =
+        type == -2 ? (accessor.type == TINYGLTF_TYPE_VEC3 || accessor.type == TINYGLTF_TYPE_VEC4)
+                   : accessor.type == type;
+    if (!typeOk)
+        context.fail(at,
+                     "accessor " + std::to_string(index) + " has the wrong type for " + semantic);
+    const bool isJoints = semantic == "JOINTS_0";
+    const int component = accessor.componentType;
+    const bool componentOk = isJoints ? (component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                         component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+                                            !accessor.normalized
+                                      : component != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT &&
+                                            component != TINYGLTF_COMPONENT_TYPE_INT;
+    if (!componentOk) {
+        context.fail(at, "accessor " + std::to_string(index) + " has componentType " +
+                             std::to_string(component) + ", which " + semantic + " cannot use");
+    }
+}
+
+std::size_t minimumIndices(int mode) {
+    switch (mode) {
+        case TINYGLTF_MODE_POINTS:
+            return 1;
+        case TINYGLTF_MODE_LINE:
+        case TINYGLTF_MODE_LINE_LOOP:
+        case TINYGLTF_MODE_LINE_STRIP:
+            return 2;
+        default:
+            return 3;
+    }
+}
+
+void validatePrimitive(const tinygltf::Model& model, std::size_t m, std::size_t p,
+                       std::size_t targetCount, const Context& context) {
+    const tinygltf::Primitive& primitive = model.meshes[m].primitives[p];
+    const std::string at = ptr("meshes", m, "primitives", p);
+    if (primitive.mode < 0 || primitive.mode > 6)
+        context.fail(at + "/mode", "mode " + std::to_string(primitive.mode) + " is not 0..6");
+    checkIndex(primitive.material, model.materials.size(), at + "/material", "material", context);
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end())
+        context.fail(at + "/attributes/POSITION", "missing (required)");
+    checkIndex(position->second, model.accessors.size(), at + "/attributes/POSITION", "accessor",
+               context, false);
+    const std::size_t vertices = model.accessors[std::size_t(position->second)].count;
+    for (const auto& [semantic, index] : primitive.attributes) {
+        const std::string where = at + "/attributes/" + json::escapePointerToken(semantic);
+        if (expectedType(semantic) == -1) {
+            checkIndex(index, model.accessors.size(), where, "accessor", context, false);
+            context.warn(where, "attribute " + semantic + " is not supported; ignored");
+            continue;
+        }
+        validateAttribute(model, semantic, index, where, context);
+        if (model.accessors[std::size_t(index)].count != vertices) {
+            context.fail(where, str(model.accessors[std::size_t(index)].count) + " values for " +
+                                    str(vertices) + " vertices (POSITION)");
+        }
+    }
+    std::size_t count = vertices;
+    if (primitive.indices >= 0) {
+        checkIndex(primitive.indices, model.accessors.size(), at + "/indices", "accessor", context);
+        const tinygltf::Accessor& indices = model.accessors[std::size_t(primitive.indices)];
+        if (indices.type != TINYGLTF_TYPE_SCALAR || indices.normalized ||
+            (indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+             indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+             indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+            context.fail(at + "/indices", "accessor " + std::to_string(primitive.indices) +
+                                              " is not unsigned byte, short or int scalars");
+        }
+        count = indices.count;
+    }
+    const std::string counted = primitive.indices >= 0 ? "/indices" : "/attributes/POSITION";
+    if (count < minimumIndices(primitive.mode) ||
+        (primitive.mode == TINYGLTF_MODE_LINE && count % 2 != 0) ||
+        (primitive.mode == TINYGLTF_MODE_TRIANGLES && count % 3 != 0)) {
+        context.fail(at + counted,
+                     str(count) + (primitive.indices >= 0 ? " indices" : " vertices") +
+                         " do not make whole primitives of mode " + std::to_string(primitive.mode));
+    }
+    if (primitive.targets.size() != targetCount) {
+        context.fail(at + "/targets", str(primitive.targets.size()) + " morph targets where " +
+                                          "primitive 0 has " + str(targetCount));
+    }
+    for (std::size_t t = 0; t < primitive.targets.size(); ++t) {
+        for (const auto& [semantic, index] : primitive.targets[t]) {
+            const std::string where =
+                at + "/targets/" + str(t) + "/" + json::escapePointerToken(semantic);
+            checkIndex(index, model.accessors.size(), where, "accessor", context, false);
+            const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
+            if (semantic != "POSITION" && semantic != "NORMAL" && semantic != "TANGENT") {
+                context.warn(where, "morph target attribute " + semantic + " is not supported");
+                continue;
+            }
+            if (accessor.type != TINYGLTF_TYPE_VEC3)
+                context.fail(where, "accessor " + std::to_string(index) + " is not VEC3");
+            if (accessor.count != vertices) {
+                context.fail(where, str(accessor.count) + " values for " + str(vertices) +
+                                        " vertices (POSITION)");
+            }
+        }
+    }
+}
+
+void validateMesh(const tinygltf::Model& model, std::size_t m, const Context& context) {
+    const tinygltf::Mesh& mesh = model.meshes[m];
+    if (mesh.primitives.empty())
+        context.fail(ptr("meshes", m, "primitives"), "a mesh needs at least one primitive");
+    const std::size_t targets = morphTargetCount(mesh);
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+        validatePrimitive(model, m, p, targets, context);
+    checkNumbers(mesh.weights, mesh.weights.size(), ptr("meshes", m, "weights"), context);
+    if (!mesh.weights.empty() && mesh.weights.size() != targets) {
+        context.fail(ptr("meshes", m, "weights"),
+                     str(mesh.weights.size()) + " weights for " + str(targets) + " morph targets");
+    }
+}
+
+void validateSkin(const tinygltf::Model& model, std::size_t s, const Context& context) {
+    const tinygltf::Skin& skin = model.skins[s];
+    if (skin.joints.empty())
+        context.fail(ptr("skins", s, "joints"), "a skin needs at least one joint");
+    std::set<int> seen;
+    for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+        checkIndex(skin.joints[j], model.nodes.size(), ptr("skins", s, "joints", j), "node",
+                   context, false);
+        if (!seen.insert(skin.joints[j]).second) {
+            context.fail(ptr("skins", s, "joints", j),
+                         "node " + std::to_string(skin.joints[j]) + " is listed twice");
+        }
+    }
+    checkIndex(skin.skeleton, model.nodes.size(), ptr("skins", s, "skeleton"), "node", context);
+    const std::string at = ptr("skins", s, "inverseBindMatrices");
+    checkIndex(skin.inverseBindMatrices, model.accessors.size(), at, "accessor", context);
+    if (skin.inverseBindMatrices >= 0) {
+        const tinygltf::Accessor& matrices = model.accessors[std::size_t(skin.inverseBindMatrices)];
+        if (matrices.type != TINYGLTF_TYPE_MAT4 ||
+            matrices.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            context.fail(at, "inverse bind matrices must be float MAT4");
+        if (matrices.count < skin.joints.size()) {
+            context.fail(at, str(matrices.count) + " inverse bind matrices for " +
+                                 str(skin.joints.size()) + " joints");
+        }
+    }
+}
+
+void validateAnimation(const tinygltf::Model& model, std::size_t a, const Context& context) {
+    const tinygltf::Animation& animation = model.animations[a];
+    for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
+        const tinygltf::AnimationSampler& sampler = animation.samplers[s];
+        const std::string at = ptr("animations", a, "samplers", s);
+        checkIndex(sampler.input, model.accessors.size(), at + "/input", "accessor", context,
+                   false);
+        checkIndex(sampler.output, model.accessors.size(), at + "/output", "accessor", context,
+                   false);
+        const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
+        if (input.type != TINYGLTF_TYPE_SCALAR ||
+            input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+            context.fail(at + "/input", "animation times must be float scalars");
+        if (sampler.interpolation != "LINEAR" && sampler.interpolation != "STEP" &&
+            sampler.interpolation != "CUBICSPLINE") {
+            context.fail(at + "/interpolation", "interpolation " + quote(sampler.interpolation) +
+                                                    " is not LINEAR, STEP or CUBICSPLINE");
+        }
+        if (sampler.interpolation == "CUBICSPLINE" && input.count < 2)
+            context.fail(at + "/input", "CUBICSPLINE needs at least two keyframes");
+    }
+    std::set<std::pair<int, std::string>> targets;
+    for (std::size_t c = 0; c < animation.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& channel = animation.channels[c];
+        const std::string at = ptr("animations", a, "channels", c);
+        checkIndex(channel.sampler, animation.samplers.size(), at + "/sampler", "sampler", context,
+                   false);
+        checkIndex(channel.target_node, model.nodes.size(), at + "/target/node", "node", context);
+        const std::string& path = channel.target_path;
+        const bool weights = path == "weights";
+        if (path != "translation" && path != "rotation" && path != "scale" && !weights) {
+            context.fail(at + "/target/path",
+                         "path " + quote(path) + " is not translation, rotation, scale or weights");
+        }
+        if (channel.target_node < 0)
+            continue;
+        if (!targets.insert({channel.target_node, path}).second) {
+            context.fail(at + "/target", "another channel of this animation animates the " + path +
+                                             " of node " + std::to_string(channel.target_node));
+        }
+        const tinygltf::Node& node = model.nodes[std::size_t(channel.target_node)];
+        const std::size_t targetCount =
+            node.mesh >= 0 ? morphTargetCount(model.meshes[std::size_t(node.mesh)]) : 0;
+        if (weights && targetCount == 0) {
+            context.fail(at + "/target/node", "node " + std::to_string(channel.target_node) +
+                                                  " has no mesh with morph targets");
+        }
+        const tinygltf::AnimationSampler& sampler =
+            animation.samplers[std::size_t(channel.sampler)];
+        const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
+        const tinygltf::Accessor& output = model.accessors[std::size_t(sampler.output)];
+        const std::string outputAt = ptr("animations", a, "samplers", channel.sampler, "output");
+        const int type = weights ? TINYGLTF_TYPE_SCALAR
+                                 : (path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
+        const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                                       (output.normalized && (path == "rotation" || weights));
+        if (output.type != type || !floatOrNormalized) {
+            context.fail(outputAt,
+                         "the values of a " + path + " channel must be " +
+                             (weights              ? "scalars"
+                              : path == "rotation" ? "VEC4"
+                                                   : "VEC3") +
+                             " of floats" +
+                             (path == "rotation" || weights ? " or normalized integers" : ""));
+        }
+        std::size_t expected = input.count;
+        if (!mulSize(expected, sampler.interpolation == "CUBICSPLINE" ? 3 : 1, expected) ||
+            !mulSize(expected, weights ? targetCount : 1, expected) || output.count != expected) {
+            context.fail(outputAt, str(output.count) + " values where " + str(input.count) +
+                                       " keyframes need " + str(expected));
+        }
+    }
+}
+
+}  // namespace
+
+std::size_t componentSize(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
+    }
+}
+
+std::size_t componentCount(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+        case TINYGLTF_TYPE_MAT2:
+            return 4;
+        case TINYGLTF_TYPE_MAT3:
+            return 9;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
+    }
+}
+
+std::size_t elementSize(const tinygltf::Accessor& accessor) {
+    const std::size_t size = componentSize(accessor.componentType);
+    const std::size_t columns = accessor.type == TINYGLTF_TYPE_MAT2   ? 2
+                                : accessor.type == TINYGLTF_TYPE_MAT3 ? 3
+                                : accessor.type == TINYGLTF_TYPE_MAT4 ? 4
+                                                                      : 0;
+    if (columns == 0)
+        return size * componentCount(accessor.type);
+    const std::size_t column = (size * columns + 3) / 4 * 4;  // each column starts 4-aligned
+    return column * columns;
+}
+
+std::size_t morphTargetCount(const tinygltf::Mesh& mesh) {
+    return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+}
+
+void checkIndex(int index, std::size_t size, const std::string& pointer, std::string_view kind,
+                const Context& context, bool optional) {
+    if (index == -1 && optional)
+        return;
+    if (index < 0 || std::size_t(index) >= size) {
+        context.fail(pointer, std::string(kind) + " " + std::to_string(index) +
+                                  " does not exist (there are " + str(size) + ")");
+    }
+}
+
+void checkNumbers(const std::vector<double>& values, std::size_t size, const std::string& pointer,
+                  const Context& context, bool required) {
+    if ((required || !values.empty()) && values.size() != size) {
+        context.fail(pointer, "expected " + str(size) + " numbers, got " + str(values.size()));
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (!std::isfinite(values[i]) || std::abs(values[i]) > 3.4e38)
+            context.fail(pointer + "/" + str(i), "number is not finite as a float");
+    }
+}
+
+void checkRange(double value, double low, double high, const std::string& pointer,
+                const Context& context) {
+    if (!(value >= low && value <= high)) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.9g is not in [%.9g, %.9g]", value, low, high);
+        context.fail(pointer, text);
+    }
+}
+
+void validateModel(const tinygltf::Model& model, const Context& context) {
+    validateExtensions(model, context);
+    validateBuffersAndAccessors(model, context);
+    validateMaterials(model, context);
+    validateCamerasAndLights(model, context);
+    for (std::size_t m = 0; m < model.meshes.size(); ++m)
+        validateMesh(model, m, context);
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+        validateNode(model, i, context);
+    validateGraph(model, context);
+    for (std::size_t s = 0; s < model.skins.size(); ++s)
+        validateSkin(model, s, context);
+    for (std::size_t a = 0; a < model.animations.size(); ++a)
+        validateAnimation(model, a, context);
+}
+
+}  // namespace sg::gltf

@@ -1,0 +1,55 @@
+// Private: the glTF validator's structural pass, run on the whole tinygltf::Model before anything
+// is read or built: every object index in range, every accessor and bufferView span inside what
+// it points into (overflow-checked), byteStride, the node graph (cycles, two parents, scene roots
+// that are children), finite numbers in transforms, cameras, lights and materials, extensions.
+//
+// What depends on the data bytes (index values, sparse indices, animation times and values,
+// images) is checked where the data is first read (gltf_accessor.cpp, gltf_prepare.cpp), which
+// still happens before the scene is touched.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "io/gltf_context.hpp"
+
+namespace sg::gltf {
+
+// Extensions the importer understands; any other required one is an error (Unsupported), any
+// other used one a warning.
+inline constexpr std::string_view kSupportedExtensions[] = {
+    "KHR_lights_punctual", "KHR_materials_unlit", "KHR_mesh_quantization", "KHR_texture_transform"};
+
+void validateModel(const tinygltf::Model& model, const Context& context);
+
+// The parts of validateModel() that look at one kind of object each (gltf_validate_objects.cpp).
+void validateBuffersAndAccessors(const tinygltf::Model& model, const Context& context);
+void validateMaterials(const tinygltf::Model& model, const Context& context);
+void validateCamerasAndLights(const tinygltf::Model& model, const Context& context);
+
+// Fails unless `index` names one of `size` objects of `kind` ("accessor"); -1 (absent) passes
+// when `optional`.
+void checkIndex(int index, std::size_t size, const std::string& pointer, std::string_view kind,
+                const Context& context, bool optional = true);
+// Fails unless every number is finite and there are `size` of them (when not empty or
+// `required`).
+void checkNumbers(const std::vector<double>& values, std::size_t size, const std::string& pointer,
+                  const Context& context, bool required = false);
+// Fails unless `value` is finite and in [low, high].
+void checkRange(double value, double low, double high, const std::string& pointer,
+                const Context& context);
+// Bytes one element of the accessor takes in a bufferView (matrix columns padded to 4 bytes).
+std::size_t elementSize(const tinygltf::Accessor& accessor);
+
+// Bytes per component (1, 2, 4) and components per element (1 to 16); 0 for invalid values.
+std::size_t componentSize(int componentType);
+std::size_t componentCount(int type);
+
+// The number of morph targets of a mesh (the same in every primitive, as validated).
+std::size_t morphTargetCount(const tinygltf::Mesh& mesh);
+
+}  // namespace sg::gltf

@@ -1,0 +1,66 @@
+#include "sg/io/scene_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <string>
+#include <system_error>
+
+#include "sg/core/error.hpp"
+#include "sg/io/gltf_import.hpp"
+#include "sg/io/scene_file.hpp"
+
+namespace sg {
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
+
+bool isGltf(const std::string& extension) {
+    return extension == ".gltf" || extension == ".glb";
+}
+
+}  // namespace
+
+GltfSceneChoice parseGltfSceneChoice(std::string_view text) {
+    if (text.empty())
+        return std::monostate{};
+    std::size_t index = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+    if (ec == std::errc() && end == text.data() + text.size())
+        return index;
+    return std::string(text);
+}
+
+bool isLoadableSceneFile(const std::filesystem::path& path) {
+    const std::string extension = lowerExtension(path);
+    return extension == ".json" || isGltf(extension);
+}
+
+Scene loadScene(const std::filesystem::path& path, const BehaviourRegistry& registry,
+                const SceneLoadOptions& options) {
+    const std::string extension = lowerExtension(path);
+    if (extension == ".json") {
+        if (!std::holds_alternative<std::monostate>(options.scene)) {
+            throw Error(ErrorCode::InvalidArgument,
+                        "loadScene(): '" + path.string() +
+                            "' is a scene file; a scene choice applies to glTF files only");
+        }
+        return loadSceneFile(path, registry, options.warnings);
+    }
+    if (isGltf(extension)) {
+        GltfImportOptions gltf;
+        gltf.scene = options.scene;
+        gltf.warnings = options.warnings;
+        return importGltf(path, gltf);
+    }
+    throw Error(ErrorCode::Unsupported,
+                "loadScene(): '" + path.string() + "' has extension '" + extension +
+                    "'; expected .json (scene file), .gltf or .glb (glTF 2.0)");
+}
+
+}  // namespace sg

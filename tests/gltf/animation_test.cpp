@@ -1,0 +1,156 @@
+// glTF animation sampling (STEP, LINEAR with shortest-path slerp, CUBICSPLINE), clamping outside
+// the keys, and the GltfAnimation behaviour driven by scene time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gltf_test_support.hpp"
+#include "sg/behaviours/gltf_animation.hpp"
+#include "sg/scene/simulation.hpp"
+#include "support/expect_error.hpp"
+
+namespace sg::test {
+namespace {
+
+std::vector<float> sample(const AnimationSampler& s, double t, bool rotation = false) {
+    std::vector<float> out(s.width);
+    sampleAnimation(s, rotation, t, out);
+    return out;
+}
+
+AnimationSampler scalar(AnimationInterpolation interpolation, std::vector<float> times,
+                        std::vector<float> values) {
+    return {interpolation, std::move(times), std::move(values), 1};
+}
+
+TEST(GltfAnimationSampling, StepHoldsEachKey) {
+    const AnimationSampler s = scalar(AnimationInterpolation::Step, {1, 2, 4}, {10, 20, 40});
+    EXPECT_EQ(sample(s, 0.0)[0], 10.0f);  // before the first key: clamped
+    EXPECT_EQ(sample(s, 1.0)[0], 10.0f);
+    EXPECT_EQ(sample(s, 1.999)[0], 10.0f);
+    EXPECT_EQ(sample(s, 2.0)[0], 20.0f);
+    EXPECT_EQ(sample(s, 3.9)[0], 20.0f);
+    EXPECT_EQ(sample(s, 9.0)[0], 40.0f);  // after the last: clamped
+}
+
+TEST(GltfAnimationSampling, LinearInterpolatesAndClamps) {
+    const AnimationSampler s = scalar(AnimationInterpolation::Linear, {1, 3}, {10, 30});
+    EXPECT_EQ(sample(s, -1.0)[0], 10.0f);
+    EXPECT_FLOAT_EQ(sample(s, 1.5)[0], 15.0f);
+    EXPECT_FLOAT_EQ(sample(s, 2.0)[0], 20.0f);
+    EXPECT_EQ(sample(s, 3.0)[0], 30.0f);
+    EXPECT_EQ(sample(s, 100.0)[0], 30.0f);
+}
+
+TEST(GltfAnimationSampling, LinearRotationsSlerpTheShortWay) {
+    // 0 and 170 degrees about Z, the second key stored negated (q and -q are the same turn):
+    // halfway is 85 degrees, not the long way round.
+    const float h = 0.5f * float(M_PI) * 170.0f / 180.0f;
+    AnimationSampler s{
+        AnimationInterpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, -std::sin(h), -std::cos(h)}, 4};
+    const std::vector<float> q = sample(s, 0.5, true);
+    const float angle = 2.0f * std::atan2(std::abs(q[2]), std::abs(q[3]));
+    EXPECT_NEAR(angle * 180.0f / float(M_PI), 85.0f, 1e-3f);
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0f, 1e-6f);
+}
+
+TEST(GltfAnimationSampling, CubicSplineIsTheHermiteCurve) {
+    // Keys at 0 and 2 with values 0 and 1, out-tangent of key 0 = 1, in-tangent of key 1 = -1
+    // (per second); layout per key: in-tangent, value, out-tangent.
+    const AnimationSampler s =
+        scalar(AnimationInterpolation::CubicSpline, {0, 2}, {9, 0, 1, -1, 1, 9});
+    const auto hermite = [](float u) {
+        const float d = 2.0f;
+        return (u * u * u - 2 * u * u + u) * d * 1.0f + (-2 * u * u * u + 3 * u * u) * 1.0f +
+               (u * u * u - u * u) * d * -1.0f;
+    };
+    for (float u : {0.25f, 0.5f, 0.75f})
+        EXPECT_NEAR(sample(s, 2.0 * u)[0], hermite(u), 1e-6f) << u;
+    EXPECT_EQ(sample(s, -1.0)[0], 0.0f);  // clamped to the value, never a tangent
+    EXPECT_EQ(sample(s, 5.0)[0], 1.0f);
+}
+
+TEST(GltfAnimationSampling, CubicSplineRotationsAreNormalized) {
+    AnimationSampler s{
+        AnimationInterpolation::CubicSpline, {0, 1}, std::vector<float>(24, 0.0f), 4};
+    s.values[4 + 3] = 1.0f;       // key 0 value: identity
+    s.values[12 + 4 + 2] = 1.0f;  // key 1 value: half turn about Z
+    const std::vector<float> q = sample(s, 0.5, true);
+    EXPECT_NEAR(std::hypot(std::hypot(q[0], q[1]), std::hypot(q[2], q[3])), 1.0f, 1e-6f);
+}
+
+TEST(GltfAnimationSampling, RefusesInconsistentSamplers) {
+    const AnimationSampler s = scalar(AnimationInterpolation::Linear, {0, 1}, {1});
+    EXPECT_TRUE(throwsError([&] { sample(s, 0.0); }, ErrorCode::InvalidArgument,
+                            "sampleAnimation(): 2 keys, 1 values of width 1, output of 1"));
+}
+
+// A file with one translation channel (LINEAR, keys 0 and 2 s) and one STEP rotation channel.
+GltfBuilder animated() {
+    GltfBuilder b;
+    b.addRoot(b.addNode({{"name", "Box"}}));
+    const int times = b.addAccessor(std::vector<float>{0, 2}, "SCALAR");
+    const int moves = b.addAccessor(std::vector<float>{0, 0, 0, 4, 0, 0}, "VEC3");
+    const float s = std::sqrt(0.5f);
+    const int turns = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, s, 0, s}, "VEC4");
+    b.doc["animations"] = {{{"name", "Move"},
+                            {"samplers",
+                             {{{"input", times}, {"output", moves}},
+                              {{"input", times}, {"output", turns}, {"interpolation", "STEP"}}}},
+                            {"channels",
+                             {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+                              {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}};
+    return b;
+}
+
+TEST(GltfAnimationBehaviour, SceneTimeDrivesTheChannels) {
+    Scene scene = load(animated());
+    Transform box = scene.find("test/Box");
+    EXPECT_EQ(box.localPosition(), glm::vec3(0.0f));
+    simulate(scene, 0.5);
+    EXPECT_NEAR(box.localPosition().x, 1.0f, 1e-5f);
+    EXPECT_EQ(box.localRotation(), glm::quat(1, 0, 0, 0));  // STEP: still key 0
+    simulate(scene, 1.5);
+    EXPECT_NEAR(box.localPosition().x, 3.0f, 1e-5f);
+    // Looping: 2.5 s is 0.5 s into the second pass.
+    simulate(scene, 2.5);
+    EXPECT_NEAR(box.localPosition().x, 1.0f, 1e-5f);
+}
+
+TEST(GltfAnimationBehaviour, WithoutLoopTheLastValuesHold) {
+    Scene scene = load(animated());
+    Transform root = scene.find("test");
+    auto* animation = dynamic_cast<GltfAnimation*>(scene.behavioursOf(root).at(0));
+    ASSERT_NE(animation, nullptr);
+    EXPECT_EQ(animation->clips.at(0).name, "Move");
+    EXPECT_EQ(animation->clips[0].duration, 2.0);
+    animation->loop = false;
+    simulate(scene, 3.0);
+    Transform box = scene.find("test/Box");
+    EXPECT_NEAR(box.localPosition().x, 4.0f, 1e-6f);
+    EXPECT_NEAR(box.localRotation().y, std::sqrt(0.5f), 1e-6f);
+}
+
+TEST(GltfAnimationBehaviour, MorphWeightsAreAnimated) {
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int offsets = b.addAccessor(std::vector<float>(9, 1.0f), "VEC3");
+    const int mesh = b.addMesh({{"POSITION", positions}});
+    b.doc["meshes"][mesh]["primitives"][0]["targets"] = {{{"POSITION", offsets}},
+                                                         {{"POSITION", offsets}}};
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    const int times = b.addAccessor(std::vector<float>{0, 1}, "SCALAR");
+    const int weights = b.addAccessor(std::vector<float>{0, 1, 1, 0}, "SCALAR");
+    b.doc["animations"] = {
+        {{"samplers", {{{"input", times}, {"output", weights}}}},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}}}};
+    Scene scene = load(b);
+    simulate(scene, 0.25);
+    const MeshComponent& m = *scene.meshes().find(scene.find("test/M").handle());
+    ASSERT_EQ(m.morphWeights.size(), 2u);
+    EXPECT_NEAR(m.morphWeights[0], 0.25f, 1e-6f);
+    EXPECT_NEAR(m.morphWeights[1], 0.75f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace sg::test

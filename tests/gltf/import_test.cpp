@@ -1,0 +1,416 @@
+// glTF import: every feature, on files the tests write, against values computed here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf_test_support.hpp"
+#include "sg/io/image.hpp"
+#include "support/expect_error.hpp"
+
+namespace sg::test {
+namespace {
+
+using nlohmann::json;
+
+const MeshData& geometry(Scene& scene, const std::string& path, std::size_t primitive = 0) {
+    const MeshComponent* mesh = scene.meshes().find(scene.find(path).handle());
+    EXPECT_NE(mesh, nullptr) << path;
+    return mesh->asset->primitives.at(primitive).geometry;
+}
+
+TEST(GltfImport, HierarchyWorldMatricesMatchIndependentProducts) {
+    GltfBuilder b;
+    const float s = std::sqrt(0.5f);
+    const int child = b.addNode({{"name", "B"}, {"translation", {0, 0, 1}}});
+    const int a = b.addNode({{"name", "A"},
+                             {"translation", {1, 2, 3}},
+                             {"rotation", {0, s, 0, s}},
+                             {"scale", {2, 2, 2}},
+                             {"children", {child}}});
+    b.addRoot(a);
+    Scene scene = load(b);
+    const glm::mat4 worldA = glm::scale(
+        glm::rotate(glm::translate(glm::mat4(1), {1, 2, 3}), glm::radians(90.0f), {0, 1, 0}),
+        {2, 2, 2});
+    const glm::mat4 worldB = worldA * glm::translate(glm::mat4(1), {0, 0, 1});
+    EXPECT_TRUE(matricesNear(worldA, scene.find("test/A").localToWorldMatrix()));
+    EXPECT_TRUE(matricesNear(worldB, scene.find("test/A/B").localToWorldMatrix()));
+    // (0, 0, 1) turned 90 degrees about Y is (1, 0, 0), doubled, plus (1, 2, 3).
+    EXPECT_NEAR(scene.find("test/A/B").position().x, 3.0f, 1e-5f);
+}
+
+TEST(GltfImport, MatrixNodesAreDecomposedAndShearIsWarned) {
+    GltfBuilder b;
+    b.addRoot(
+        b.addNode({{"name", "M"}, {"matrix", {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}}));
+    b.addRoot(b.addNode(
+        {{"name", "Shear"}, {"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}));
+    std::vector<std::string> warnings;
+    Scene scene = load(b, &warnings);
+    const glm::mat4 expected =
+        glm::rotate(glm::translate(glm::mat4(1), {5, 6, 7}), glm::radians(90.0f), {0, 0, 1});
+    EXPECT_TRUE(matricesNear(expected, scene.find("test/M").localToWorldMatrix()));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0],
+              "test.gltf: /nodes/1/matrix: not a translation-rotation-scale (matrix has shear: "
+              "the columns of its 3x3 part are not orthogonal); replaced by the closest one");
+    EXPECT_NEAR(scene.find("test/Shear").localScale().y, std::sqrt(2.0f), 1e-5f);
+}
+
+TEST(GltfImport, IndexTypesAndNonIndexedGeometry) {
+    GltfBuilder b;
+    const int positions =
+        b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");
+    const int u8 = b.addAccessor(std::vector<std::uint8_t>{0, 1, 2, 2, 1, 3}, "SCALAR");
+    const int u16 = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 2, 1, 3}, "SCALAR");
+    const int u32 = b.addAccessor(std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}, "SCALAR");
+    int n = 0;
+    for (int indices : {u8, u16, u32, -1}) {
+        const int mesh = b.addMesh({{"POSITION", positions}, {"NORMAL", positions}}, indices,
+                                   indices < 0 ? 0 : 4);
+        b.addRoot(b.addNode({{"name", "n" + std::to_string(n++)}, {"mesh", mesh}}));
+    }
+    Scene scene = load(b);
+    const std::vector<std::uint32_t> expected{0, 1, 2, 2, 1, 3};
+    for (int i = 0; i < 3; ++i)
+        EXPECT_EQ(geometry(scene, "test/n" + std::to_string(i)).indices, expected);
+    const MeshData& points = geometry(scene, "test/n3");
+    EXPECT_EQ(points.mode, PrimitiveMode::Points);
+    EXPECT_EQ(points.indices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+}
+
+TEST(GltfImport, StripsLoopsAndFansBecomeLists) {
+    GltfBuilder b;
+    const int positions =
+        b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0}, "VEC3");
+    const int mode[] = {5, 6, 2, 3};
+    for (int i = 0; i < 4; ++i) {
+        const int mesh = b.addMesh({{"POSITION", positions}, {"NORMAL", positions}}, -1, mode[i]);
+        b.addRoot(b.addNode({{"name", "m" + std::to_string(mode[i])}, {"mesh", mesh}}));
+    }
+    Scene scene = load(b);
+    EXPECT_EQ(geometry(scene, "test/m5").indices,
+              (std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2, 2, 3, 4}));  // odd ones flipped
+    EXPECT_EQ(geometry(scene, "test/m6").indices,
+              (std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+    EXPECT_EQ(geometry(scene, "test/m2").indices,
+              (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3, 3, 4, 4, 0}));
+    EXPECT_EQ(geometry(scene, "test/m3").indices,
+              (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3, 3, 4}));
+    EXPECT_EQ(geometry(scene, "test/m3").mode, PrimitiveMode::Lines);
+}
+
+TEST(GltfImport, EveryAttributeAndComponentType) {
+    GltfBuilder b;
+    // Positions as normalized shorts (KHR_mesh_quantization), padded to a 12-byte stride.
+    const int positions = b.addAccessor(
+        std::vector<std::int16_t>{0, 0, 0, 32767, 0, 0, 0, -32767, 0}, "VEC3", true, 12);
+    const int uv = b.addAccessor(std::vector<std::uint8_t>{0, 255, 255, 0, 51, 102}, "VEC2", true);
+    const int uv1 = b.addAccessor(std::vector<float>{1, 2, 3, 4, 5, 6}, "VEC2");
+    const int color = b.addAccessor(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1}, "VEC3");
+    const int tangent =
+        b.addAccessor(std::vector<float>{1, 0, 0, 1, 1, 0, 0, -1, 1, 0, 0, 1}, "VEC4");
+    const int joints =
+        b.addAccessor(std::vector<std::uint16_t>{0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
+    const int weights = b.addAccessor(
+        std::vector<std::uint8_t>{255, 0, 0, 0, 128, 127, 0, 0, 255, 0, 0, 0}, "VEC4", true);
+    const int mesh = b.addMesh({{"POSITION", positions},
+                                {"TEXCOORD_0", uv},
+                                {"TEXCOORD_1", uv1},
+                                {"COLOR_0", color},
+                                {"TANGENT", tangent},
+                                {"JOINTS_0", joints},
+                                {"WEIGHTS_0", weights}});
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    Scene scene = load(b);
+    const MeshData& m = geometry(scene, "test/M");
+    EXPECT_EQ(m.positions[1], glm::vec3(1, 0, 0));
+    EXPECT_EQ(m.positions[2], glm::vec3(0, -1, 0));
+    EXPECT_EQ(m.texcoords0[0], glm::vec2(0, 1));
+    EXPECT_NEAR(m.texcoords0[2].y, 0.4f, 1e-6f);
+    EXPECT_EQ(m.texcoords1[2], glm::vec2(5, 6));
+    EXPECT_EQ(m.colors[1], glm::vec4(0, 1, 0, 1));  // COLOR_0 vec3: alpha 1
+    EXPECT_EQ(m.tangents[1], glm::vec4(1, 0, 0, -1));
+    EXPECT_EQ(m.joints[0], glm::u16vec4(0, 1, 0, 0));
+    EXPECT_NEAR(m.weights[1].x, 128.0f / 255.0f, 1e-6f);
+    // No NORMAL: flat normals of the triangle (0,0,0), (1,0,0), (0,-1,0), which faces -Z.
+    ASSERT_EQ(m.normals.size(), 3u);
+    EXPECT_EQ(m.normals[0], glm::vec3(0, 0, -1));
+}
+
+TEST(GltfImport, SparseAccessorsOverrideTheBase) {
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const std::vector<std::uint16_t> indices{1, 2};
+    const std::vector<float> values{5, 5, 5, 7, 7, 7};
+    const int iv = b.addView(indices.data(), 4);
+    const int vv = b.addView(values.data(), 24);
+    b.doc["accessors"][positions]["sparse"] = {
+        {"count", 2},
+        {"indices", {{"bufferView", iv}, {"componentType", 5123}}},
+        {"values", {{"bufferView", vv}}}};
+    // And one with no bufferView at all: zeros plus the sparse values.
+    b.doc["accessors"].push_back({{"componentType", 5126},
+                                  {"count", 3},
+                                  {"type", "VEC3"},
+                                  {"sparse", b.doc["accessors"][positions]["sparse"]}});
+    const int zeros = int(b.doc["accessors"].size()) - 1;
+    b.addRoot(b.addNode({{"name", "S"}, {"mesh", b.addMesh({{"POSITION", positions}})}}));
+    b.addRoot(b.addNode({{"name", "Z"}, {"mesh", b.addMesh({{"POSITION", zeros}})}}));
+    Scene scene = load(b);
+    EXPECT_EQ(geometry(scene, "test/S").positions,
+              (std::vector<glm::vec3>{{0, 0, 0}, {5, 5, 5}, {7, 7, 7}}));
+    EXPECT_EQ(geometry(scene, "test/Z").positions,
+              (std::vector<glm::vec3>{{0, 0, 0}, {5, 5, 5}, {7, 7, 7}}));
+}
+
+TEST(GltfImport, MaterialsTexturesAndSamplers) {
+    GltfBuilder b;
+    const std::vector<std::uint8_t> png = encodePng(makeImage(2, 3, {10, 20, 30, 255}));
+    const int view = b.addView(png.data(), png.size());
+    b.doc["images"] = {{{"bufferView", view}, {"mimeType", "image/png"}}};
+    b.doc["samplers"] = {
+        {{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}}};
+    b.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_unlit"};
+    b.doc["materials"] = {
+        {{"name", "Red"},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {1, 0, 0, 0.5}},
+           {"metallicFactor", 0.25},
+           {"baseColorTexture",
+            {{"index", 0},
+             {"texCoord", 1},
+             {"extensions",
+              {{"KHR_texture_transform",
+                {{"offset", {0.5, 0}}, {"rotation", 1.5}, {"scale", {2, 3}}}}}}}}}},
+         {"normalTexture", {{"index", 0}, {"scale", 0.5}}},
+         {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}},
+         {"emissiveTexture", {{"index", 0}}},
+         {"emissiveFactor", {0.1, 0.2, 0.3}},
+         {"alphaMode", "MASK"},
+         {"alphaCutoff", 0.3},
+         {"doubleSided", true},
+         {"extensions", {{"KHR_materials_unlit", json::object()}}}}};
+    const int mesh = b.addTriangleMesh();
+    b.doc["meshes"][mesh]["primitives"][0]["material"] = 0;
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    Scene scene = load(b);
+    const Material& m =
+        *scene.meshes().find(scene.find("test/M").handle())->asset->primitives[0].material;
+    EXPECT_EQ(m.name, "Red");
+    EXPECT_EQ(m.baseColorFactor, glm::vec4(1, 0, 0, 0.5));
+    EXPECT_EQ(m.metallicFactor, 0.25f);
+    EXPECT_EQ(m.emissiveFactor, glm::vec3(0.1f, 0.2f, 0.3f));
+    ASSERT_TRUE(m.baseColorTexture);
+    EXPECT_EQ(m.baseColorTexture.texCoord, 1);
+    EXPECT_EQ(m.baseColorTexture.transform.offset, glm::vec2(0.5f, 0.0f));
+    EXPECT_EQ(m.baseColorTexture.transform.rotation, 1.5f);
+    EXPECT_EQ(m.baseColorTexture.transform.scale, glm::vec2(2, 3));
+    const Texture& t = *m.baseColorTexture.texture;
+    EXPECT_EQ(t.image->width, 2);
+    EXPECT_EQ(t.image->pixel(1, 2), (Rgba8{10, 20, 30, 255}));
+    EXPECT_EQ(t.sampler.magFilter, TextureFilter::Nearest);
+    EXPECT_EQ(t.sampler.minFilter, TextureFilter::NearestMipmapLinear);
+    EXPECT_EQ(t.sampler.wrapS, TextureWrap::ClampToEdge);
+    EXPECT_EQ(t.sampler.wrapT, TextureWrap::MirroredRepeat);
+    EXPECT_EQ(m.normalTexture.scale, 0.5f);
+    EXPECT_EQ(m.occlusionTexture.scale, 0.75f);
+    EXPECT_TRUE(m.emissiveTexture);
+    // One image, one texture, shared by every slot.
+    EXPECT_EQ(m.normalTexture.texture, m.baseColorTexture.texture);
+    EXPECT_EQ(m.alphaMode, AlphaMode::Mask);
+    EXPECT_EQ(m.alphaCutoff, 0.3f);
+    EXPECT_TRUE(m.doubleSided);
+    EXPECT_TRUE(m.unlit);
+}
+
+TEST(GltfImport, CamerasAndPunctualLights) {
+    GltfBuilder b;
+    b.doc["cameras"] = {
+        {{"type", "perspective"},
+         {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 50}, {"aspectRatio", 1.5}}}},
+        {{"type", "orthographic"},
+         {"orthographic", {{"xmag", 4}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}}};
+    b.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    b.doc["extensions"] = {
+        {"KHR_lights_punctual",
+         {{"lights",
+           {{{"type", "spot"},
+             {"color", {1, 0.5, 0}},
+             {"intensity", 3},
+             {"range", 9},
+             {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.5}}}},
+            {{"type", "directional"}, {"color", {1, 1, 1}}, {"intensity", 2}}}}}}};
+    b.addRoot(b.addNode({{"name", "P"}, {"camera", 0}}));
+    b.addRoot(b.addNode({{"name", "O"}, {"camera", 1}}));
+    b.addRoot(
+        b.addNode({{"name", "S"}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}));
+    b.addRoot(
+        b.addNode({{"name", "D"}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}}));
+    Scene scene = load(b);
+    const CameraComponent& p = *scene.cameras().find(scene.find("test/P").handle());
+    EXPECT_EQ(p.projection, CameraComponent::Projection::Perspective);
+    EXPECT_EQ(p.verticalFov, 0.8f);
+    EXPECT_EQ(p.aspect, 1.5f);
+    EXPECT_EQ(p.nearPlane, 0.1f);
+    EXPECT_EQ(p.farPlane, 50.0f);
+    const CameraComponent& o = *scene.cameras().find(scene.find("test/O").handle());
+    EXPECT_EQ(o.projection, CameraComponent::Projection::Orthographic);
+    EXPECT_EQ(o.orthoHalfHeight, 2.0f);
+    EXPECT_EQ(o.aspect, 2.0f);
+    const PunctualLightComponent& s = *scene.punctualLights().find(scene.find("test/S").handle());
+    EXPECT_EQ(s.type, PunctualLightComponent::Type::Spot);
+    EXPECT_EQ(s.color, glm::vec3(1, 0.5f, 0));
+    EXPECT_EQ(s.intensity, 3.0f);
+    EXPECT_EQ(s.range, 9.0f);
+    EXPECT_EQ(s.outerConeAngle, 0.5f);
+    const DirectionalLightComponent& d = *scene.lights().find(scene.find("test/D").handle());
+    EXPECT_EQ(d.intensity, 2.0f);
+    EXPECT_EQ(d.color, glm::vec3(1.0f));
+}
+
+TEST(GltfImport, SkinsAndMorphWeights) {
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int joints = b.addAccessor(std::vector<std::uint8_t>(12, 1), "VEC4");
+    const int weights =
+        b.addAccessor(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+    const int offsets = b.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+    std::vector<float> ibm(32, 0.0f);
+    for (int j = 0; j < 2; ++j)
+        for (int d = 0; d < 4; ++d)
+            ibm[16 * j + 5 * d] = 1.0f;
+    ibm[16 + 12] = -2.0f;  // joint 1: translation (-2, 0, 0)
+    const int matrices = b.addAccessor(ibm, "MAT4");
+    const int mesh =
+        b.addMesh({{"POSITION", positions}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}});
+    b.doc["meshes"][mesh]["primitives"][0]["targets"] = {{{"POSITION", offsets}}};
+    b.doc["meshes"][mesh]["weights"] = {0.25};
+    const int j0 = b.addNode({{"name", "J0"}});
+    const int j1 = b.addNode({{"name", "J1"}, {"translation", {2, 0, 0}}});
+    b.doc["nodes"][j0]["children"] = {j1};
+    b.doc["skins"] = {{{"joints", {j0, j1}}, {"inverseBindMatrices", matrices}}};
+    b.addRoot(j0);
+    b.addRoot(b.addNode({{"name", "Skinned"}, {"mesh", mesh}, {"skin", 0}, {"weights", {0.75}}}));
+    b.addRoot(b.addNode({{"name", "Default"}, {"mesh", mesh}}));
+    Scene scene = load(b);
+    const SkinComponent& skin = *scene.skins().find(scene.find("test/Skinned").handle());
+    ASSERT_EQ(skin.joints.size(), 2u);
+    EXPECT_EQ(skin.joints[1], scene.find("test/J0/J1").handle());
+    EXPECT_EQ(skin.inverseBindMatrices[1][3], glm::vec4(-2, 0, 0, 1));
+    const MeshComponent& skinned = *scene.meshes().find(scene.find("test/Skinned").handle());
+    EXPECT_EQ(skinned.morphWeights, std::vector<float>{0.75f});
+    EXPECT_EQ(skinned.asset->defaultWeights, std::vector<float>{0.25f});
+    EXPECT_EQ(skinned.asset->primitives[0].geometry.morphTargets[0].positions[2],
+              glm::vec3(0, 0, 1));
+    EXPECT_TRUE(scene.meshes().find(scene.find("test/Default").handle())->morphWeights.empty());
+}
+
+TEST(GltfImport, SceneChoiceByDefaultIndexAndName) {
+    GltfBuilder b;
+    b.doc["scenes"] = {{{"name", "First"}, {"nodes", {0}}}, {{"name", "Second"}, {"nodes", {1}}}};
+    b.doc["scene"] = 1;
+    b.addNode({{"name", "A"}});
+    b.addNode({{"name", "B"}});
+    EXPECT_TRUE(load(b).find("test/B"));
+    EXPECT_TRUE(load(b, nullptr, std::size_t(0)).find("test/A"));
+    EXPECT_TRUE(load(b, nullptr, std::string("First")).find("test/A"));
+    EXPECT_FALSE(load(b, nullptr, std::string("First")).find("test/B"));
+    EXPECT_TRUE(throwsError([&] { load(b, nullptr, std::size_t(2)); }, ErrorCode::NotFound,
+                            "test.gltf: /scenes: no scene 2 (there are 2)"));
+    EXPECT_TRUE(
+        throwsError([&] { load(b, nullptr, std::string("Third")); }, ErrorCode::NotFound,
+                    "test.gltf: /scenes: no scene named 'Third' (scenes: 'First', 'Second')"));
+    b.doc.erase("scene");
+    EXPECT_TRUE(load(b).find("test/A"));  // no default: scene 0
+}
+
+TEST(GltfImport, GlbLoadsLikeTheText) {
+    GltfBuilder b;
+    b.addRoot(
+        b.addNode({{"name", "T"}, {"mesh", b.addTriangleMesh()}, {"translation", {1, 2, 3}}}));
+    const std::vector<std::uint8_t> glb = b.glb();
+    Scene scene = importGltfFromMemory(glb, "model.glb");
+    EXPECT_EQ(scene.find("model/T").position(), glm::vec3(1, 2, 3));
+    EXPECT_EQ(geometry(scene, "model/T").positions.size(), 3u);
+}
+
+TEST(GltfImport, ExtensionsRequiredAndUsed) {
+    GltfBuilder b;
+    b.doc["extensionsUsed"] = {"KHR_materials_unlit", "EXT_fancy"};
+    std::vector<std::string> warnings;
+    load(b, &warnings);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{"test.gltf: /extensionsUsed/1: extension 'EXT_fancy' is not "
+                                       "supported; ignored"});
+    b.doc["extensionsRequired"] = {"EXT_fancy"};
+    EXPECT_TRUE(throwsError([&] { load(b); }, ErrorCode::Unsupported,
+                            "test.gltf: /extensionsRequired/0: required extension 'EXT_fancy' "
+                            "is not supported"));
+}
+
+TEST(GltfImport, FailedImportIntoLeavesTheSceneUntouched) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_into";
+    std::filesystem::create_directories(dir);
+    GltfBuilder b;
+    b.addRoot(b.addNode({{"name", "A"}, {"mesh", b.addTriangleMesh()}}));
+    b.addRoot(b.addNode({{"name", "B"}, {"mesh", 7}}));
+    { std::ofstream(dir / "bad.gltf") << b.gltf(); }
+    Scene scene;
+    const Transform holder = scene.create("Holder");
+    EXPECT_TRUE(throwsError([&] { importGltfInto(scene, holder, dir / "bad.gltf"); },
+                            ErrorCode::ParseError, "/nodes/1/mesh: mesh 7 does not exist"));
+    EXPECT_EQ(scene.transforms().size(), 1u);
+    EXPECT_EQ(scene.meshes().size(), 0u);
+    b.doc["nodes"][1].erase("mesh");
+    { std::ofstream(dir / "good.gltf") << b.gltf(); }
+    importGltfInto(scene, holder, dir / "good.gltf");
+    EXPECT_TRUE(scene.find("Holder/A"));
+    EXPECT_EQ(scene.meshes().size(), 1u);
+}
+
+TEST(GltfImport, ExternalFilesInsideTheFolder) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_external";
+    std::filesystem::create_directories(dir / "sub");
+    GltfBuilder b;
+    b.addRoot(b.addNode({{"name", "T"}, {"mesh", b.addTriangleMesh()}}));
+    {
+        std::ofstream bin(dir / "sub" / "data.bin", std::ios::binary);
+        bin.write(reinterpret_cast<const char*>(b.bin.data()), std::streamsize(b.bin.size()));
+    }
+    b.doc["buffers"] = {{{"byteLength", b.bin.size()}, {"uri", "sub/data.bin"}}};
+    { std::ofstream(dir / "ext.gltf") << b.gltf(); }
+    Scene scene = importGltf(dir / "ext.gltf");
+    EXPECT_EQ(geometry(scene, "ext/T").positions[1], glm::vec3(1, 0, 0));
+    // The same text from memory has no folder to read from.
+    const std::string text = b.gltf();
+    EXPECT_EQ(loadError(text),
+              "test.gltf: /buffers/0/uri: 'sub/data.bin': external files "
+              "cannot be loaded from memory");
+}
+
+// tinygltf hands over a data URI's decoded bytes without keeping the uri: the image must still
+// count as given, and its pixels arrive.
+TEST(GltfImport, ImageFromDataUri) {
+    GltfBuilder b;
+    const std::vector<std::uint8_t> png = encodePng(makeImage(2, 2, {200, 100, 50, 255}));
+    b.doc["images"] = {{{"uri", "data:image/png;base64," + base64(png.data(), png.size())}}};
+    b.doc["textures"] = {{{"source", 0}}};
+    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    const int mesh = b.addTriangleMesh();
+    b.doc["meshes"][mesh]["primitives"][0]["material"] = 0;
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    Scene scene = load(b);
+    const Material& m =
+        *scene.meshes().find(scene.find("test/M").handle())->asset->primitives[0].material;
+    ASSERT_TRUE(m.baseColorTexture);
+    EXPECT_EQ(m.baseColorTexture.texture->image->pixel(1, 1), (Rgba8{200, 100, 50, 255}));
+}
+
+}  // namespace
+}  // namespace sg::test
