@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/json_reader.hpp"
+#include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
@@ -58,8 +59,8 @@ std::string joinSorted(std::vector<std::string> names) {
 // wait until every node exists, so a behaviour may name a node that comes later in the file.
 class SceneBuilder {
   public:
-    SceneBuilder(Scene& scene, const BehaviourRegistry& registry)
-        : scene_(scene), registry_(registry) {}
+    SceneBuilder(Scene& scene, const BehaviourRegistry& registry, const SceneFileOptions& options)
+        : scene_(scene), registry_(registry), options_(options) {}
 
     void build(const JsonValue& root) {
         JsonObject document(root);
@@ -71,8 +72,13 @@ class SceneBuilder {
             scene_.background = scenefile::readColor(*background);
         }
         const JsonValue nodes = document.require("nodes");
+        const std::optional<JsonValue> attach = document.get("attach");
         document.finish();
         readNodes(nodes, Transform());
+        if (attach) {
+            for (const JsonValue& item : attach->array())
+                readAttachment(item);
+        }
         resolveReferences();
         scene_.transforms().update();
     }
@@ -82,6 +88,12 @@ class SceneBuilder {
         NodeReference* reference;
         JsonValue value;
     };
+    struct Attached {
+        Transform node;
+        std::string pointer;
+    };
+    // A name in a sibling list that the node's model put there.
+    static constexpr std::string_view kFromModel = "model";
 
     static void readHeader(JsonObject& document) {
         const std::optional<JsonValue> format = document.get("format");
@@ -98,14 +110,23 @@ class SceneBuilder {
         }
     }
 
-    // A list of siblings: their names must differ, or paths to them would be ambiguous.
-    void readNodes(const JsonValue& list, const Transform& parent) {
+    // A list of siblings: their names must differ, or paths to them would be ambiguous; so must
+    // they differ from those of the nodes the parent's model put there (`modelNames`).
+    void readNodes(const JsonValue& list, const Transform& parent,
+                   const std::vector<std::string>& modelNames = {}) {
         std::map<std::string, std::string, std::less<>> seen;  // name -> pointer of its node
+        for (const std::string& name : modelNames)
+            seen.emplace(name, kFromModel);
         for (const JsonValue& item : list.array()) {
             JsonObject node(item);
             const JsonValue nameValue = node.require("name");
             const std::string name = readName(nameValue);
             const auto [it, inserted] = seen.emplace(name, item.pointer());
+            if (!inserted && it->second == kFromModel) {
+                nameValue.fail("the model of '" + parent.path() + "' has a node named '" + name +
+                               "' there already; sibling names must differ so that paths are "
+                               "unique (to change a node of a model, use \"attach\")");
+            }
             if (!inserted) {
                 const std::string where =
                     parent ? "child of '" + parent.path() + "'" : "node at the top level";
@@ -142,10 +163,56 @@ class SceneBuilder {
             for (const JsonValue& item : behaviours->array())
                 readBehaviour(item, transform);
         }
+        const std::optional<JsonValue> model = node.get("model");
+        const std::optional<JsonValue> sceneChoice = node.get("scene");
+        if (sceneChoice && !model) {
+            sceneChoice->fail("chooses a scene of the node's \"model\", and the node has none");
+        }
         const std::optional<JsonValue> children = node.get("children");
         node.finish();
+        std::vector<std::string> modelNames;
+        if (model) {
+            modelNames = scenefile::importModel(scene_, transform, *model, sceneChoice, options_);
+        }
         if (children)
-            readNodes(*children, transform);
+            readNodes(*children, transform, modelNames);
+    }
+
+    // {"path": ..., position/rotation/scale or matrix, behaviours}: changes a node that exists
+    // (usually one inside a model). Only the parts of the transform that are given change.
+    void readAttachment(const JsonValue& value) {
+        JsonObject object(value);
+        const JsonValue pathValue = object.require("path");
+        const std::string path = pathValue.string();
+        Transform target = scene_.find(path);
+        if (!target)
+            pathValue.fail("no node at path '" + path + "'");
+        for (const Attached& earlier : attached_) {
+            if (earlier.node == target) {
+                pathValue.fail("node '" + target.path() + "' has an entry already (" +
+                               earlier.pointer + "); give everything for it there");
+            }
+        }
+        attached_.push_back({target, value.pointer()});
+        if (object.contains("matrix")) {
+            const TRS<float> local = scenefile::readLocalTransform(object);
+            target.setLocalPosition(local.translation);
+            target.setLocalRotation(local.rotation);
+            target.setLocalScale(local.scale);
+        } else {
+            if (const auto position = object.get("position"))
+                target.setLocalPosition(position->vec3());
+            if (const auto rotation = object.get("rotation"))
+                target.setLocalRotation(scenefile::readRotation(*rotation));
+            if (const auto scale = object.get("scale"))
+                target.setLocalScale(scenefile::readScale(*scale));
+            object.get("matrix");  // known here too, so an unknown-key message lists it
+        }
+        if (const auto behaviours = object.get("behaviours")) {
+            for (const JsonValue& item : behaviours->array())
+                readBehaviour(item, target);
+        }
+        object.finish();
     }
 
     void readMesh(const JsonValue& value, const Transform& node) {
@@ -275,22 +342,25 @@ class SceneBuilder {
 
     Scene& scene_;
     const BehaviourRegistry& registry_;
+    const SceneFileOptions& options_;
     std::vector<PendingReference> references_;
+    std::vector<Attached> attached_;
 };
 
 }  // namespace
 
 Scene parseSceneFile(std::string_view json, std::string_view sourceName,
-                     const BehaviourRegistry& registry) {
+                     const BehaviourRegistry& registry, const SceneFileOptions& options) {
     const std::string source(sourceName);
     const json::Json document =
         json::parseJsonDocument(json, source, {kMaxSceneFileBytes, kMaxSceneFileDepth});
     Scene scene;
-    SceneBuilder(scene, registry).build(JsonValue(document, "", source));
+    SceneBuilder(scene, registry, options).build(JsonValue(document, "", source));
     return scene;
 }
 
-Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry) {
+Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
+                    std::vector<std::string>* warnings) {
     const std::string name = path.string();
     std::ifstream file(path, std::ios::binary);
     if (!file) {
@@ -313,7 +383,10 @@ Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& 
     if (file.bad()) {
         throw Error(ErrorCode::IoError, "loadSceneFile(): cannot read '" + name + "'");
     }
-    return parseSceneFile(text, name, registry);
+    SceneFileOptions options;
+    options.modelFolder = path.parent_path();
+    options.warnings = warnings;
+    return parseSceneFile(text, name, registry, options);
 }
 
 }  // namespace sg

@@ -184,6 +184,16 @@ glm::quat readRotation(const JsonValue& value) {
     return q;
 }
 
+glm::vec3 readScale(const JsonValue& value) {
+    if (value.json().is_number())
+        return glm::vec3(value.number());
+    if (!value.json().is_array()) {
+        value.fail("expected a number or [x, y, z], got " +
+                   std::string(json::describeKind(value.json())));
+    }
+    return value.vec3();
+}
+
 TRS<float> readLocalTransform(JsonObject& node) {
     if (node.contains("matrix"))
         return readMatrix(node);
@@ -192,16 +202,8 @@ TRS<float> readLocalTransform(JsonObject& node) {
         trs.translation = position->vec3();
     if (const auto rotation = node.get("rotation"))
         trs.rotation = readRotation(*rotation);
-    if (const auto scale = node.get("scale")) {
-        if (scale->json().is_number()) {
-            trs.scale = glm::vec3(scale->number());
-        } else if (scale->json().is_array()) {
-            trs.scale = scale->vec3();
-        } else {
-            scale->fail("expected a number or [x, y, z], got " +
-                        std::string(json::describeKind(scale->json())));
-        }
-    }
+    if (const auto scale = node.get("scale"))
+        trs.scale = readScale(*scale);
     node.get("matrix");  // known here too, so an unknown-key message lists it
     return trs;
 }

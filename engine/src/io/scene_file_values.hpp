@@ -18,6 +18,9 @@ glm::vec3 readColor(const json::JsonValue& value);
 // z, w]} or {"axis": [x, y, z], "angle": a}; angles in degrees unless "unit": "rad". Normalized.
 glm::quat readRotation(const json::JsonValue& value);
 
+// [x, y, z], or one number for all three.
+glm::vec3 readScale(const json::JsonValue& value);
+
 // The node's "position", "rotation" and "scale" (each optional), or its "matrix" (16 numbers,
 // column-major), which must decompose into a TRS and excludes the other three.
 TRS<float> readLocalTransform(json::JsonObject& node);

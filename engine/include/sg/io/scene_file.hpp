@@ -5,11 +5,19 @@
 // wrong ("simple_solar.json: /nodes/0/children/1/behaviours/0/target: no node at path
 // 'SimpleSolar/Sunn'"; the whole document's pointer prints as "(root)"). The scene is built into
 // a fresh Scene that is returned only on success, so a failed load leaves nothing half-built.
+//
+// A node may place a glTF model ("model": "models/robot.gltf", relative to the scene file's
+// folder and inside it), and the document's "attach" list adds behaviours to nodes inside models
+// and overrides their transforms, by path. An error inside the model carries the glTF's own
+// message: "scene.json: /nodes/0/model: models/robot.gltf: /nodes/3/children/0: ...".
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "sg/behaviours/behaviour_registry.hpp"
 #include "sg/scene/scene.hpp"
@@ -21,11 +29,22 @@ namespace sg {
 inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(16) << 20;
 inline constexpr std::size_t kMaxSceneFileDepth = 256;
 
+struct SceneFileOptions {
+    // The folder "model" paths are resolved in (empty: the current directory). Unset, as for a
+    // text that comes from no file, a "model" is an error.
+    std::optional<std::filesystem::path> modelFolder;
+    // Appended to (the glTF importer's warnings, "<gltf file>: <pointer>: <what>") as each model
+    // loads, so warnings of the models before a failure are kept; dropped when null.
+    std::vector<std::string>* warnings = nullptr;
+};
+
 // `sourceName` is the file name messages start with. Behaviour types are looked up in
 // `registry` (BehaviourRegistry::withBuiltins() for the lecture's five).
 Scene parseSceneFile(std::string_view json, std::string_view sourceName,
-                     const BehaviourRegistry& registry);
-// Messages name the file as `path` spells it. IoError when the file cannot be read.
-Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry);
+                     const BehaviourRegistry& registry, const SceneFileOptions& options = {});
+// Messages name the file as `path` spells it; models are resolved in the file's folder.
+// IoError when the file cannot be read.
+Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
+                    std::vector<std::string>* warnings = nullptr);
 
 }  // namespace sg

@@ -1,0 +1,112 @@
+#include "io/scene_file_model.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <system_error>
+
+#include "sg/core/error.hpp"
+#include "sg/io/gltf_import.hpp"
+
+namespace sg::scenefile {
+namespace {
+
+using json::JsonValue;
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
+
+// The same rules as for a glTF's file URIs: relative, no "..", resolving (symbolic links
+// followed) inside the folder to a regular file.
+std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOptions& options) {
+    const std::string path = model.string();
+    const auto fail = [&](const std::string& what) { model.fail("'" + path + "': " + what); };
+    if (path.empty())
+        model.fail("empty path: give a .gltf or .glb file relative to the scene file's folder");
+    if (path.find("://") != std::string::npos)
+        fail("only relative file paths are allowed");
+    if (path[0] == '/' || path[0] == '\\' || (path.size() > 1 && path[1] == ':'))
+        fail("absolute paths are not allowed: a model is relative to the scene file's folder");
+    std::size_t start = 0;
+    while (start <= path.size()) {
+        std::size_t end = path.find_first_of("/\\", start);
+        if (end == std::string::npos)
+            end = path.size();
+        if (path.compare(start, end - start, "..") == 0)
+            fail("'..' is not allowed: a model must stay inside the scene file's folder");
+        start = end + 1;
+    }
+    const std::string extension = lowerExtension(path);
+    if (extension != ".gltf" && extension != ".glb")
+        fail("expected a .gltf or .glb file");
+    if (!options.modelFolder)
+        fail("a scene file read from memory cannot load models (load it from its file)");
+    const std::filesystem::path folder = *options.modelFolder;
+    const std::filesystem::path file = folder / path;
+    std::error_code error;
+    const std::filesystem::path base =
+        std::filesystem::weakly_canonical(folder.empty() ? "." : folder, error);
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(file, error);
+    const auto [baseEnd, fileAt] =
+        std::mismatch(base.begin(), base.end(), resolved.begin(), resolved.end());
+    if (error || baseEnd != base.end())
+        fail("resolves outside the scene file's folder");
+    const auto status = std::filesystem::status(file, error);
+    if (!std::filesystem::exists(status))
+        fail("no such file");
+    if (!std::filesystem::is_regular_file(status))
+        fail("not a regular file");
+    return file;
+}
+
+GltfSceneChoice readSceneChoice(const JsonValue& value) {
+    if (value.json().is_string()) {
+        std::string name = value.string();
+        if (name.empty())
+            value.fail("empty scene name");
+        return name;
+    }
+    if (!value.json().is_number()) {
+        value.fail("expected a scene index (a whole number) or name (a string), got " +
+                   std::string(json::describeKind(value.json())));
+    }
+    const int index = value.integer();
+    if (index < 0)
+        value.fail("scene index " + std::to_string(index) + " is negative");
+    return std::size_t(index);
+}
+
+}  // namespace
+
+std::vector<std::string> importModel(Scene& scene, const Transform& node, const JsonValue& model,
+                                     const std::optional<JsonValue>& sceneChoice,
+                                     const SceneFileOptions& options) {
+    GltfImportOptions gltf;
+    if (sceneChoice)
+        gltf.scene = readSceneChoice(*sceneChoice);
+    const std::filesystem::path file = resolveModelPath(model, options);
+    gltf.warnings = options.warnings;
+    const std::size_t before = node.childCount();
+    try {
+        importGltfInto(scene, node, file, gltf);
+    } catch (const Error& e) {
+        // The scene file's place first, then the glTF's own "<file>: <pointer>: <what>". A
+        // model that does not load (or has no such scene) is a ParseError of the scene file;
+        // an unreadable file or a required extension we lack keep their codes.
+        const ErrorCode code = e.code() == ErrorCode::IoError || e.code() == ErrorCode::Unsupported
+                                   ? e.code()
+                                   : ErrorCode::ParseError;
+        throw Error(
+            code, model.source() + ": " + json::displayPointer(model.pointer()) + ": " + e.what());
+    }
+    std::vector<std::string> names;
+    for (std::size_t i = before; i < node.childCount(); ++i)
+        names.push_back(node.child(i).name());
+    return names;
+}
+
+}  // namespace sg::scenefile
