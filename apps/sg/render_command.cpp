@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -16,7 +17,7 @@
 #include "sg/core/error.hpp"
 #include "sg/io/image.hpp"
 #include "sg/io/input_script.hpp"
-#include "sg/io/scene_file.hpp"
+#include "sg/io/scene_loader.hpp"
 #include "sg/platform/osmesa/osmesa_context.hpp"
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
@@ -35,13 +36,15 @@ constexpr long long kMaxFrames = 1'000'000;
 constexpr double kDefaultFps = 30.0;
 
 constexpr std::string_view kHelp =
-    R"(usage: sg render SCENE.json [--time T] [--dt S] [--input SCRIPT.txt] [--size WxH]
-                 [--camera NAME] -o OUT.png
-       sg render SCENE.json --frames A:B [--fps F] [same options] -o DIR/frame_%04d.png
+    R"(usage: sg render SCENE [--time T] [--dt S] [--input SCRIPT.txt] [--size WxH]
+                 [--camera NAME] [--scene S] -o OUT.png
+       sg render SCENE --frames A:B [--fps F] [same options] -o DIR/frame_%04d.png
 
-Loads a scene file, runs its behaviours from time 0 to T in steps of S seconds (the last step
-shortened to land exactly on T, as sg dump does) and renders what the camera sees to a PNG,
-headless: OSMesa's llvmpipe draws on the CPU, so no GPU or display is needed.
+Loads a scene file (.json) or a glTF 2.0 model (.gltf, .glb), runs its behaviours and
+animations from time 0 to T in steps of S seconds (the last step shortened to land exactly on
+T, as sg dump does) and renders what the camera sees to a PNG, headless: OSMesa's llvmpipe
+draws on the CPU, so no GPU or display is needed. glTF materials are shaded with the
+metallic-roughness model under the scene's lights (docs/rendering.md).
 
   --time T        seconds to simulate first, T >= 0 (default 0: the scene as loaded)
   --dt S          time step in seconds, S > 0 (default 1/60)
@@ -51,6 +54,8 @@ headless: OSMesa's llvmpipe draws on the CPU, so no GPU or display is needed.
   --camera NAME   the camera to look through: a node path ("Rig/Cam") or name. Default: the
                   first camera in the hierarchy; a scene without cameras gets one that frames
                   every mesh, from the +Z side and 30 degrees above, 60 degree field of view
+  --scene S       glTF only: the scene to load, by index or name (default: the file's default
+                  scene, else scene 0)
   -o, --output FILE
                   the PNG to write; folders on the way are created
   --frames A:B    a sequence instead: frames A to B (A <= B, both included), frame n showing
@@ -59,11 +64,13 @@ headless: OSMesa's llvmpipe draws on the CPU, so no GPU or display is needed.
   --fps F         frames per second for --frames, F > 0 (default 30)
 
 Options may also be written --time=T. On a terminal, sequences show their progress on stderr.
+Warnings (e.g. unsupported optional glTF extensions) go to stderr, one a line.
 
 Exit status: 0 written, 1 the scene, input script, rendering or writing failed, 2 usage error.
 
 Examples:
   sg render assets/scenes/simple_solar.json --time 2 -o solar.png
+  sg render model.glb --scene 1 --time 0.5 --size 640x480 -o model.png
   sg render assets/scenes/simple_cube3d.json --input fold.txt --frames 0:120 --fps 30 \
       -o frames/cube_%04d.png
 )";
@@ -85,6 +92,7 @@ struct Options {
     std::optional<std::string> input;
     Size size;
     std::string camera;
+    std::string gltfScene;  // --scene; empty for the default
     std::string output;
     std::optional<FrameRange> frames;
     std::optional<double> fps;
@@ -177,6 +185,10 @@ Options parseArguments(Arguments args) {
             options.camera = std::string(in.value());
             if (options.camera.empty())
                 throw Error(ErrorCode::InvalidArgument, "--camera needs a name, not ''");
+        } else if (in.is("--scene")) {
+            options.gltfScene = std::string(in.value());
+            if (options.gltfScene.empty())
+                throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
         } else if (in.is("-o") || in.is("--output")) {
             options.output = std::string(in.value());
         } else if (in.is("--frames")) {
@@ -240,7 +252,13 @@ class Progress {
 
 // Everything but the argument parsing; throws sg::Error for every failure.
 void render(const Options& options) {
-    Scene scene = loadSceneFile(options.scene, BehaviourRegistry::withBuiltins());
+    std::vector<std::string> warnings;
+    SceneLoadOptions load;
+    load.scene = parseGltfSceneChoice(options.gltfScene);
+    load.warnings = &warnings;
+    Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
+    for (const std::string& warning : warnings)
+        std::fprintf(stderr, "sg render: warning: %s\n", warning.c_str());
     std::optional<InputScript> script;
     if (options.input)
         script = InputScript::load(*options.input);

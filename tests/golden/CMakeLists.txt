@@ -1,8 +1,12 @@
 # Golden-image tests: the lecture's scenes rendered headless and compared with the PNGs here.
 # README.md says how to look at failures and how to regenerate the goldens.
-add_executable(golden_tests golden_test.cpp ${PROJECT_SOURCE_DIR}/tests/render/lsan_suppressions.cpp)
-target_link_libraries(golden_tests PRIVATE sg::render sg::platform_osmesa GTest::gtest
-                      GTest::gtest_main sg_build_flags)
+# gltf_golden_test.cpp adds glTF content: scenes built in code and a file from the import tests'
+# GltfBuilder (tests/gltf), with the PBR test scenes of tests/render.
+add_executable(golden_tests golden_test.cpp gltf_golden_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/render/lsan_suppressions.cpp)
+target_link_libraries(golden_tests PRIVATE sg::render sg::platform_osmesa sg_gltf_test_support
+                      GTest::gtest GTest::gtest_main sg_build_flags)
+target_include_directories(golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "render/..."
 target_compile_definitions(golden_tests PRIVATE
     SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

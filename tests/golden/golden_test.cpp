@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 
+#include "golden_compare.hpp"
 #include "sg/io/image.hpp"
 #include "sg/io/image_diff.hpp"
 #include "sg/io/input_script.hpp"
@@ -28,19 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A channel may be this many 8-bit steps off. llvmpipe is deterministic on one machine (the
-// determinism test below checks that), but its shading is float math compiled for the host's
-// SIMD width, and LLVM may or may not fuse multiply-adds: other CPUs and Mesa versions land
-// smooth shading a level or two away, most in dark tones, where the sRGB curve is steepest.
-// 3 is that plus one step of headroom; a wrong colour or light is off by tens.
-constexpr int kTolerance = 3;
-// At most this fraction of the pixels may differ beyond the tolerance. Silhouette pixels take
-// their colour from 4x MSAA coverage, and a vertex moved by a rounding difference can flip one
-// sample, changing the pixel by a quarter of the edge's contrast: far beyond any tolerance, so
-// those have to be counted instead. 0.05% is 38 pixels at 320x240: a few dozen flipped edge
-// samples pass, while the smallest object in the suite (the Moon, about 6x6 pixels) moving by
-// its own width changes about 70 pixels and fails.
-constexpr double kMaxFraction = 0.0005;
+// The tolerances (3 levels, 0.05% of the pixels) and why: golden_compare.hpp.
 
 struct GoldenCase {
     std::string_view name;   // the golden file's stem, and the test's name
@@ -78,11 +67,6 @@ constexpr GoldenCase kCases[] = {
     {"framing_no_camera", "tests/golden/framing_no_camera.json", 0.0, ""},
 };
 
-bool updating() {
-    const char* value = std::getenv("SG_UPDATE_GOLDENS");
-    return value != nullptr && std::string_view(value) == "1";
-}
-
 // One OSMesa context and renderer per test; gtest_discover_tests runs every test in its own
 // process anyway, so sharing one across tests would save nothing under ctest.
 struct Headless {
@@ -119,35 +103,7 @@ TEST_P(Golden, MatchesTheCommittedImage) {
     RecordProperty("gl_renderer", headless.renderer.glRenderer());
     RecordProperty("gl_version", headless.renderer.glVersion());
     const sg::Image actual = renderCase(headless.renderer, c);
-    const fs::path golden = fs::path(SG_GOLDEN_DIR) / (std::string(c.name) + ".png");
-
-    if (updating()) {
-        sg::writePng(golden, actual);
-        std::printf("updated %s\n", golden.c_str());
-        return;
-    }
-    ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; render it with\n"
-                                    << "  SG_UPDATE_GOLDENS=1 ctest -R golden (see README.md)";
-    const sg::Image expected = sg::readPng(golden);
-    const sg::ImageDiffOptions options{kTolerance, kMaxFraction};
-    const sg::ImageDiffResult result = sg::compareImages(expected, actual, options);
-    if (result.matches)
-        return;
-
-    const fs::path out = fs::path(SG_GOLDEN_OUTPUT_DIR);
-    fs::create_directories(out);
-    const std::string stem = (out / c.name).string();
-    sg::writePng(stem + ".actual.png", actual);
-    sg::writePng(stem + ".expected.png", expected);
-    if (!result.sizeMismatch)
-        sg::writePng(stem + ".diff.png", sg::makeDiffImage(expected, actual, kTolerance));
-    ADD_FAILURE() << c.name << ": " << sg::describe(result, options) << "\n"
-                  << "rendered with " << headless.renderer.glRenderer() << ", "
-                  << headless.renderer.glVersion() << "\n"
-                  << "  actual:   " << stem << ".actual.png\n"
-                  << "  expected: " << stem << ".expected.png\n"
-                  << (result.sizeMismatch ? "" : "  diff:     " + stem + ".diff.png\n")
-                  << "If the change is intended, see tests/golden/README.md to update.";
+    sg::test::expectMatchesGolden(c.name, actual, headless.renderer);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lecture, Golden, ::testing::ValuesIn(kCases), testName);

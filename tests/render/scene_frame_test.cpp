@@ -40,6 +40,16 @@ void expectNear(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) {
     }
 }
 
+// A built-in shape; named fields, since MeshComponent also has glTF members.
+sg::MeshComponent builtin(BuiltinMesh mesh, const glm::vec3& color = glm::vec3(1.0f),
+                          bool doubleSided = false) {
+    sg::MeshComponent component;
+    component.mesh = mesh;
+    component.color = color;
+    component.doubleSided = doubleSided;
+    return component;
+}
+
 Transform addCamera(Scene& scene, const char* name, const Transform& parent = {}) {
     Transform node = scene.create(name, parent);
     scene.cameras().set(node.handle(), sg::CameraComponent{});
@@ -59,9 +69,9 @@ TEST(FlattenScene, OneItemPerMeshWithWorldMatrixAndLinearColour) {
     parent.setLocalPosition({5, 0, 0});
     Transform body = scene.create("Body", parent);
     body.setLocalScale({3, 1, 2});
-    scene.meshes().set(body.handle(), {BuiltinMesh::Cube, glm::vec3(1, 0.5f, 0), false});
+    scene.meshes().set(body.handle(), builtin(BuiltinMesh::Cube, glm::vec3(1, 0.5f, 0)));
     Transform sheet = scene.create("Sheet");
-    scene.meshes().set(sheet.handle(), {BuiltinMesh::Quad, glm::vec3(0.5f), true});
+    scene.meshes().set(sheet.handle(), builtin(BuiltinMesh::Quad, glm::vec3(0.5f), true));
 
     const SceneFrame out = flattenScene(scene, {});
     ASSERT_EQ(out.items.size(), 2u);
@@ -150,10 +160,10 @@ TEST(FlattenScene, WithoutACameraFramesEveryMesh) {
     Scene scene;
     Transform far = scene.create("Far");
     far.setLocalPosition({20, 3, -4});
-    scene.meshes().set(far.handle(), {BuiltinMesh::Sphere});
+    scene.meshes().set(far.handle(), builtin(BuiltinMesh::Sphere));
     Transform flat = scene.create("Flat");
     flat.setLocalPosition({12, -1, 2});
-    scene.meshes().set(flat.handle(), {BuiltinMesh::Plane});
+    scene.meshes().set(flat.handle(), builtin(BuiltinMesh::Plane));
 
     const SceneFrame out = flattenScene(scene, {"", 320, 240});
     EXPECT_TRUE(out.cameraPath.empty());
@@ -183,7 +193,7 @@ TEST(MeshBounds, SpheresAroundTheWorldBoxes) {
     Transform cube = scene.create("Cube");
     cube.setLocalPosition({10, 0, 0});
     cube.setLocalScale(glm::vec3(2));
-    scene.meshes().set(cube.handle(), {BuiltinMesh::Cube});
+    scene.meshes().set(cube.handle(), builtin(BuiltinMesh::Cube));
     const sg::render::BoundingSphere bounds = sg::render::meshBounds(scene);
     expectNear(bounds.center, glm::vec3(10, 0, 0));
     EXPECT_NEAR(bounds.radius, std::sqrt(3.0f), 1e-5f);

@@ -30,6 +30,25 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) 
     return glm::perspective(verticalFov, aspect, zNear, zFar);
 }
 
+glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar) {
+    if (!(halfHeight > 0.0f && std::isfinite(halfHeight))) {
+        throw Error(
+            ErrorCode::InvalidArgument,
+            "orthographic(): half height " + std::to_string(halfHeight) + " is not positive");
+    }
+    if (!(aspect > 0.0f && std::isfinite(aspect))) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "orthographic(): aspect ratio " + std::to_string(aspect) + " is not positive");
+    }
+    if (!(zNear >= 0.0f && zFar > zNear && std::isfinite(zFar))) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "orthographic(): clip planes near " + std::to_string(zNear) + ", far " +
+                        std::to_string(zFar) + " do not satisfy 0 <= near < far");
+    }
+    const float halfWidth = halfHeight * aspect;
+    return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, zNear, zFar);
+}
+
 glm::mat4 viewFromCameraWorld(const glm::mat4& cameraWorld) {
     if (!isFinite(cameraWorld)) {
         throw Error(ErrorCode::NonFinite,

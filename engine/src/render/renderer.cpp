@@ -12,6 +12,7 @@
 #include "render/finite.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/instance_batches.hpp"
+#include "render/mesh_pass.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/shader_program.hpp"
 #include "render/shader_sources.hpp"
@@ -78,10 +79,14 @@ struct Renderer::Impl {
     std::unique_ptr<ShaderProgram> program;
     Uniforms uniforms{};
     std::vector<std::unique_ptr<GpuMesh>> meshes;  // indexed by BuiltinMesh
+    std::vector<long long> meshTriangles;          // indexed by BuiltinMesh, for the stats
+    Stats stats;
     std::unique_ptr<OffscreenTarget> target;
     // Per-item data, rebuilt and re-uploaded every frame (see instance_batches.hpp).
     InstanceBatches batches;
     GLuint instanceBuffer = 0;
+    // glTF primitives (MeshDrawItems), with their cached GPU meshes and textures.
+    std::unique_ptr<MeshPass> meshPass;
 
     explicit Impl(gl::ProcAddressFn getProcAddress);
     ~Impl();
@@ -128,9 +133,12 @@ Renderer::Impl::Impl(gl::ProcAddressFn getProcAddress)
                 .cameraPosition = p.uniform("uCameraPosition")};
 
     for (BuiltinMesh kind : kBuiltinMeshes) {
-        meshes.push_back(std::make_unique<GpuMesh>(*gl, makeBuiltinMesh(kind)));
+        const MeshData data = makeBuiltinMesh(kind);
+        meshes.push_back(std::make_unique<GpuMesh>(*gl, data));
+        meshTriangles.push_back(static_cast<long long>(data.indices.size() / 3));
     }
     gl->GenBuffers(1, &instanceBuffer);
+    meshPass = std::make_unique<MeshPass>(*gl);  // compiles nothing until a frame needs it
     checkErrors("Renderer::Renderer()");
 }
 
@@ -196,6 +204,7 @@ void Renderer::render(const Frame& frame) {
     if (!isFinite(cameraWorld) || glm::determinant(glm::mat3(frame.view)) == 0.0f) {
         throw Error(ErrorCode::InvalidArgument, "Renderer::render(): the view matrix is singular");
     }
+    impl_->meshPass->prepare(frame);  // checks and uploads the glTF items, before any drawing
     const gl::Functions& gl = *impl_->gl;
     const Uniforms& u = impl_->uniforms;
 
@@ -210,6 +219,7 @@ void Renderer::render(const Frame& frame) {
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_STENCIL_TEST);
     gl.CullFace(GL_BACK);
+    gl.PolygonMode(GL_FRONT_AND_BACK, frame.wireframe ? GL_LINE : GL_FILL);
     const glm::vec4& clear = frame.clearColor;
     gl.ClearColor(clear.r, clear.g, clear.b, clear.a);
     gl.ClearDepth(1.0);
@@ -236,7 +246,11 @@ void Renderer::render(const Frame& frame) {
                       batches.instances().data(), GL_STREAM_DRAW);
         gl.BindBuffer(GL_ARRAY_BUFFER, 0);
     }
+    impl_->stats = {};
     for (const InstanceBatch& batch : batches.batches()) {
+        impl_->stats.drawCalls += 1;
+        impl_->stats.triangles +=
+            impl_->meshTriangles[std::size_t(batch.mesh)] * static_cast<long long>(batch.count);
         if (batch.doubleSided) {
             gl.Disable(GL_CULL_FACE);
         } else {
@@ -249,9 +263,13 @@ void Renderer::render(const Frame& frame) {
         impl_->meshes[std::size_t(batch.mesh)]->drawInstances(impl_->instanceBuffer, batch.first,
                                                               GLsizei(batch.count));
     }
+    const MeshPass::Counts meshCounts = impl_->meshPass->draw(frame, viewProjection, cameraWorld);
+    impl_->stats.drawCalls += meshCounts.drawCalls;
+    impl_->stats.triangles += meshCounts.triangles;
     gl.BindVertexArray(0);
     gl.UseProgram(0);
     gl.FrontFace(GL_CCW);
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);  // other GL users of the context expect fill
 
     impl_->target->resolve();
     gl.Disable(GL_FRAMEBUFFER_SRGB);
@@ -267,6 +285,20 @@ Image Renderer::readPixels() {
 Image Renderer::renderToImage(const Frame& frame) {
     render(frame);
     return readPixels();
+}
+
+void Renderer::blitTo(unsigned framebuffer, int width, int height) {
+    if (width < 1 || height < 1) {
+        throw Error(ErrorCode::InvalidArgument, "Renderer::blitTo(): size " +
+                                                    std::to_string(width) + "x" +
+                                                    std::to_string(height) + " is empty");
+    }
+    impl_->target->blitTo(GLuint(framebuffer), width, height);
+    impl_->checkErrors("Renderer::blitTo()");
+}
+
+const Renderer::Stats& Renderer::lastStats() const {
+    return impl_->stats;
 }
 
 }  // namespace sg::render

@@ -16,6 +16,7 @@
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/io/image.hpp"
+#include "sg/math/srgb.hpp"
 #include "sg/render/camera.hpp"
 
 namespace sg::render {
@@ -49,10 +50,6 @@ const Box& localBounds(BuiltinMesh mesh) {
         return result;
     }();
     return boxes[std::size_t(mesh)];
-}
-
-float srgbChannelToLinear(float c) {
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
 // Components can outlive their nodes (Scene's pitfall: transforms().destroy() leaves them in
@@ -157,8 +154,13 @@ void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {
     }
     try {
         out.frame.view = viewFromCameraWorld(pose.world);
+        // The image's aspect, not the lens's (glTF's aspectRatio): a picture of another shape
+        // would otherwise be stretched.
+        const CameraComponent& lens = pose.lens;
         out.frame.projection =
-            perspective(pose.lens.verticalFov, aspect, pose.lens.nearPlane, pose.lens.farPlane);
+            lens.projection == CameraComponent::Projection::Orthographic
+                ? orthographic(lens.orthoHalfHeight, aspect, lens.nearPlane, lens.farPlane)
+                : perspective(lens.verticalFov, aspect, lens.nearPlane, lens.farPlane);
     } catch (const Error& e) {
         // The camera helpers cannot know which node they were given; the scene's author needs it.
         const std::string camera =
@@ -167,10 +169,54 @@ void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {
     }
 }
 
-void setLight(Scene& scene, Frame& frame) {
+// The lights after the key light: further directional lights, then every punctual light, in
+// store order.
+void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
+    forEachLive(scene, scene.lights(),
+                [&](const Transform& node, const DirectionalLightComponent& c) {
+                    if (node.handle() == key.handle())
+                        return;
+                    PunctualLight& light = out.lights.emplace_back();
+                    light.type = PunctualLight::Type::Directional;
+                    light.direction = -node.forward();
+                    light.color = srgbToLinear(c.color);
+                    light.intensity = c.intensity;
+                    if (!isFinite(light.direction) || !isFinite(light.color) ||
+                        !std::isfinite(light.intensity))
+                        failNonFinite(node, "light rotation, colour or intensity");
+                });
+    forEachLive(
+        scene, scene.punctualLights(), [&](const Transform& node, const PunctualLightComponent& c) {
+            PunctualLight& light = out.lights.emplace_back();
+            light.type = c.type == PunctualLightComponent::Type::Spot ? PunctualLight::Type::Spot
+                                                                      : PunctualLight::Type::Point;
+            light.position = glm::vec3(node.localToWorldMatrix()[3]);
+            light.direction = -node.forward();
+            light.color = c.color;  // already linear (glTF's)
+            light.intensity = c.intensity;
+            light.range = c.range;
+            light.innerConeAngle = c.innerConeAngle;
+            light.outerConeAngle = c.outerConeAngle;
+            if (!isFinite(light.position) || !isFinite(light.direction))
+                failNonFinite(node, "world matrix");
+            if (!isFinite(light.color) || !std::isfinite(light.intensity) ||
+                !std::isfinite(light.range) || !std::isfinite(light.innerConeAngle) ||
+                !std::isfinite(light.outerConeAngle)) {
+                failNonFinite(node, "light colour, intensity, range or cone");
+            }
+        });
+}
+
+void setLight(Scene& scene, SceneFrame& out) {
+    Frame& frame = out.frame;
     const Transform node = firstInHierarchy(scene, scene.lights());
+    out.lights.clear();
+    addFurtherLights(scene, node, out);
+    frame.lights = out.lights;
     if (!node) {
-        frame.light = DirectionalLight{kDefaultLightDirection, glm::vec3(1.0f), 1.0f};
+        // The default light is for scenes without any; one lit by its own lamps keeps to them.
+        frame.light = DirectionalLight{kDefaultLightDirection, glm::vec3(1.0f),
+                                       out.lights.empty() ? 1.0f : 0.0f};
         return;
     }
     const DirectionalLightComponent& light = *scene.lights().find(node.handle());
@@ -183,17 +229,111 @@ void setLight(Scene& scene, Frame& frame) {
         failNonFinite(node, "light colour or intensity");
 }
 
+// The bind-pose box of every primitive's positions. Linear in the vertices; only the framing
+// camera (scenes without one) asks for it.
+Box assetBounds(const Mesh& mesh) {
+    Box box;
+    for (const MeshPrimitive& primitive : mesh.primitives) {
+        for (const glm::vec3& p : primitive.geometry.positions)
+            box.add(p);
+    }
+    if (box.empty())
+        box.add(glm::vec3(0.0f));
+    return box;
+}
+
+const SkinComponent* liveSkin(Scene& scene, const Transform& node) {
+    const SkinComponent* skin = scene.skins().find(node.handle());
+    return skin != nullptr && !skin->joints.empty() ? skin : nullptr;
+}
+
+std::size_t weightCount(const MeshComponent& mesh) {
+    return mesh.morphWeights.empty() ? mesh.asset->defaultWeights.size() : mesh.morphWeights.size();
+}
+
+// Joint matrices and morph weights are stored once per node and viewed by each of its
+// primitives' items. Reserving enough first means no push_back reallocates, so the spans taken
+// along the way stay valid. A plain pass over the store (dead nodes counted too, which only
+// over-reserves): scenes of built-in shapes pay one branch per mesh.
+void reserveAssetStorage(Scene& scene, SceneFrame& out) {
+    std::size_t joints = 0, weights = 0;
+    const auto handles = scene.meshes().handles();
+    const auto values = scene.meshes().values();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (values[i].asset == nullptr)
+            continue;
+        if (const SkinComponent* skin = scene.skins().find(handles[i]))
+            joints += skin->joints.size();
+        weights += weightCount(values[i]);
+    }
+    out.joints.clear();
+    out.joints.reserve(joints);
+    out.morphWeights.clear();
+    out.morphWeights.reserve(weights);
+}
+
+void addAssetItems(Scene& scene, const Transform& node, const MeshComponent& mesh,
+                   SceneFrame& out) {
+    glm::mat4 world = node.localToWorldMatrix();
+    if (!isFinite(world))
+        failNonFinite(node, "world matrix");
+    std::span<const glm::mat4> joints;
+    if (const SkinComponent* skin = liveSkin(scene, node)) {
+        // glTF: a skinned mesh ignores its own node's transform; the joints place it. So the
+        // joint matrices are taken in world space (joint world * inverse bind) and the item's
+        // world is the identity: the same as SkinComponent's node-space form, without
+        // inverting the node's world matrix.
+        TransformTree& tree = scene.transforms();
+        const std::size_t first = out.joints.size();
+        for (std::size_t i = 0; i < skin->joints.size(); ++i) {
+            if (!tree.contains(skin->joints[i])) {
+                throw Error(ErrorCode::StaleHandle,
+                            std::string(kWhere) + ": joint " + std::to_string(i) +
+                                " of the skin on '" + node.path() + "' is no longer in the scene");
+            }
+            const glm::mat4 inverseBind = i < skin->inverseBindMatrices.size()
+                                              ? skin->inverseBindMatrices[i]
+                                              : glm::mat4(1.0f);
+            out.joints.push_back(Transform(tree, skin->joints[i]).localToWorldMatrix() *
+                                 inverseBind);
+            if (!isFinite(out.joints.back()))
+                failNonFinite(node, "skin joint matrix");
+        }
+        joints = std::span<const glm::mat4>(out.joints).subspan(first);
+        world = glm::mat4(1.0f);
+    }
+    const std::vector<float>& source =
+        mesh.morphWeights.empty() ? mesh.asset->defaultWeights : mesh.morphWeights;
+    const std::size_t firstWeight = out.morphWeights.size();
+    for (float weight : source) {
+        if (!std::isfinite(weight))
+            failNonFinite(node, "morph weight");
+        out.morphWeights.push_back(weight);
+    }
+    const std::span<const float> weights =
+        std::span<const float>(out.morphWeights).subspan(firstWeight);
+    for (std::size_t p = 0; p < mesh.asset->primitives.size(); ++p) {
+        MeshDrawItem& item = out.meshItems.emplace_back();
+        item.mesh = mesh.asset;
+        item.primitive = std::uint32_t(p);
+        item.world = world;
+        item.joints = joints;
+        item.morphWeights = weights;
+    }
+}
+
 }  // namespace
 
+// The engine's curve (sg/math/srgb.hpp), which the glTF writer uses too.
 glm::vec3 srgbToLinear(const glm::vec3& srgb) {
-    return {srgbChannelToLinear(srgb.r), srgbChannelToLinear(srgb.g), srgbChannelToLinear(srgb.b)};
+    return sg::srgbToLinear(srgb);
 }
 
 BoundingSphere meshBounds(Scene& scene) {
     Box world;
     forEachLive(scene, scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
         const glm::mat4 m = node.localToWorldMatrix();
-        const Box& local = localBounds(mesh.mesh);
+        const Box local = mesh.asset != nullptr ? assetBounds(*mesh.asset) : localBounds(mesh.mesh);
         for (int corner = 0; corner < 8; ++corner) {
             const glm::vec3 p((corner & 1) ? local.hi.x : local.lo.x,
                               (corner & 2) ? local.hi.y : local.lo.y,
@@ -232,7 +372,13 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out) {
     out.frame = Frame{};
     out.items.clear();
     out.items.reserve(scene.meshes().size());
+    out.meshItems.clear();
+    reserveAssetStorage(scene, out);
     forEachLive(scene, scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
+        if (mesh.asset != nullptr) {
+            addAssetItems(scene, node, mesh, out);
+            return;
+        }
         DrawItem& item = out.items.emplace_back();
         item.mesh = mesh.mesh;
         item.world = node.localToWorldMatrix();
@@ -244,7 +390,7 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out) {
             failNonFinite(node, "mesh colour");
     });
     setCamera(scene, view, out);
-    setLight(scene, out.frame);
+    setLight(scene, out);
     out.frame.ambient = srgbToLinear(scene.ambient);
     out.frame.clearColor = glm::vec4(srgbToLinear(scene.background), 1.0f);
     if (!isFinite(out.frame.ambient) || !isFinite(out.frame.clearColor)) {
@@ -252,6 +398,7 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out) {
                     std::string(kWhere) + ": the scene's ambient or background is NaN or infinite");
     }
     out.frame.items = out.items;
+    out.frame.meshItems = out.meshItems;
 }
 
 SceneFrame flattenScene(Scene& scene, const SceneView& view) {

@@ -15,6 +15,11 @@ namespace sg::render {
 // Pitfall: depth precision depends on zFar / zNear; keep zNear as large as the scene allows.
 glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar);
 
+// Orthographic projection (glTF's orthographic camera): halfHeight above and below the view
+// axis, halfHeight * aspect either side of it, depth from zNear to zFar. halfHeight > 0,
+// aspect > 0, 0 <= zNear < zFar, all finite; throws InvalidArgument otherwise.
+glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar);
+
 // The view matrix of a camera whose world matrix is `cameraWorld`. Scale in the camera's world
 // matrix is allowed and undone along with the rest. Throws NonFinite for NaN or infinite
 // entries and InvalidArgument for a singular matrix (a camera scaled to zero).

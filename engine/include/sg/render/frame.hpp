@@ -3,8 +3,16 @@
 // The renderer knows nothing of scenes: whoever owns the scene flattens it into a Frame (camera
 // matrices, one light, a list of items with world matrices) and hands it over. Colours are
 // linear RGB (not sRGB bytes): 0.5 is half the light, which encodes to about 188 in the PNG.
+//
+// Two kinds of items: DrawItem, a built-in shape in one colour (scene files; Blinn-Phong, drawn
+// instanced), and MeshDrawItem, one primitive of a Mesh with its glTF material (PBR, drawn one
+// by one: opaque, then masked, then blended back to front). docs/rendering.md has the shading
+// models and light units.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <span>
 
 #include <glm/mat3x3.hpp>
@@ -13,6 +21,7 @@
 #include <glm/vec4.hpp>
 
 #include "sg/geometry/builtin_mesh.hpp"
+#include "sg/scene/mesh.hpp"
 
 namespace sg::render {
 
@@ -34,13 +43,57 @@ struct DrawItem {
     bool doubleSided = false;
 };
 
+// One primitive of a Mesh, with its material (the primitive's own; glTF's default material when
+// that is null). The renderer keeps the Mesh's vertex buffers and the material's textures on the
+// GPU between frames, keyed by address, and drops them once the Mesh or Image is freed (it holds
+// weak references only), so an item may name the same Mesh every frame at no upload cost.
+// Pitfall: a Mesh is immutable once drawn; build a new one to change its geometry, since the
+// renderer would keep showing the uploaded copy of the old one.
+struct MeshDrawItem {
+    std::shared_ptr<const Mesh> mesh;  // non-null
+    std::uint32_t primitive = 0;       // index into mesh->primitives
+    glm::mat4 world{1.0f};             // affine, as DrawItem's
+    // Skinning (glTF skins): joint i's matrix, in the mesh node's space (see SkinComponent).
+    // Empty: not skinned, even when the primitive has JOINTS_0/WEIGHTS_0. When set, every joint
+    // index the primitive uses must be below its size.
+    std::span<const glm::mat4> joints;
+    // Morph target weights, one per target; missing ones count as 0, extra ones are ignored.
+    std::span<const float> morphWeights;
+};
+
+// KHR_lights_punctual's light types, in glTF's units (docs/rendering.md): directional in lux,
+// point and spot in candela, so a point light of intensity I lights a surface d metres away,
+// facing it, with I / d^2 lux. Lights only MeshDrawItems: built-in shapes see `Frame::light`.
+struct PunctualLight {
+    enum class Type : std::uint8_t { Directional, Point, Spot };
+    Type type = Type::Point;
+    glm::vec3 position{0.0f};                // world space; point and spot
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light travels; directional and spot
+    glm::vec3 color{1.0f};                   // linear RGB
+    float intensity = 1.0f;
+    float range = 0.0f;  // > 0: glTF's smooth cut-off to zero at that distance; 0: unlimited
+    float innerConeAngle = 0.0f;     // radians, spot: full intensity inside
+    float outerConeAngle = 0.7854f;  // radians, spot: dark outside; 0 <= inner < outer <= pi/2
+};
+
+inline constexpr std::size_t kMaxPunctualLights = 8;
+
 struct Frame {
     glm::mat4 view{1.0f};        // world -> camera; see camera.hpp
     glm::mat4 projection{1.0f};  // camera -> clip
+    // The key light. Built-in shapes take its intensity as Blinn-Phong radiance; PBR items read
+    // it as a directional light in lux (so it is 1/pi as bright on a white PBR surface).
     DirectionalLight light;
-    glm::vec3 ambient{0.1f};  // linear RGB added to every surface: albedo * ambient
+    // Linear RGB. Built-in shapes add albedo * ambient; PBR items take it as the radiance of a
+    // uniform sky all round (diffuse and specular, scaled by the material's occlusion).
+    glm::vec3 ambient{0.1f};
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};  // linear RGB, alpha as is
     std::span<const DrawItem> items;               // must stay alive during render()
+    std::span<const MeshDrawItem> meshItems;       // likewise
+    // Further lights for MeshDrawItems; the first kMaxPunctualLights are used, the rest ignored.
+    std::span<const PunctualLight> lights;
+    // Draw the triangles' edges only (glPolygonMode GL_LINE), lit as usual: the viewer's Z key.
+    bool wireframe = false;
 };
 
 // How an item's world matrix acts on normals: the inverse-transpose of its 3x3 part, which keeps

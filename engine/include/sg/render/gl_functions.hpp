@@ -42,68 +42,101 @@ using PFNGLREADPIXELSPROC = void(APIENTRY*)(GLint x, GLint y, GLsizei width, GLs
                                             GLenum format, GLenum type, void* pixels);
 using PFNGLDRAWELEMENTSPROC = void(APIENTRY*)(GLenum mode, GLsizei count, GLenum type,
                                               const void* indices);
+using PFNGLPOLYGONMODEPROC = void(APIENTRY*)(GLenum face, GLenum mode);
+// For textures and the glTF path (points, lines, non-indexed primitives).
+using PFNGLGENTEXTURESPROC = void(APIENTRY*)(GLsizei n, GLuint* textures);
+using PFNGLDELETETEXTURESPROC = void(APIENTRY*)(GLsizei n, const GLuint* textures);
+using PFNGLBINDTEXTUREPROC = void(APIENTRY*)(GLenum target, GLuint texture);
+using PFNGLTEXIMAGE2DPROC = void(APIENTRY*)(GLenum target, GLint level, GLint internalformat,
+                                            GLsizei width, GLsizei height, GLint border,
+                                            GLenum format, GLenum type, const void* pixels);
+using PFNGLTEXPARAMETERIPROC = void(APIENTRY*)(GLenum target, GLenum pname, GLint param);
+using PFNGLDRAWARRAYSPROC = void(APIENTRY*)(GLenum mode, GLint first, GLsizei count);
 
 // X(type, name): one row per entry point, named without the "gl" prefix. Add a row here to use
 // another function; the loader and the member list follow from it.
-#define SG_GL_FUNCTIONS(X)                                       \
-    X(PFNGLGETERRORPROC, GetError)                               \
-    X(PFNGLGETSTRINGPROC, GetString)                             \
-    X(PFNGLGETINTEGERVPROC, GetIntegerv)                         \
-    X(PFNGLENABLEPROC, Enable)                                   \
-    X(PFNGLDISABLEPROC, Disable)                                 \
-    X(PFNGLVIEWPORTPROC, Viewport)                               \
-    X(PFNGLCULLFACEPROC, CullFace)                               \
-    X(PFNGLFRONTFACEPROC, FrontFace)                             \
-    X(PFNGLDEPTHFUNCPROC, DepthFunc)                             \
-    X(PFNGLDEPTHMASKPROC, DepthMask)                             \
-    X(PFNGLCLEARCOLORPROC, ClearColor)                           \
-    X(PFNGLCLEARDEPTHPROC, ClearDepth)                           \
-    X(PFNGLCLEARPROC, Clear)                                     \
-    X(PFNGLFINISHPROC, Finish)                                   \
-    X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \
-    X(PFNGLREADBUFFERPROC, ReadBuffer)                           \
-    X(PFNGLREADPIXELSPROC, ReadPixels)                           \
-    X(PFNGLCREATESHADERPROC, CreateShader)                       \
-    X(PFNGLSHADERSOURCEPROC, ShaderSource)                       \
-    X(PFNGLCOMPILESHADERPROC, CompileShader)                     \
-    X(PFNGLGETSHADERIVPROC, GetShaderiv)                         \
-    X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)               \
-    X(PFNGLDELETESHADERPROC, DeleteShader)                       \
-    X(PFNGLCREATEPROGRAMPROC, CreateProgram)                     \
-    X(PFNGLATTACHSHADERPROC, AttachShader)                       \
-    X(PFNGLDETACHSHADERPROC, DetachShader)                       \
-    X(PFNGLLINKPROGRAMPROC, LinkProgram)                         \
-    X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                       \
-    X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)             \
-    X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                     \
-    X(PFNGLUSEPROGRAMPROC, UseProgram)                           \
-    X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)           \
-    X(PFNGLUNIFORM3FVPROC, Uniform3fv)                           \
-    X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)               \
-    X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)               \
-    X(PFNGLGENBUFFERSPROC, GenBuffers)                           \
-    X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                     \
-    X(PFNGLBINDBUFFERPROC, BindBuffer)                           \
-    X(PFNGLBUFFERDATAPROC, BufferData)                           \
-    X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                 \
-    X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)           \
-    X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                 \
-    X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
-    X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)         \
-    X(PFNGLDRAWELEMENTSPROC, DrawElements)                       \
-    X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)     \
-    X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)         \
-    X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
-    X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)           \
-    X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                 \
-    X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
-    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)   \
-    X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                 \
-    X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)               \
-    X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)         \
-    X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)               \
-    X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)         \
-    X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)
+#define SG_GL_FUNCTIONS(X)                                                     \
+    X(PFNGLGETERRORPROC, GetError)                                             \
+    X(PFNGLGETSTRINGPROC, GetString)                                           \
+    X(PFNGLGETINTEGERVPROC, GetIntegerv)                                       \
+    X(PFNGLENABLEPROC, Enable)                                                 \
+    X(PFNGLDISABLEPROC, Disable)                                               \
+    X(PFNGLVIEWPORTPROC, Viewport)                                             \
+    X(PFNGLCULLFACEPROC, CullFace)                                             \
+    X(PFNGLFRONTFACEPROC, FrontFace)                                           \
+    X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
+    X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+    X(PFNGLCLEARCOLORPROC, ClearColor)                                         \
+    X(PFNGLCLEARDEPTHPROC, ClearDepth)                                         \
+    X(PFNGLCLEARPROC, Clear)                                                   \
+    X(PFNGLFINISHPROC, Finish)                                                 \
+    X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \
+    X(PFNGLREADBUFFERPROC, ReadBuffer)                                         \
+    X(PFNGLREADPIXELSPROC, ReadPixels)                                         \
+    X(PFNGLCREATESHADERPROC, CreateShader)                                     \
+    X(PFNGLSHADERSOURCEPROC, ShaderSource)                                     \
+    X(PFNGLCOMPILESHADERPROC, CompileShader)                                   \
+    X(PFNGLGETSHADERIVPROC, GetShaderiv)                                       \
+    X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)                             \
+    X(PFNGLDELETESHADERPROC, DeleteShader)                                     \
+    X(PFNGLCREATEPROGRAMPROC, CreateProgram)                                   \
+    X(PFNGLATTACHSHADERPROC, AttachShader)                                     \
+    X(PFNGLDETACHSHADERPROC, DetachShader)                                     \
+    X(PFNGLLINKPROGRAMPROC, LinkProgram)                                       \
+    X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                                     \
+    X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                           \
+    X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                   \
+    X(PFNGLUSEPROGRAMPROC, UseProgram)                                         \
+    X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                         \
+    X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                         \
+    X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                             \
+    X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                             \
+    X(PFNGLGENBUFFERSPROC, GenBuffers)                                         \
+    X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                   \
+    X(PFNGLBINDBUFFERPROC, BindBuffer)                                         \
+    X(PFNGLBUFFERDATAPROC, BufferData)                                         \
+    X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                               \
+    X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                         \
+    X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                               \
+    X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)               \
+    X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                       \
+    X(PFNGLDRAWELEMENTSPROC, DrawElements)                                     \
+    X(PFNGLPOLYGONMODEPROC, PolygonMode)                                       \
+    X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                   \
+    X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)                       \
+    X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                               \
+    X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                         \
+    X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                               \
+    X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)               \
+    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                 \
+    X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                               \
+    X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                             \
+    X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                       \
+    X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                             \
+    X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)                       \
+    X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+    X(PFNGLGENTEXTURESPROC, GenTextures)                                       \
+    X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                 \
+    X(PFNGLBINDTEXTUREPROC, BindTexture)                                       \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                         \
+    X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                   \
+    X(PFNGLDRAWARRAYSPROC, DrawArrays)                                         \
+    X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                   \
+    X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                 \
+    X(PFNGLTEXBUFFERPROC, TexBuffer)                                           \
+    X(PFNGLGENSAMPLERSPROC, GenSamplers)                                       \
+    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                                 \
+    X(PFNGLBINDSAMPLERPROC, BindSampler)                                       \
+    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)                           \
+    X(PFNGLUNIFORM1IPROC, Uniform1i)                                           \
+    X(PFNGLUNIFORM1IVPROC, Uniform1iv)                                         \
+    X(PFNGLUNIFORM1FPROC, Uniform1f)                                           \
+    X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                         \
+    X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                         \
+    X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                         \
+    X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)                     \
+    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
+    X(PFNGLBUFFERSUBDATAPROC, BufferSubData)
 
 struct Functions {
     // Loads every row of SG_GL_FUNCTIONS through `getProcAddress`. Throws InvalidArgument for a

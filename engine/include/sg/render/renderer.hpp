@@ -4,13 +4,17 @@
 // takes every GL function from it through the given get-proc-address callback. It owns its GPU
 // resources: the built-in meshes, one Blinn-Phong program and a 4x multisampled sRGB target,
 // resolved to single-sample for readback. Lighting runs in linear RGB; values are encoded to
-// sRGB once, when stored, so a linear 0.5 reads back as 188.
+// sRGB once, when stored, so a linear 0.5 reads back as 188. glTF items (Frame::meshItems) are
+// shaded with glTF's metallic-roughness model, their meshes and textures cached on the GPU for
+// as long as the assets live (docs/rendering.md).
 //
 // Pitfalls:
 //  - Construct, use and destroy a Renderer with its context current, on the thread that made it
 //    current; destroy it before the context.
 //  - render() resets the GL state it depends on, so other GL users of the context (a UI layer)
 //    may change state between frames, but bindings it leaves are not restored.
+//  - The glTF caches hold GL objects: a Renderer that outlives its assets frees their copies at
+//    the next render(), not at once.
 #pragma once
 
 #include <memory>
@@ -43,8 +47,11 @@ class Renderer {
 
     // Draws the frame into the target, replacing what was there. Throws, before drawing
     // anything, NonFinite for NaN or infinite matrices, colours or light values (naming the
-    // item), ZeroVector for a zero light direction and InvalidArgument for a singular view; throws
-    // Unsupported if OpenGL reports an error.
+    // item), ZeroVector for a zero light direction and InvalidArgument for a singular view, and
+    // for glTF items InvalidArgument for a null mesh, a primitive out of range, inconsistent mesh
+    // data, joint indices past the joints given or a bad image; throws Unsupported if OpenGL
+    // reports an error, and ParseError if the PBR program (compiled on the first frame with glTF
+    // items) does not compile.
     void render(const Frame& frame);
 
     // The last rendered frame as RGBA8, sRGB-encoded, top row first.
@@ -52,6 +59,21 @@ class Renderer {
 
     // render() then readPixels().
     Image renderToImage(const Frame& frame);
+
+    // Copies the last rendered frame into `framebuffer` (0: the window's default one), filling
+    // 0, 0 .. width, height of it, scaled (linearly) if that is not the target's size. The
+    // bytes are copied as stored, sRGB-encoded, which is what a window that is not
+    // sRGB-capable shows correctly. Leaves framebuffer 0 bound for drawing and reading.
+    // InvalidArgument for a size below 1; Unsupported if OpenGL reports an error.
+    void blitTo(unsigned framebuffer, int width, int height);
+
+    // What the last render() drew: one draw call per instanced batch (see instance_batches.hpp)
+    // and the triangles of all of them, for a viewer's statistics.
+    struct Stats {
+        int drawCalls = 0;
+        long long triangles = 0;
+    };
+    const Stats& lastStats() const;
 
     // What the context says it is, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" and "4.5 (Core
     // Profile) Mesa 22.3.6": golden images depend on both, so tests print them.

@@ -5,12 +5,21 @@
 // the same picture of the same scene:
 //   items      every MeshComponent on a live node, with that node's world matrix and its colour
 //              converted from the scene's sRGB to linear;
+//   meshItems  instead, for a MeshComponent with an `asset` (glTF): one item per primitive, with
+//              the node's morph weights (else the mesh's defaults) and, when the node has a
+//              SkinComponent, world-space joint matrices (joint world * inverse bind) and an
+//              identity world matrix, since glTF ignores a skinned node's own transform;
 //   camera     the camera asked for (by path or name), else the main camera (the first in
 //              hierarchy order, Unity's Camera.main), else, for a scene without any camera, a
 //              default camera that frames every mesh (see framingCamera()); the aspect comes
-//              from the image size, the lens from the CameraComponent;
+//              from the image size (also for glTF cameras with their own aspectRatio, so
+//              nothing is stretched), the lens, perspective or orthographic, from the
+//              CameraComponent;
 //   light      the first DirectionalLightComponent in hierarchy order, travelling along its
-//              node's world -Z, else kDefaultLight;
+//              node's world -Z, else kDefaultLight when the scene has no lights at all, else
+//              none (intensity 0);
+//   lights     further DirectionalLightComponents, then every PunctualLightComponent, at its
+//              node's world position and shining along its world -Z;
 //   ambient, clearColor
 //              the scene's ambient and background, sRGB to linear (clear alpha 1).
 // It reads the scene and changes nothing in it (world matrices need no update() first).
@@ -47,9 +56,13 @@ struct SceneView {
 // A Frame together with the items it points at. Not copyable (a copy's frame would point at the
 // original's items); moving keeps the items where they are, so the frame stays valid.
 struct SceneFrame {
-    Frame frame;                  // frame.items views `items`
-    std::vector<DrawItem> items;  // in the scene's mesh store order
-    std::string cameraPath;       // the camera used; empty for the framing default
+    Frame frame;                          // frame.items views `items`, and so on
+    std::vector<DrawItem> items;          // in the scene's mesh store order
+    std::vector<MeshDrawItem> meshItems;  // likewise, primitives in order
+    std::vector<PunctualLight> lights;
+    std::vector<glm::mat4> joints;    // what meshItems' joint spans view
+    std::vector<float> morphWeights;  // what meshItems' weight spans view
+    std::string cameraPath;           // the camera used; empty for the framing default
 
     SceneFrame() = default;
     SceneFrame(const SceneFrame&) = delete;
