@@ -19,3 +19,14 @@ target_compile_definitions(render_bench PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
 add_dependencies(render_bench sg)
 add_test(NAME render_bench COMMAND render_bench --benchmark_min_time=1)
 set_tests_properties(render_bench PROPERTIES LABELS benchmark)
+
+# gltf_import_bench: our glTF import of a generated 1,000,000-triangle .glb against tinygltf's
+# bare parse of it, same run (docs/performance.md, "glTF import"). tinygltf is Debian's shared
+# library, as the engine uses it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SG_BENCH_TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
+add_executable(gltf_import_bench gltf_import_bench.cpp)
+target_link_libraries(gltf_import_bench PRIVATE sg::engine PkgConfig::SG_BENCH_TINYGLTF
+                      benchmark::benchmark sg_build_flags)
+add_test(NAME gltf_import_bench COMMAND gltf_import_bench --benchmark_min_time=1)
+set_tests_properties(gltf_import_bench PROPERTIES LABELS benchmark)

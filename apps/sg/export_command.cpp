@@ -1,0 +1,199 @@
+// sg export: any scene the engine loads (a scene file, a glTF file) written as glTF 2.0, with
+// behaviour motion optionally baked into animation channels.
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "sg/core/error.hpp"
+#include "sg/io/gltf_export.hpp"
+#include "sg/io/input_script.hpp"
+#include "sg/io/scene_loader.hpp"
+
+namespace sg::tool {
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kFailed = 1;
+constexpr int kUsage = 2;
+
+constexpr std::string_view kHelp =
+    R"(usage: sg export SCENE -o OUT.glb|OUT.gltf [--bake T0:T1 [--fps N] [--dt S] [--input FILE]]
+                 [--scene S]
+
+Loads a scene (a scene file .json, or glTF .gltf / .glb) and writes it as glTF 2.0: every node
+with its name and local translation, rotation and scale, built-in shapes as meshes with a
+material of their colour, imported meshes with their materials and textures (embedded PNG),
+cameras, and lights (KHR_lights_punctual). A .glb is binary; a .gltf is JSON with its buffer
+embedded as a base64 data URI, so either is one self-contained file. The same scene always gives
+the same bytes.
+
+Behaviours are not glTF. Without --bake the scene is written as loaded (time 0). With --bake
+the behaviours run from time 0 and every node's local translation, rotation and scale is sampled
+at T0, T0 + 1/N, ... T1 (and at T1 if it is not on that grid); the nodes and paths that change
+become one animation of LINEAR channels, and the static pose is the one at T0.
+
+  -o, --output FILE  the file to write (.glb or .gltf, chosen by the extension); folders on the
+                     way are created
+  --bake T0:T1       sample behaviour motion from T0 to T1 seconds, 0 <= T0 <= T1
+  --fps N            keys per second for --bake, N > 0 (default 30)
+  --dt S             simulation time step for --bake, S > 0 (default 1/60, as sg dump)
+  --input FILE       key presses to replay during --bake: `<seconds> <down|up|tap> <KEY>` a line
+  --scene S          for a glTF input: which of its scenes, by index or name (default: the
+                     file's default scene)
+
+Exit status: 0 written, 1 the scene failed to load, to bake or to be written, 2 usage error.
+
+Examples:
+  sg export assets/scenes/simple_solar.json -o solar.glb
+  sg export assets/scenes/simple_solar.json --bake 0:9 --fps 30 -o solar_animated.gltf
+)";
+
+struct TimeRange {
+    double start = 0.0;
+    double end = 0.0;
+};
+
+struct Options {
+    std::string scene;
+    std::string output;
+    std::optional<TimeRange> bake;
+    std::optional<double> fps;
+    std::optional<double> dt;
+    std::optional<std::string> input;
+    std::string sceneChoice;
+};
+
+TimeRange parseRange(std::string_view option, std::string_view text) {
+    const std::size_t colon = text.find(':');
+    if (colon == std::string_view::npos) {
+        throw Error(ErrorCode::InvalidArgument, std::string(option) +
+                                                    " wants T0:T1 in seconds (e.g. 0:2), not '" +
+                                                    std::string(text) + "'");
+    }
+    const TimeRange range{parseSeconds(option, text.substr(0, colon), true),
+                          parseSeconds(option, text.substr(colon + 1), true)};
+    if (range.end < range.start) {
+        throw Error(ErrorCode::InvalidArgument,
+                    std::string(option) + " " + std::string(text) + ": T1 is before T0");
+    }
+    return range;
+}
+
+bool isGltfPath(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext)
+        c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return ext == ".gltf" || ext == ".glb";
+}
+
+Options parseArguments(Arguments args) {
+    Options options;
+    bool haveScene = false;
+    ArgumentReader in(args);
+    while (in.next()) {
+        if (in.is("-o") || in.is("--output")) {
+            options.output = std::string(in.value());
+        } else if (in.is("--bake")) {
+            options.bake = parseRange(in.name(), in.value());
+        } else if (in.is("--fps")) {
+            options.fps = parseAmount(in.name(), in.value(), false, "frames per second");
+        } else if (in.is("--dt")) {
+            options.dt = parseSeconds(in.name(), in.value(), false);
+        } else if (in.is("--input")) {
+            options.input = std::string(in.value());
+        } else if (in.is("--scene")) {
+            options.sceneChoice = std::string(in.value());
+        } else if (in.isOption()) {
+            in.rejectOption();
+        } else if (!haveScene) {
+            options.scene = std::string(in.name());
+            haveScene = true;
+        } else {
+            throw Error(
+                ErrorCode::InvalidArgument,
+                "too many arguments ('" + std::string(in.name()) + "'): give one scene file");
+        }
+    }
+    const auto usage = [](const std::string& message) {
+        throw Error(ErrorCode::InvalidArgument, message);
+    };
+    if (!haveScene)
+        usage("give a scene file");
+    if (options.output.empty())
+        usage("give the output file with -o");
+    if (!isGltfPath(options.output))
+        usage("-o '" + options.output + "' must end in .glb or .gltf");
+    if (!options.bake) {
+        for (const auto& [given, name] : {std::pair{options.fps.has_value(), "--fps"},
+                                          std::pair{options.dt.has_value(), "--dt"},
+                                          std::pair{options.input.has_value(), "--input"}}) {
+            if (given)
+                usage(std::string(name) + " only applies to --bake");
+        }
+    }
+    return options;
+}
+
+std::size_t channelCount(const BakedAnimation& animation) {
+    std::size_t n = 0;
+    for (const BakedTrack& track : animation.tracks) {
+        n += !track.translations.empty();
+        n += !track.rotations.empty();
+        n += !track.scales.empty();
+    }
+    return n;
+}
+
+}  // namespace
+
+int runExport(Arguments args) {
+    if (printHelpIfAsked(args, kHelp))
+        return kOk;
+    const std::optional<Options> parsed = parseOrReport("export", args, parseArguments);
+    if (!parsed)
+        return kUsage;
+    const Options& options = *parsed;
+    try {
+        SceneLoadOptions load;
+        load.scene = parseGltfSceneChoice(options.sceneChoice);
+        Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
+        std::optional<BakedAnimation> animation;
+        if (options.bake) {
+            std::optional<InputScript> script;
+            if (options.input)
+                script = InputScript::load(*options.input);
+            GltfBakeOptions bake;
+            bake.start = options.bake->start;
+            bake.end = options.bake->end;
+            bake.fps = options.fps.value_or(bake.fps);
+            bake.dt = options.dt.value_or(bake.dt);
+            bake.input = script ? &*script : nullptr;
+            animation = bakeAnimation(scene, bake);
+        }
+        GltfExportOptions exportOptions;
+        exportOptions.animation = animation ? &*animation : nullptr;
+        exportGltf(scene, options.output, exportOptions);
+
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(options.output, ec);
+        std::printf("wrote %s (%zu nodes", options.output.c_str(), scene.transforms().size());
+        if (animation) {
+            std::printf(", %zu keys from %g s to %g s, %zu animated channels",
+                        animation->times.size(), animation->times.front(), animation->times.back(),
+                        channelCount(*animation));
+        }
+        std::printf(", %llu bytes)\n", ec ? 0ull : static_cast<unsigned long long>(bytes));
+        return kOk;
+    } catch (const Error& e) {
+        std::fprintf(stderr, "sg export: %s\n", e.what());
+        return kFailed;
+    }
+}
+
+}  // namespace sg::tool

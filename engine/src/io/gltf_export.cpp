@@ -1,0 +1,180 @@
+// The glTF writer's public functions (sg/io/gltf_export.hpp): the .gltf and .glb containers and
+// writing the file.
+#include "sg/io/gltf_export.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+#include <system_error>
+
+#include "io/gltf_export_document.hpp"
+#include "sg/core/error.hpp"
+
+namespace sg {
+namespace {
+
+using gltfexport::Json;
+
+// glTF's binary data is little-endian, and the buffer is written straight from memory.
+static_assert(std::endian::native == std::endian::little, "the glTF writer assumes little-endian");
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kGlbVersion = 2;
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+    static constexpr char kDigits[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    std::size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const std::uint32_t v =
+            std::uint32_t(bytes[i]) << 16 | std::uint32_t(bytes[i + 1]) << 8 | bytes[i + 2];
+        out += kDigits[v >> 18];
+        out += kDigits[(v >> 12) & 63];
+        out += kDigits[(v >> 6) & 63];
+        out += kDigits[v & 63];
+    }
+    if (i < bytes.size()) {
+        const bool two = i + 1 < bytes.size();
+        const std::uint32_t v =
+            std::uint32_t(bytes[i]) << 16 | (two ? std::uint32_t(bytes[i + 1]) << 8 : 0);
+        out += kDigits[v >> 18];
+        out += kDigits[(v >> 12) & 63];
+        out += two ? kDigits[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+    return out;
+}
+
+std::string dumpJson(const Json& json, int indent) {
+    // Names come from scene files and glTF files, both UTF-8 already; replace keeps a stray
+    // invalid byte from failing the export.
+    return json.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
+void appendU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 0; shift < 32; shift += 8)
+        out.push_back(std::uint8_t(v >> shift));
+}
+
+std::vector<std::uint8_t> glb(const gltfexport::GltfDocument& document, const std::string& where) {
+    std::string json = dumpJson(document.json, -1);
+    json.resize((json.size() + 3) & ~std::size_t(3), ' ');  // JSON chunk padded with spaces
+    const std::size_t binPadded = (document.bin.size() + 3) & ~std::size_t(3);
+    const std::size_t total = 12 + 8 + json.size() + (document.bin.empty() ? 0 : 8 + binPadded);
+    if (total > std::numeric_limits<std::uint32_t>::max()) {
+        throw Error(ErrorCode::Unsupported, where + ": " + std::to_string(total) +
+                                                " bytes is more than a .glb can hold (4 GiB); "
+                                                "split the scene");
+    }
+    std::vector<std::uint8_t> out;
+    out.reserve(total);
+    appendU32(out, kGlbMagic);
+    appendU32(out, kGlbVersion);
+    appendU32(out, std::uint32_t(total));
+    appendU32(out, std::uint32_t(json.size()));
+    appendU32(out, kChunkJson);
+    out.insert(out.end(), json.begin(), json.end());
+    if (!document.bin.empty()) {
+        appendU32(out, std::uint32_t(binPadded));
+        appendU32(out, kChunkBin);
+        out.insert(out.end(), document.bin.begin(), document.bin.end());
+        out.resize(total, 0);
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> encode(const Scene& scene, GltfContainer container,
+                                 const GltfExportOptions& options, const std::string& where) {
+    // TransformTree's traversal is non-const only because it may rebuild its layout cache;
+    // nothing observable about the scene changes here.
+    Scene& readable = const_cast<Scene&>(scene);
+    gltfexport::GltfDocument document = gltfexport::buildDocument(readable, options, where);
+    if (!document.bin.empty()) {
+        Json buffer = {{"byteLength", document.bin.size()}};
+        if (container == GltfContainer::Json)
+            buffer["uri"] = "data:application/octet-stream;base64," + base64(document.bin);
+        document.json["buffers"] = Json::array({std::move(buffer)});
+    }
+    if (container == GltfContainer::Binary)
+        return glb(document, where);
+    const std::string text = dumpJson(document.json, 2) + "\n";
+    return {text.begin(), text.end()};
+}
+
+std::string lowerExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+void writeFile(const std::filesystem::path& out, const std::vector<std::uint8_t>& bytes,
+               const std::string& where) {
+    const auto fail = [&](const std::string& what, int error) {
+        throw Error(ErrorCode::IoError, where + ": " + what + ": " + std::strerror(error));
+    };
+    if (out.has_parent_path()) {
+        std::error_code ec;
+        std::filesystem::create_directories(out.parent_path(), ec);
+        if (ec)
+            throw Error(ErrorCode::IoError, where + ": cannot create the folder '" +
+                                                out.parent_path().string() + "': " + ec.message());
+    }
+    std::filesystem::path temporary = out;
+    temporary += ".sg-export-tmp";
+    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temporary.c_str(), "wb"));
+    if (!file)
+        fail("cannot create '" + temporary.string() + "'", errno);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
+        const int error = errno;
+        file.reset();
+        std::remove(temporary.c_str());
+        fail("cannot write '" + temporary.string() + "'", error);
+    }
+    if (std::fclose(file.release()) != 0) {
+        const int error = errno;
+        std::remove(temporary.c_str());
+        fail("cannot write '" + temporary.string() + "'", error);
+    }
+    if (std::rename(temporary.c_str(), out.c_str()) != 0) {
+        const int error = errno;
+        std::remove(temporary.c_str());
+        fail("cannot rename '" + temporary.string() + "' to '" + out.string() + "'", error);
+    }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeGltf(const Scene& scene, GltfContainer container,
+                                     const GltfExportOptions& options) {
+    return encode(scene, container, options, "encodeGltf()");
+}
+
+void exportGltf(const Scene& scene, const std::filesystem::path& out,
+                const GltfExportOptions& options) {
+    const std::string where = "exportGltf(): '" + out.string() + "'";
+    const std::string ext = lowerExtension(out);
+    if (ext != ".gltf" && ext != ".glb") {
+        throw Error(ErrorCode::InvalidArgument, where + ": unknown extension '" +
+                                                    out.extension().string() +
+                                                    "' (expected .gltf or .glb)");
+    }
+    const GltfContainer container = ext == ".glb" ? GltfContainer::Binary : GltfContainer::Json;
+    writeFile(out, encode(scene, container, options, where), where);
+}
+
+}  // namespace sg

@@ -1,0 +1,200 @@
+// bakeAnimation(): behaviour motion sampled into key frames, and the glTF animation that
+// replays it (io/gltf_export_document.hpp).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "io/gltf_export_document.hpp"
+#include "sg/behaviours/input.hpp"
+#include "sg/core/error.hpp"
+#include "sg/math/trs.hpp"
+
+namespace sg {
+namespace {
+
+constexpr const char* kWhere = "bakeAnimation()";
+
+[[noreturn]] void invalid(const std::string& what) {
+    throw Error(ErrorCode::InvalidArgument, std::string(kWhere) + ": " + what);
+}
+
+// start, start + 1/fps, ... up to end; end itself is added when it is not on that grid. A key
+// within a millionth of a frame of end counts as on it (rounding in (end - start) * fps).
+std::vector<double> keyTimes(const GltfBakeOptions& o) {
+    const double frames = (o.end - o.start) * o.fps;
+    if (!(frames + 1.0 <= double(kMaxBakeKeys)))
+        invalid("the bake has more than " + std::to_string(kMaxBakeKeys) + " keys; lower --fps");
+    const auto whole = static_cast<std::size_t>(std::floor(frames + 1e-6));
+    std::vector<double> times;
+    times.reserve(whole + 2);
+    for (std::size_t i = 0; i <= whole; ++i)
+        times.push_back(std::min(o.end, o.start + double(i) / o.fps));
+    if (o.end - times.back() > 1e-6 / o.fps)
+        times.push_back(o.end);
+    return times;
+}
+
+void checkOptions(const Scene& scene, const GltfBakeOptions& o) {
+    if (!std::isfinite(o.start) || !std::isfinite(o.end) || !std::isfinite(o.fps) ||
+        !std::isfinite(o.dt)) {
+        invalid("start, end, fps and dt must be finite");
+    }
+    if (o.start < scene.time()) {
+        invalid("start " + std::to_string(o.start) + " s is before the scene's time " +
+                std::to_string(scene.time()) + " s");
+    }
+    if (o.end < o.start)
+        invalid("end " + std::to_string(o.end) + " s is before start " + std::to_string(o.start) +
+                " s");
+    if (o.fps <= 0.0)
+        invalid("fps must be > 0");
+    if (o.dt <= 0.0)
+        invalid("dt must be > 0");
+}
+
+}  // namespace
+
+BakedAnimation bakeAnimation(Scene& scene, const GltfBakeOptions& options) {
+    checkOptions(scene, options);
+    BakedAnimation out;
+    out.times = keyTimes(options);
+    Input input;  // no keys pressed; carried from key to key like one continuous run
+    simulate(scene, out.times.front(), options.dt, options.input, &input);
+
+    std::vector<Transform> nodes;
+    for (Transform node : scene.transforms().hierarchyOrder())
+        nodes.push_back(node);
+    const std::size_t keys = out.times.size();
+    if (!nodes.empty() && keys > kMaxBakeSamples / nodes.size()) {
+        invalid(std::to_string(keys) + " keys x " + std::to_string(nodes.size()) +
+                " nodes is more than " + std::to_string(kMaxBakeSamples) +
+                " samples; lower --fps or shorten the range");
+    }
+    std::vector<TRS<float>> samples(keys * nodes.size());  // key-major
+    for (std::size_t k = 0; k < keys; ++k) {
+        if (k > 0)
+            simulate(scene, out.times[k], options.dt, options.input, &input);
+        if (scene.transforms().size() != nodes.size()) {
+            throw Error(ErrorCode::Unsupported,
+                        std::string(kWhere) + ": the scene had " + std::to_string(nodes.size()) +
+                            " nodes at " + std::to_string(out.times.front()) + " s and " +
+                            std::to_string(scene.transforms().size()) + " at " +
+                            std::to_string(out.times[k]) +
+                            " s; behaviours that create or destroy nodes cannot be baked");
+        }
+        for (std::size_t n = 0; n < nodes.size(); ++n) {
+            if (!nodes[n].alive()) {
+                throw Error(ErrorCode::Unsupported,
+                            std::string(kWhere) + ": a node was destroyed by " +
+                                std::to_string(out.times[k]) +
+                                " s; behaviours that destroy nodes cannot be baked");
+            }
+            samples[k * nodes.size() + n] = {nodes[n].localPosition(), nodes[n].localRotation(),
+                                             nodes[n].localScale()};
+        }
+    }
+
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+        const auto at = [&](std::size_t k) -> const TRS<float>& {
+            return samples[k * nodes.size() + n];
+        };
+        bool moves[3] = {false, false, false};
+        for (std::size_t k = 1; k < keys; ++k) {
+            moves[0] = moves[0] || at(k).translation != at(0).translation;
+            moves[1] = moves[1] || at(k).rotation != at(0).rotation;
+            moves[2] = moves[2] || at(k).scale != at(0).scale;
+        }
+        if (!moves[0] && !moves[1] && !moves[2])
+            continue;
+        BakedTrack track;
+        track.node = nodes[n].handle();
+        for (std::size_t k = 0; k < keys; ++k) {
+            if (moves[0])
+                track.translations.push_back(at(k).translation);
+            if (moves[1]) {
+                // q and -q are one rotation; pick the one nearer the previous key so that slerp
+                // between the two goes the short way.
+                glm::quat q = at(k).rotation;
+                if (k > 0 && glm::dot(q, track.rotations.back()) < 0.0f)
+                    q = -q;
+                track.rotations.push_back(q);
+            }
+            if (moves[2])
+                track.scales.push_back(at(k).scale);
+        }
+        out.tracks.push_back(std::move(track));
+    }
+    return out;
+}
+
+namespace gltfexport {
+
+Json animationJson(const BakedAnimation& animation, const NodeIndex& nodes, BufferBuilder& buffer,
+                   const std::string& name, const std::string& where) {
+    const std::size_t keys = animation.times.size();
+    if (animation.tracks.empty() || keys < 2)
+        return nullptr;
+    std::vector<float> times(animation.times.begin(), animation.times.end());
+    for (std::size_t k = 1; k < keys; ++k) {
+        if (!(times[k] > times[k - 1])) {
+            throw Error(ErrorCode::InvalidArgument,
+                        where + ": animation keys " + std::to_string(k - 1) + " and " +
+                            std::to_string(k) + " (" + std::to_string(animation.times[k]) +
+                            " s) are equal as 32-bit floats; use a lower fps");
+        }
+    }
+    const int input = buffer.addFloats(times, 1, "SCALAR", 0, true);  // glTF requires min/max
+    Json samplers = Json::array();
+    Json channels = Json::array();
+    const auto channel = [&](int node, const char* path, std::span<const float> values,
+                             std::size_t components, const char* type, std::size_t count) {
+        if (count == 0)
+            return;
+        if (count != keys) {
+            throw Error(ErrorCode::InvalidArgument,
+                        where + ": animation track of node " + std::to_string(node) + " has " +
+                            std::to_string(count) + " " + path + " keys for " +
+                            std::to_string(keys) + " times");
+        }
+        for (float v : values) {
+            if (!std::isfinite(v)) {
+                throw Error(ErrorCode::NonFinite, where + ": animation track of node " +
+                                                      std::to_string(node) +
+                                                      " has a NaN or "
+                                                      "infinite " +
+                                                      path);
+            }
+        }
+        const int output = buffer.addFloats(values, components, type, 0, false);
+        samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+        channels.push_back(
+            {{"sampler", int(samplers.size() - 1)}, {"target", {{"node", node}, {"path", path}}}});
+    };
+    for (const BakedTrack& track : animation.tracks) {
+        const auto it = nodes.find(track.node);
+        if (it == nodes.end())
+            throw Error(ErrorCode::InvalidArgument,
+                        where + ": animation track for a node not in the scene");
+        std::vector<glm::quat> rotations;
+        rotations.reserve(track.rotations.size());
+        for (const glm::quat& q : track.rotations)
+            rotations.push_back(gltfexport::unitQuaternion(q));
+        channel(it->second, "translation", gltfexport::floatsOf(track.translations), 3, "VEC3",
+                track.translations.size());
+        channel(it->second, "rotation", gltfexport::floatsOf(rotations), 4, "VEC4",
+                rotations.size());
+        channel(it->second, "scale", gltfexport::floatsOf(track.scales), 3, "VEC3",
+                track.scales.size());
+    }
+    Json json = Json::object();
+    if (!name.empty())
+        json["name"] = name;
+    json["channels"] = std::move(channels);
+    json["samplers"] = std::move(samplers);
+    return json;
+}
+
+}  // namespace gltfexport
+}  // namespace sg

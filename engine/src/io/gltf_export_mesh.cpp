@@ -1,0 +1,334 @@
+// Meshes, materials, textures, images and samplers of the glTF writer
+// (io/gltf_export_document.hpp).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "io/gltf_export_document.hpp"
+#include "sg/core/error.hpp"
+#include "sg/geometry/builtin_mesh.hpp"
+#include "sg/io/image.hpp"
+#include "sg/math/srgb.hpp"
+
+namespace sg::gltfexport {
+namespace {
+
+// Built-in shapes are matte dielectrics: the Blinn-Phong look of the renderer's scene-file
+// meshes (a diffuse colour with a dim, broad highlight) is closest to roughness 0.5.
+constexpr float kBuiltinMetallic = 0.0f;
+constexpr float kBuiltinRoughness = 0.5f;
+
+int modeCode(PrimitiveMode mode) {
+    switch (mode) {
+        case PrimitiveMode::Points:
+            return 0;
+        case PrimitiveMode::Lines:
+            return 1;
+        case PrimitiveMode::Triangles:
+            break;
+    }
+    return 4;
+}
+
+int filterCode(TextureFilter filter) {
+    switch (filter) {
+        case TextureFilter::Nearest:
+            return 9728;
+        case TextureFilter::Linear:
+            return 9729;
+        case TextureFilter::NearestMipmapNearest:
+            return 9984;
+        case TextureFilter::LinearMipmapNearest:
+            return 9985;
+        case TextureFilter::NearestMipmapLinear:
+            return 9986;
+        case TextureFilter::LinearMipmapLinear:
+            break;
+    }
+    return 9987;
+}
+
+int wrapCode(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::ClampToEdge:
+            return 33071;
+        case TextureWrap::MirroredRepeat:
+            return 33648;
+        case TextureWrap::Repeat:
+            break;
+    }
+    return 10497;
+}
+
+const char* alphaModeName(AlphaMode mode) {
+    switch (mode) {
+        case AlphaMode::Mask:
+            return "MASK";
+        case AlphaMode::Blend:
+            return "BLEND";
+        case AlphaMode::Opaque:
+            break;
+    }
+    return "OPAQUE";
+}
+
+template <typename V>
+void checkFinite(const std::vector<V>& values, const std::string& what, const char* attribute) {
+    for (float v : floatsOf(values)) {
+        if (!std::isfinite(v)) {
+            throw Error(ErrorCode::NonFinite,
+                        what + ": " + attribute + " has a NaN or infinite value");
+        }
+    }
+}
+
+bool isFinite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+Json MeshWriter::attributes(const MeshData& geometry, const std::string& what) {
+    Json out = Json::object();
+    const auto add = [&](const char* name, const auto& values, std::size_t components,
+                         const char* type, bool bounds) {
+        if (values.empty())
+            return;
+        checkFinite(values, what, name);
+        out[name] = buffer_.addFloats(floatsOf(values), components, type, kArrayBuffer, bounds);
+    };
+    add("POSITION", geometry.positions, 3, "VEC3", true);
+    add("NORMAL", geometry.normals, 3, "VEC3", false);
+    add("TANGENT", geometry.tangents, 4, "VEC4", false);
+    add("TEXCOORD_0", geometry.texcoords0, 2, "VEC2", false);
+    add("TEXCOORD_1", geometry.texcoords1, 2, "VEC2", false);
+    add("COLOR_0", geometry.colors, 4, "VEC4", false);
+    if (!geometry.joints.empty()) {
+        const std::span<const std::uint16_t> joints(
+            reinterpret_cast<const std::uint16_t*>(geometry.joints.data()),
+            geometry.joints.size() * 4);
+        out["JOINTS_0"] = buffer_.addUnsignedShort4(joints);
+    }
+    add("WEIGHTS_0", geometry.weights, 4, "VEC4", false);
+    return out;
+}
+
+Json MeshWriter::primitive(const MeshData& geometry, const std::string& what) {
+    if (const std::string problem = describeMeshDataProblem(geometry); !problem.empty())
+        throw Error(ErrorCode::InvalidArgument, what + ": " + problem);
+    if (geometry.positions.empty())
+        throw Error(ErrorCode::InvalidArgument, what + ": no vertices (glTF needs POSITION)");
+    Json out = {{"attributes", attributes(geometry, what)}};
+    if (!geometry.indices.empty())
+        out["indices"] = buffer_.addIndices(geometry.indices, geometry.vertexCount());
+    if (geometry.mode != PrimitiveMode::Triangles)
+        out["mode"] = modeCode(geometry.mode);
+    if (!geometry.morphTargets.empty()) {
+        Json targets = Json::array();
+        for (std::size_t t = 0; t < geometry.morphTargets.size(); ++t) {
+            const MorphTarget& target = geometry.morphTargets[t];
+            const std::string targetWhat = what + " morph target " + std::to_string(t);
+            Json attributes = Json::object();
+            const auto add = [&](const char* name, const std::vector<glm::vec3>& values,
+                                 bool bounds) {
+                if (values.empty())
+                    return;
+                checkFinite(values, targetWhat, name);
+                attributes[name] =
+                    buffer_.addFloats(floatsOf(values), 3, "VEC3", kArrayBuffer, bounds);
+            };
+            add("POSITION", target.positions, true);
+            add("NORMAL", target.normals, false);
+            add("TANGENT", target.tangents, false);
+            // A target that moves nothing still needs an attribute: zero offsets.
+            if (attributes.empty())
+                add("POSITION", std::vector<glm::vec3>(geometry.vertexCount(), glm::vec3(0.0f)),
+                    true);
+            targets.push_back(std::move(attributes));
+        }
+        out["targets"] = std::move(targets);
+    }
+    return out;
+}
+
+int MeshWriter::meshFor(const MeshComponent& component, const std::string& node) {
+    if (component.asset) {
+        const Mesh& mesh = *component.asset;
+        if (const auto it = assetMeshes_.find(&mesh); it != assetMeshes_.end())
+            return it->second;
+        const std::string what = where_ + ": mesh '" + mesh.name + "' (on node '" + node + "')";
+        if (mesh.primitives.empty())
+            throw Error(ErrorCode::InvalidArgument, what + ": no primitives");
+        Json primitives = Json::array();
+        for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
+            const MeshPrimitive& p = mesh.primitives[i];
+            Json json = primitive(p.geometry, what + " primitive " + std::to_string(i));
+            if (p.material)
+                json["material"] = material(*p.material);
+            primitives.push_back(std::move(json));
+        }
+        Json json = Json::object();
+        if (!mesh.name.empty())
+            json["name"] = mesh.name;
+        json["primitives"] = std::move(primitives);
+        if (!mesh.defaultWeights.empty())
+            json["weights"] = jsonNumbers(mesh.defaultWeights);
+        meshes_.push_back(std::move(json));
+        return assetMeshes_[&mesh] = int(meshes_.size() - 1);
+    }
+    const int materialIndex = builtinMaterial(component, node);
+    const auto key = std::make_pair(component.mesh, materialIndex);
+    if (const auto it = builtinMeshes_.find(key); it != builtinMeshes_.end())
+        return it->second;
+    std::optional<Json>& geometry = builtinPrimitives_.at(std::size_t(component.mesh));
+    const std::string name(builtinMeshName(component.mesh));
+    if (!geometry)
+        geometry = primitive(makeBuiltinMesh(component.mesh), where_ + ": built-in " + name);
+    Json json = *geometry;
+    json["material"] = materialIndex;
+    meshes_.push_back({{"name", name}, {"primitives", Json::array({std::move(json)})}});
+    return builtinMeshes_[key] = int(meshes_.size() - 1);
+}
+
+int MeshWriter::builtinMaterial(const MeshComponent& component, const std::string& node) {
+    const glm::vec3 c = component.color;
+    if (!isFinite(c)) {
+        throw Error(ErrorCode::NonFinite,
+                    where_ + ": node '" + node + "': mesh colour has a NaN or infinite value");
+    }
+    const ColorKey key{c.r, c.g, c.b, component.doubleSided};
+    if (const auto it = builtinMaterials_.find(key); it != builtinMaterials_.end())
+        return it->second;
+    const glm::vec3 linear = srgbToLinear(c);
+    Json json = {
+        {"name", "sRGB(" + Json(jsonNumber(c.r)).dump() + ", " + Json(jsonNumber(c.g)).dump() +
+                     ", " + Json(jsonNumber(c.b)).dump() + ")"},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor",
+           {jsonNumber(linear.r), jsonNumber(linear.g), jsonNumber(linear.b), 1.0}},
+          {"metallicFactor", jsonNumber(kBuiltinMetallic)},
+          {"roughnessFactor", jsonNumber(kBuiltinRoughness)}}}};
+    if (component.doubleSided)
+        json["doubleSided"] = true;
+    materials_.push_back(std::move(json));
+    return builtinMaterials_[key] = int(materials_.size() - 1);
+}
+
+int MeshWriter::material(const Material& m) {
+    if (const auto it = assetMaterials_.find(&m); it != assetMaterials_.end())
+        return it->second;
+    const std::string what = where_ + ": material '" + m.name + "'";
+    const auto finite = [&](std::span<const float> values, const char* field) {
+        for (float v : values) {
+            if (!std::isfinite(v))
+                throw Error(ErrorCode::NonFinite, what + ": " + field + " is NaN or infinite");
+        }
+    };
+    const float base[4] = {m.baseColorFactor.r, m.baseColorFactor.g, m.baseColorFactor.b,
+                           m.baseColorFactor.a};
+    const float emissive[3] = {m.emissiveFactor.r, m.emissiveFactor.g, m.emissiveFactor.b};
+    finite(base, "baseColorFactor");
+    finite(emissive, "emissiveFactor");
+    finite(std::span<const float>(&m.metallicFactor, 1), "metallicFactor");
+    finite(std::span<const float>(&m.roughnessFactor, 1), "roughnessFactor");
+    finite(std::span<const float>(&m.alphaCutoff, 1), "alphaCutoff");
+
+    Json pbr = {{"baseColorFactor", jsonNumbers(base)},
+                {"metallicFactor", jsonNumber(m.metallicFactor)},
+                {"roughnessFactor", jsonNumber(m.roughnessFactor)}};
+    if (m.baseColorTexture)
+        pbr["baseColorTexture"] = textureSlot(m.baseColorTexture, nullptr, what);
+    if (m.metallicRoughnessTexture)
+        pbr["metallicRoughnessTexture"] = textureSlot(m.metallicRoughnessTexture, nullptr, what);
+    Json json = Json::object();
+    if (!m.name.empty())
+        json["name"] = m.name;
+    json["pbrMetallicRoughness"] = std::move(pbr);
+    if (m.normalTexture)
+        json["normalTexture"] = textureSlot(m.normalTexture, "scale", what);
+    if (m.occlusionTexture)
+        json["occlusionTexture"] = textureSlot(m.occlusionTexture, "strength", what);
+    if (m.emissiveTexture)
+        json["emissiveTexture"] = textureSlot(m.emissiveTexture, nullptr, what);
+    if (m.emissiveFactor != glm::vec3(0.0f))
+        json["emissiveFactor"] = jsonNumbers(emissive);
+    if (m.alphaMode != AlphaMode::Opaque)
+        json["alphaMode"] = alphaModeName(m.alphaMode);
+    if (m.alphaMode == AlphaMode::Mask)
+        json["alphaCutoff"] = jsonNumber(m.alphaCutoff);
+    if (m.doubleSided)
+        json["doubleSided"] = true;
+    if (m.unlit) {
+        json["extensions"] = {{"KHR_materials_unlit", Json::object()}};
+        unlit_ = true;
+    }
+    materials_.push_back(std::move(json));
+    return assetMaterials_[&m] = int(materials_.size() - 1);
+}
+
+Json MeshWriter::textureSlot(const TextureSlot& slot, const char* scaleKey,
+                             const std::string& what) {
+    Json json = {{"index", texture(*slot.texture, what)}};
+    if (slot.texCoord != 0)
+        json["texCoord"] = slot.texCoord;
+    if (scaleKey && slot.scale != 1.0f)
+        json[scaleKey] = jsonNumber(slot.scale);
+    const TextureTransform& t = slot.transform;
+    if (t.offset != glm::vec2(0.0f) || t.rotation != 0.0f || t.scale != glm::vec2(1.0f)) {
+        json["extensions"] = {{"KHR_texture_transform",
+                               {{"offset", {jsonNumber(t.offset.x), jsonNumber(t.offset.y)}},
+                                {"rotation", jsonNumber(t.rotation)},
+                                {"scale", {jsonNumber(t.scale.x), jsonNumber(t.scale.y)}}}}};
+        textureTransform_ = true;
+    }
+    return json;
+}
+
+int MeshWriter::texture(const Texture& t, const std::string& what) {
+    if (const auto it = texturesByAddress_.find(&t); it != texturesByAddress_.end())
+        return it->second;
+    if (!t.image)
+        throw Error(ErrorCode::InvalidArgument, what + ": texture '" + t.name + "' has no image");
+    Json json = {{"sampler", sampler(t.sampler)}, {"source", image(*t.image)}};
+    if (!t.name.empty())
+        json["name"] = t.name;
+    textures_.push_back(std::move(json));
+    return texturesByAddress_[&t] = int(textures_.size() - 1);
+}
+
+int MeshWriter::image(const Image& image) {
+    if (const auto it = imagesByAddress_.find(&image); it != imagesByAddress_.end())
+        return it->second;
+    const std::vector<std::uint8_t> png = encodePng(image);
+    images_.push_back({{"bufferView", buffer_.addView(png)}, {"mimeType", "image/png"}});
+    return imagesByAddress_[&image] = int(images_.size() - 1);
+}
+
+int MeshWriter::sampler(const ::sg::Sampler& s) {
+    const Sampler key{s.magFilter, s.minFilter, s.wrapS, s.wrapT};
+    if (const auto it = samplersByValue_.find(key); it != samplersByValue_.end())
+        return it->second;
+    samplers_.push_back({{"magFilter", filterCode(s.magFilter)},
+                         {"minFilter", filterCode(s.minFilter)},
+                         {"wrapS", wrapCode(s.wrapS)},
+                         {"wrapT", wrapCode(s.wrapT)}});
+    return samplersByValue_[key] = int(samplers_.size() - 1);
+}
+
+void MeshWriter::finish(Json& document, std::vector<std::string>& extensionsUsed) {
+    const auto move = [&](const char* key, Json& array) {
+        if (!array.empty())
+            document[key] = std::move(array);
+    };
+    move("meshes", meshes_);
+    move("materials", materials_);
+    move("textures", textures_);
+    move("images", images_);
+    move("samplers", samplers_);
+    if (unlit_)
+        extensionsUsed.push_back("KHR_materials_unlit");
+    if (textureTransform_)
+        extensionsUsed.push_back("KHR_texture_transform");
+}
+
+}  // namespace sg::gltfexport

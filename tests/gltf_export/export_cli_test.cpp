@@ -1,0 +1,125 @@
+// `sg export` end to end, as a user runs it: export a lecture scene (baked or not), then compare
+// `sg dump` of the exported file with `sg dump` of the original at several times. The
+// tolerances are gltf_roundtrip_test.cpp's, for the reasons given there.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using nlohmann::json;
+
+struct Outcome {
+    int status = -1;
+    std::string out;
+};
+
+// Runs `sg ARGS`; stderr is folded into the output only when asked (dump's JSON is on stdout).
+Outcome run(const std::string& args, bool withStderr = true) {
+    const std::string command =
+        std::string("\"") + SG_TOOL + "\" " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
+    Outcome outcome;
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+    if (!pipe)
+        return outcome;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0)
+        outcome.out.append(buffer, n);
+    const int raw = pclose(pipe.release());
+    outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return outcome;
+}
+
+std::string quoted(const std::string& path) {
+    return "\"" + path + "\"";
+}
+std::string scene(const char* name) {
+    return quoted(std::string(SG_SCENES_DIR) + "/" + name);
+}
+std::string output(const std::string& name) {
+    std::filesystem::create_directories(SG_OUT_DIR);
+    return std::string(SG_OUT_DIR) + "/" + name;
+}
+
+// path -> world matrix, from `sg dump ARGS`.
+std::map<std::string, json> worlds(const std::string& args) {
+    const Outcome dumped = run("dump " + args, false);
+    EXPECT_EQ(dumped.status, 0) << "sg dump " << args << "\n" << run("dump " + args).out;
+    std::map<std::string, json> out;
+    if (dumped.status != 0)
+        return out;
+    const json document =
+        json::parse(dumped.out);  // kept: a range-for over a temporary's member dangles
+    for (const json& node : document.at("nodes"))
+        out[node.at("path").get<std::string>()] = node.at("world");
+    return out;
+}
+
+// Every node of the original's dump against the exported file's, whose nodes sit under one root
+// named after the file.
+void expectSameDumps(const std::string& originalArgs, const std::string& exportedArgs,
+                     const std::string& root, double tolerance) {
+    const auto original = worlds(originalArgs);
+    const auto exported = worlds(exportedArgs);
+    ASSERT_FALSE(original.empty());
+    EXPECT_EQ(exported.size(), original.size() + 1) << "the import root and every node";
+    for (const auto& [path, a] : original) {
+        const auto it = exported.find(root + "/" + path);
+        ASSERT_NE(it, exported.end()) << "no " << root << "/" << path << " in " << exportedArgs;
+        double scale = 1.0;
+        for (const json& v : a)
+            scale = std::max(scale, std::abs(v.get<double>()));
+        for (std::size_t i = 0; i < 16; ++i) {
+            EXPECT_NEAR(it->second.at(i).get<double>(), a.at(i).get<double>(), tolerance * scale)
+                << path << " world[" << i << "], " << exportedArgs;
+        }
+    }
+}
+
+TEST(SgExport, StaticExportDumpsLikeTheOriginal) {
+    for (const char* file :
+         {"simple_solar.json", "simple_car.json", "simple_cube3d.json", "simple_transform.json"}) {
+        const std::string stem = std::filesystem::path(file).stem().string();
+        const std::string out = output(stem + ".gltf");
+        const Outcome exported = run("export " + scene(file) + " -o " + quoted(out));
+        ASSERT_EQ(exported.status, 0) << exported.out;
+        expectSameDumps(scene(file), quoted(out), stem, 1e-6);
+    }
+}
+
+TEST(SgExport, BakedExportDumpsLikeTheOriginalAtTheKeys) {
+    struct Case {
+        const char* file;
+        std::string input;  // extra arguments for both sg export and sg dump
+    };
+    const std::string data = std::string(SG_EXPORT_TEST_DATA);
+    for (const Case& c : {Case{"simple_solar.json", ""},
+                          Case{"simple_car.json", " --input " + quoted(data + "/drive.txt")},
+                          Case{"simple_cube3d.json",
+                               " --input " + quoted(std::string(SG_TEST_DATA) + "/space_tap.txt")},
+                          Case{"simple_transform.json", ""}}) {
+        const std::string stem = std::filesystem::path(c.file).stem().string() + "_baked";
+        const std::string out = output(stem + ".glb");
+        const Outcome exported = run("export " + scene(c.file) + " --bake 0:4 --fps 30" + c.input +
+                                     " -o " + quoted(out));
+        ASSERT_EQ(exported.status, 0) << exported.out;
+        for (const char* t : {"0", "0.5", "1", "2.5", "3.9"}) {
+            SCOPED_TRACE(std::string(c.file) + " at " + t + " s");
+            expectSameDumps(scene(c.file) + " --time " + t + c.input, quoted(out) + " --time " + t,
+                            stem, 1e-5);
+        }
+    }
+}
+
+}  // namespace

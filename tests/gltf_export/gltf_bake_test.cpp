@@ -1,0 +1,169 @@
+// bakeAnimation() and the animation the writer makes of it: key times, which nodes and paths
+// get channels, sign-continuous rotations, the static pose at the bake's start, and refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf_export/gltf_file.hpp"
+#include "sg/io/gltf_export.hpp"
+#include "sg/io/scene_file.hpp"
+#include "support/expect_error.hpp"
+
+namespace sg {
+namespace {
+
+using nlohmann::json;
+
+// A fast spinner (so consecutive keys are far apart on the quaternion sphere, and a full turn
+// flips the quaternion's sign), nodes it does not touch, and an orbit (which moves the
+// translation only: Orbit keeps the node's rotation).
+constexpr const char* kScene = R"({
+  "format": "sg-scene", "version": 1,
+  "nodes": [
+    {"name": "Still", "position": [1, 2, 3]},
+    {"name": "Top", "mesh": {"shape": "cube"},
+     "behaviours": [{"type": "Spinner", "axis": [0, 1, 0], "speed": 300}]},
+    {"name": "Center"},
+    {"name": "Planet", "position": [4, 0, 0],
+     "behaviours": [{"type": "Orbit", "objectToOrbit": "Center", "speed": 90}]}
+  ]
+})";
+
+Scene load() {
+    return parseSceneFile(kScene, "bake.json", BehaviourRegistry::withBuiltins());
+}
+
+const BakedTrack* trackOf(const BakedAnimation& a, Scene& scene, const char* path) {
+    const TransformHandle handle = scene.find(path).handle();
+    for (const BakedTrack& t : a.tracks) {
+        if (t.node == handle)
+            return &t;
+    }
+    return nullptr;
+}
+
+TEST(GltfBake, KeysAreOnTheFrameGridPlusTheEnd) {
+    Scene scene = load();
+    const BakedAnimation a = bakeAnimation(scene, {.start = 0.5, .end = 1.0, .fps = 10});
+    ASSERT_EQ(a.times.size(), 6u);
+    EXPECT_DOUBLE_EQ(a.times.front(), 0.5);
+    EXPECT_DOUBLE_EQ(a.times[3], 0.8);
+    EXPECT_DOUBLE_EQ(a.times.back(), 1.0);
+    EXPECT_DOUBLE_EQ(scene.time(), 1.0);
+
+    Scene other = load();
+    const BakedAnimation b = bakeAnimation(other, {.start = 0.0, .end = 0.25, .fps = 10});
+    ASSERT_EQ(b.times.size(), 4u) << "0, 0.1, 0.2 and the end, 0.25";
+    EXPECT_DOUBLE_EQ(b.times.back(), 0.25);
+}
+
+TEST(GltfBake, OnlyMovingNodesAndPathsGetTracks) {
+    Scene scene = load();
+    const BakedAnimation a = bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 30});
+    EXPECT_EQ(trackOf(a, scene, "Still"), nullptr);
+    EXPECT_EQ(trackOf(a, scene, "Center"), nullptr);
+    const BakedTrack* top = trackOf(a, scene, "Top");
+    ASSERT_NE(top, nullptr);
+    EXPECT_TRUE(top->translations.empty());
+    EXPECT_TRUE(top->scales.empty());
+    EXPECT_EQ(top->rotations.size(), a.times.size());
+    const BakedTrack* planet = trackOf(a, scene, "Planet");
+    ASSERT_NE(planet, nullptr);
+    EXPECT_EQ(planet->translations.size(), a.times.size());
+    EXPECT_TRUE(planet->rotations.empty());
+}
+
+TEST(GltfBake, RotationKeysAreSignContinuousAndMatchTheSimulation) {
+    Scene scene = load();
+    const BakedAnimation a = bakeAnimation(scene, {.start = 0.0, .end = 3.0, .fps = 8});
+    const BakedTrack* top = trackOf(a, scene, "Top");
+    ASSERT_NE(top, nullptr);
+    for (std::size_t k = 1; k < top->rotations.size(); ++k)
+        EXPECT_GE(glm::dot(top->rotations[k], top->rotations[k - 1]), 0.0f) << "key " << k;
+    // 300 degrees/s for 3 s is 900 degrees: past 360 the stored quaternion would have flipped.
+    Scene check = load();
+    simulate(check, 3.0);
+    const glm::quat expected = check.find("Top").localRotation();
+    EXPECT_NEAR(std::abs(glm::dot(top->rotations.back(), expected)), 1.0f, 1e-5f);
+}
+
+TEST(GltfBake, TheFileHoldsLinearChannelsAndTheStartPose) {
+    Scene scene = load();
+    const BakedAnimation a = bakeAnimation(scene, {.start = 0.5, .end = 1.5, .fps = 4});
+    GltfExportOptions options;
+    options.animation = &a;
+    const test::GltfFile file =
+        test::parseGltfBytes(encodeGltf(scene, GltfContainer::Binary, options));
+    ASSERT_EQ(file.json.at("animations").size(), 1u);
+    const json& animation = file.json["animations"][0];
+    EXPECT_EQ(animation.at("name"), "bake");
+    EXPECT_EQ(animation.at("channels").size(), 2u);  // Top's rotation, Planet's translation
+    for (const json& sampler : animation.at("samplers"))
+        EXPECT_EQ(sampler.at("interpolation"), "LINEAR");
+    const json& input = file.json["accessors"][animation["samplers"][0]["input"].get<int>()];
+    EXPECT_EQ(input.at("count"), 5);
+    EXPECT_EQ(input.at("min"), json::array({0.5}));
+    EXPECT_EQ(input.at("max"), json::array({1.5}));
+
+    // The node's static rotation is the one at 0.5 s, not where the bake left the scene.
+    Scene at = load();
+    simulate(at, 0.5);
+    const glm::quat start = at.find("Top").localRotation();
+    const json* top = nullptr;
+    for (const json& node : file.json["nodes"]) {
+        if (node.value("name", "") == "Top")
+            top = &node;
+    }
+    ASSERT_NE(top, nullptr);
+    for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(top->at("rotation")[c].get<float>(), start[c], 1e-7f);
+
+    for (const json& channel : animation["channels"]) {
+        if (channel["target"]["path"] != "rotation")
+            continue;
+        const json& sampler = animation["samplers"][channel["sampler"].get<int>()];
+        const std::vector<float> keys = test::readFloats(file, sampler["output"]);
+        ASSERT_EQ(keys.size(), 5u * 4u);
+        for (std::size_t k = 0; k < 5; ++k) {
+            const float norm =
+                std::sqrt(keys[4 * k] * keys[4 * k] + keys[4 * k + 1] * keys[4 * k + 1] +
+                          keys[4 * k + 2] * keys[4 * k + 2] + keys[4 * k + 3] * keys[4 * k + 3]);
+            EXPECT_NEAR(norm, 1.0f, 1e-6f);
+        }
+    }
+}
+
+TEST(GltfBake, AStillSceneGetsNoAnimation) {
+    Scene scene =
+        parseSceneFile(R"({"format": "sg-scene", "version": 1, "nodes": [{"name": "A"}]})",
+                       "still.json", BehaviourRegistry::withBuiltins());
+    const BakedAnimation a = bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 10});
+    EXPECT_TRUE(a.tracks.empty());
+    GltfExportOptions options;
+    options.animation = &a;
+    const test::GltfFile file =
+        test::parseGltfBytes(encodeGltf(scene, GltfContainer::Binary, options));
+    EXPECT_FALSE(file.json.contains("animations"));
+}
+
+TEST(GltfBake, RefusesBadRanges) {
+    Scene scene = load();
+    EXPECT_TRUE(test::throwsError([&] { bakeAnimation(scene, {.start = 1.0, .end = 0.5}); },
+                                  ErrorCode::InvalidArgument, "bakeAnimation(): end 0.5"));
+    EXPECT_TRUE(
+        test::throwsError([&] { bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 0.0}); },
+                          ErrorCode::InvalidArgument, "fps must be > 0"));
+    EXPECT_TRUE(
+        test::throwsError([&] { bakeAnimation(scene, {.start = 0.0, .end = 1e9, .fps = 30}); },
+                          ErrorCode::InvalidArgument, "more than 1000000 keys"));
+    simulate(scene, 1.0);
+    EXPECT_TRUE(test::throwsError([&] { bakeAnimation(scene, {.start = 0.5, .end = 2.0}); },
+                                  ErrorCode::InvalidArgument, "before the scene's time"));
+}
+
+}  // namespace
+}  // namespace sg

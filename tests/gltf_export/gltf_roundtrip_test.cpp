@@ -1,0 +1,139 @@
+// Export, import, compare: every lecture scene (assets/scenes/*.json) written by the glTF writer
+// and read back by the engine's importer keeps every node's world matrix, statically and, with
+// a bake, at every sampled time.
+//
+// Tolerances (relative: x max(1, the largest |entry| of the original's world matrix)), and why:
+//   static  1e-6. The writer prints each float so that it reads back as the same float, so the
+//           locals come back exact, except a rotation the importer renormalizes, which may move by
+//           an ulp or two (observed: bit-identical worlds but one node of simple_transform, off
+//           by 1.2e-7).
+//   baked   1e-5. At a key the animation holds the bake's own sample, but the bake simulates in
+//           runs that stop at every key while the reference runs straight through in 1/60 s steps,
+//           so behaviours that add up per step round differently; and key times are stored as
+//           32-bit floats, so the importer samples up to 1e-7 s off the key. Observed at most
+//           1.2e-6 (simple_car driving, after 4 s).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "sg/io/gltf_export.hpp"
+#include "sg/io/input_script.hpp"
+#include "sg/io/scene_loader.hpp"
+
+namespace sg {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> lectureScenes() {
+    std::vector<fs::path> out;
+    for (const auto& entry : fs::directory_iterator(SG_SCENES_DIR)) {
+        if (entry.path().extension() == ".json")
+            out.push_back(entry.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+fs::path outputDir() {
+    const fs::path dir = fs::path(::testing::TempDir()) / "gltf_roundtrip_test";
+    fs::create_directories(dir);
+    return dir;
+}
+
+Scene loadOriginal(const fs::path& path) {
+    return loadScene(path, BehaviourRegistry::withBuiltins());
+}
+
+// Every node of `original` against the same node in `imported`, which holds the original's
+// roots under one root named after the file (the importer's rule).
+void expectSameWorlds(Scene& original, Scene& imported, const std::string& importedRoot,
+                      float tolerance, const std::string& context) {
+    std::size_t compared = 0;
+    for (Transform node : original.transforms().hierarchyOrder()) {
+        const std::string path = importedRoot + "/" + node.path();
+        Transform copy = imported.find(path);
+        ASSERT_TRUE(copy) << context << ": no node " << path << " in the imported scene";
+        const glm::mat4 a = node.localToWorldMatrix();
+        const glm::mat4 b = copy.localToWorldMatrix();
+        float scale = 1.0f;
+        for (int c = 0; c < 4; ++c) {
+            for (int r = 0; r < 4; ++r)
+                scale = std::max(scale, std::abs(a[c][r]));
+        }
+        for (int c = 0; c < 4; ++c) {
+            for (int r = 0; r < 4; ++r) {
+                EXPECT_NEAR(b[c][r], a[c][r], tolerance * scale)
+                    << context << ": " << node.path() << " world[" << c << "][" << r << "]";
+            }
+        }
+        ++compared;
+    }
+    EXPECT_GT(compared, 0u) << context;
+    // Nothing else was added below the import root.
+    EXPECT_EQ(imported.transforms().size(), original.transforms().size() + 1) << context;
+}
+
+TEST(GltfRoundTrip, EveryLectureSceneKeepsItsWorldMatrices) {
+    const auto scenes = lectureScenes();
+    ASSERT_GE(scenes.size(), 4u);
+    for (const fs::path& path : scenes) {
+        for (const char* ext : {".glb", ".gltf"}) {
+            Scene original = loadOriginal(path);
+            const fs::path out = outputDir() / (path.stem().string() + ext);
+            exportGltf(original, out);
+            Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
+            expectSameWorlds(original, imported, path.stem().string(), 1e-6f, out.string());
+            EXPECT_EQ(imported.meshes().size(), original.meshes().size()) << out;
+            EXPECT_EQ(imported.cameras().size(), original.cameras().size()) << out;
+            EXPECT_EQ(imported.lights().size(), original.lights().size()) << out;
+        }
+    }
+}
+
+TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
+    constexpr double kEnd = 4.0;
+    // Key times (30 fps), strictly inside the clip: where an importer loops a clip, its end is
+    // also its start.
+    const std::vector<double> times = {0.0, 0.5, 1.0, 4.0 / 3.0, 2.5, 3.9};
+    for (const fs::path& path : lectureScenes()) {
+        // Key presses for the scenes that only move when asked: the car drives and turns, the
+        // cube's net folds.
+        std::optional<InputScript> script;
+        if (path.stem() == "simple_car")
+            script = InputScript::load(fs::path(SG_EXPORT_TEST_DATA) / "drive.txt");
+        if (path.stem() == "simple_cube3d")
+            script = InputScript::load(fs::path(SG_TEST_DATA) / "space_tap.txt");
+        const InputScript* input = script ? &*script : nullptr;
+
+        Scene baked = loadOriginal(path);
+        GltfBakeOptions bake;
+        bake.end = kEnd;
+        bake.fps = 30.0;
+        bake.input = input;
+        const BakedAnimation animation = bakeAnimation(baked, bake);
+        GltfExportOptions options;
+        options.animation = &animation;
+        const fs::path out = outputDir() / (path.stem().string() + "_baked.glb");
+        exportGltf(baked, out, options);
+
+        for (double t : times) {
+            Scene original = loadOriginal(path);
+            simulate(original, t, kDefaultTimeStep, input);  // what `sg dump --time t` shows
+            Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
+            simulate(imported, t);
+            expectSameWorlds(original, imported, path.stem().string() + "_baked", 1e-5f,
+                             out.string() + " at " + std::to_string(t) + " s");
+        }
+    }
+}
+
+}  // namespace
+}  // namespace sg
