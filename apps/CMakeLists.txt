@@ -1,2 +1,3 @@
 add_subdirectory(sg)
 add_subdirectory(examples)
+add_subdirectory(viewer)

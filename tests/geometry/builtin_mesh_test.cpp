@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 
 namespace sg {
@@ -188,6 +189,20 @@ TEST(BuiltinMesh, CapsuleIsASweptSphere) {
         EXPECT_NEAR(glm::distance(p, axis), 0.5f, 1e-6f);
         EXPECT_NEAR(glm::distance(capsule.normals[i], (p - axis) * 2.0f), 0.0f, 1e-5f);
     }
+}
+
+// The boxes that picking and framing use are the shapes' sizes, Unity's.
+TEST(BuiltinMesh, BoundsAreTheShapesSizes) {
+    const sg::MeshBounds& cube = sg::builtinMeshBounds(BuiltinMesh::Cube);
+    EXPECT_EQ(cube.min, glm::vec3(-0.5f));
+    EXPECT_EQ(cube.max, glm::vec3(0.5f));
+    const sg::MeshBounds& plane = sg::builtinMeshBounds(BuiltinMesh::Plane);
+    EXPECT_EQ(plane.min, glm::vec3(-5.0f, 0.0f, -5.0f));
+    EXPECT_EQ(plane.max, glm::vec3(5.0f, 0.0f, 5.0f));
+    const sg::MeshBounds& capsule = sg::builtinMeshBounds(BuiltinMesh::Capsule);
+    EXPECT_NEAR(capsule.min.y, -1.0f, 1e-6f);
+    EXPECT_NEAR(capsule.max.x, 0.5f, 1e-6f);
+    EXPECT_THROW(sg::builtinMeshBounds(BuiltinMesh(99)), sg::Error);
 }
 
 TEST(BuiltinMesh, UnknownNamesAreRejected) {

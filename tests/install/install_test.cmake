@@ -15,6 +15,7 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --config ${CONFIG
 
 foreach(expected
         bin/sg
+        bin/sgview
         include/sg/core/error.hpp
         include/sg/math/euler.hpp
         include/sg/scene/transform.hpp

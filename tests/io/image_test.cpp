@@ -61,6 +61,19 @@ TEST(Image, PixelsAreRowMajorTopFirst) {
     EXPECT_EQ(image.pixels[offset + 3], 6);
 }
 
+TEST(Image, FlipRowsReversesTheRows) {
+    sg::Image image = sg::makeImage(2, 3);
+    for (int y = 0; y < 3; ++y)
+        image.setPixel(1, y, {std::uint8_t(y), 0, 0, 255});
+    sg::flipRows(image);
+    EXPECT_EQ(image.pixel(1, 0)[0], 2);
+    EXPECT_EQ(image.pixel(1, 1)[0], 1);
+    EXPECT_EQ(image.pixel(1, 2)[0], 0);
+    sg::Image bad = image;
+    bad.pixels.pop_back();
+    EXPECT_THROW(sg::flipRows(bad), sg::Error);
+}
+
 TEST(Image, PixelAccessChecksBounds) {
     Image image = sg::makeImage(4, 3);
     EXPECT_TRUE(throwsError([&] { image.pixel(4, 0); }, ErrorCode::OutOfRange,

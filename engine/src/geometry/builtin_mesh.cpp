@@ -1,10 +1,12 @@
 #include "sg/geometry/builtin_mesh.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "sg/core/error.hpp"
@@ -200,6 +202,28 @@ MeshData makeBuiltinMesh(BuiltinMesh mesh) {
     }
     throw Error(ErrorCode::InvalidArgument,
                 "makeBuiltinMesh(): unknown mesh kind " + std::to_string(int(mesh)));
+}
+
+const MeshBounds& builtinMeshBounds(BuiltinMesh mesh) {
+    static const std::array<MeshBounds, kBuiltinMeshes.size()> bounds = [] {
+        std::array<MeshBounds, kBuiltinMeshes.size()> result;
+        for (BuiltinMesh kind : kBuiltinMeshes) {
+            const MeshData data = makeBuiltinMesh(kind);
+            MeshBounds& box = result[std::size_t(kind)];
+            box.min = box.max = data.positions.front();
+            for (const glm::vec3& p : data.positions) {
+                box.min = glm::min(box.min, p);
+                box.max = glm::max(box.max, p);
+            }
+        }
+        return result;
+    }();
+    const auto index = std::size_t(mesh);
+    if (index >= bounds.size()) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "builtinMeshBounds(): unknown mesh kind " + std::to_string(int(mesh)));
+    }
+    return bounds[index];
 }
 
 }  // namespace sg

@@ -144,20 +144,25 @@ InputScript InputScript::load(const std::filesystem::path& path) {
     return parse(text.str(), path.string());
 }
 
+std::span<const InputEvent> InputScript::eventsIn(double from, double to) const {
+    const auto before = [](const InputEvent& e, double t) { return e.time < t; };
+    const auto first = std::lower_bound(events_.begin(), events_.end(), from, before);
+    const auto last = std::lower_bound(first, events_.end(), to, before);
+    return {first, last};
+}
+
 void InputScript::apply(double from, double to, Input& input) const {
-    auto it = std::lower_bound(events_.begin(), events_.end(), from,
-                               [](const InputEvent& e, double t) { return e.time < t; });
-    for (; it != events_.end() && it->time < to; ++it) {
-        switch (it->action) {
+    for (const InputEvent& event : eventsIn(from, to)) {
+        switch (event.action) {
             case InputAction::Down:
-                input.press(it->key);
+                input.press(event.key);
                 break;
             case InputAction::Up:
-                input.release(it->key);
+                input.release(event.key);
                 break;
             case InputAction::Tap:
-                input.press(it->key);
-                input.release(it->key);  // deferred by Input to the frame's end
+                input.press(event.key);
+                input.release(event.key);  // deferred by Input to the frame's end
                 break;
         }
     }

@@ -9,17 +9,13 @@
 #include "sg/core/error.hpp"
 
 namespace sg {
-namespace {
-
 // Step ends are computed, not typed, so `1.4 up W` must not miss the boundary at 35 * 0.04 =
 // 1.4000000000000001. A boundary b stands for everything within a few ulps below it; the same
 // shift applies to both ends of every window, so the windows still tile time and each event is
 // applied exactly once.
-double snapped(double boundary) {
+double snapStepBoundary(double boundary) {
     return boundary - 16.0 * std::numeric_limits<double>::epsilon() * std::abs(boundary);
 }
-
-}  // namespace
 
 void simulate(Scene& scene, double endTime, double dt, const InputScript* script, Input* input) {
     const double start = scene.time();
@@ -46,14 +42,14 @@ void simulate(Scene& scene, double endTime, double dt, const InputScript* script
     Input& keys = input != nullptr ? *input : fresh;
     // The last step ends exactly at endTime; one that would end within rounding of it is the
     // last one too, so no step shorter than rounding noise is ever taken.
-    const double last = snapped(endTime);
+    const double last = snapStepBoundary(endTime);
     for (std::uint64_t i = 0; scene.time() < endTime; ++i) {
         const double from = scene.time();
         double to = start + double(i + 1) * dt;
         if (to >= last)
             to = endTime;
         if (script != nullptr)
-            script->apply(snapped(from), snapped(to), keys);
+            script->apply(snapStepBoundary(from), snapStepBoundary(to), keys);
         scene.stepTo(to, keys);
     }
 }

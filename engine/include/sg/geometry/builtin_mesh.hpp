@@ -15,6 +15,8 @@
 #include <optional>
 #include <string_view>
 
+#include <glm/vec3.hpp>
+
 #include "sg/geometry/mesh_data.hpp"
 
 namespace sg {
@@ -37,5 +39,15 @@ bool isClosed(BuiltinMesh mesh);
 // Generates the shape on the CPU. Curved shapes use a fixed tessellation (32 segments around
 // the axis), so the result is the same on every call and platform.
 MeshData makeBuiltinMesh(BuiltinMesh mesh);
+
+// The axis-aligned box around the shape's vertices, in the shape's own frame (the cube's is
+// -0.5..0.5 on each axis, the plane's has zero height). Taken from the generated vertices, so it
+// always matches what is drawn; computed once for all six shapes, on the first call. For
+// picking, framing and culling. InvalidArgument for a value outside the enum.
+struct MeshBounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+};
+const MeshBounds& builtinMeshBounds(BuiltinMesh mesh);
 
 }  // namespace sg

@@ -42,6 +42,10 @@ void checkImage(const Image& image, std::string_view where);
 // A width x height image with every pixel set to `fill`. Throws InvalidArgument past the caps.
 Image makeImage(int width, int height, const Rgba8& fill = {0, 0, 0, 0});
 
+// Reverses the order of the rows in place: OpenGL reads pixels bottom row first, Images are top
+// row first. Throws InvalidArgument for an inconsistent Image (see checkImage).
+void flipRows(Image& image);
+
 // PNG files. Any PNG that stb_image decodes (grey, grey+alpha, RGB, palette, 16-bit) is
 // converted to RGBA8; files that are not PNG (by signature), truncated, corrupt or over the caps
 // throw ParseError naming the path and the reason; unreadable or unwritable files throw IoError.

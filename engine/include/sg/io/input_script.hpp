@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,9 @@ class InputScript {
     // Applies, in order, the events with from <= time < to (a tap presses now and releases
     // after the frame). O(log events + applied).
     void apply(double from, double to, Input& input) const;
+    // The events with from <= time < to, in order: what apply() applies, for a caller that
+    // routes keys itself (the viewer sends some to its own commands). O(log events).
+    std::span<const InputEvent> eventsIn(double from, double to) const;
     const std::vector<InputEvent>& events() const { return events_; }
 
   private:

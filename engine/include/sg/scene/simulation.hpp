@@ -22,6 +22,13 @@ inline constexpr double kDefaultTimeStep = 1.0 / 60.0;
 // scene's time, and a dt too small to advance time at endTime. endTime == scene.time() takes no
 // step. `script` may be null. `input` carries key state between calls (default: a fresh one,
 // so keys held at the end of one call are not held in the next).
+// Where a window of script events that ends (or starts) at the computed step boundary `boundary`
+// really ends: a few ulps below it (16 epsilon, relative), so that an event typed as 1.4 counts
+// as at the boundary 35 * 0.04. simulate() shifts both ends of every step's window by this, and
+// so should anything else that steps through an input script (the viewer's scripted mode), so
+// that the same script gives the same frames.
+double snapStepBoundary(double boundary);
+
 void simulate(Scene& scene, double endTime, double dt = kDefaultTimeStep,
               const InputScript* script = nullptr, Input* input = nullptr);
 

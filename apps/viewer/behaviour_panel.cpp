@@ -1,0 +1,78 @@
+// The inspector's behaviour section: each behaviour on the node with its enabled switch and its
+// parameters, as the behaviour lists them (Behaviour::parameters(), sg/behaviours/behaviour.hpp):
+// the same names and units as scene files, edited in place while the scene runs.
+#include <string>
+#include <variant>
+
+#include <imgui.h>
+
+#include "panels.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+void tooltip(std::string_view text) {
+    if (!text.empty() && ImGui::IsItemHovered())
+        ImGui::SetTooltip("%.*s", int(text.size()), text.data());
+}
+
+// A reference is shown as its path; typing another path (Enter) retargets it.
+void referenceField(ViewerSession& session, const std::string& label, NodeReference& reference) {
+    const bool alive = reference.node && reference.node.alive();
+    std::string path = alive ? reference.node.path() : std::string();
+    char buffer[256] = {};
+    path.copy(buffer, sizeof buffer - 1);
+    if (ImGui::InputText(label.c_str(), buffer, sizeof buffer,
+                         ImGuiInputTextFlags_EnterReturnsTrue)) {
+        const Transform target = session.scene().find(buffer);
+        if (target)
+            reference.node = target;
+        else
+            session.fail(std::string("No node at path '") + buffer + "'");
+    }
+}
+
+void parameterField(ViewerSession& session, const Parameter& parameter) {
+    const std::string label(parameter.name);
+    if (float* const* value = std::get_if<float*>(&parameter.value)) {
+        ImGui::DragFloat(label.c_str(), *value, 0.1f, 0.0f, 0.0f, "%.3f");
+    } else if (bool* const* flag = std::get_if<bool*>(&parameter.value)) {
+        ImGui::Checkbox(label.c_str(), *flag);
+    } else if (glm::vec3* const* vector = std::get_if<glm::vec3*>(&parameter.value)) {
+        ImGui::DragFloat3(label.c_str(), &(*vector)->x, parameter.eulerDegrees ? 0.5f : 0.01f, 0.0f,
+                          0.0f, parameter.eulerDegrees ? "%.1f deg" : "%.3f");
+    } else if (NodeReference* const* reference = std::get_if<NodeReference*>(&parameter.value)) {
+        referenceField(session, label, **reference);
+    } else {
+        ImGui::TextDisabled("%s: (not editable here)", label.c_str());
+    }
+    tooltip(parameter.description);
+}
+
+}  // namespace
+
+void drawBehaviourParameters(ViewerSession& session, const Transform& node) {
+    const std::vector<Behaviour*> behaviours = session.scene().behavioursOf(node);
+    if (behaviours.empty()) {
+        ImGui::TextDisabled("none");
+        return;
+    }
+    for (std::size_t i = 0; i < behaviours.size(); ++i) {
+        Behaviour& behaviour = *behaviours[i];
+        ImGui::PushID(int(i));
+        const std::string title(behaviour.typeName());
+        ImGui::Checkbox("##enabled", &behaviour.enabled);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("enabled");
+        ImGui::SameLine();
+        if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            for (const Parameter& parameter : behaviour.parameters())
+                parameterField(session, parameter);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+}
+
+}  // namespace sg::viewer

@@ -1,0 +1,81 @@
+#include "euler_editor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/trigonometric.hpp>
+
+#include "sg/math/quaternion.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+glm::vec3 unitAxis(Axis axis) {
+    glm::vec3 v(0.0f);
+    v[int(axis)] = 1.0f;
+    return v;
+}
+
+// Whether the node still holds what edit() gave it: equal to rounding (the node normalizes what
+// it is given again, which may move the last bit), or its negation (the same rotation). Any real
+// turn, even a slow Spinner's in one frame, is hundreds of times larger than this.
+bool sameRotation(const glm::quat& a, const glm::quat& b) {
+    constexpr float kRounding = 1e-6f;
+    float plus = 0.0f, minus = 0.0f;
+    for (int i = 0; i < 4; ++i) {
+        plus = std::max(plus, std::abs(a[i] - b[i]));
+        minus = std::max(minus, std::abs(a[i] + b[i]));
+    }
+    return std::min(plus, minus) < kRounding;
+}
+
+}  // namespace
+
+glm::vec3 EulerEditor::displayedDegrees(TransformHandle node, const glm::quat& rotation,
+                                        EulerConvention convention) const {
+    if (valid_ && node == node_ && convention == convention_ && sameRotation(rotation, rotation_))
+        return degrees_;
+    return glm::degrees(toEuler(rotation, convention).angles);
+}
+
+glm::quat EulerEditor::edit(TransformHandle node, const glm::vec3& degrees,
+                            EulerConvention convention) {
+    node_ = node;
+    convention_ = convention;
+    degrees_ = degrees;
+    rotation_ = toQuat(EulerAngles<float>{glm::radians(degrees), convention});
+    valid_ = true;
+    return rotation_;
+}
+
+GimbalStatus gimbalStatus(const EulerAngles<float>& euler) {
+    GimbalStatus status;
+    status.distanceDegrees = glm::degrees(gimbalLockDistance(euler));
+    if (isGimbalLocked(euler, glm::radians(kGimbalLockedDegrees))) {
+        status.state = GimbalState::Locked;
+    } else if (isGimbalLocked(euler, glm::radians(kNearGimbalLockDegrees))) {
+        status.state = GimbalState::Near;
+    }
+    return status;
+}
+
+GimbalRings gimbalRings(const EulerAngles<float>& euler) {
+    const std::array<Axis, 3> sequence = eulerAxes(euler.convention.order);
+    // As an intrinsic sequence, outermost gimbal first.
+    std::array<Axis, 3> names = sequence;
+    glm::vec3 angles = euler.angles;
+    if (euler.convention.frame == EulerFrame::Extrinsic) {
+        names = {sequence[2], sequence[1], sequence[0]};
+        angles = {euler.angles[2], euler.angles[1], euler.angles[0]};
+    }
+    const glm::quat outer = glm::angleAxis(angles[0], unitAxis(names[0]));
+    const glm::quat middle = outer * glm::angleAxis(angles[1], unitAxis(names[1]));
+    GimbalRings rings;
+    rings.names = names;
+    rings.axes = {unitAxis(names[0]), sg::rotate(outer, unitAxis(names[1])),
+                  sg::rotate(middle, unitAxis(names[2]))};
+    return rings;
+}
+
+}  // namespace sg::viewer

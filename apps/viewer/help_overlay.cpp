@@ -1,0 +1,67 @@
+// The help overlay (H or F1): every key and mouse gesture, from the tables in key_bindings.cpp,
+// so the help cannot disagree with what the keys do.
+#include <string>
+
+#include <imgui.h>
+
+#include "panels.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+void row(std::string_view keys, std::string_view description) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(keys.data(), keys.data() + keys.size());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(description.data(), description.data() + description.size());
+}
+
+void table(const char* id, const char* title, auto&& rows) {
+    ImGui::Spacing();
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "%s", title);
+    ImGui::Separator();
+    if (ImGui::BeginTable(id, 2, ImGuiTableFlags_SizingFixedFit)) {
+        rows();
+        ImGui::EndTable();
+    }
+}
+
+}  // namespace
+
+void drawHelpOverlay(PanelContext& context) {
+    ImGui::SetNextWindowPos({context.displaySize.x * 0.5f, context.displaySize.y * 0.5f},
+                            ImGuiCond_Always, {0.5f, 0.5f});
+    ImGui::SetNextWindowBgAlpha(0.92f);
+    bool open = true;
+    if (!ImGui::Begin("Help (H or F1 closes)", &open,
+                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                          ImGuiWindowFlags_NoSavedSettings)) {
+        ImGui::End();
+        return;
+    }
+    table("viewer", "Viewer keys", [] {
+        const auto bindings = viewerKeyBindings();
+        for (std::size_t i = 0; i < bindings.size(); ++i) {
+            // Keys that share a command (H and F1) share a row.
+            std::string keys(bindings[i].keyLabel);
+            while (i + 1 < bindings.size() && bindings[i + 1].command == bindings[i].command)
+                keys += " / " + std::string(bindings[++i].keyLabel);
+            row(keys, bindings[i].description);
+        }
+    });
+    table("scene", "Scene keys (to the behaviours; not while typing in a field)", [] {
+        for (const HelpRow& help : sceneKeyHelp())
+            row(help.keys, help.description);
+    });
+    table("mouse", "Mouse (in the view, not over a panel)", [] {
+        for (const HelpRow& help : mouseHelp())
+            row(help.keys, help.description);
+    });
+    ImGui::End();
+    if (!open)
+        context.session.flags().help = false;
+}
+
+}  // namespace sg::viewer

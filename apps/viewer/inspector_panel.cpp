@@ -1,0 +1,198 @@
+// The inspector: the selected node's Transform (local and world position, rotation as Euler
+// angles in any of the 12 orders and both frames, as a quaternion and as axis/angle, scale), what
+// hangs on it, and its behaviours' parameters. Every field edits the node live.
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "panels.hpp"
+#include "sg/core/error.hpp"
+#include "sg/math/axis_angle.hpp"
+#include "sg/math/euler.hpp"
+#include "sg/math/quaternion.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+const ImVec4 kWarning{1.0f, 0.8f, 0.2f, 1.0f};
+const ImVec4 kLocked{1.0f, 0.35f, 0.3f, 1.0f};
+
+// Runs an edit, turning an engine refusal (a NaN, a zero quaternion) into the status message.
+template <typename F>
+void tryEdit(ViewerSession& session, F&& edit) {
+    try {
+        edit();
+    } catch (const Error& e) {
+        session.fail(e.what());
+    }
+}
+
+void conventionPicker(EulerConvention& convention) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
+    const std::string current(eulerOrderName(convention.order));
+    if (ImGui::BeginCombo("order", current.c_str())) {
+        for (EulerOrder order : kAllEulerOrders) {
+            const std::string name(eulerOrderName(order));
+            if (ImGui::Selectable(name.c_str(), order == convention.order))
+                convention.order = order;
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    int frame = int(convention.frame);
+    ImGui::RadioButton("extrinsic", &frame, int(EulerFrame::Extrinsic));
+    ImGui::SameLine();
+    ImGui::RadioButton("intrinsic", &frame, int(EulerFrame::Intrinsic));
+    convention.frame = EulerFrame(frame);
+}
+
+// Rounding leaves -0.0001 where 0 was meant; "-0.00" in a field reads as a sign error.
+glm::vec3 tidy(glm::vec3 v) {
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(v[i]) < 5e-4f)
+            v[i] = 0.0f;
+    }
+    return v;
+}
+
+const char* axisName(Axis axis) {
+    return axis == Axis::X ? "X" : axis == Axis::Y ? "Y" : "Z";
+}
+
+void gimbalWarning(const EulerAngles<float>& euler) {
+    const GimbalStatus status = gimbalStatus(euler);
+    const auto axes = eulerAxes(euler.convention.order);
+    if (status.state == GimbalState::Locked) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kLocked);
+        ImGui::TextWrapped(
+            "GIMBAL LOCK: the middle angle is at its singular value, so the first (%s) and third "
+            "(%s) gimbals turn about one axis; only the sum or difference of their angles is "
+            "defined, and one degree of freedom is lost.",
+            axisName(axes[0]), axisName(axes[2]));
+        ImGui::PopStyleColor();
+    } else if (status.state == GimbalState::Near) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kWarning);
+        ImGui::TextWrapped(
+            "Near gimbal lock: the middle angle is %.2f deg from it; the first and third angles "
+            "change a lot for small turns.",
+            status.distanceDegrees);
+        ImGui::PopStyleColor();
+    }
+}
+
+void rotationSection(ViewerSession& session, InspectorState& state, Transform& node) {
+    const glm::quat rotation = node.localRotation();
+    ImGui::TextUnformatted("Rotation (local)");
+    conventionPicker(state.convention);
+    const auto axes = eulerAxes(state.convention.order);
+    glm::vec3 degrees =
+        tidy(state.euler.displayedDegrees(node.handle(), rotation, state.convention));
+    const std::string label = std::string("Euler ") + axisName(axes[0]) + ", " + axisName(axes[1]) +
+                              ", " + axisName(axes[2]) + " (deg)";
+    if (ImGui::DragFloat3(label.c_str(), &degrees.x, 0.5f, 0.0f, 0.0f, "%.2f")) {
+        tryEdit(session, [&] {
+            node.setLocalRotation(state.euler.edit(node.handle(), degrees, state.convention));
+        });
+    }
+    gimbalWarning(EulerAngles<float>{glm::radians(degrees), state.convention});
+
+    glm::quat q = node.localRotation();
+    float xyzw[4] = {q.x, q.y, q.z, q.w};
+    if (ImGui::DragFloat4("quat x, y, z, w", xyzw, 0.005f, -1.0f, 1.0f, "%.4f")) {
+        bool degenerate = false;
+        const glm::quat edited =
+            sg::normalize(quatXYZW(xyzw[0], xyzw[1], xyzw[2], xyzw[3]), &degenerate);
+        if (!degenerate)
+            tryEdit(session, [&] { node.setLocalRotation(edited); });
+    }
+
+    AxisAngle<float> axisAngle = toAxisAngle(node.localRotation());
+    float angleDegrees = glm::degrees(axisAngle.angle);
+    bool changed = ImGui::DragFloat3("axis", &axisAngle.axis.x, 0.01f, -1.0f, 1.0f, "%.3f");
+    changed |= ImGui::DragFloat("angle (deg)", &angleDegrees, 0.5f, -360.0f, 360.0f, "%.2f");
+    if (changed) {
+        bool degenerate = false;
+        const glm::quat edited =
+            toQuat(AxisAngle<float>{axisAngle.axis, glm::radians(angleDegrees)}, &degenerate);
+        if (!degenerate)
+            tryEdit(session, [&] { node.setLocalRotation(edited); });
+    }
+}
+
+void transformSection(ViewerSession& session, InspectorState& state, Transform& node) {
+    glm::vec3 local = node.localPosition();
+    if (ImGui::DragFloat3("position", &local.x, 0.05f, 0.0f, 0.0f, "%.3f"))
+        tryEdit(session, [&] { node.setLocalPosition(local); });
+    glm::vec3 world = node.position();
+    if (ImGui::DragFloat3("world pos", &world.x, 0.05f, 0.0f, 0.0f, "%.3f"))
+        tryEdit(session, [&] { node.setPosition(world); });
+    ImGui::Separator();
+    rotationSection(session, state, node);
+    ImGui::Separator();
+    glm::vec3 scale = node.localScale();
+    if (ImGui::DragFloat3("scale", &scale.x, 0.01f, 0.0f, 0.0f, "%.3f"))
+        tryEdit(session, [&] { node.setLocalScale(scale); });
+    const glm::vec3 unity = tidy(unityEulerDegrees(node.rotation()));
+    const glm::quat w = node.rotation();
+    ImGui::TextDisabled("world rotation: quat (%.3f, %.3f, %.3f, %.3f)", w.x, w.y, w.z, w.w);
+    ImGui::TextDisabled("  Unity eulerAngles (%.1f, %.1f, %.1f)", unity.x, unity.y, unity.z);
+}
+
+void componentsSection(ViewerSession& session, Transform& node) {
+    Scene& scene = session.scene();
+    const TransformHandle h = node.handle();
+    if (MeshComponent* mesh = scene.meshes().find(h)) {
+        if (mesh->asset) {
+            ImGui::Text("Mesh: %s (%zu primitives)", mesh->asset->name.c_str(),
+                        mesh->asset->primitives.size());
+        } else {
+            ImGui::Text("Mesh: %s", std::string(builtinMeshName(mesh->mesh)).c_str());
+            ImGui::ColorEdit3("colour (sRGB)", &mesh->color.x);
+            ImGui::Checkbox("double-sided", &mesh->doubleSided);
+        }
+    }
+    if (CameraComponent* camera = scene.cameras().find(h)) {
+        float fov = glm::degrees(camera->verticalFov);
+        if (ImGui::DragFloat("camera fov (deg)", &fov, 0.5f, 1.0f, 179.0f, "%.1f"))
+            camera->verticalFov = glm::radians(fov);
+        if (ImGui::Button("Look through this camera"))
+            session.useSceneCamera(node.path());
+    }
+    if (DirectionalLightComponent* light = scene.lights().find(h)) {
+        ImGui::ColorEdit3("light colour", &light->color.x);
+        ImGui::DragFloat("intensity", &light->intensity, 0.01f, 0.0f, 100.0f, "%.2f");
+    }
+}
+
+}  // namespace
+
+void drawInspectorPanel(PanelContext& context, InspectorState& state) {
+    placeNextPanel(PanelSlot::Inspector, context);
+    if (!ImGui::Begin("Inspector")) {
+        ImGui::End();
+        return;
+    }
+    ViewerSession& session = context.session;
+    Transform node = session.hasScene() ? session.selected() : Transform();
+    if (!node) {
+        ImGui::TextDisabled("Nothing selected: click an object in the view or the hierarchy.");
+        ImGui::End();
+        return;
+    }
+    ImGui::TextUnformatted(node.path().c_str());
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+    if (ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen))
+        transformSection(session, state, node);
+    if (ImGui::CollapsingHeader("Components", ImGuiTreeNodeFlags_DefaultOpen))
+        componentsSection(session, node);
+    if (ImGui::CollapsingHeader("Behaviours", ImGuiTreeNodeFlags_DefaultOpen))
+        drawBehaviourParameters(session, node);
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+}  // namespace sg::viewer

@@ -1,0 +1,106 @@
+// Lines drawn over the rendered frame, behind the panels: the ground grid with the world axes
+// (G), and the selected object's gimbal rings for the inspector's Euler order, which show gimbal
+// lock as it happens (the inner ring's axis swings onto the outer one's).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <imgui.h>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "overlay_geometry.hpp"
+#include "panels.hpp"
+#include "picking.hpp"
+#include "sg/math/quaternion.hpp"
+#include "sg/render/scene_frame.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+struct Painter {
+    ImDrawList* draw;
+    glm::mat4 viewProjection;
+    glm::vec2 size;
+
+    void line(const glm::vec3& a, const glm::vec3& b, ImU32 colour, float thickness) const {
+        if (const auto s = projectSegment(viewProjection, a, b, size))
+            draw->AddLine({s->a.x, s->a.y}, {s->b.x, s->b.y}, colour, thickness);
+    }
+    void polyline(const std::vector<glm::vec3>& points, ImU32 colour, float thickness) const {
+        for (std::size_t i = 1; i < points.size(); ++i)
+            line(points[i - 1], points[i], colour, thickness);
+    }
+    void label(const glm::vec3& at, ImU32 colour, const char* text) const {
+        if (const auto s = projectSegment(viewProjection, at, at, size))
+            draw->AddText({s->a.x + 3.0f, s->a.y - 7.0f}, colour, text);
+    }
+};
+
+ImU32 axisColour(Axis axis, float alpha = 1.0f) {
+    const ImVec4 colours[] = {
+        {0.95f, 0.3f, 0.3f, alpha}, {0.4f, 0.9f, 0.35f, alpha}, {0.35f, 0.55f, 1.0f, alpha}};
+    return ImGui::ColorConvertFloat4ToU32(colours[int(axis)]);
+}
+
+void gridAndAxes(const Painter& paint, Scene& scene) {
+    const render::BoundingSphere bounds = render::meshBounds(scene);
+    const float halfExtent = std::max(10.0f, 2.0f * bounds.radius);
+    const float spacing = gridSpacingFor(2.0f * halfExtent);
+    const ImU32 minor = IM_COL32(200, 200, 200, 60), major = IM_COL32(220, 220, 220, 130);
+    for (const Line3& l : groundGrid(halfExtent, spacing))
+        paint.line(l.a, l.b, l.major ? major : minor, 1.0f);
+    const float length = 0.5f * halfExtent;
+    const char* names[] = {"X", "Y", "Z"};
+    for (int i = 0; i < 3; ++i) {
+        glm::vec3 tip(0.0f);
+        tip[i] = length;
+        paint.line(glm::vec3(0.0f), tip, axisColour(Axis(i)), 2.0f);
+        paint.label(tip, axisColour(Axis(i)), names[i]);
+    }
+}
+
+void gimbalRingsOverlay(const Painter& paint, Scene& scene, const Transform& node,
+                        const InspectorState& inspector) {
+    const glm::vec3 degrees =
+        inspector.euler.displayedDegrees(node.handle(), node.localRotation(), inspector.convention);
+    const EulerAngles<float> euler{glm::radians(degrees), inspector.convention};
+    const GimbalRings rings = gimbalRings(euler);
+    const bool locked = gimbalStatus(euler).state == GimbalState::Locked;
+    const Transform parent = node.parent();
+    const glm::quat toWorld = parent ? parent.rotation() : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    const glm::vec3 center = node.position();
+    const float radius = 1.2f * subtreeBounds(scene, node).radius;
+    const float radii[] = {radius, 0.85f * radius, 0.7f * radius};  // outer gimbal largest
+    const ImU32 lockColour = IM_COL32(255, 150, 30, 255);
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec3 axis = sg::rotate(toWorld, rings.axes[std::size_t(i)]);
+        // At the lock the outer and inner rings lie in one plane: both drawn in warning orange.
+        const bool highlight = locked && i != 1;
+        const ImU32 colour = highlight ? lockColour : axisColour(rings.names[std::size_t(i)]);
+        paint.polyline(circle(center, axis, radii[i], 64), colour, highlight ? 3.0f : 2.0f);
+        paint.line(center - axis * radii[i] * 1.15f, center + axis * radii[i] * 1.15f,
+                   axisColour(rings.names[std::size_t(i)], 0.6f), 1.0f);
+    }
+    if (locked)
+        paint.label(center + glm::vec3(0.0f, radius, 0.0f), lockColour, "GIMBAL LOCK");
+}
+
+}  // namespace
+
+void drawSceneOverlays(PanelContext& context, const InspectorState& inspector) {
+    ViewerSession& session = context.session;
+    if (!session.hasScene())
+        return;
+    const Painter paint{ImGui::GetBackgroundDrawList(),
+                        context.frame.projection * context.frame.view, context.displaySize};
+    Scene& scene = session.scene();
+    if (session.flags().grid)
+        gridAndAxes(paint, scene);
+    const Transform selected = session.selected();
+    if (selected && session.flags().gimbalRings)
+        gimbalRingsOverlay(paint, scene, selected, inspector);
+}
+
+}  // namespace sg::viewer

@@ -1,0 +1,44 @@
+// The time panel: play, pause, step, speed and a slider that scrubs the scene to any time (the
+// scene is deterministic, so going back is a reload and a re-run to that time).
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+
+#include "panels.hpp"
+
+namespace sg::viewer {
+
+void drawTimePanel(PanelContext& context) {
+    placeNextPanel(PanelSlot::Time, context);
+    if (!ImGui::Begin("Time")) {
+        ImGui::End();
+        return;
+    }
+    ViewerSession& session = context.session;
+    TimeControl& time = session.time();
+    if (ImGui::Button(time.paused() ? "Play" : "Pause"))
+        session.run(ViewerCommand::TogglePause);
+    ImGui::SameLine();
+    if (ImGui::Button("Step"))
+        session.run(ViewerCommand::SingleStep);
+    ImGui::SameLine();
+    if (ImGui::Button("Slower"))
+        session.run(ViewerCommand::Slower);
+    ImGui::SameLine();
+    if (ImGui::Button("Faster"))
+        session.run(ViewerCommand::Faster);
+    ImGui::Text("speed %gx%s", time.speed(), time.paused() ? ", paused" : "");
+    if (session.hasScene()) {
+        const double now = session.scene().time();
+        // The slider reaches a bit beyond now, in whole 10 s, so it has room to scrub ahead.
+        const float range = float(std::max(10.0, std::ceil((now + 1.0) / 10.0) * 10.0));
+        float t = float(now);
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::SliderFloat("##time", &t, 0.0f, range, "t = %.3f s"))
+            session.scrubTo(double(t));
+    }
+    ImGui::End();
+}
+
+}  // namespace sg::viewer

@@ -1,0 +1,302 @@
+#include "viewer_app.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <imgui.h>
+#include <glm/trigonometric.hpp>
+
+#define GLFW_INCLUDE_NONE  // the key and action codes only
+#include <GLFW/glfw3.h>
+
+#include "glfw_window.hpp"
+#include "imgui_layer.hpp"
+#include "panels.hpp"
+#include "screenshot.hpp"
+#include "sg/core/error.hpp"
+#include "sg/io/input_script.hpp"
+#include "sg/io/scene_dump.hpp"
+#include "sg/render/gl_functions.hpp"
+#include "sg/render/renderer.hpp"
+#include "sg/render/scene_frame.hpp"
+#include "view_mouse.hpp"
+#include "viewer_session.hpp"
+
+namespace sg::viewer {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kOk = 0;
+constexpr int kFailed = 1;
+// Frames left out of --stats: the first ones build the font atlas, compile the UI's shaders and
+// warm the caches, which says nothing about the cost of a frame.
+constexpr long long kWarmupFrames = 5;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void writeTextFile(const fs::path& path, const std::string& text) {
+    if (path.has_parent_path()) {
+        std::error_code ec;
+        fs::create_directories(path.parent_path(), ec);
+    }
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    const bool ok =
+        file != nullptr && std::fwrite(text.data(), 1, text.size(), file) == text.size();
+    if (file != nullptr && std::fclose(file) != 0)
+        throw Error(ErrorCode::IoError, "writeTextFile(): cannot write '" + path.string() + "'");
+    if (!ok)
+        throw Error(ErrorCode::IoError, "writeTextFile(): cannot write '" + path.string() + "'");
+}
+
+// The vertical field of view a perspective projection matrix was made with.
+float verticalFovOf(const glm::mat4& projection) {
+    return projection[1][1] > 0.0f ? 2.0f * std::atan(1.0f / projection[1][1])
+                                   : glm::radians(60.0f);
+}
+
+class App {
+  public:
+    App(const ViewerOptions& options, const fs::path& assets)
+        : options_(options),
+          session_(assets, options.scripted() ? std::optional<double>(
+                                                    options.dt.value_or(TimeControl::kDefaultStep))
+                                              : std::nullopt) {}
+
+    int run() {
+        if (options_.script)
+            script_ = InputScript::load(*options_.script);
+        const fs::path scene = options_.scene.empty() ? fs::path() : fs::path(options_.scene);
+        const bool opened = scene.empty() ? session_.openLectureScene(int(kDefaultLectureScene))
+                                          : session_.open(scene);
+        if (!opened && options_.scripted())
+            throw Error(ErrorCode::IoError, session_.message().text);
+
+        WindowSettings settings;
+        settings.width = options_.size.width;
+        settings.height = options_.size.height;
+        settings.visible = !options_.scripted();
+        settings.vsync = !options_.scripted();
+        GlfwWindow window(settings);
+        window.onKey = [this](int key, int action) { onKey(key, action); };
+        window.onDrop = [this](std::vector<std::string> paths) { onDrop(paths); };
+        const gl::Functions gl(&GlfwWindow::getProcAddress);
+        glm::ivec2 size = window.framebufferSize();
+        render::Renderer renderer(&GlfwWindow::getProcAddress, std::max(size.x, 1),
+                                  std::max(size.y, 1));
+        ImGuiLayer ui(window.handle(), window.uiScale());
+        applyStartOptions(window);
+
+        const long long frames = options_.frames.value_or(-1);
+        std::uint64_t titleGeneration = 0;
+        Clock::time_point last = Clock::now();
+        for (long long n = 0; frames < 0 || n < frames; ++n) {
+            GlfwWindow::pollEvents();
+            if (window.shouldClose() || panels_.quit)
+                break;
+            const Clock::time_point start = Clock::now();
+            const double seconds = std::chrono::duration<double>(start - last).count();
+            last = start;
+            size = window.framebufferSize();
+            if (size.x <= 0 || size.y <= 0) {
+                GlfwWindow::waitEvents(0.1);  // minimized: nothing to draw
+                continue;
+            }
+            if (session_.sceneGeneration() != titleGeneration) {
+                titleGeneration = session_.sceneGeneration();
+                window.setTitle("sgview - " + session_.scenePath().filename().string());
+            }
+
+            ui.begin(options_.scripted() ? options_.dt.value_or(TimeControl::kDefaultStep)
+                                         : std::optional<double>(),
+                     options_.scripted());
+            const glm::ivec2 windowSize = window.windowSize();
+            const glm::vec2 display(float(std::max(windowSize.x, 1)),
+                                    float(std::max(windowSize.y, 1)));
+            if (options_.scripted()) {
+                const double dt = options_.dt.value_or(TimeControl::kDefaultStep);
+                if (script_)
+                    session_.playScript(*script_, double(n) * dt, double(n + 1) * dt);
+            } else {
+                handleViewMouse(session_, lastView_, lastProjection_, display);
+            }
+            session_.advance(seconds);
+            const bool haveFrame = flatten(size);
+            PanelContext context{session_,
+                                 sceneFrame_.frame,
+                                 display,
+                                 renderer.lastStats(),
+                                 timings_,
+                                 renderer.glRenderer(),
+                                 options_.scripted(),
+                                 ui.uiScale()};
+            drawPanels(context, panels_);
+            ui.finish();
+            const double cpuMs = millisecondsSince(start);
+
+            if (renderer.width() != size.x || renderer.height() != size.y)
+                renderer.resize(size.x, size.y);
+            if (haveFrame) {
+                renderer.render(sceneFrame_.frame);
+                renderer.blitTo(0, size.x, size.y);
+            } else {
+                gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+                gl.Viewport(0, 0, size.x, size.y);
+                gl.ClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+                gl.Clear(GL_COLOR_BUFFER_BIT);
+            }
+            ui.draw();
+            if (session_.takeScreenshotRequest())
+                takeScreenshot(gl, size, std::nullopt);
+            if (frames >= 0 && n == frames - 1)
+                finishScriptedRun(gl, size);
+            window.swapBuffers();
+            if (n >= kWarmupFrames) {
+                timings_.cpuMs.add(cpuMs);
+                timings_.frameMs.add(millisecondsSince(start));
+            }
+        }
+        if (options_.stats)
+            printStats(size, renderer);
+        return kOk;
+    }
+
+  private:
+    void onKey(int glfwKey, int action) {
+        const std::optional<Key> key = keyFromGlfw(glfwKey);
+        if (!key)
+            return;
+        if (action == GLFW_PRESS) {
+            // Keys typed into a field (or while a slider is held) are the UI's.
+            const ImGuiIO& io = ImGui::GetIO();
+            if (io.WantCaptureKeyboard || io.WantTextInput)
+                return;
+            session_.keyDown(*key);
+        } else if (action == GLFW_RELEASE) {
+            session_.keyUp(*key);
+        }
+    }
+
+    void onDrop(const std::vector<std::string>& paths) {
+        if (paths.empty())
+            return;
+        session_.open(paths.front());
+        if (paths.size() > 1 && session_.message().kind == MessageKind::Info)
+            session_.inform(session_.message().text + " (only the first dropped file opens)");
+    }
+
+    void applyStartOptions(const GlfwWindow& window) {
+        const glm::ivec2 size = window.windowSize();
+        session_.setCurrentView(glm::mat4(1.0f), glm::radians(60.0f),
+                                float(std::max(size.x, 1)) / float(std::max(size.y, 1)));
+        if (options_.noUi)
+            session_.flags().ui = false;
+        if (!options_.select.empty() && session_.hasScene() &&
+            !session_.selectPath(options_.select) && options_.scripted()) {
+            throw Error(ErrorCode::NotFound, session_.message().text);
+        }
+        if (options_.camera == "orbit")
+            session_.frameSelection();
+        else if (!options_.camera.empty())
+            session_.useSceneCamera(options_.camera);
+    }
+
+    // The scene as the camera in use sees it; false when there is nothing to draw.
+    bool flatten(const glm::ivec2& size) {
+        if (!session_.hasScene())
+            return false;
+        Scene& scene = session_.scene();
+        const std::string camera = session_.usingOrbitCamera() ? "" : session_.sceneCamera();
+        try {
+            render::flattenScene(scene, {camera, size.x, size.y}, sceneFrame_);
+        } catch (const Error& e) {
+            // A camera that is gone (or never was): back to the main one, and say so.
+            session_.fail(std::string("Camera '") + camera + "': " + e.what());
+            session_.useSceneCamera("");
+            render::flattenScene(scene, {"", size.x, size.y}, sceneFrame_);
+        }
+        const float aspect = float(size.x) / float(size.y);
+        if (session_.usingOrbitCamera()) {
+            sceneFrame_.frame.view = session_.orbit().view();
+            sceneFrame_.frame.projection = session_.orbit().projection(aspect);
+        }
+        sceneFrame_.frame.wireframe = session_.flags().wireframe;
+        lastView_ = sceneFrame_.frame.view;
+        lastProjection_ = sceneFrame_.frame.projection;
+        session_.setCurrentView(lastView_, verticalFovOf(lastProjection_), aspect);
+        return true;
+    }
+
+    void takeScreenshot(const gl::Functions& gl, const glm::ivec2& size,
+                        std::optional<fs::path> path) {
+        try {
+            const std::string stem =
+                session_.hasScene() ? session_.scenePath().stem().string() : "empty";
+            const fs::path target = path ? *path : nextScreenshotPath(fs::current_path(), stem);
+            writeScreenshot(target, readWindowPixels(gl, size.x, size.y));
+            session_.inform("Screenshot saved to " + fs::absolute(target).string());
+            std::printf("sgview: wrote %s (%dx%d)\n", target.string().c_str(), size.x, size.y);
+        } catch (const Error& e) {
+            session_.fail(std::string("Screenshot failed: ") + e.what());
+            if (path)
+                throw;  // a scripted run's screenshot is its result
+        }
+    }
+
+    void finishScriptedRun(const gl::Functions& gl, const glm::ivec2& size) {
+        if (options_.screenshot)
+            takeScreenshot(gl, size, fs::path(*options_.screenshot));
+        if (options_.dump) {
+            if (!session_.hasScene())
+                throw Error(ErrorCode::NotFound, "--dump: no scene is open");
+            writeTextFile(*options_.dump, dumpSceneJson(session_.scene()));
+            std::printf("sgview: wrote %s (t = %g s)\n", options_.dump->c_str(),
+                        session_.scene().time());
+        }
+        if (session_.message().kind == MessageKind::Error)
+            std::fprintf(stderr, "sgview: note: %s\n", session_.message().text.c_str());
+    }
+
+    void printStats(const glm::ivec2& size, const render::Renderer& renderer) const {
+        std::printf(
+            "sgview: %llu frames at %dx%d (%s)\n"
+            "  update + UI (CPU): mean %.3f ms, median %.3f, 95%% %.3f, max %.3f\n"
+            "  whole frame:       mean %.3f ms, median %.3f, 95%% %.3f, max %.3f\n",
+            static_cast<unsigned long long>(timings_.cpuMs.count()), size.x, size.y,
+            renderer.glRenderer().c_str(), timings_.cpuMs.mean(), timings_.cpuMs.percentile(0.5),
+            timings_.cpuMs.percentile(0.95), timings_.cpuMs.max(), timings_.frameMs.mean(),
+            timings_.frameMs.percentile(0.5), timings_.frameMs.percentile(0.95),
+            timings_.frameMs.max());
+    }
+
+    const ViewerOptions& options_;
+    ViewerSession session_;
+    std::optional<InputScript> script_;
+    PanelState panels_;
+    render::SceneFrame sceneFrame_;
+    glm::mat4 lastView_{1.0f};
+    glm::mat4 lastProjection_{1.0f};
+    FrameTimings timings_;
+};
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options, const AssetSearch& search) {
+    try {
+        App app(options, findAssetsDir(search));
+        return app.run();
+    } catch (const Error& e) {
+        std::fprintf(stderr, "sgview: %s\n", e.what());
+        return kFailed;
+    }
+}
+
+}  // namespace sg::viewer

@@ -1,0 +1,154 @@
+#include "viewer_options.hpp"
+
+#include <charconv>
+#include <string>
+#include <system_error>
+
+#include "arguments.hpp"  // apps/sg: the option syntax every tool of this project shares
+#include "sg/core/error.hpp"
+#include "sg/io/image.hpp"
+
+namespace sg::viewer {
+
+const std::string_view kViewerHelp =
+    R"(usage: sgview [SCENE] [--size WxH] [--camera NAME] [--select PATH] [--no-ui] [--stats]
+       sgview [SCENE] --frames N [--dt S] [--script KEYS.txt] [--screenshot OUT.png]
+              [--dump OUT.json] [same options]
+
+The interactive viewer: a window with the scene, an orbit camera and panels (hierarchy,
+inspector, behaviours, time, stats, the Euler-versus-quaternion demo). H or F1 in the window
+lists every key; docs/viewer.md describes it all.
+
+  SCENE            a scene file (.json) or a glTF file (.gltf, .glb); default: the lecture's
+                   simple_solar.json. Keys 1-4 open the four lecture scenes, and files dropped
+                   on the window open too.
+  --size WxH       the drawable size in pixels (default 1280x720)
+  --camera NAME    look through this scene camera (a node path or name), or "orbit" for the
+                   orbit camera; default: the scene's main camera, if it has one
+  --select PATH    select this node (a path such as SimpleSolar/Earth) at the start
+  --no-ui          the view only, without menu, panels or status bar (for clean pictures;
+                   H still shows the help)
+  --stats          print the viewer's CPU time per frame (scene update, flattening and UI:
+                   everything but rasterization) and the frame time, mean and max, at exit
+
+Scripted runs, for tests and batch pictures (no interaction; the window is not shown):
+  --frames N       run N frames, each a fixed step of scene time, then exit (1..1000000)
+  --dt S           the fixed step, seconds > 0 (default 1/60)
+  --script FILE    key presses to play, one a line: `<seconds> <down|up|tap> <KEY>`, the
+                   format of `sg dump --input`. Seconds are the viewer's clock: frame n covers
+                   n * dt up to (n + 1) * dt, which is scene time while playing at speed 1.
+                   Viewer keys (P, 1-4, Z, ...) act as in the window; the others reach the scene.
+  --screenshot FILE
+                   write the last frame, panels included, to this PNG
+  --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints
+
+Exit status: 0 done (interactive: the window was closed), 1 the scene, script or window
+failed, 2 usage error.
+
+Examples:
+  sgview assets/scenes/simple_transform.json
+  sgview assets/scenes/simple_solar.json --frames 90 --screenshot solar.png
+)";
+
+namespace {
+
+using tool::ArgumentReader;
+
+[[noreturn]] void usage(const std::string& message) {
+    throw Error(ErrorCode::InvalidArgument, message);
+}
+
+std::optional<long long> parseWhole(std::string_view text, long long lo, long long hi) {
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < lo || value > hi)
+        return std::nullopt;
+    return value;
+}
+
+std::string nonEmpty(ArgumentReader& in, std::string_view what) {
+    const std::string value(in.value());
+    if (value.empty())
+        usage(std::string(in.name()) + " needs " + std::string(what) + ", not ''");
+    return value;
+}
+
+void checkCombination(const ViewerOptions& options) {
+    if (options.scripted())
+        return;
+    const struct {
+        bool given;
+        const char* name;
+    } scriptedOnly[] = {{options.dt.has_value(), "--dt"},
+                        {options.script.has_value(), "--script"},
+                        {options.screenshot.has_value(), "--screenshot"},
+                        {options.dump.has_value(), "--dump"}};
+    for (const auto& option : scriptedOnly) {
+        if (option.given)
+            usage(std::string(option.name) + " only applies to scripted runs: add --frames N");
+    }
+}
+
+}  // namespace
+
+WindowSize parseWindowSize(std::string_view text) {
+    const std::size_t x = text.find('x');
+    const auto width = parseWhole(text.substr(0, x), 1, kMaxImageDimension);
+    const auto height = x == std::string_view::npos
+                            ? std::nullopt
+                            : parseWhole(text.substr(x + 1), 1, kMaxImageDimension);
+    if (!width || !height) {
+        usage("--size wants WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageDimension) +
+              " (e.g. 1280x720), not '" + std::string(text) + "'");
+    }
+    checkImageSize(int(*width), int(*height), "--size");  // the pixel cap
+    return {int(*width), int(*height)};
+}
+
+ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
+    ViewerOptions options;
+    bool haveScene = false;
+    ArgumentReader in(args);
+    while (in.next()) {
+        if (in.is("--help") || in.is("-h")) {
+            options.help = true;
+        } else if (in.is("--size")) {
+            options.size = parseWindowSize(in.value());
+        } else if (in.is("--camera")) {
+            options.camera = nonEmpty(in, "a camera's path or name, or 'orbit'");
+        } else if (in.is("--select")) {
+            options.select = nonEmpty(in, "a node path");
+        } else if (in.is("--no-ui")) {
+            options.noUi = true;
+        } else if (in.is("--stats")) {
+            options.stats = true;
+        } else if (in.is("--frames")) {
+            const std::string_view text = in.value();
+            options.frames = parseWhole(text, 1, kMaxScriptedFrames);
+            if (!options.frames) {
+                usage("--frames wants a whole number 1.." + std::to_string(kMaxScriptedFrames) +
+                      ", not '" + std::string(text) + "'");
+            }
+        } else if (in.is("--dt")) {
+            options.dt = tool::parseSeconds(in.name(), in.value(), false);
+        } else if (in.is("--script")) {
+            options.script = nonEmpty(in, "a file");
+        } else if (in.is("--screenshot")) {
+            options.screenshot = nonEmpty(in, "a file");
+        } else if (in.is("--dump")) {
+            options.dump = nonEmpty(in, "a file");
+        } else if (in.isOption()) {
+            in.rejectOption();
+        } else if (!haveScene) {
+            options.scene = std::string(in.name());
+            haveScene = true;
+        } else {
+            usage("too many arguments ('" + std::string(in.name()) + "'): give one scene file");
+        }
+    }
+    if (!options.help)
+        checkCombination(options);
+    return options;
+}
+
+}  // namespace sg::viewer

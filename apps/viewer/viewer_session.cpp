@@ -1,0 +1,253 @@
+#include "viewer_session.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "asset_locator.hpp"
+#include "load_viewer_scene.hpp"
+#include "picking.hpp"
+#include "sg/core/error.hpp"
+#include "sg/render/scene_frame.hpp"
+#include "sg/scene/simulation.hpp"
+
+namespace sg::viewer {
+
+namespace fs = std::filesystem;
+
+ViewerSession::ViewerSession(fs::path assetsDir, std::optional<double> fixedStep)
+    : assetsDir_(std::move(assetsDir)), time_(fixedStep) {}
+
+bool ViewerSession::open(const fs::path& path) {
+    return load(path, false);
+}
+
+bool ViewerSession::reload() {
+    if (scenePath_.empty()) {
+        fail("Nothing to reset: no scene is open");
+        return false;
+    }
+    return load(scenePath_, true);
+}
+
+bool ViewerSession::openLectureScene(int index) {
+    if (index < 0 || index >= int(kLectureScenes.size()))
+        return false;
+    if (assetsDir_.empty()) {
+        fail("Cannot open " + std::string(kLectureScenes[std::size_t(index)]) +
+             ": the assets folder was not found (set SG_ASSETS_DIR)");
+        return false;
+    }
+    return load(assetsDir_ / "scenes" / kLectureScenes[std::size_t(index)], false);
+}
+
+bool ViewerSession::load(const fs::path& path, bool keepView) {
+    LoadedScene loaded;
+    try {
+        loaded = loadViewerScene(path);
+    } catch (const Error& e) {
+        fail(std::string("Could not open ") + path.filename().string() + ": " + e.what());
+        return false;
+    }
+    const std::string selectedPath = keepView && selected() ? selected_.path() : std::string();
+    scene_ = std::make_unique<Scene>(std::move(loaded.scene));
+    scenePath_ = path;
+    ++generation_;
+    input_ = Input();
+    time_.restart(scene_->time());
+    selected_ = selectedPath.empty() ? Transform() : scene_->find(selectedPath);
+    if (!keepView) {
+        sceneCamera_.clear();
+        orbiting_ = scene_->cameras().empty();
+        if (orbiting_) {
+            orbit_ = OrbitCamera();
+            orbit_.yaw = 0.0f;
+            orbit_.pitch = 0.5235988f;  // 30 degrees above, as flattenScene's framing camera
+            frameAll();
+        }
+    }
+    std::string text = std::string(keepView ? "Reset " : "Opened ") + path.filename().string() +
+                       " (" + std::to_string(scene_->transforms().size()) + " nodes)";
+    if (!loaded.warnings.empty()) {
+        text += "; " + std::to_string(loaded.warnings.size()) +
+                " warning(s), the first: " + loaded.warnings.front();
+    }
+    inform(std::move(text));
+    return true;
+}
+
+void ViewerSession::keyDown(Key key) {
+    if (const std::optional<ViewerCommand> command = viewerCommandFor(key)) {
+        run(*command);
+        return;
+    }
+    input_.press(key);
+}
+
+void ViewerSession::keyUp(Key key) {
+    input_.release(key);
+}
+
+void ViewerSession::playScript(const InputScript& script, double from, double to) {
+    for (const InputEvent& event : script.eventsIn(snapStepBoundary(from), snapStepBoundary(to))) {
+        switch (event.action) {
+            case InputAction::Down:
+                keyDown(event.key);
+                break;
+            case InputAction::Up:
+                keyUp(event.key);
+                break;
+            case InputAction::Tap:
+                keyDown(event.key);
+                keyUp(event.key);  // Input defers it to the frame's end
+                break;
+        }
+    }
+}
+
+void ViewerSession::run(ViewerCommand command) {
+    if (const std::optional<int> index = lectureSceneIndex(command)) {
+        openLectureScene(*index);
+        return;
+    }
+    switch (command) {
+        case ViewerCommand::TogglePause:
+            time_.togglePause();
+            break;
+        case ViewerCommand::SingleStep:
+            time_.requestStep();
+            break;
+        case ViewerCommand::Slower:
+            time_.slower();
+            break;
+        case ViewerCommand::Faster:
+            time_.faster();
+            break;
+        case ViewerCommand::ResetScene:
+            reload();
+            break;
+        case ViewerCommand::FrameSelection:
+            frameSelection();
+            break;
+        case ViewerCommand::ToggleGrid:
+            flags_.grid = !flags_.grid;
+            break;
+        case ViewerCommand::ToggleWireframe:
+            flags_.wireframe = !flags_.wireframe;
+            break;
+        case ViewerCommand::Screenshot:
+            screenshotRequested_ = true;
+            break;
+        case ViewerCommand::ToggleHelp:
+            flags_.help = !flags_.help;
+            break;
+        default:
+            break;
+    }
+}
+
+void ViewerSession::advance(double frameSeconds) {
+    if (!scene_)
+        return;
+    const std::optional<double> next = time_.nextTime(scene_->time(), frameSeconds);
+    if (!next)
+        return;
+    try {
+        scene_->stepTo(*next, input_);
+    } catch (const Error& e) {
+        time_.setPaused(true);
+        fail(std::string("Paused: the simulation failed: ") + e.what());
+    }
+}
+
+void ViewerSession::scrubTo(double time) {
+    if (!scene_ || !(time >= 0.0))
+        return;
+    if (time < scene_->time() && !reload())
+        return;
+    try {
+        Input keys;  // keys held now are not replayed from the past
+        simulate(*scene_, time, TimeControl::kDefaultStep, nullptr, &keys);
+    } catch (const Error& e) {
+        fail(std::string("Could not scrub: ") + e.what());
+    }
+    input_ = Input();
+    time_.restart(scene_->time());
+}
+
+Transform ViewerSession::selected() const {
+    return selected_.alive() ? selected_ : Transform();
+}
+
+void ViewerSession::select(const Transform& node) {
+    selected_ = node;
+}
+
+bool ViewerSession::selectPath(std::string_view path) {
+    const Transform node = scene_ ? scene_->find(path) : Transform();
+    if (!node) {
+        fail("No node at path '" + std::string(path) + "'");
+        return false;
+    }
+    selected_ = node;
+    return true;
+}
+
+void ViewerSession::useSceneCamera(std::string path) {
+    orbiting_ = false;
+    sceneCamera_ = std::move(path);
+}
+
+void ViewerSession::useOrbitCamera() {
+    if (orbiting_)
+        return;
+    // Continue from the view on screen, circling the point in front of it that is as far as
+    // the scene's centre (so the scene stays where it was while orbiting starts).
+    float pivot = 10.0f;
+    if (scene_) {
+        const render::BoundingSphere bounds = render::meshBounds(*scene_);
+        const glm::mat4 world = glm::inverse(currentView_);
+        const glm::vec3 eye(world[3]), forward = -glm::normalize(glm::vec3(world[2]));
+        const float along = glm::dot(bounds.center - eye, forward);
+        pivot = along > 1e-3f ? along : std::max(bounds.radius * 2.0f, 1.0f);
+    }
+    orbit_ = OrbitCamera::fromView(currentView_, pivot, currentFov_);
+    orbiting_ = true;
+}
+
+void ViewerSession::setCurrentView(const glm::mat4& view, float verticalFov, float aspect) {
+    currentView_ = view;
+    currentFov_ = verticalFov;
+    aspect_ = aspect;
+}
+
+void ViewerSession::frameSelection() {
+    if (!scene_)
+        return;
+    useOrbitCamera();
+    if (const Transform node = selected()) {
+        orbit_.frame(subtreeBounds(*scene_, node), aspect_);
+    } else {
+        frameAll();
+    }
+}
+
+void ViewerSession::frameAll() {
+    orbit_.frame(render::meshBounds(*scene_), aspect_);
+}
+
+bool ViewerSession::takeScreenshotRequest() {
+    return std::exchange(screenshotRequested_, false);
+}
+
+void ViewerSession::inform(std::string text) {
+    message_ = {std::move(text), MessageKind::Info, message_.serial + 1};
+}
+
+void ViewerSession::fail(std::string text) {
+    message_ = {std::move(text), MessageKind::Error, message_.serial + 1};
+}
+
+}  // namespace sg::viewer

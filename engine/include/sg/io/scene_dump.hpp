@@ -1,0 +1,19 @@
+// sg/io/scene_dump.hpp: a scene's nodes as JSON text, the form `sg dump` prints.
+//
+// For tests and for people comparing numbers with the lecture's: the time, then every node in
+// hierarchy order with its path, local position, rotation (x, y, z, w) and scale, and its world
+// matrix (16 numbers, column-major). docs/scene-format.md shows an example. Numbers have the
+// fewest digits that read back as the same float, so two dumps are equal exactly when the scenes
+// are; non-finite numbers print as null (JSON has no NaN).
+#pragma once
+
+#include <string>
+
+#include "sg/scene/scene.hpp"
+
+namespace sg {
+
+// The whole dump, ending in a newline.
+std::string dumpSceneJson(Scene& scene);
+
+}  // namespace sg

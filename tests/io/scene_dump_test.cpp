@@ -1,0 +1,31 @@
+// dumpSceneJson: the form `sg dump` prints, which sgview's --dump writes too.
+#include <gtest/gtest.h>
+
+#include "sg/io/scene_dump.hpp"
+#include "sg/scene/scene.hpp"
+
+namespace {
+
+TEST(SceneDump, EveryNodeInHierarchyOrderWithShortestNumbers) {
+    sg::Scene scene;
+    sg::Transform car = scene.create("Car");
+    car.setLocalPosition({0.0f, 0.0f, 5.0f});
+    sg::Transform wheel = scene.create("Wheel \"1\"", car);
+    wheel.setLocalScale({0.5f, 1.0f, 0.1f});
+    EXPECT_EQ(sg::dumpSceneJson(scene),
+              "{\"time\": 0, \"nodes\": [\n"
+              "  {\"path\": \"Car\", \"local\": {\"position\": [0, 0, 5], \"rotation\": [0, 0, 0, "
+              "1], \"scale\": [1, 1, 1]}, \"world\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, "
+              "1]},\n"
+              "  {\"path\": \"Car/Wheel \\\"1\\\"\", \"local\": {\"position\": [0, 0, 0], "
+              "\"rotation\": [0, 0, 0, 1], \"scale\": [0.5, 1, 0.1]}, \"world\": [0.5, 0, 0, 0, 0, "
+              "1, 0, 0, 0, 0, 0.1, 0, 0, 0, 5, 1]}\n"
+              "]}\n");
+}
+
+TEST(SceneDump, AnEmptyScene) {
+    sg::Scene scene;
+    EXPECT_EQ(sg::dumpSceneJson(scene), "{\"time\": 0, \"nodes\": [\n]}\n");
+}
+
+}  // namespace

@@ -1,0 +1,132 @@
+# Tests of sgview (apps/viewer): unit tests of the logic that needs no window, and end-to-end
+# runs of the viewer itself in scripted mode, which under Xvfb (a private X server; Mesa's
+# llvmpipe draws) play input scripts, then compare screenshots with golden images and dumps with
+# what `sg dump` says. Those are skipped (ctest SKIP) only where Xvfb is not installed.
+add_executable(viewer_tests
+    asset_locator_test.cpp
+    euler_editor_test.cpp
+    frame_stats_test.cpp
+    interpolation_demo_test.cpp
+    key_bindings_test.cpp
+    orbit_camera_test.cpp
+    overlay_geometry_test.cpp
+    picking_test.cpp
+    time_control_test.cpp
+    viewer_options_test.cpp
+    viewer_session_test.cpp)
+target_link_libraries(viewer_tests PRIVATE sg_viewer_core GTest::gtest GTest::gtest_main
+                      sg_build_flags)
+target_include_directories(viewer_tests PRIVATE ${GLFW3_INCLUDE_DIRS})  # key codes only
+target_compile_definitions(viewer_tests PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer. PROPERTIES LABELS unit)
+
+set(SG_VIEWER_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(SG_VIEWER_OUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_output)
+set(SG_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes)
+
+# sg_viewer_test(NAME [DISPLAY] CHECKS ... ARGS ...): runs sgview with ARGS through
+# run_viewer_test.sh with its CHECKS (see the script). DISPLAY: the run opens a window.
+function(sg_viewer_test name)
+    cmake_parse_arguments(ARG "DISPLAY" "" "CHECKS;ARGS" ${ARGN})
+    set(checks --out ${SG_VIEWER_OUT}/${name} --sg $<TARGET_FILE:sg> ${ARG_CHECKS})
+    if(ARG_DISPLAY)
+        list(PREPEND checks --display)
+    endif()
+    add_test(NAME viewer.run.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${checks}
+                     -- $<TARGET_FILE:sgview> ${ARG_ARGS})
+    set_tests_properties(viewer.run.${name} PROPERTIES LABELS viewer SKIP_RETURN_CODE 77
+                         TIMEOUT 180)
+endfunction()
+
+# --- Without a window: the command line.
+sg_viewer_test(help CHECKS --expect-output "usage: sgview \\[SCENE\\]" ARGS --help)
+sg_viewer_test(usage_error CHECKS --expect-exit 2
+               --expect-output "sgview: --frames wants a whole number 1..1000000, not '0' \\(see sgview --help\\)"
+               ARGS --frames 0)
+sg_viewer_test(scripted_only CHECKS --expect-exit 2
+               --expect-output "--screenshot only applies to scripted runs: add --frames N"
+               ARGS --screenshot x.png)
+# A scene that does not load fails a scripted run before any window opens.
+sg_viewer_test(missing_scene CHECKS --expect-exit 1
+               --expect-output "sgview: Could not open nope.json: .*cannot open"
+               ARGS nope.json --frames 1)
+sg_viewer_test(bad_script CHECKS --expect-exit 1 --expect-output "bad_key.txt:[0-9]+: unknown key"
+               ARGS ${SG_SCENES}/simple_solar.json --frames 1
+                    --script ${PROJECT_SOURCE_DIR}/tests/data/scenes/bad_key.txt)
+
+# --- Keys change the scene. Steps of 1/64 s are exact in binary, so times and distances are
+# exact and sgview's dump can be compared with sg dump's byte for byte.
+set(SG_STEP --dt 0.015625)
+# W held for 0.5 s at 10 units/s: the Mover's Cube drives from z = 0 to exactly 5.
+sg_viewer_test(mover_moves DISPLAY
+               CHECKS --dump dump.json
+                      --dump-has "\"path\": \"Cube\", \"local\": \\{\"position\": \\[0, 0, 5\\]"
+               ARGS ${SG_SCENES}/simple_transform.json --frames 64 ${SG_STEP}
+                    --script ${SG_VIEWER_DATA}/mover_w.txt)
+# All the scene keys: what sgview's window did to the scene is what sg dump computes.
+sg_viewer_test(keys_match_sg_dump DISPLAY
+               CHECKS --dump dump.json
+                      --dump-equals "${SG_SCENES}/simple_transform.json --time 1.5 --dt 0.015625 --input ${SG_VIEWER_DATA}/mover_tour.txt"
+               ARGS ${SG_SCENES}/simple_transform.json --frames 96 ${SG_STEP}
+                    --script ${SG_VIEWER_DATA}/mover_tour.txt)
+# Space in frame 0: the Spinners never turn (their nodes keep the identity rotation) while the
+# Orbits go on.
+sg_viewer_test(space_stops_spinners DISPLAY
+               CHECKS --dump dump.json
+                      --dump-has "\"path\": \"SimpleSolar/Earth/EarthObject\", \"local\": \\{\"position\": \\[0, 0, 0\\], \"rotation\": \\[0, 0, 0, 1\\]"
+                      --dump-has "\"path\": \"SimpleSolar/Sun/SunObject\", \"local\": \\{\"position\": \\[0, 0, 0\\], \"rotation\": \\[0, 0, 0, 1\\]"
+                      --dump-lacks "\"path\": \"SimpleSolar/Earth\", \"local\": \\{\"position\": \\[6, 0, 0\\]"
+               ARGS ${SG_SCENES}/simple_solar.json --frames 64 ${SG_STEP}
+                    --script ${SG_VIEWER_DATA}/space_at_start.txt)
+# Key 2 switches to simple_car.json; its clock starts again at 0.
+sg_viewer_test(scene_switch DISPLAY
+               CHECKS --dump dump.json --dump-has "\"path\": \"SimpleCar/Body\"" --dump-lacks "SimpleSolar"
+                      --dump-has "^\\{\"time\": 0.25,"
+               ARGS ${SG_SCENES}/simple_solar.json --frames 32 ${SG_STEP}
+                    --script ${SG_VIEWER_DATA}/switch_to_car.txt)
+# P pauses at 0.5 s, Period steps once: the scene ends at 0.5 + 1/64 s, however many frames ran.
+sg_viewer_test(pause_and_step DISPLAY
+               CHECKS --dump dump.json --dump-has "^\\{\"time\": 0.515625,"
+               ARGS ${SG_SCENES}/simple_solar.json --frames 64 ${SG_STEP}
+                    --script ${SG_VIEWER_DATA}/pause_then_step.txt)
+
+# glTF goes through the same loader (load_viewer_scene.hpp) as scene files.
+sg_viewer_test(gltf_opens DISPLAY
+               CHECKS --dump dump.json --dump-has "\"path\": \"textured_quad/Root/Quad\""
+               ARGS ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/textured_quad.glb --frames 2)
+
+# --- Pictures. The view alone (--no-ui) is what sg render draws: the same scene, flattening and
+# renderer, blitted into the window, through GLX instead of OSMesa. The thresholds are the
+# golden tests' (tests/golden/golden_test.cpp says why): both are llvmpipe, but GLX and OSMesa
+# may pick different SIMD paths, which moves smooth shading by a level or two and flips a few
+# MSAA samples on edges.
+sg_viewer_test(view_matches_sg_render DISPLAY
+               CHECKS --screenshot view.png --tolerance 3 --max-fraction 0.0005
+                      --same-as-render "${SG_SCENES}/simple_solar.json --time 1.5 --size 320x240"
+               ARGS ${SG_SCENES}/simple_solar.json --frames 90 --size 320x240 --no-ui)
+
+# Screenshots with the panels, compared with the goldens here (SG_UPDATE_GOLDENS=1 ctest -R
+# viewer.run.golden rewrites them; look at every PNG that changed before committing). The UI's
+# text comes from Dear ImGui's font atlas, rasterized the same way everywhere; what varies
+# between Mesa versions and CPUs is the 3D view's shading and edges (as for the goldens above)
+# and, in the UI, a blended anti-aliased pixel now and then. A tolerance of 3 levels covers the
+# shading; 0.1% of the pixels (922 at 1280x720) covers flipped edge samples and fringe pixels,
+# while a moved panel, a changed label or a wrong number changes thousands.
+set(SG_GOLDEN_CHECKS --tolerance 3 --max-fraction 0.001)
+sg_viewer_test(golden_solar_panels DISPLAY
+               CHECKS --screenshot solar_panels.png ${SG_GOLDEN_CHECKS}
+                      --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_solar_panels.png
+               ARGS ${SG_SCENES}/simple_solar.json --frames 60 --size 1280x720
+                    --select SimpleSolar/Earth)
+# The Yellow cube is at Unity (90, 90, 90): gimbal lock, shown by its rings and the inspector.
+sg_viewer_test(golden_transform_gimbal DISPLAY
+               CHECKS --screenshot transform_gimbal.png ${SG_GOLDEN_CHECKS}
+                      --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_transform_gimbal.png
+               ARGS ${SG_SCENES}/simple_transform.json --frames 30 --size 1280x720
+                    --select CubeTransform/Yellow --script ${SG_VIEWER_DATA}/grid.txt)
+sg_viewer_test(golden_car_wireframe_help DISPLAY
+               CHECKS --screenshot car_wireframe_help.png ${SG_GOLDEN_CHECKS}
+                      --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_car_wireframe_help.png
+               ARGS ${SG_SCENES}/simple_car.json --frames 30 --size 1280x720
+                    --script ${SG_VIEWER_DATA}/wireframe_help.txt)

@@ -1,0 +1,51 @@
+// Finding the lecture scenes: the environment first, then the installed layout, then the source.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "asset_locator.hpp"
+
+namespace sg::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AssetLocator : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        root_ = fs::temp_directory_path() /
+                ("sg_asset_locator_" +
+                 std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(root_);
+    }
+    void TearDown() override { fs::remove_all(root_); }
+    fs::path makeAssets(const fs::path& dir) {
+        fs::create_directories(dir / "scenes");
+        std::ofstream(dir / "scenes" / std::string(kLectureScenes[0])) << "{}";
+        return fs::weakly_canonical(dir);
+    }
+    fs::path root_;
+};
+
+TEST_F(AssetLocator, PrefersTheEnvironmentThenTheInstallThenTheSource) {
+    const fs::path env = makeAssets(root_ / "env");
+    const fs::path installed = makeAssets(root_ / "prefix" / "share" / "scenegraph" / "assets");
+    const fs::path source = makeAssets(root_ / "source");
+    const fs::path exe = root_ / "prefix" / "bin" / "sgview";
+    EXPECT_EQ(findAssetsDir({env, exe, source}), env);
+    EXPECT_EQ(findAssetsDir({{}, exe, source}), installed);
+    EXPECT_EQ(findAssetsDir({{}, root_ / "elsewhere" / "sgview", source}), source);
+    // A folder without the scenes does not count.
+    EXPECT_EQ(findAssetsDir({root_ / "nothing", {}, source}), source);
+    EXPECT_EQ(findAssetsDir({{}, {}, {}}), fs::path());
+}
+
+TEST(AssetLocatorBuildTree, FindsTheSourceTreesAssets) {
+    const fs::path found = findAssetsDir(currentAssetSearch(nullptr));
+    EXPECT_TRUE(fs::exists(found / "scenes" / "simple_solar.json")) << found;
+}
+
+}  // namespace
+}  // namespace sg::viewer

@@ -1,0 +1,109 @@
+// The inspector's Euler conversions: typed angles survive the lock, the warning's thresholds, and
+// the gimbal rings' axes coincide exactly at the lock, in all 12 orders and both frames.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "euler_editor.hpp"
+#include "sg/math/quaternion.hpp"
+
+namespace sg::viewer {
+namespace {
+
+constexpr EulerConvention kIntrinsicXYZ{EulerOrder::XYZ, EulerFrame::Intrinsic};
+const TransformHandle kNode{3, 1};
+
+TEST(EulerEditor, ShowsTheRotationsAnglesWhenNothingWasTyped) {
+    const EulerEditor editor;
+    const glm::quat q = toQuat(unityEuler(glm::vec3(20.0f, 30.0f, 10.0f)));
+    const glm::vec3 shown = editor.displayedDegrees(kNode, q, kUnityEuler);
+    // Unity's (x, y, z) = (20, 30, 10) is extrinsic ZXY (10, 20, 30).
+    EXPECT_NEAR(shown.x, 10.0f, 1e-3f);
+    EXPECT_NEAR(shown.y, 20.0f, 1e-3f);
+    EXPECT_NEAR(shown.z, 30.0f, 1e-3f);
+}
+
+TEST(EulerEditor, TypedAnglesStayAtTheLock) {
+    EulerEditor editor;
+    // The lecture's example: read back, intrinsic XYZ (30, 90, 20) is (50, 90, 0).
+    const glm::quat set = editor.edit(kNode, {30.0f, 90.0f, 20.0f}, kIntrinsicXYZ);
+    const glm::vec3 shown = editor.displayedDegrees(kNode, set, kIntrinsicXYZ);
+    EXPECT_EQ(shown, glm::vec3(30.0f, 90.0f, 20.0f));
+    // -q is the same rotation, as a node may store it.
+    EXPECT_EQ(editor.displayedDegrees(kNode, -set, kIntrinsicXYZ), shown);
+    // Another node, another convention, or a rotation changed elsewhere: read afresh.
+    EXPECT_NE(editor.displayedDegrees({4, 1}, set, kIntrinsicXYZ), shown);
+    const glm::vec3 other = editor.displayedDegrees(kNode, set, kUnityEuler);
+    EXPECT_NE(other, shown);
+    const glm::quat turned = set * glm::angleAxis(0.1f, glm::vec3(0, 0, 1));
+    EXPECT_NE(editor.displayedDegrees(kNode, turned, kIntrinsicXYZ), shown);
+}
+
+TEST(EulerEditor, EditGivesTheConventionsRotation) {
+    EulerEditor editor;
+    for (EulerOrder order : kAllEulerOrders) {
+        for (EulerFrame frame : {EulerFrame::Extrinsic, EulerFrame::Intrinsic}) {
+            const EulerConvention convention{order, frame};
+            const glm::vec3 degrees(25.0f, 40.0f, -70.0f);
+            const glm::quat q = editor.edit(kNode, degrees, convention);
+            const glm::quat expected =
+                toQuat(EulerAngles<float>{glm::radians(degrees), convention});
+            EXPECT_NEAR(sg::angleBetween(q, expected), 0.0f, 1e-5f);
+        }
+    }
+}
+
+TEST(GimbalStatus, Thresholds) {
+    const auto status = [](float middle) {
+        return gimbalStatus(
+            EulerAngles<float>{glm::radians(glm::vec3(10.0f, middle, 20.0f)), kIntrinsicXYZ});
+    };
+    EXPECT_EQ(status(90.0f).state, GimbalState::Locked);
+    EXPECT_EQ(status(-90.0f).state, GimbalState::Locked);
+    EXPECT_EQ(status(85.0f).state, GimbalState::Near);
+    EXPECT_NEAR(status(85.0f).distanceDegrees, 5.0f, 1e-3f);
+    EXPECT_EQ(status(45.0f).state, GimbalState::Free);
+    // Proper Euler orders lock at 0 and 180.
+    const auto proper = [](float middle) {
+        return gimbalStatus(EulerAngles<float>{glm::radians(glm::vec3(10.0f, middle, 20.0f)),
+                                               {EulerOrder::ZXZ, EulerFrame::Extrinsic}})
+            .state;
+    };
+    EXPECT_EQ(proper(0.0f), GimbalState::Locked);
+    EXPECT_EQ(proper(180.0f), GimbalState::Locked);
+    EXPECT_EQ(proper(90.0f), GimbalState::Free);
+}
+
+TEST(GimbalRings, InnerAxisMeetsOuterAxisAtTheLockInEveryConvention) {
+    for (EulerOrder order : kAllEulerOrders) {
+        for (EulerFrame frame : {EulerFrame::Extrinsic, EulerFrame::Intrinsic}) {
+            const float singular = isProperEuler(order) ? 0.0f : 90.0f;
+            const EulerConvention convention{order, frame};
+            const GimbalRings locked =
+                gimbalRings({glm::radians(glm::vec3(30.0f, singular, 20.0f)), convention});
+            EXPECT_NEAR(std::abs(glm::dot(locked.axes[0], locked.axes[2])), 1.0f, 1e-5f)
+                << eulerOrderName(order) << " " << eulerFrameName(frame);
+            const GimbalRings free =
+                gimbalRings({glm::radians(glm::vec3(30.0f, singular + 40.0f, 20.0f)), convention});
+            EXPECT_LT(std::abs(glm::dot(free.axes[0], free.axes[2])), 0.95f);
+        }
+    }
+}
+
+TEST(GimbalRings, TheLecturesExample) {
+    // Intrinsic XYZ (30, 90, 0): the turned Z axis lies on the original X axis.
+    const GimbalRings rings =
+        gimbalRings({glm::radians(glm::vec3(30.0f, 90.0f, 0.0f)), kIntrinsicXYZ});
+    EXPECT_EQ(rings.names[0], Axis::X);
+    EXPECT_EQ(rings.names[2], Axis::Z);
+    EXPECT_NEAR(rings.axes[2].x, 1.0f, 1e-6f);
+    // Extrinsic XYZ turns about world Z last, so Z is the outer gimbal.
+    const GimbalRings extrinsic =
+        gimbalRings({glm::vec3(0.0f), {EulerOrder::XYZ, EulerFrame::Extrinsic}});
+    EXPECT_EQ(extrinsic.names[0], Axis::Z);
+    EXPECT_EQ(extrinsic.names[2], Axis::X);
+}
+
+}  // namespace
+}  // namespace sg::viewer

@@ -1,0 +1,127 @@
+// The orbit camera's maths: where the eye is, which way drags turn and pan, zoom and framing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <glm/vec4.hpp>
+
+#include "orbit_camera.hpp"
+
+namespace sg::viewer {
+namespace {
+
+constexpr float kEps = 1e-4f;
+
+// Where a world point lands in a width x height view (pixels, y down).
+glm::vec2 project(const OrbitCamera& camera, const glm::vec3& p, float width, float height) {
+    const glm::vec4 clip = camera.projection(width / height) * camera.view() * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {(ndc.x + 1.0f) * 0.5f * width, (1.0f - ndc.y) * 0.5f * height};
+}
+
+TEST(OrbitCamera, DefaultLooksDownMinusZFromPlusZ) {
+    OrbitCamera camera;
+    camera.target = {1.0f, 2.0f, 3.0f};
+    camera.distance = 5.0f;
+    const glm::vec3 eye = camera.eye();
+    EXPECT_NEAR(eye.x, 1.0f, kEps);
+    EXPECT_NEAR(eye.y, 2.0f, kEps);
+    EXPECT_NEAR(eye.z, 8.0f, kEps);
+    const glm::vec2 centre = project(camera, camera.target, 800.0f, 600.0f);
+    EXPECT_NEAR(centre.x, 400.0f, 1e-2f);
+    EXPECT_NEAR(centre.y, 300.0f, 1e-2f);
+}
+
+TEST(OrbitCamera, DragAcrossTheViewHeightTurnsOnce) {
+    OrbitCamera camera;
+    const glm::vec3 before = camera.eye();
+    camera.orbit({600.0f, 0.0f}, 600.0f);
+    const glm::vec3 after = camera.eye();
+    EXPECT_NEAR(glm::distance(before, after), 0.0f, 1e-3f);
+}
+
+TEST(OrbitCamera, DragRightMovesTheCameraLeftSoTheSceneFollows) {
+    OrbitCamera camera;
+    camera.orbit({60.0f, 0.0f}, 600.0f);  // a tenth of a turn
+    EXPECT_LT(camera.eye().x, 0.0f);      // the camera went to its left (-X, seen from +Z)
+    EXPECT_NEAR(camera.yaw, -0.2f * 3.14159265f, 1e-4f);
+}
+
+TEST(OrbitCamera, DragDownRaisesTheCameraAndPitchStopsShortOfThePole) {
+    OrbitCamera camera;
+    camera.orbit({0.0f, 30.0f}, 600.0f);
+    EXPECT_GT(camera.eye().y, 0.0f);
+    camera.orbit({0.0f, 6000.0f}, 600.0f);
+    EXPECT_FLOAT_EQ(camera.pitch, OrbitCamera::kMaxPitch);
+    camera.orbit({0.0f, -12000.0f}, 600.0f);
+    EXPECT_FLOAT_EQ(camera.pitch, -OrbitCamera::kMaxPitch);
+    // +Y stays up: the view matrix is finite at the clamp.
+    const glm::mat4 view = camera.view();
+    for (int c = 0; c < 4; ++c)
+        EXPECT_TRUE(std::isfinite(view[c][0] + view[c][1] + view[c][2] + view[c][3]));
+}
+
+TEST(OrbitCamera, PanKeepsThePointAtTheTargetsDepthUnderTheCursor) {
+    OrbitCamera camera;
+    camera.yaw = 0.7f;
+    camera.pitch = 0.3f;
+    camera.distance = 12.0f;
+    const glm::vec3 point = camera.target;
+    const glm::vec2 before = project(camera, point, 800.0f, 600.0f);
+    camera.pan({40.0f, -25.0f}, 600.0f);
+    const glm::vec2 after = project(camera, point, 800.0f, 600.0f);
+    EXPECT_NEAR(after.x - before.x, 40.0f, 0.05f);
+    EXPECT_NEAR(after.y - before.y, -25.0f, 0.05f);
+}
+
+TEST(OrbitCamera, WheelUpZoomsIn) {
+    OrbitCamera camera;
+    camera.distance = 10.0f;
+    camera.zoom(1.0f);
+    EXPECT_NEAR(camera.distance, 9.0f, kEps);
+    camera.zoom(-2.0f);
+    EXPECT_NEAR(camera.distance, 10.0f / 0.9f, 1e-3f);
+    camera.zoom(1e6f);
+    EXPECT_EQ(camera.distance, OrbitCamera::kMinDistance);
+}
+
+TEST(OrbitCamera, FrameFitsTheSphereInTheNarrowerField) {
+    for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
+        OrbitCamera camera;
+        camera.yaw = 1.0f;
+        camera.frame({{3.0f, -1.0f, 2.0f}, 2.5f}, aspect);
+        EXPECT_NEAR(glm::distance(camera.target, glm::vec3(3.0f, -1.0f, 2.0f)), 0.0f, kEps);
+        EXPECT_FLOAT_EQ(camera.yaw, 1.0f);  // the direction is kept
+        const float halfV = 0.5f * camera.verticalFov;
+        const float halfH = std::atan(std::tan(halfV) * aspect);
+        // The sphere's angular radius is the narrower half field over the 10% margin.
+        const float angular = std::asin(2.5f / camera.distance);
+        EXPECT_NEAR(std::sin(angular) * 1.1f, std::sin(std::min(halfV, halfH)), 1e-4f) << aspect;
+    }
+}
+
+TEST(OrbitCamera, FromViewSeesWhatTheViewSaw) {
+    OrbitCamera original;
+    original.target = {1.0f, -2.0f, 0.5f};
+    original.distance = 7.0f;
+    original.yaw = -2.0f;
+    original.pitch = 0.4f;
+    const OrbitCamera copy = OrbitCamera::fromView(original.view(), 7.0f, original.verticalFov);
+    EXPECT_NEAR(glm::distance(copy.eye(), original.eye()), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::distance(copy.target, original.target), 0.0f, 1e-4f);
+    EXPECT_NEAR(copy.yaw, original.yaw, 1e-5f);
+    EXPECT_NEAR(copy.pitch, original.pitch, 1e-5f);
+}
+
+TEST(OrbitCamera, ProjectionFollowsTheDistance) {
+    OrbitCamera camera;
+    camera.distance = 1000.0f;
+    // The target, 1000 units away, is inside the depth range (not clipped by a fixed far plane).
+    const glm::vec4 clip = camera.projection(1.0f) * camera.view() * glm::vec4(camera.target, 1.0f);
+    EXPECT_LT(std::abs(clip.z / clip.w), 1.0f);
+}
+
+}  // namespace
+}  // namespace sg::viewer

@@ -1,0 +1,111 @@
+// Picking: rays through pixels, the slab test, the nearest mesh under the cursor, subtree bounds.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "picking.hpp"
+#include "sg/math/angle.hpp"
+#include "sg/render/camera.hpp"
+
+namespace sg::viewer {
+namespace {
+
+using namespace sg::literals;
+
+struct Camera {
+    glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
+    glm::mat4 projection = render::perspective(60_deg, 2.0f, 0.1f, 100.0f);
+    glm::vec2 size{800.0f, 400.0f};
+};
+
+TEST(Picking, RayThroughTheCentreRunsAlongTheViewAxis) {
+    const Camera c;
+    const Ray ray = rayThroughPixel(c.view, c.projection, {400.0f, 200.0f}, c.size);
+    EXPECT_NEAR(ray.origin.x, 0.0f, 1e-4f);
+    EXPECT_NEAR(ray.origin.y, 0.0f, 1e-4f);
+    EXPECT_NEAR(ray.origin.z, 9.9f, 1e-3f);  // on the near plane
+    EXPECT_NEAR(ray.direction.z, -1.0f, 1e-5f);
+}
+
+TEST(Picking, RayThroughTheTopEdgeIsHalfTheFieldUp) {
+    const Camera c;
+    const Ray ray = rayThroughPixel(c.view, c.projection, {400.0f, 0.0f}, c.size);
+    EXPECT_NEAR(std::atan2(ray.direction.y, -ray.direction.z), float(30_deg), 1e-4f);
+}
+
+TEST(Picking, SlabTest) {
+    const glm::vec3 lo(-1.0f), hi(1.0f);
+    EXPECT_NEAR(*intersectBox({{0, 0, 5}, {0, 0, -1}}, lo, hi), 4.0f, 1e-6f);
+    EXPECT_FALSE(intersectBox({{0, 0, 5}, {0, 0, 1}}, lo, hi));      // pointing away
+    EXPECT_FALSE(intersectBox({{3, 0, 5}, {0, 0, -1}}, lo, hi));     // passing beside
+    EXPECT_EQ(*intersectBox({{0, 0, 0}, {1, 0, 0}}, lo, hi), 0.0f);  // from inside
+    // A flat box (a plane's) is hit from above; a ray in its plane outside it is not.
+    EXPECT_NEAR(*intersectBox({{0, 3, 0}, {0, -1, 0}}, {-5, 0, -5}, {5, 0, 5}), 3.0f, 1e-6f);
+    EXPECT_FALSE(intersectBox({{0, 1, 0}, {1, 0, 0}}, {-5, 0, -5}, {5, 0, 5}));
+}
+
+TEST(Picking, NearestMeshWins) {
+    Scene scene;
+    Transform far = scene.create("Far");
+    far.setLocalPosition({0, 0, -5});
+    scene.meshes().set(far.handle(), {});
+    Transform near = scene.create("Near");
+    near.setLocalPosition({0, 0, 2});
+    scene.meshes().set(near.handle(), {});
+    Transform aside = scene.create("Aside");
+    aside.setLocalPosition({4, 0, 3});
+    scene.meshes().set(aside.handle(), {});
+    const std::optional<PickHit> hit = pickNode(scene, {{0, 0, 10}, {0, 0, -1}});
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->node, near);
+    EXPECT_NEAR(hit->distance, 7.5f, 1e-5f);
+    EXPECT_FALSE(pickNode(scene, {{0, 5, 10}, {0, 0, -1}}));
+}
+
+TEST(Picking, BoxesTurnAndScaleWithTheirNodes) {
+    Scene scene;
+    Transform parent = scene.create("Parent");
+    parent.setLocalScale({4.0f, 1.0f, 1.0f});
+    Transform cube = scene.create("Cube", parent);
+    cube.setLocalRotation(glm::angleAxis(float(90_deg), glm::vec3(0, 0, 1)));
+    scene.meshes().set(cube.handle(), {});
+    // The parent stretches X to 2 units each way, so a ray at x = 1.5 hits.
+    EXPECT_TRUE(pickNode(scene, {{1.5f, 0, 10}, {0, 0, -1}}));
+    EXPECT_FALSE(pickNode(scene, {{2.5f, 0, 10}, {0, 0, -1}}));
+    EXPECT_FALSE(pickNode(scene, {{0, 0.75f, 10}, {0, 0, -1}}));
+}
+
+TEST(Picking, ShapesUseTheirOwnBoxesAndZeroScaleCannotBeHit) {
+    Scene scene;
+    Transform plane = scene.create("Plane");
+    MeshComponent shape;
+    shape.mesh = BuiltinMesh::Plane;
+    scene.meshes().set(plane.handle(), shape);
+    EXPECT_TRUE(pickNode(scene, {{4.5f, 3, 0}, {0, -1, 0}}));  // the plane is 10 x 10
+    plane.setLocalScale(glm::vec3(0.0f));
+    EXPECT_FALSE(pickNode(scene, {{0, 3, 0}, {0, -1, 0}}));
+}
+
+TEST(Picking, SubtreeBoundsCoverChildrenOnly) {
+    Scene scene;
+    Transform root = scene.create("Root");
+    Transform child = scene.create("Child", root);
+    child.setLocalPosition({10, 0, 0});
+    scene.meshes().set(child.handle(), {});
+    Transform other = scene.create("Other");
+    other.setLocalPosition({-50, 0, 0});
+    scene.meshes().set(other.handle(), {});
+    const render::BoundingSphere bounds = subtreeBounds(scene, root);
+    EXPECT_NEAR(bounds.center.x, 10.0f, 1e-5f);
+    EXPECT_NEAR(bounds.radius, std::sqrt(0.75f), 1e-5f);
+    // Nothing to bound: a unit sphere where the node is.
+    Transform empty = scene.create("Empty");
+    empty.setLocalPosition({1, 2, 3});
+    const render::BoundingSphere none = subtreeBounds(scene, empty);
+    EXPECT_EQ(none.center, glm::vec3(1, 2, 3));
+    EXPECT_EQ(none.radius, 1.0f);
+}
+
+}  // namespace
+}  // namespace sg::viewer

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# tests/viewer/run_viewer_test.sh: one end-to-end run of sgview, then checks of what it did.
+#
+#   run_viewer_test.sh [checks] -- SGVIEW [sgview arguments]
+#
+# Checks (each optional, any order):
+#   --display              sgview opens a window: run it under xvfb-run (a private X server with
+#                          Mesa's llvmpipe). Without Xvfb installed the test is skipped: exit 77,
+#                          ctest's SKIP_RETURN_CODE for these tests.
+#   --out DIR              where the run's files go (created; default: the current folder)
+#   --sg PATH              the sg tool, for the checks below that compare with it
+#   --expect-exit N        sgview's exit status (default 0)
+#   --expect-output RE     sgview's stdout + stderr must match the extended regex RE
+#   --dump NAME            passes --dump DIR/NAME to sgview
+#   --dump-has RE          the dump must match RE (grep -E); repeatable
+#   --dump-lacks RE        the dump must not match RE; repeatable
+#   --dump-equals "ARGS"   the dump must equal `sg dump ARGS` byte for byte
+#   --screenshot NAME      passes --screenshot DIR/NAME to sgview
+#   --golden PNG           compare the screenshot with PNG (sg diff, with --tolerance and
+#                          --max-fraction); SG_UPDATE_GOLDENS=1 copies the screenshot to PNG
+#   --same-as-render "ARGS"
+#                          compare the screenshot with `sg render ARGS -o DIR/render.png`
+#   --tolerance N --max-fraction F   for --golden and --same-as-render
+set -uo pipefail
+
+display=0 out=. sg="" expect_exit=0 expect_output="" dump="" screenshot="" golden=""
+dump_equals="" same_as_render="" tolerance=0 max_fraction=0
+dump_has=() dump_lacks=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do
+    case "$1" in
+        --display) display=1 ;;
+        --out) out=$2; shift ;;
+        --sg) sg=$2; shift ;;
+        --expect-exit) expect_exit=$2; shift ;;
+        --expect-output) expect_output=$2; shift ;;
+        --dump) dump=$2; shift ;;
+        --dump-has) dump_has+=("$2"); shift ;;
+        --dump-lacks) dump_lacks+=("$2"); shift ;;
+        --dump-equals) dump_equals=$2; shift ;;
+        --screenshot) screenshot=$2; shift ;;
+        --golden) golden=$2; shift ;;
+        --same-as-render) same_as_render=$2; shift ;;
+        --tolerance) tolerance=$2; shift ;;
+        --max-fraction) max_fraction=$2; shift ;;
+        *) echo "run_viewer_test.sh: unknown check '$1'" >&2; exit 2 ;;
+    esac
+    shift
+done
+[ "${1:-}" = "--" ] || { echo "run_viewer_test.sh: missing '-- SGVIEW ...'" >&2; exit 2; }
+shift
+mkdir -p "$out"
+
+fail() {
+    echo "FAIL: $*" >&2
+    exit 1
+}
+
+command=("$@")
+[ -n "$dump" ] && command+=(--dump "$out/$dump")
+[ -n "$screenshot" ] && command+=(--screenshot "$out/$screenshot")
+if [ "$display" = 1 ]; then
+    if ! command -v xvfb-run >/dev/null || ! command -v Xvfb >/dev/null; then
+        echo "SKIP: Xvfb is not installed (apt-get install xvfb xauth)"
+        exit 77
+    fi
+    # 24-bit colour (xvfb-run's default screen is 8-bit), larger than any test window.
+    command=(xvfb-run -a -s "-screen 0 1920x1200x24 -nolisten tcp" "${command[@]}")
+fi
+rm -f ${dump:+"$out/$dump"} ${screenshot:+"$out/$screenshot"}
+
+echo "+ ${command[*]}"
+output=$("${command[@]}" 2>&1)
+status=$?
+echo "$output"
+[ "$status" = "$expect_exit" ] || fail "exit status $status, expected $expect_exit"
+if [ -n "$expect_output" ] && ! grep -Eq -- "$expect_output" <<<"$output"; then
+    fail "the output does not match: $expect_output"
+fi
+
+if [ -n "$dump" ]; then
+    [ -f "$out/$dump" ] || fail "no dump at $out/$dump"
+    for re in "${dump_has[@]}"; do
+        grep -Eq -- "$re" "$out/$dump" || fail "the dump does not match: $re"
+    done
+    for re in "${dump_lacks[@]}"; do
+        ! grep -Eq -- "$re" "$out/$dump" || fail "the dump matches what it must not: $re"
+    done
+    if [ -n "$dump_equals" ]; then
+        # shellcheck disable=SC2086  # the arguments are a list on purpose
+        "$sg" dump $dump_equals >"$out/$dump.sg-dump" || fail "sg dump $dump_equals failed"
+        if ! cmp -s "$out/$dump.sg-dump" "$out/$dump"; then
+            diff "$out/$dump.sg-dump" "$out/$dump" | head -20
+            fail "sgview's dump differs from sg dump $dump_equals"
+        fi
+        echo "the dump equals sg dump $dump_equals"
+    fi
+fi
+
+compare() {  # expected actual
+    "$sg" diff "$1" "$2" --tolerance "$tolerance" --max-fraction "$max_fraction" \
+        -o "$out/${screenshot%.png}.diff.png" || fail "$2 differs from $1 (see $out)"
+}
+
+if [ -n "$screenshot" ]; then
+    [ -f "$out/$screenshot" ] || fail "no screenshot at $out/$screenshot"
+    if [ -n "$golden" ]; then
+        if [ "${SG_UPDATE_GOLDENS:-0}" = 1 ]; then
+            cp "$out/$screenshot" "$golden"
+            echo "updated the golden $golden"
+        else
+            [ -f "$golden" ] || fail "no golden $golden (SG_UPDATE_GOLDENS=1 makes it)"
+            compare "$golden" "$out/$screenshot"
+        fi
+    fi
+    if [ -n "$same_as_render" ]; then
+        # shellcheck disable=SC2086
+        "$sg" render $same_as_render -o "$out/render.png" || fail "sg render failed"
+        compare "$out/render.png" "$out/$screenshot"
+    fi
+fi
+exit 0

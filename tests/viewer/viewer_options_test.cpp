@@ -1,0 +1,75 @@
+// sgview's command line: defaults, scripted runs, and the usage errors main() exits 2 on.
+#include <gtest/gtest.h>
+
+#include <string_view>
+#include <vector>
+
+#include "sg/core/error.hpp"
+#include "viewer_options.hpp"
+
+namespace sg::viewer {
+namespace {
+
+ViewerOptions parse(std::vector<std::string_view> args) {
+    return parseViewerOptions(args);
+}
+
+std::string usageError(std::vector<std::string_view> args) {
+    try {
+        parse(std::move(args));
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(ViewerOptions, Defaults) {
+    const ViewerOptions o = parse({});
+    EXPECT_TRUE(o.scene.empty());
+    EXPECT_EQ(o.size.width, 1280);
+    EXPECT_EQ(o.size.height, 720);
+    EXPECT_FALSE(o.scripted());
+}
+
+TEST(ViewerOptions, ScriptedRun) {
+    const ViewerOptions o =
+        parse({"scene.json", "--frames", "90", "--dt=0.02", "--script", "keys.txt", "--size",
+               "640x360", "--screenshot", "out.png", "--dump", "out.json", "--select", "A/B",
+               "--camera", "orbit", "--no-ui", "--stats"});
+    EXPECT_EQ(o.scene, "scene.json");
+    EXPECT_EQ(o.frames, 90);
+    EXPECT_EQ(o.dt, 0.02);
+    EXPECT_EQ(o.script, "keys.txt");
+    EXPECT_EQ(o.size.width, 640);
+    EXPECT_EQ(o.size.height, 360);
+    EXPECT_EQ(o.screenshot, "out.png");
+    EXPECT_EQ(o.dump, "out.json");
+    EXPECT_EQ(o.select, "A/B");
+    EXPECT_EQ(o.camera, "orbit");
+    EXPECT_TRUE(o.noUi);
+    EXPECT_TRUE(o.stats);
+    EXPECT_TRUE(parse({"--help"}).help);
+}
+
+TEST(ViewerOptions, UsageErrors) {
+    EXPECT_EQ(usageError({"--frames", "0"}), "--frames wants a whole number 1..1000000, not '0'");
+    EXPECT_EQ(usageError({"--frames", "ten"}),
+              "--frames wants a whole number 1..1000000, not 'ten'");
+    EXPECT_EQ(usageError({"--screenshot", "x.png"}),
+              "--screenshot only applies to scripted runs: add --frames N");
+    EXPECT_EQ(usageError({"--dt", "0.1"}), "--dt only applies to scripted runs: add --frames N");
+    EXPECT_EQ(usageError({"--frames", "1", "--dt", "-1"}),
+              "--dt wants a number of seconds > 0, not '-1'");
+    EXPECT_EQ(usageError({"--size", "big"}),
+              "--size wants WIDTHxHEIGHT, each 1..16384 (e.g. 1280x720), not 'big'");
+    EXPECT_EQ(usageError({"a.json", "b.json"}),
+              "too many arguments ('b.json'): give one scene file");
+    EXPECT_EQ(usageError({"--fast"}), "unknown option '--fast'");
+    EXPECT_EQ(usageError({"--frames"}), "--frames needs a value");
+    EXPECT_EQ(usageError({"--camera", ""}),
+              "--camera needs a camera's path or name, or 'orbit', not ''");
+}
+
+}  // namespace
+}  // namespace sg::viewer

@@ -1,0 +1,163 @@
+// The session without a window: keys reach the scene or run commands, loads that fail keep the
+// scene, scripts play, the clock and the camera switch as the keys say.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sg/behaviours/spinner.hpp"
+#include "sg/io/input_script.hpp"
+#include "viewer_session.hpp"
+
+namespace sg::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kAssets = SG_SOURCE_DIR "/assets";
+
+ViewerSession openSolar(std::optional<double> step = 1.0 / 64.0) {
+    ViewerSession session(kAssets, step);
+    EXPECT_TRUE(session.openLectureScene(2));
+    return session;
+}
+
+Spinner& earthSpinner(ViewerSession& session) {
+    Transform earth = session.scene().find("SimpleSolar/Earth/EarthObject");
+    return dynamic_cast<Spinner&>(*session.scene().behavioursOf(earth).at(0));
+}
+
+TEST(ViewerSession, OpensTheLectureScenesByKey) {
+    ViewerSession session = openSolar();
+    EXPECT_EQ(session.scenePath().filename(), "simple_solar.json");
+    EXPECT_EQ(session.message().kind, MessageKind::Info);
+    session.keyDown(Key::Digit2);
+    EXPECT_EQ(session.scenePath().filename(), "simple_car.json");
+    EXPECT_TRUE(session.scene().find("SimpleCar"));
+    session.keyDown(Key::Digit1);
+    EXPECT_TRUE(session.scene().find("CubeTransform/Yellow"));
+}
+
+TEST(ViewerSession, AFailedLoadKeepsTheSceneAndSaysWhy) {
+    ViewerSession session = openSolar();
+    const std::uint64_t generation = session.sceneGeneration();
+    EXPECT_FALSE(session.open(SG_SOURCE_DIR "/tests/data/scenes/bad_reference.json"));
+    EXPECT_EQ(session.message().kind, MessageKind::Error);
+    EXPECT_NE(session.message().text.find("bad_reference.json"), std::string::npos);
+    EXPECT_EQ(session.sceneGeneration(), generation);
+    EXPECT_TRUE(session.scene().find("SimpleSolar/Earth"));
+    EXPECT_FALSE(session.open("/no/such/file.json"));
+    EXPECT_FALSE(session.open(SG_SOURCE_DIR "/README.md"));  // not a kind the loader knows
+    EXPECT_TRUE(session.scene().find("SimpleSolar/Earth"));
+}
+
+TEST(ViewerSession, MissingAssetsAreAnErrorNotACrash) {
+    ViewerSession session({}, std::nullopt);
+    EXPECT_FALSE(session.openLectureScene(0));
+    EXPECT_FALSE(session.hasScene());
+    EXPECT_EQ(session.message().kind, MessageKind::Error);
+    session.advance(0.1);  // nothing to advance
+}
+
+TEST(ViewerSession, SceneKeysGoToTheInputViewerKeysDoNot) {
+    ViewerSession session = openSolar();
+    session.keyDown(Key::W);
+    EXPECT_TRUE(session.input().held(Key::W));
+    session.keyUp(Key::W);
+    session.keyDown(Key::P);
+    EXPECT_FALSE(session.input().held(Key::P));
+    EXPECT_TRUE(session.time().paused());
+    session.keyDown(Key::G);
+    session.keyDown(Key::Z);
+    session.keyDown(Key::H);
+    EXPECT_TRUE(session.flags().grid);
+    EXPECT_TRUE(session.flags().wireframe);
+    EXPECT_TRUE(session.flags().help);
+    session.keyDown(Key::F12);
+    EXPECT_TRUE(session.takeScreenshotRequest());
+    EXPECT_FALSE(session.takeScreenshotRequest());
+}
+
+TEST(ViewerSession, SpaceTogglesTheSpinners) {
+    ViewerSession session = openSolar();
+    session.advance(0.0);
+    EXPECT_TRUE(earthSpinner(session).isRotating);
+    session.keyDown(Key::Space);
+    session.keyUp(Key::Space);
+    session.advance(0.0);
+    EXPECT_FALSE(earthSpinner(session).isRotating);
+}
+
+TEST(ViewerSession, ScriptsPlayOnTheViewersClock) {
+    ViewerSession session = openSolar(0.25);
+    const InputScript script = InputScript::parse("0.5 tap P\n1 tap 2\n");
+    for (int n = 0; n < 3; ++n) {
+        session.playScript(script, n * 0.25, (n + 1) * 0.25);
+        session.advance(0.0);
+    }
+    EXPECT_TRUE(session.time().paused());
+    EXPECT_EQ(session.scene().time(), 0.5);
+    session.playScript(script, 0.75, 1.0);  // nothing in [0.75, 1)
+    EXPECT_EQ(session.scenePath().filename(), "simple_solar.json");
+    session.playScript(script, 1.0, 1.25);
+    EXPECT_EQ(session.scenePath().filename(), "simple_car.json");
+}
+
+TEST(ViewerSession, ResetReloadsKeepingTheSelection) {
+    ViewerSession session = openSolar();
+    ASSERT_TRUE(session.selectPath("SimpleSolar/Earth"));
+    for (int i = 0; i < 10; ++i)
+        session.advance(0.0);
+    EXPECT_GT(session.scene().time(), 0.0);
+    session.keyDown(Key::Home);
+    EXPECT_EQ(session.scene().time(), 0.0);
+    ASSERT_TRUE(session.selected());
+    EXPECT_EQ(session.selected().path(), "SimpleSolar/Earth");
+    EXPECT_FALSE(session.selectPath("SimpleSolar/Pluto"));
+}
+
+TEST(ViewerSession, ScrubbingBackAndForthGivesTheSameScene) {
+    ViewerSession session = openSolar();
+    session.scrubTo(2.0);
+    const glm::vec3 at2 = session.scene().find("SimpleSolar/Earth").position();
+    session.scrubTo(3.0);
+    session.scrubTo(2.0);  // back: reload and run again
+    EXPECT_EQ(session.scene().time(), 2.0);
+    EXPECT_EQ(session.scene().find("SimpleSolar/Earth").position(), at2);
+}
+
+TEST(ViewerSession, FrameSelectionSwitchesToTheOrbitCamera) {
+    ViewerSession session = openSolar();
+    EXPECT_FALSE(session.usingOrbitCamera());  // the scene has a camera
+    ASSERT_TRUE(session.selectPath("SimpleSolar/Earth/EarthObject"));
+    session.keyDown(Key::F);
+    EXPECT_TRUE(session.usingOrbitCamera());
+    EXPECT_NEAR(session.orbit().target.x, 6.0f, 1e-4f);  // the Earth's cube starts at (6, 0, 0)
+    session.useSceneCamera("");
+    EXPECT_FALSE(session.usingOrbitCamera());
+}
+
+TEST(ViewerSession, ASimulationErrorPausesAndIsShown) {
+    ViewerSession session = openSolar();
+    earthSpinner(session).axis = glm::vec3(0.0f);  // refused by the Spinner: ZeroVector
+    session.advance(0.0);
+    EXPECT_TRUE(session.time().paused());
+    EXPECT_EQ(session.message().kind, MessageKind::Error);
+}
+
+}  // namespace
+}  // namespace sg::viewer
+
+namespace sg::viewer {
+namespace {
+
+TEST(ViewerSession, OpensGltfThroughTheSameLoader) {
+    ViewerSession session(kAssets, std::nullopt);
+    ASSERT_TRUE(session.open(SG_SOURCE_DIR "/tests/fuzz/corpus/textured_quad.glb"))
+        << session.message().text;
+    EXPECT_TRUE(session.scene().find("textured_quad/Root/Quad"));
+    // No camera in the file: the orbit camera frames the scene.
+    EXPECT_TRUE(session.usingOrbitCamera());
+}
+
+}  // namespace
+}  // namespace sg::viewer
