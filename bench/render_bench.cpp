@@ -131,11 +131,10 @@ sg::Scene makeStressScene(int cubes) {
         orbit.speed = 400.0f / radius;  // inner planets faster, as Kepler would have it
         sg::Transform body = scene.create("Body", planet);
         body.setLocalScale(glm::vec3(0.4f + 0.4f * unit(random)));
-        scene.meshes().set(body.handle(),
-                           {sg::BuiltinMesh::Cube,
-                            glm::vec3(0.3f + 0.7f * unit(random), 0.3f + 0.7f * unit(random),
-                                      0.3f + 0.7f * unit(random)),
-                            false});
+        sg::MeshComponent cube;
+        cube.color = glm::vec3(0.3f + 0.7f * unit(random), 0.3f + 0.7f * unit(random),
+                               0.3f + 0.7f * unit(random));
+        scene.meshes().set(body.handle(), cube);
         auto& spinner = scene.addBehaviour<sg::Spinner>(body);
         spinner.axis = glm::vec3(normal(random), normal(random), normal(random)) + 0.01f;
         spinner.speed = 30.0f + 120.0f * unit(random);

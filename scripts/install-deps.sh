@@ -14,6 +14,7 @@ packages=(
     libgtest-dev libgmock-dev                # unit tests
     libbenchmark-dev                         # benchmarks
     xvfb xauth                               # viewer tests without a display
+    clang libclang-rt-dev                    # the glTF fuzzer (libFuzzer)
 )
 
 missing=()

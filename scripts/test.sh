@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test, as CI does: first an optimized build with warnings as errors, then
-# the same tests under AddressSanitizer + UndefinedBehaviorSanitizer. Benchmarks and long fuzzing
-# carry their own ctest labels and stay out of this run.
+# the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, then the glTF loader under
+# libFuzzer for one minute. Benchmarks carry their own ctest label and stay out of this run; the
+# long fuzzing run is documented in docs/gltf.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,3 +17,8 @@ echo "== build and test: AddressSanitizer + UndefinedBehaviorSanitizer (build/as
 cmake --preset asan
 cmake --build --preset asan
 ctest --preset asan
+
+echo "== fuzz: the glTF loader under libFuzzer for one minute (build/fuzz, clang)"
+cmake --preset fuzz
+cmake --build --preset fuzz
+ctest --preset fuzz

@@ -17,7 +17,9 @@ foreach(area math geometry scene behaviours io render)
 endforeach()
 
 # tests/io/lecture_scene_files_test.cpp loads the lecture's scenes from assets/scenes.
-target_compile_definitions(io_tests PRIVATE SG_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+# tests/io/scene_file_model_test.cpp places the hand-written models of tests/data/gltf.
+target_compile_definitions(io_tests PRIVATE SG_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+                           SG_GLTF_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf")
 # Renders headless with OSMesa (llvmpipe): needs no GPU or display. Some tests reach the
 # renderer's private headers (render/...) and compare the embedded shaders with shaders/.
 target_link_libraries(render_tests PRIVATE sg::platform_osmesa)
@@ -25,5 +27,9 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 target_compile_definitions(render_tests PRIVATE SG_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 add_subdirectory(sg)
+add_subdirectory(gltf)
+add_subdirectory(fuzz)
 add_subdirectory(install)
 add_subdirectory(golden)
+add_subdirectory(gltf_export)  # glTF writer, bake, round trip, sg export
+add_subdirectory(viewer)

@@ -16,7 +16,10 @@
 namespace {
 
 void addCube(sg::Scene& scene, sg::Transform node, glm::vec3 color) {
-    scene.meshes().set(node.handle(), sg::MeshComponent{sg::BuiltinMesh::Cube, color, false});
+    sg::MeshComponent cube;
+    cube.mesh = sg::BuiltinMesh::Cube;
+    cube.color = color;
+    scene.meshes().set(node.handle(), cube);
 }
 
 sg::Spinner& spin(sg::Scene& scene, sg::Transform node, float degreesPerSecond) {

@@ -13,5 +13,7 @@ int runRotation(Arguments args);
 int runDiff(Arguments args);
 int runDump(Arguments args);
 int runRender(Arguments args);
+int runValidate(Arguments args);
+int runExport(Arguments args);
 
 }  // namespace sg::tool

@@ -21,6 +21,10 @@ constexpr std::array kCommands = {
     Command{"dump", "print a scene's nodes at a simulated time, as JSON", sg::tool::runDump},
     Command{"render", "render a scene at a simulated time (or a frame sequence) to PNG",
             sg::tool::runRender},
+    Command{"export", "write a scene as glTF 2.0 (.glb or .gltf), behaviours baked to animation",
+            sg::tool::runExport},
+    Command{"validate", "check that a glTF model or scene file loads; errors and warnings",
+            sg::tool::runValidate},
 };
 
 int printUsage(std::FILE* out) {

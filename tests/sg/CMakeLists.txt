@@ -146,7 +146,7 @@ function(sg_exit_test command name status pattern)
 endfunction()
 
 set(SG_GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden)
-sg_exit_test(render help 0 "usage: sg render SCENE.json \\[--time T\\]" --help)
+sg_exit_test(render help 0 "usage: sg render SCENE \\[--time T\\]" --help)
 sg_cli_test(render.listed COMMAND help PASS "render +render a scene at a simulated time")
 sg_exit_test(render writes 0
              "wrote solar.png \\(64x48, camera 'Main Camera', t = 1.5 s\\)"
@@ -206,6 +206,21 @@ sg_exit_test(diff render_matches_golden 0 "images match" ${SG_GOLDEN}/simple_sol
              solar_1.5s.png --tolerance 3 --max-fraction 0.0005)
 set_tests_properties(cli.render.golden_size PROPERTIES FIXTURES_SETUP sg_render_golden)
 set_tests_properties(cli.diff.render_matches_golden PROPERTIES FIXTURES_REQUIRED sg_render_golden)
+# glTF: the committed file at 0.5 s (its animation half done) against its golden; a scene
+# chosen by index; a scene choice refused for a scene file and past the file's scenes.
+set(SG_GLTF_DATA ${PROJECT_SOURCE_DIR}/tests/data/gltf)
+sg_exit_test(render gltf_golden_size 0 "wrote gltf_0.5s.png \\(320x240, camera 'pbr_scene/Camera', t = 0.5 s\\)"
+             ${SG_GLTF_DATA}/pbr_scene.gltf --time 0.5 --scene 0 --size 320x240 -o gltf_0.5s.png)
+sg_exit_test(diff gltf_render_matches_golden 0 "images match" ${SG_GOLDEN}/gltf_file_0.5s.png
+             gltf_0.5s.png --tolerance 3 --max-fraction 0.0005)
+set_tests_properties(cli.render.gltf_golden_size PROPERTIES FIXTURES_SETUP sg_render_gltf)
+set_tests_properties(cli.diff.gltf_render_matches_golden PROPERTIES FIXTURES_REQUIRED sg_render_gltf)
+sg_exit_test(render gltf_no_such_scene 1 "/scenes: no scene 3 \\(there are 1\\)"
+             ${SG_GLTF_DATA}/pbr_scene.gltf --scene 3 --size 16x16 -o x.png)
+sg_exit_test(render scene_choice_for_json 1 "a scene choice applies to glTF files only"
+             ${SG_SCENES}/simple_solar.json --scene 1 --size 16x16 -o x.png)
+sg_exit_test(render empty_scene_choice 2 "--scene needs a scene index or name"
+             ${SG_SCENES}/simple_solar.json --scene= -o x.png)
 # One simulation runs through a sequence; frame 36 at 24 fps shows the scene at 1.5 s, as a
 # single render at --time 1.5 does (within rounding: the steps end on different times).
 sg_exit_test(render sequence_frames 0 "wrote 3 frames" ${SG_SCENES}/simple_solar.json
