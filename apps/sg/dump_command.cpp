@@ -9,15 +9,11 @@
 #include <system_error>
 #include <vector>
 
-#include <glm/gtc/quaternion.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
-#include <nlohmann/json.hpp>
-
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/input_script.hpp"
+#include "sg/io/scene_dump.hpp"
 #include "sg/io/scene_file.hpp"
 #include "sg/io/scene_loader.hpp"
 #include "sg/scene/simulation.hpp"
@@ -128,65 +124,6 @@ Options parseArguments(Arguments args) {
     return options;
 }
 
-// Shortest round-trip form; JSON has no NaN or infinity, so those print as null.
-template <typename T>
-void appendNumber(std::string& out, T value) {
-    if (!std::isfinite(value)) {
-        out += "null";
-        return;
-    }
-    char text[32];
-    const auto result = std::to_chars(text, text + sizeof text, value);
-    out.append(text, result.ptr);
-}
-
-template <typename... T>
-void appendArray(std::string& out, T... values) {
-    out += '[';
-    const char* separator = "";
-    ((out += separator, appendNumber(out, values), separator = ", "), ...);
-    out += ']';
-}
-
-void appendNode(std::string& out, const Transform& node) {
-    const glm::vec3 p = node.localPosition();
-    const glm::quat r = node.localRotation();
-    const glm::vec3 s = node.localScale();
-    const glm::mat4 m = node.localToWorldMatrix();
-    out += R"(  {"path": )";
-    out +=
-        nlohmann::json(node.path()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    out += R"(, "local": {"position": )";
-    appendArray(out, p.x, p.y, p.z);
-    out += R"(, "rotation": )";
-    appendArray(out, r.x, r.y, r.z, r.w);
-    out += R"(, "scale": )";
-    appendArray(out, s.x, s.y, s.z);
-    out += R"(}, "world": [)";
-    for (int column = 0; column < 4; ++column) {
-        for (int row = 0; row < 4; ++row) {
-            if (column + row > 0)
-                out += ", ";
-            appendNumber(out, m[column][row]);
-        }
-    }
-    out += "]}";
-}
-
-std::string dump(Scene& scene) {
-    std::string out = R"({"time": )";
-    appendNumber(out, scene.time());
-    out += R"(, "nodes": [)";
-    const char* separator = "\n";
-    for (Transform node : scene.transforms().hierarchyOrder()) {
-        out += separator;
-        appendNode(out, node);
-        separator = ",\n";
-    }
-    out += "\n]}\n";
-    return out;
-}
-
 }  // namespace
 
 int runDump(Arguments args) {
@@ -208,7 +145,7 @@ int runDump(Arguments args) {
         if (options.input)
             script = InputScript::load(*options.input);
         simulate(scene, options.time, options.dt, script ? &*script : nullptr);
-        const std::string out = dump(scene);
+        const std::string out = dumpSceneJson(scene);
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     } catch (const Error& e) {
