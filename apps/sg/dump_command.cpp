@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "arguments.hpp"
+#include "command_scene.hpp"
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/input_script.hpp"
@@ -134,16 +135,8 @@ int runDump(Arguments args) {
         return kUsage;
     const Options& options = *parsed;
     try {
-        std::vector<std::string> warnings;
-        SceneLoadOptions load;
-        load.scene = parseGltfSceneChoice(options.gltfScene);
-        load.warnings = &warnings;
-        Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
-        for (const std::string& warning : warnings)
-            std::fprintf(stderr, "sg dump: warning: %s\n", warning.c_str());
-        std::optional<InputScript> script;
-        if (options.input)
-            script = InputScript::load(*options.input);
+        Scene scene = loadCommandScene("dump", options.scene, options.gltfScene);
+        const std::optional<InputScript> script = loadInputScript(options.input);
         simulate(scene, options.time, options.dt, script ? &*script : nullptr);
         const std::string out = dumpSceneJson(scene);
         std::fwrite(out.data(), 1, out.size(), stdout);

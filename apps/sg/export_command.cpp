@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "arguments.hpp"
+#include "command_scene.hpp"
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_export.hpp"
@@ -160,14 +161,10 @@ int runExport(Arguments args) {
         return kUsage;
     const Options& options = *parsed;
     try {
-        SceneLoadOptions load;
-        load.scene = parseGltfSceneChoice(options.sceneChoice);
-        Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
+        Scene scene = loadCommandScene("export", options.scene, options.sceneChoice);
         std::optional<BakedAnimation> animation;
         if (options.bake) {
-            std::optional<InputScript> script;
-            if (options.input)
-                script = InputScript::load(*options.input);
+            const std::optional<InputScript> script = loadInputScript(options.input);
             GltfBakeOptions bake;
             bake.start = options.bake->start;
             bake.end = options.bake->end;

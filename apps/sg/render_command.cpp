@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "arguments.hpp"
+#include "command_scene.hpp"
 #include "commands.hpp"
 #include "frame_pattern.hpp"
 #include "sg/core/error.hpp"
@@ -252,16 +253,8 @@ class Progress {
 
 // Everything but the argument parsing; throws sg::Error for every failure.
 void render(const Options& options) {
-    std::vector<std::string> warnings;
-    SceneLoadOptions load;
-    load.scene = parseGltfSceneChoice(options.gltfScene);
-    load.warnings = &warnings;
-    Scene scene = loadScene(options.scene, BehaviourRegistry::withBuiltins(), load);
-    for (const std::string& warning : warnings)
-        std::fprintf(stderr, "sg render: warning: %s\n", warning.c_str());
-    std::optional<InputScript> script;
-    if (options.input)
-        script = InputScript::load(*options.input);
+    Scene scene = loadCommandScene("render", options.scene, options.gltfScene);
+    const std::optional<InputScript> script = loadInputScript(options.input);
     const InputScript* events = script ? &*script : nullptr;
     const render::SceneView view{options.camera, options.size.width, options.size.height};
 
