@@ -55,6 +55,17 @@ inline double parseSeconds(std::string_view option, std::string_view text, bool 
     return parseAmount(option, text, zeroAllowed, "seconds");
 }
 
+// A whole decimal number within [lo, hi], the whole text; nullopt otherwise.
+std::optional<long long> parseWhole(std::string_view text, long long lo, long long hi);
+
+// "WIDTHxHEIGHT", each 1..kMaxImageDimension and within the pixel cap. Throws "--size wants
+// WIDTHxHEIGHT, each 1..16384 (e.g. 1280x720), not '12'".
+struct PixelSize {
+    int width = 0;
+    int height = 0;
+};
+PixelSize parsePixelSize(std::string_view text);
+
 // The subcommands' common opening. True when --help or -h is among the arguments: `help` has
 // then been printed to stdout and the command should return 0.
 bool printHelpIfAsked(Arguments args, std::string_view help);

@@ -99,28 +99,9 @@ struct Options {
     std::optional<double> fps;
 };
 
-// Whole decimal number within [lo, hi], the whole text.
-std::optional<long long> parseWhole(std::string_view text, long long lo, long long hi) {
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || value < lo || value > hi)
-        return std::nullopt;
-    return value;
-}
-
 Size parseSize(std::string_view text) {
-    const std::size_t x = text.find('x');
-    const auto width = parseWhole(text.substr(0, x), 1, kMaxImageDimension);
-    const auto height = x == std::string_view::npos
-                            ? std::nullopt
-                            : parseWhole(text.substr(x + 1), 1, kMaxImageDimension);
-    if (!width || !height) {
-        throw Error(ErrorCode::InvalidArgument,
-                    "--size wants WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageDimension) +
-                        " (e.g. 1280x720), not '" + std::string(text) + "'");
-    }
-    checkImageSize(int(*width), int(*height), "--size");  // the pixel cap
-    return {int(*width), int(*height)};
+    const PixelSize size = parsePixelSize(text);
+    return {size.width, size.height};
 }
 
 FrameRange parseFrames(std::string_view text) {
