@@ -61,29 +61,17 @@ T parseNumber(std::string_view option, std::string_view text, T lo, T hi, const 
 Options parseArguments(Arguments args) {
     Options options;
     int positional = 0;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string_view arg = args[i];
-        std::optional<std::string_view> inlineValue;
-        if (arg.starts_with("--") && arg.find('=') != std::string_view::npos) {
-            inlineValue = arg.substr(arg.find('=') + 1);
-            arg = arg.substr(0, arg.find('='));
-        }
-        const auto value = [&]() -> std::string_view {
-            if (inlineValue)
-                return *inlineValue;
-            if (i + 1 >= args.size()) {
-                throw Error(ErrorCode::InvalidArgument, std::string(arg) + " needs a value");
-            }
-            return args[++i];
-        };
+    ArgumentReader in(args);
+    while (in.next()) {
+        const std::string_view arg = in.name();
         if (arg == "--tolerance") {
-            options.diff.tolerance = parseNumber(arg, value(), 0, 255, "0..255");
+            options.diff.tolerance = parseNumber(arg, in.value(), 0, 255, "0..255");
         } else if (arg == "--max-fraction") {
-            options.diff.maxFraction = parseNumber(arg, value(), 0.0, 1.0, "0..1");
+            options.diff.maxFraction = parseNumber(arg, in.value(), 0.0, 1.0, "0..1");
         } else if (arg == "-o" || arg == "--output") {
-            options.output = std::string(value());
-        } else if (arg.starts_with("-") && arg.size() > 1) {
-            throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(arg) + "'");
+            options.output = std::string(in.value());
+        } else if (in.isOption()) {
+            in.rejectOption();
         } else if (positional < 2) {
             (positional++ == 0 ? options.expected : options.actual) = std::string(arg);
         } else {

@@ -80,33 +80,21 @@ double parseSeconds(std::string_view option, std::string_view text, bool zeroAll
 Options parseArguments(Arguments args) {
     Options options;
     bool haveScene = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string_view arg = args[i];
-        std::optional<std::string_view> inlineValue;
-        if (arg.starts_with("--") && arg.find('=') != std::string_view::npos) {
-            inlineValue = arg.substr(arg.find('=') + 1);
-            arg = arg.substr(0, arg.find('='));
-        }
-        const auto value = [&]() -> std::string_view {
-            if (inlineValue)
-                return *inlineValue;
-            if (i + 1 >= args.size()) {
-                throw Error(ErrorCode::InvalidArgument, std::string(arg) + " needs a value");
-            }
-            return args[++i];
-        };
+    ArgumentReader in(args);
+    while (in.next()) {
+        const std::string_view arg = in.name();
         if (arg == "--time") {
-            options.time = parseSeconds(arg, value(), true);
+            options.time = parseSeconds(arg, in.value(), true);
         } else if (arg == "--dt") {
-            options.dt = parseSeconds(arg, value(), false);
+            options.dt = parseSeconds(arg, in.value(), false);
         } else if (arg == "--input") {
-            options.input = std::string(value());
+            options.input = std::string(in.value());
         } else if (arg == "--scene") {
-            options.gltfScene = std::string(value());
+            options.gltfScene = std::string(in.value());
             if (options.gltfScene.empty())
                 throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
-        } else if (arg.starts_with("-") && arg.size() > 1) {
-            throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(arg) + "'");
+        } else if (in.isOption()) {
+            in.rejectOption();
         } else if (!haveScene) {
             options.scene = std::string(arg);
             haveScene = true;
