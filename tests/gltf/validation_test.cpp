@@ -54,6 +54,17 @@ void poke(GltfBuilder& b, int view, std::vector<std::uint8_t> bytes) {
     std::copy(bytes.begin(), bytes.end(), b.bin.begin() + std::ptrdiff_t(at));
 }
 
+// Gives accessor 0 (the triangle's POSITION, 3 vec3s) a sparse part: two u8 indices and
+// `valueFloats` floats of values, each in a bufferView of its own.
+void addSparse(GltfBuilder& b, std::vector<std::uint8_t> indices, std::size_t valueFloats) {
+    const std::vector<float> values(valueFloats, 1.0f);
+    const int iv = b.addView(indices.data(), indices.size());
+    const int vv = b.addView(values.data(), values.size() * sizeof(float));
+    b.doc["accessors"][0]["sparse"] = {{"count", 2},
+                                       {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
+                                       {"values", {{"bufferView", vv}}}};
+}
+
 void setFloat(GltfBuilder& b, int view, std::size_t index, float value) {
     const std::size_t at = b.doc["bufferViews"][view]["byteOffset"].get<std::size_t>();
     std::memcpy(b.bin.data() + at + 4 * index, &value, 4);
@@ -146,38 +157,17 @@ const Case kCases[] = {
      "/meshes/0/primitives/0/indices: index 3 (number 0) is not below the vertex count 3"},
     {"SparseIndexRange",
      [](GltfBuilder& b) {
-         const std::vector<std::uint8_t> idx{0, 5};
-         const std::vector<float> val(6, 1.0f);
-         const int iv = b.addView(idx.data(), 2);
-         const int vv = b.addView(val.data(), 24);
-         b.doc["accessors"][0]["sparse"] = {
-             {"count", 2},
-             {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
-             {"values", {{"bufferView", vv}}}};
+         addSparse(b, {0, 5}, 6);
      },
      "/accessors/0/sparse/indices: sparse index 5 (number 1) is not below the count 3"},
     {"SparseIndexOrder",
      [](GltfBuilder& b) {
-         const std::vector<std::uint8_t> idx{2, 1};
-         const std::vector<float> val(6, 1.0f);
-         const int iv = b.addView(idx.data(), 2);
-         const int vv = b.addView(val.data(), 24);
-         b.doc["accessors"][0]["sparse"] = {
-             {"count", 2},
-             {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
-             {"values", {{"bufferView", vv}}}};
+         addSparse(b, {2, 1}, 6);
      },
      "/accessors/0/sparse/indices: sparse index 1 (number 1) does not increase (previous 2)"},
     {"SparseValuesPastView",
      [](GltfBuilder& b) {
-         const std::vector<std::uint8_t> idx{0, 1};
-         const std::vector<float> val(3, 1.0f);
-         const int iv = b.addView(idx.data(), 2);
-         const int vv = b.addView(val.data(), 12);
-         b.doc["accessors"][0]["sparse"] = {
-             {"count", 2},
-             {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
-             {"values", {{"bufferView", vv}}}};
+         addSparse(b, {0, 1}, 3);
      },
      "/accessors/0/sparse/values: 2 sparse elements of 12 bytes at offset 0 do not fit in "
      "bufferView 7 (12 bytes)"},
