@@ -155,6 +155,12 @@ const Case kCases[] = {
          poke(b, 1, {3, 0});
      },
      "/meshes/0/primitives/0/indices: index 3 (number 0) is not below the vertex count 3"},
+    {"IndexValue32",  // packed u32 indices: copied and checked in one pass
+     [](GltfBuilder& b) {
+         b.doc["meshes"][0]["primitives"][0]["indices"] =
+             b.addAccessor(std::vector<std::uint32_t>{0, 1, 2, 2, 1, 0, 1, 0, 7}, "SCALAR");
+     },
+     "/meshes/0/primitives/0/indices: index 7 (number 8) is not below the vertex count 3"},
     {"SparseIndexRange",
      [](GltfBuilder& b) {
          addSparse(b, {0, 5}, 6);
@@ -397,6 +403,29 @@ TEST(GltfValidation, GlbHeaderAndChunks) {
     bytes.resize(bytes.size() - 4);
     setU32(bytes, 8, std::uint32_t(bytes.size()));
     EXPECT_NE(glbError(bytes).find("test.glb: (root): GLB: chunk 1 at byte"), std::string::npos);
+}
+
+// Buffer 0 of a GLB is its BIN chunk, read in place: the rules tinygltf would otherwise apply
+// without naming the buffer.
+TEST(GltfValidation, GlbBufferWithoutUriIsTheBinChunk) {
+    GltfBuilder b = base();
+    const std::size_t chunk = (b.bin.size() + 3) / 4 * 4;
+    b.doc["buffers"] = {{{"byteLength", b.bin.size()}}, {{"byteLength", 4}}};
+    EXPECT_EQ(glbError(b.glb()),
+              "test.glb: /buffers/1: only the first buffer of a GLB may leave "
+              "out uri (it is the BIN chunk)");
+    b.doc["buffers"] = {{{"byteLength", chunk + 4}}};
+    EXPECT_EQ(glbError(b.glb()), "test.glb: /buffers/0/byteLength: byteLength " +
+                                     std::to_string(chunk + 4) + " is more than the BIN chunk's " +
+                                     std::to_string(chunk) + " bytes");
+    b.doc["buffers"] = {{{"byteLength", 0}}};
+    EXPECT_EQ(glbError(b.glb()), "test.glb: /buffers/0/byteLength: byteLength must be at least 1");
+    b.doc["buffers"] = {{{"byteLength", chunk}}};  // the padding may be part of the buffer
+    EXPECT_EQ(glbError(b.glb()), "");
+
+    GltfBuilder empty;
+    empty.doc["buffers"] = {{{"byteLength", 4}}};
+    EXPECT_EQ(glbError(empty.glb()), "test.glb: /buffers/0: no uri, and the GLB has no BIN chunk");
 }
 
 TEST(GltfValidation, UnsupportedOptionalThingsAreWarnings) {

@@ -108,14 +108,15 @@ void readView(const tinygltf::Accessor& accessor, const std::uint8_t* base, std:
 // Reads the accessor into out[e * width ...] (count * width values, the caller's fill kept where
 // there is no bufferView or fewer components than width).
 template <typename Out>
-void readInto(const tinygltf::Model& model, int index, const Context& context, Out* out,
+void readInto(const ParsedGltf& parsed, int index, const Context& context, Out* out,
               std::size_t width) {
+    const tinygltf::Model& model = parsed.model;
     const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
     const std::size_t components = componentCount(accessor.type);
     const std::size_t used = std::min(components, width);
     if (accessor.bufferView >= 0) {
         const tinygltf::BufferView& view = model.bufferViews[std::size_t(accessor.bufferView)];
-        const std::uint8_t* base = model.buffers[std::size_t(view.buffer)].data.data() +
+        const std::uint8_t* base = bufferBytes(parsed, std::size_t(view.buffer)).data() +
                                    view.byteOffset + accessor.byteOffset;
         const std::size_t stride = view.byteStride != 0 ? view.byteStride : elementSize(accessor);
         withComponentType(accessor.componentType, [&]<typename Stored>(Stored) {
@@ -127,7 +128,7 @@ void readInto(const tinygltf::Model& model, int index, const Context& context, O
     const auto& sparse = accessor.sparse;
     const auto viewData = [&](int viewIndex, int offset) {
         const tinygltf::BufferView& view = model.bufferViews[std::size_t(viewIndex)];
-        return model.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset +
+        return bufferBytes(parsed, std::size_t(view.buffer)).data() + view.byteOffset +
                std::size_t(offset);
     };
     const std::uint8_t* indices = viewData(sparse.indices.bufferView, sparse.indices.byteOffset);
@@ -160,28 +161,65 @@ void readInto(const tinygltf::Model& model, int index, const Context& context, O
 }
 
 template <typename Out>
-std::vector<Out> readFlat(const tinygltf::Model& model, int index, const Context& context) {
-    const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
+std::vector<Out> readFlat(const ParsedGltf& parsed, int index, const Context& context) {
+    const tinygltf::Accessor& accessor = parsed.model.accessors[std::size_t(index)];
     const std::size_t components = componentCount(accessor.type);
     std::vector<Out> out(accessor.count * components, Out(0));
-    readInto(model, index, context, out.data(), components);
+    readInto(parsed, index, context, out.data(), components);
     return out;
 }
 
 }  // namespace
 
-std::vector<float> readFloats(const tinygltf::Model& model, int accessor, const Context& context) {
-    return readFlat<float>(model, accessor, context);
+std::vector<float> readFloats(const ParsedGltf& parsed, int accessor, const Context& context) {
+    return readFlat<float>(parsed, accessor, context);
 }
 
-std::vector<std::uint32_t> readUints(const tinygltf::Model& model, int accessor,
+std::vector<std::uint32_t> readUints(const ParsedGltf& parsed, int accessor,
                                      const Context& context) {
-    return readFlat<std::uint32_t>(model, accessor, context);
+    return readFlat<std::uint32_t>(parsed, accessor, context);
 }
 
-void readFloatsInto(const tinygltf::Model& model, int accessor, const Context& context, float* out,
+void readFloatsInto(const ParsedGltf& parsed, int accessor, const Context& context, float* out,
                     std::size_t width) {
-    readInto(model, accessor, context, out, width);
+    readInto(parsed, accessor, context, out, width);
+}
+
+IndexValues readIndices(const ParsedGltf& parsed, int index, std::size_t vertexCount,
+                        const Context& context) {
+    const tinygltf::Model& model = parsed.model;
+    const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
+    IndexValues result;
+    if (vertexCount == 0) {
+        result.values = readUints(parsed, index, context);
+        result.allBelowVertexCount = result.values.empty();
+        return result;
+    }
+    // Compared as u32 (a branch-free, vectorizable OR of comparisons).
+    const auto largest = std::uint32_t(std::min<std::size_t>(vertexCount - 1, UINT32_MAX));
+    std::uint32_t above = 0;
+    const bool packedU32 = accessor.bufferView >= 0 && !accessor.sparse.isSparse &&
+                           accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT &&
+                           componentCount(accessor.type) == 1 &&
+                           model.bufferViews[std::size_t(accessor.bufferView)].byteStride <= 4;
+    if (packedU32) {
+        const tinygltf::BufferView& view = model.bufferViews[std::size_t(accessor.bufferView)];
+        const std::uint8_t* base = bufferBytes(parsed, std::size_t(view.buffer)).data() +
+                                   view.byteOffset + accessor.byteOffset;
+        result.values.resize(accessor.count);
+        std::uint32_t* out = result.values.data();
+        for (std::size_t i = 0; i < accessor.count; ++i) {
+            const auto value = load<std::uint32_t>(base + i * sizeof(std::uint32_t));
+            out[i] = value;
+            above |= std::uint32_t(value > largest);
+        }
+    } else {
+        result.values = readUints(parsed, index, context);
+        for (const std::uint32_t value : result.values)
+            above |= std::uint32_t(value > largest);
+    }
+    result.allBelowVertexCount = above == 0;
+    return result;
 }
 
 }  // namespace sg::gltf

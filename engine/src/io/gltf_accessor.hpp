@@ -15,35 +15,49 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "io/gltf_context.hpp"
+#include "io/gltf_parse.hpp"
 #include "io/gltf_validate.hpp"
 
 namespace sg::gltf {
 
 // count * components values, element after element.
-std::vector<float> readFloats(const tinygltf::Model& model, int accessor, const Context& context);
+std::vector<float> readFloats(const ParsedGltf& parsed, int accessor, const Context& context);
 // Integer components as they are stored (for indices and joints; validated as integers).
-std::vector<std::uint32_t> readUints(const tinygltf::Model& model, int accessor,
+std::vector<std::uint32_t> readUints(const ParsedGltf& parsed, int accessor,
                                      const Context& context);
+
+// An index accessor's values, each checked against the vertex count in the same pass (the common
+// packed u32 case is one loop that copies and compares; the first bad value is left for the
+// caller to find, only when there is one, so that a good file does not pay for it).
+struct IndexValues {
+    std::vector<std::uint32_t> values;
+    bool allBelowVertexCount = true;
+};
+IndexValues readIndices(const ParsedGltf& parsed, int accessor, std::size_t vertexCount,
+                        const Context& context);
 
 // The accessor's elements into out[e * width ...]: the first min(components, width) floats of
 // each; the rest of an element is left as the caller filled it. out holds count * width floats.
-void readFloatsInto(const tinygltf::Model& model, int accessor, const Context& context, float* out,
+void readFloatsInto(const ParsedGltf& parsed, int accessor, const Context& context, float* out,
                     std::size_t width);
 
 // One glm float vector per element, written straight into the result (no intermediate array):
 // a packed float accessor of the same width is one memcpy. Components the file lacks (COLOR_0
 // stored as VEC3 read into vec4) are 1, so RGB colours get alpha 1.
 template <typename V>
-std::vector<V> readVectors(const tinygltf::Model& model, int accessor, const Context& context) {
+std::vector<V> readVectors(const ParsedGltf& parsed, int accessor, const Context& context) {
     static_assert(sizeof(V) == V::length() * sizeof(float), "read as a flat array of floats");
-    const tinygltf::Accessor& source = model.accessors[std::size_t(accessor)];
+    const tinygltf::Accessor& source = parsed.model.accessors[std::size_t(accessor)];
     const std::size_t width = std::size_t(V::length());
-    V fill(0.0f);
-    for (std::size_t c = std::min(width, componentCount(source.type)); c < width; ++c)
-        fill[typename V::length_type(c)] = 1.0f;
-    std::vector<V> out(source.count, fill);
+    std::vector<V> out(source.count);  // zeros, by memset
+    if (componentCount(source.type) < width) {
+        V fill(0.0f);
+        for (std::size_t c = componentCount(source.type); c < width; ++c)
+            fill[typename V::length_type(c)] = 1.0f;
+        std::fill(out.begin(), out.end(), fill);
+    }
     if (!out.empty())
-        readFloatsInto(model, accessor, context, glm::value_ptr(out.front()), width);
+        readFloatsInto(parsed, accessor, context, glm::value_ptr(out.front()), width);
     return out;
 }
 

@@ -14,9 +14,9 @@ bool finiteFloat(float v) {
     return std::isfinite(v);
 }
 
-AnimationSampler prepareSampler(const tinygltf::Model& model, std::size_t a, std::size_t s,
+AnimationSampler prepareSampler(const ParsedGltf& parsed, std::size_t a, std::size_t s,
                                 std::size_t width, const Context& context) {
-    const tinygltf::AnimationSampler& source = model.animations[a].samplers[s];
+    const tinygltf::AnimationSampler& source = parsed.model.animations[a].samplers[s];
     const std::string at = ptr("animations", a, "samplers", s);
     AnimationSampler sampler;
     sampler.width = width;
@@ -24,7 +24,7 @@ AnimationSampler prepareSampler(const tinygltf::Model& model, std::size_t a, std
                             : source.interpolation == "CUBICSPLINE"
                                 ? AnimationInterpolation::CubicSpline
                                 : AnimationInterpolation::Linear;
-    sampler.times = readFloats(model, source.input, context);
+    sampler.times = readFloats(parsed, source.input, context);
     for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         const float t = sampler.times[k];
         if (!finiteFloat(t) || t < 0.0f) {
@@ -37,7 +37,7 @@ AnimationSampler prepareSampler(const tinygltf::Model& model, std::size_t a, std
                                             std::to_string(sampler.times[k - 1]));
         }
     }
-    sampler.values = readFloats(model, source.output, context);
+    sampler.values = readFloats(parsed, source.output, context);
     for (std::size_t v = 0; v < sampler.values.size(); ++v) {
         if (!finiteFloat(sampler.values[v]))
             context.fail(at + "/output", "value " + str(v) + " is NaN or infinite");
@@ -47,7 +47,8 @@ AnimationSampler prepareSampler(const tinygltf::Model& model, std::size_t a, std
 
 }  // namespace
 
-std::vector<PreparedClip> prepareAnimations(const tinygltf::Model& model, const Context& context) {
+std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     std::vector<PreparedClip> clips;
     for (std::size_t a = 0; a < model.animations.size(); ++a) {
         const tinygltf::Animation& animation = model.animations[a];
@@ -84,7 +85,7 @@ std::vector<PreparedClip> prepareAnimations(const tinygltf::Model& model, const 
                     ? width[s]
                     : componentCount(
                           model.accessors[std::size_t(animation.samplers[s].output)].type);
-            clip.samplers.push_back(prepareSampler(model, a, s, w, context));
+            clip.samplers.push_back(prepareSampler(parsed, a, s, w, context));
             clip.duration = std::max(clip.duration, double(clip.samplers.back().times.back()));
         }
         std::erase_if(clip.channels, [](const PreparedChannel& c) { return c.node < 0; });
@@ -92,15 +93,16 @@ std::vector<PreparedClip> prepareAnimations(const tinygltf::Model& model, const 
     return clips;
 }
 
-std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const tinygltf::Model& model,
+std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const ParsedGltf& parsed,
                                                         const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     std::vector<std::vector<glm::mat4>> skins;
     for (std::size_t s = 0; s < model.skins.size(); ++s) {
         const tinygltf::Skin& skin = model.skins[s];
         std::vector<glm::mat4>& matrices = skins.emplace_back(skin.joints.size(), glm::mat4(1.0f));
         if (skin.inverseBindMatrices < 0)
             continue;
-        const std::vector<float> flat = readFloats(model, skin.inverseBindMatrices, context);
+        const std::vector<float> flat = readFloats(parsed, skin.inverseBindMatrices, context);
         for (std::size_t j = 0; j < matrices.size(); ++j) {
             for (std::size_t c = 0; c < 16; ++c) {
                 const float v = flat[16 * j + c];

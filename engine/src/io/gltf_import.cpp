@@ -12,12 +12,11 @@ namespace gltf {
 LoadedGltf loadGltf(std::span<const std::uint8_t> bytes, const Context& context) {
     LoadedGltf loaded;
     loaded.parsed = parseGltf(bytes, context);
-    validateModel(loaded.parsed.model, context);
-    const tinygltf::Model& model = loaded.parsed.model;
+    validateModel(loaded.parsed, context);
     loaded.prepared.materials = prepareMaterials(loaded.parsed, context);
-    loaded.prepared.meshes = prepareMeshes(model, loaded.prepared.materials, context);
-    loaded.prepared.clips = prepareAnimations(model, context);
-    loaded.prepared.skinMatrices = prepareSkinMatrices(model, context);
+    loaded.prepared.meshes = prepareMeshes(loaded.parsed, loaded.prepared.materials, context);
+    loaded.prepared.clips = prepareAnimations(loaded.parsed, context);
+    loaded.prepared.skinMatrices = prepareSkinMatrices(loaded.parsed, context);
     return loaded;
 }
 

@@ -29,8 +29,7 @@ std::span<const std::uint8_t> imageBytes(const ParsedGltf& parsed, std::size_t i
     if (image.bufferView < 0)
         return parsed.imageBytes[i];
     const tinygltf::BufferView& view = parsed.model.bufferViews[std::size_t(image.bufferView)];
-    return {parsed.model.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset,
-            view.byteLength};
+    return bufferBytes(parsed, std::size_t(view.buffer)).subspan(view.byteOffset, view.byteLength);
 }
 
 // Signature and header only: nothing is allocated for the pixels yet.

@@ -14,10 +14,10 @@ namespace {
 
 template <typename V>
 void readAttribute(const tinygltf::Primitive& primitive, const char* semantic,
-                   const tinygltf::Model& model, const Context& context, std::vector<V>& out) {
+                   const ParsedGltf& parsed, const Context& context, std::vector<V>& out) {
     const auto found = primitive.attributes.find(semantic);
     if (found != primitive.attributes.end())
-        out = readVectors<V>(model, found->second, context);
+        out = readVectors<V>(parsed, found->second, context);
 }
 
 // glTF 2.0 §3.7.2.1: strips and fans keep the winding of their first triangle. Lists are
@@ -101,21 +101,21 @@ void generateFlatNormals(MeshData& mesh) {
     }
 }
 
-MeshData preparePrimitive(const tinygltf::Model& model, std::size_t m, std::size_t p,
+MeshData preparePrimitive(const ParsedGltf& parsed, std::size_t m, std::size_t p,
                           const Context& context) {
-    const tinygltf::Primitive& primitive = model.meshes[m].primitives[p];
+    const tinygltf::Primitive& primitive = parsed.model.meshes[m].primitives[p];
     const std::string at = ptr("meshes", m, "primitives", p);
     MeshData mesh;
-    readAttribute(primitive, "POSITION", model, context, mesh.positions);
-    readAttribute(primitive, "NORMAL", model, context, mesh.normals);
-    readAttribute(primitive, "TANGENT", model, context, mesh.tangents);
-    readAttribute(primitive, "TEXCOORD_0", model, context, mesh.texcoords0);
-    readAttribute(primitive, "TEXCOORD_1", model, context, mesh.texcoords1);
-    readAttribute(primitive, "COLOR_0", model, context, mesh.colors);
-    readAttribute(primitive, "WEIGHTS_0", model, context, mesh.weights);
+    readAttribute(primitive, "POSITION", parsed, context, mesh.positions);
+    readAttribute(primitive, "NORMAL", parsed, context, mesh.normals);
+    readAttribute(primitive, "TANGENT", parsed, context, mesh.tangents);
+    readAttribute(primitive, "TEXCOORD_0", parsed, context, mesh.texcoords0);
+    readAttribute(primitive, "TEXCOORD_1", parsed, context, mesh.texcoords1);
+    readAttribute(primitive, "COLOR_0", parsed, context, mesh.colors);
+    readAttribute(primitive, "WEIGHTS_0", parsed, context, mesh.weights);
     if (const auto joints = primitive.attributes.find("JOINTS_0");
         joints != primitive.attributes.end()) {
-        const std::vector<std::uint32_t> flat = readUints(model, joints->second, context);
+        const std::vector<std::uint32_t> flat = readUints(parsed, joints->second, context);
         mesh.joints.resize(flat.size() / 4);
         for (std::size_t i = 0; i < mesh.joints.size(); ++i) {
             mesh.joints[i] =
@@ -126,23 +126,19 @@ MeshData preparePrimitive(const tinygltf::Model& model, std::size_t m, std::size
         MorphTarget& morph = mesh.morphTargets.emplace_back();
         for (const auto& [semantic, index] : target) {
             if (semantic == "POSITION")
-                morph.positions = readVectors<glm::vec3>(model, index, context);
+                morph.positions = readVectors<glm::vec3>(parsed, index, context);
             else if (semantic == "NORMAL")
-                morph.normals = readVectors<glm::vec3>(model, index, context);
+                morph.normals = readVectors<glm::vec3>(parsed, index, context);
             else if (semantic == "TANGENT")
-                morph.tangents = readVectors<glm::vec3>(model, index, context);
+                morph.tangents = readVectors<glm::vec3>(parsed, index, context);
         }
     }
     const std::size_t vertices = mesh.positions.size();
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
-        indices = readUints(model, primitive.indices, context);
-        // The largest index first (a branch-free, vectorizable pass); only a bad file pays for
-        // finding the first index out of range, which the message names.
-        std::uint32_t largest = 0;
-        for (const std::uint32_t index : indices)
-            largest = std::max(largest, index);
-        if (largest >= vertices) {
+        IndexValues read = readIndices(parsed, primitive.indices, vertices, context);
+        indices = std::move(read.values);
+        if (!read.allBelowVertexCount) {
             const auto bad = std::find_if(indices.begin(), indices.end(),
                                           [&](std::uint32_t index) { return index >= vertices; });
             context.fail(at + "/indices", "index " + std::to_string(*bad) + " (number " +
@@ -169,8 +165,9 @@ MeshData preparePrimitive(const tinygltf::Model& model, std::size_t m, std::size
 }  // namespace
 
 std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
-    const tinygltf::Model& model, const std::vector<std::shared_ptr<const Material>>& materials,
+    const ParsedGltf& parsed, const std::vector<std::shared_ptr<const Material>>& materials,
     const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     std::vector<std::shared_ptr<const Mesh>> meshes;
     meshes.reserve(model.meshes.size());
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
@@ -179,7 +176,7 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
         mesh->name = source.name;
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             MeshPrimitive& primitive = mesh->primitives.emplace_back();
-            primitive.geometry = preparePrimitive(model, m, p, context);
+            primitive.geometry = preparePrimitive(parsed, m, p, context);
             const int material = source.primitives[p].material;
             if (material >= 0)
                 primitive.material = materials[std::size_t(material)];

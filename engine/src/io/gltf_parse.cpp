@@ -22,7 +22,13 @@ std::uint32_t readU32(std::span<const std::uint8_t> bytes, std::size_t at) {
 
 struct GlbChunks {
     std::string_view json;
+    std::span<const std::uint8_t> bin;  // empty when the file has no BIN chunk
 };
+
+void appendU32(std::vector<std::uint8_t>& out, std::uint32_t value) {
+    for (int shift = 0; shift < 32; shift += 8)
+        out.push_back(std::uint8_t(value >> shift));
+}
 
 // The GLB container, checked on the raw bytes: header, then chunks that each fit.
 GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) {
@@ -58,6 +64,8 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
                     " is not a positive multiple of 4");
         if (index == 0)
             chunks.json = {reinterpret_cast<const char*>(bytes.data() + at + 8), chunkLength};
+        if (index == 1)
+            chunks.bin = bytes.subspan(at + 8, chunkLength);
         at += 8 + std::size_t(chunkLength);
     }
     if (chunks.json.data() == nullptr)
@@ -162,6 +170,60 @@ void checkBeforeTinygltf(const json::Json& document, const Context& context) {
     });
 }
 
+// In a GLB, a buffer without a uri is the BIN chunk, and only the first buffer may be one. Returns
+// its byteLength when buffer 0 is the BIN chunk with a byteLength tinygltf would accept, else 0.
+std::uint64_t binChunkBufferLength(const json::Json& document, const GlbChunks& chunks,
+                                   const Context& context) {
+    const auto buffers = document.find("buffers");
+    if (buffers == document.end() || !buffers->is_array())
+        return 0;
+    std::uint64_t result = 0;
+    for (std::size_t i = 0; i < buffers->size(); ++i) {
+        const json::Json& buffer = (*buffers)[i];
+        if (!buffer.is_object() || buffer.contains("uri"))
+            continue;
+        if (i > 0) {
+            context.fail(ptr("buffers", i),
+                         "only the first buffer of a GLB may leave out uri (it is the BIN chunk)");
+        }
+        if (chunks.bin.empty())
+            context.fail(ptr("buffers", i), "no uri, and the GLB has no BIN chunk");
+        const auto length = buffer.find("byteLength");
+        if (length == buffer.end() || !length->is_number_unsigned())
+            continue;  // tinygltf names what is wrong
+        result = length->get<std::uint64_t>();
+        if (result == 0)
+            context.fail(ptr("buffers", i, "byteLength"), "byteLength must be at least 1");
+        if (result > chunks.bin.size()) {
+            context.fail(ptr("buffers", i, "byteLength"), "byteLength " + str(result) +
+                                                              " is more than the BIN chunk's " +
+                                                              str(chunks.bin.size()) + " bytes");
+        }
+    }
+    return result;
+}
+
+// What tinygltf is given instead of a GLB whose buffer 0 is its BIN chunk: the same JSON but
+// for that buffer's byteLength, 1, and a 4-byte BIN chunk, so that it copies one byte.
+std::vector<std::uint8_t> glbWithStubBinChunk(json::Json& document) {
+    document["buffers"][0]["byteLength"] = 1;
+    std::string text = document.dump(-1, ' ', false, json::Json::error_handler_t::replace);
+    text.resize((text.size() + 3) / 4 * 4, ' ');
+    const std::size_t size = 12 + 8 + text.size() + 8 + 4;
+    std::vector<std::uint8_t> glb;
+    glb.reserve(size);
+    appendU32(glb, kGlbMagic);
+    appendU32(glb, 2);
+    appendU32(glb, std::uint32_t(size));
+    appendU32(glb, std::uint32_t(text.size()));
+    appendU32(glb, kChunkJson);
+    glb.insert(glb.end(), text.begin(), text.end());
+    appendU32(glb, 4);
+    appendU32(glb, kChunkBin);
+    appendU32(glb, 0);
+    return glb;
+}
+
 // tinygltf's file callbacks: the URIs were checked above; these only read, with the cap again.
 bool fileExists(const std::string& path, void*) {
     std::error_code error;
@@ -234,12 +296,13 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     if (bytes.size() > kMaxGltfFileBytes)
         context.fail("", "file is larger than " + str(kMaxGltfFileBytes) + " bytes");
     const bool binary = bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic;
+    const GlbChunks chunks = binary ? checkGlb(bytes, context) : GlbChunks{};
     const std::string_view text =
-        binary ? checkGlb(bytes, context).json
+        binary ? chunks.json
                : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
     // parser of extras, which recurses per level, sees the text.
-    const json::Json document =
+    json::Json document =
         json::parseJsonDocument(text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth});
     if (!document.is_object())
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
@@ -248,14 +311,23 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     checkBeforeTinygltf(document, context);
 
     ParsedGltf parsed;
+    std::vector<std::uint8_t> stub;
+    std::span<const std::uint8_t> glb = bytes;
+    if (binary) {
+        if (const std::uint64_t length = binChunkBufferLength(document, chunks, context)) {
+            parsed.binChunk = chunks.bin.first(std::size_t(length));
+            stub = glbWithStubBinChunk(document);
+            glb = stub;
+        }
+    }
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandFilePath, &readFile, &refuseWrite, nullptr});
     loader.SetImageLoader(&keepImageBytes, &parsed.imageBytes);
     std::string err;
     std::string warn;
     const std::string base = context.baseDirectory.string();
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&parsed.model, &err, &warn, bytes.data(),
-                                                         unsigned(bytes.size()), base)
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&parsed.model, &err, &warn, glb.data(),
+                                                         unsigned(glb.size()), base)
                            : loader.LoadASCIIFromString(&parsed.model, &err, &warn, text.data(),
                                                         unsigned(text.size()), base);
     if (!ok) {
@@ -269,6 +341,12 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     }
     parsed.imageBytes.resize(parsed.model.images.size());
     return parsed;
+}
+
+std::span<const std::uint8_t> bufferBytes(const ParsedGltf& parsed, std::size_t index) {
+    if (index == 0 && !parsed.binChunk.empty())
+        return parsed.binChunk;
+    return parsed.model.buffers[index].data;
 }
 
 }  // namespace sg::gltf

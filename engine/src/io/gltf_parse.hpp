@@ -5,6 +5,10 @@
 // Images are not decoded here: tinygltf hands us the encoded bytes of URI images (kept in
 // `imageBytes`) and the bytes of bufferView images are taken only after the validator has checked
 // the view, because tinygltf would pass an unchecked pointer into the buffer.
+//
+// A GLB's BIN chunk is read in place: tinygltf 2.7 would copy it whole into buffers[0].data (for
+// a large model that copy is as long as the rest of the import), so it is shown a stub instead and
+// every reader takes buffer bytes through bufferBytes().
 #pragma once
 
 #include <cstdint>
@@ -22,7 +26,13 @@ namespace sg::gltf {
 struct ParsedGltf {
     tinygltf::Model model;
     std::vector<std::vector<std::uint8_t>> imageBytes;  // per image (empty for bufferView ones)
+    // Buffer 0's bytes when they are the GLB's BIN chunk, inside the bytes given to parseGltf
+    // (which must outlive this); empty when tinygltf holds them.
+    std::span<const std::uint8_t> binChunk;
 };
+
+// The bytes of buffer `index` (in range: the validator checks every buffer index first).
+std::span<const std::uint8_t> bufferBytes(const ParsedGltf& parsed, std::size_t index);
 
 // IoError "<function>(): cannot open '<path>': <reason>" or a size over kMaxGltfFileBytes.
 std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function);

@@ -25,7 +25,7 @@ std::vector<std::shared_ptr<const Material>> prepareMaterials(const ParsedGltf& 
 // One per glTF mesh (gltf_mesh.cpp): every primitive as MeshData (lists only, normals generated
 // flat where missing), index values checked against the vertex count.
 std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
-    const tinygltf::Model& model, const std::vector<std::shared_ptr<const Material>>& materials,
+    const ParsedGltf& parsed, const std::vector<std::shared_ptr<const Material>>& materials,
     const Context& context);
 
 // An animation clip whose channels name glTF node indices, bound to Transforms when built.
@@ -42,10 +42,10 @@ struct PreparedClip {
 };
 
 // gltf_animation_import.cpp: times finite, >= 0 and strictly increasing, values finite.
-std::vector<PreparedClip> prepareAnimations(const tinygltf::Model& model, const Context& context);
+std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Context& context);
 
 // The inverse bind matrices of every skin (identity where the file has none), finite.
-std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const tinygltf::Model& model,
+std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const ParsedGltf& parsed,
                                                         const Context& context);
 
 }  // namespace sg::gltf

@@ -463,9 +463,10 @@ void checkRange(double value, double low, double high, const std::string& pointe
     }
 }
 
-void validateModel(const tinygltf::Model& model, const Context& context) {
+void validateModel(const ParsedGltf& parsed, const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     validateExtensions(model, context);
-    validateBuffersAndAccessors(model, context);
+    validateBuffersAndAccessors(parsed, context);
     validateMaterials(model, context);
     validateCamerasAndLights(model, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)

@@ -16,6 +16,7 @@
 #include <tiny_gltf.h>
 
 #include "io/gltf_context.hpp"
+#include "io/gltf_parse.hpp"
 
 namespace sg::gltf {
 
@@ -24,10 +25,10 @@ namespace sg::gltf {
 inline constexpr std::string_view kSupportedExtensions[] = {
     "KHR_lights_punctual", "KHR_materials_unlit", "KHR_mesh_quantization", "KHR_texture_transform"};
 
-void validateModel(const tinygltf::Model& model, const Context& context);
+void validateModel(const ParsedGltf& parsed, const Context& context);
 
 // The parts of validateModel() that look at one kind of object each (gltf_validate_objects.cpp).
-void validateBuffersAndAccessors(const tinygltf::Model& model, const Context& context);
+void validateBuffersAndAccessors(const ParsedGltf& parsed, const Context& context);
 void validateMaterials(const tinygltf::Model& model, const Context& context);
 void validateCamerasAndLights(const tinygltf::Model& model, const Context& context);
 

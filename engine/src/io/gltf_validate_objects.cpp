@@ -22,11 +22,12 @@ bool spanFits(std::size_t offset, std::size_t length, std::size_t size) {
     return addSize(offset, length, end) && end <= size;
 }
 
-void validateBufferView(const tinygltf::Model& model, std::size_t i, const Context& context) {
+void validateBufferView(const ParsedGltf& parsed, std::size_t i, const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     const tinygltf::BufferView& view = model.bufferViews[i];
     checkIndex(view.buffer, model.buffers.size(), ptr("bufferViews", i, "buffer"), "buffer",
                context, false);
-    const std::size_t bufferSize = model.buffers[std::size_t(view.buffer)].data.size();
+    const std::size_t bufferSize = bufferBytes(parsed, std::size_t(view.buffer)).size();
     if (view.byteLength == 0)
         context.fail(ptr("bufferViews", i, "byteLength"), "byteLength must be at least 1");
     if (!spanFits(view.byteOffset, view.byteLength, bufferSize)) {
@@ -195,9 +196,10 @@ bool isWrap(int value) {
 
 }  // namespace
 
-void validateBuffersAndAccessors(const tinygltf::Model& model, const Context& context) {
+void validateBuffersAndAccessors(const ParsedGltf& parsed, const Context& context) {
+    const tinygltf::Model& model = parsed.model;
     for (std::size_t i = 0; i < model.bufferViews.size(); ++i)
-        validateBufferView(model, i, context);
+        validateBufferView(parsed, i, context);
     for (std::size_t i = 0; i < model.accessors.size(); ++i)
         validateAccessor(model, i, context);
 }
