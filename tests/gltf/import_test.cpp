@@ -340,6 +340,31 @@ TEST(GltfImport, GlbLoadsLikeTheText) {
     EXPECT_EQ(geometry(scene, "model/T").positions.size(), 3u);
 }
 
+// The BIN chunk is read in place; at an address not aligned for floats it is copied value by
+// value instead, with the same result.
+TEST(GltfImport, GlbAtAnyAddressLoadsTheSame) {
+    GltfBuilder b;
+    const int positions =
+        b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");
+    const int normals = b.addAccessor(std::vector<float>(12, 0.5f), "VEC3");
+    const int uvs = b.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 1, 1}, "VEC2");
+    const int indices = b.addAccessor(std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}, "SCALAR");
+    const int mesh =
+        b.addMesh({{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}, indices);
+    b.addRoot(b.addNode({{"name", "T"}, {"mesh", mesh}}));
+    const std::vector<std::uint8_t> glb = b.glb();
+    std::vector<std::uint8_t> shifted(glb.size() + 1);
+    std::copy(glb.begin(), glb.end(), shifted.begin() + 1);
+    Scene aligned = importGltfFromMemory(glb, "model.glb");
+    Scene unaligned = importGltfFromMemory(std::span(shifted).subspan(1), "model.glb");
+    EXPECT_EQ(geometry(aligned, "model/T").indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}));
+    EXPECT_EQ(geometry(aligned, "model/T").texcoords0[3], glm::vec2(1, 1));
+    EXPECT_EQ(geometry(unaligned, "model/T").positions, geometry(aligned, "model/T").positions);
+    EXPECT_EQ(geometry(unaligned, "model/T").indices, geometry(aligned, "model/T").indices);
+    EXPECT_EQ(geometry(unaligned, "model/T").normals, geometry(aligned, "model/T").normals);
+    EXPECT_EQ(geometry(unaligned, "model/T").texcoords0, geometry(aligned, "model/T").texcoords0);
+}
+
 TEST(GltfImport, ExtensionsRequiredAndUsed) {
     GltfBuilder b;
     b.doc["extensionsUsed"] = {"KHR_materials_unlit", "EXT_fancy"};

@@ -185,39 +185,41 @@ void readFloatsInto(const ParsedGltf& parsed, int accessor, const Context& conte
     readInto(parsed, accessor, context, out, width);
 }
 
-IndexValues readIndices(const ParsedGltf& parsed, int index, std::size_t vertexCount,
-                        const Context& context) {
+const std::uint8_t* packedBytes(const ParsedGltf& parsed, int index, int componentType,
+                                std::size_t width, std::size_t alignment) {
     const tinygltf::Model& model = parsed.model;
     const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
+    if (accessor.bufferView < 0 || accessor.sparse.isSparse ||
+        accessor.componentType != componentType || componentCount(accessor.type) != width)
+        return nullptr;
+    const tinygltf::BufferView& view = model.bufferViews[std::size_t(accessor.bufferView)];
+    const std::size_t element = width * componentSize(componentType);
+    if (view.byteStride != 0 && view.byteStride != element)
+        return nullptr;
+    const std::uint8_t* bytes = bufferBytes(parsed, std::size_t(view.buffer)).data() +
+                                view.byteOffset + accessor.byteOffset;
+    return reinterpret_cast<std::uintptr_t>(bytes) % alignment == 0 ? bytes : nullptr;
+}
+
+IndexValues readIndices(const ParsedGltf& parsed, int index, std::size_t vertexCount,
+                        const Context& context) {
     IndexValues result;
-    if (vertexCount == 0) {
+    if (const std::uint8_t* packed = packedBytes(
+            parsed, index, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, 1, alignof(std::uint32_t))) {
+        const auto* first = reinterpret_cast<const std::uint32_t*>(packed);  // see readVectors()
+        result.values.assign(first, first + parsed.model.accessors[std::size_t(index)].count);
+    } else {
         result.values = readUints(parsed, index, context);
+    }
+    if (vertexCount == 0) {
         result.allBelowVertexCount = result.values.empty();
         return result;
     }
-    // Compared as u32 (a branch-free, vectorizable OR of comparisons).
+    // Compared as u32: a branch-free, vectorizable OR of comparisons.
     const auto largest = std::uint32_t(std::min<std::size_t>(vertexCount - 1, UINT32_MAX));
     std::uint32_t above = 0;
-    const bool packedU32 = accessor.bufferView >= 0 && !accessor.sparse.isSparse &&
-                           accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT &&
-                           componentCount(accessor.type) == 1 &&
-                           model.bufferViews[std::size_t(accessor.bufferView)].byteStride <= 4;
-    if (packedU32) {
-        const tinygltf::BufferView& view = model.bufferViews[std::size_t(accessor.bufferView)];
-        const std::uint8_t* base = bufferBytes(parsed, std::size_t(view.buffer)).data() +
-                                   view.byteOffset + accessor.byteOffset;
-        result.values.resize(accessor.count);
-        std::uint32_t* out = result.values.data();
-        for (std::size_t i = 0; i < accessor.count; ++i) {
-            const auto value = load<std::uint32_t>(base + i * sizeof(std::uint32_t));
-            out[i] = value;
-            above |= std::uint32_t(value > largest);
-        }
-    } else {
-        result.values = readUints(parsed, index, context);
-        for (const std::uint32_t value : result.values)
-            above |= std::uint32_t(value > largest);
-    }
+    for (const std::uint32_t value : result.values)
+        above |= std::uint32_t(value > largest);
     result.allBelowVertexCount = above == 0;
     return result;
 }

@@ -26,9 +26,9 @@ std::vector<float> readFloats(const ParsedGltf& parsed, int accessor, const Cont
 std::vector<std::uint32_t> readUints(const ParsedGltf& parsed, int accessor,
                                      const Context& context);
 
-// An index accessor's values, each checked against the vertex count in the same pass (the common
-// packed u32 case is one loop that copies and compares; the first bad value is left for the
-// caller to find, only when there is one, so that a good file does not pay for it).
+// An index accessor's values and whether each is below the vertex count (checked in one
+// vectorizable pass; the first bad value is left for the caller to find, only when there is one,
+// so that a good file does not pay for it).
 struct IndexValues {
     std::vector<std::uint32_t> values;
     bool allBelowVertexCount = true;
@@ -41,15 +41,29 @@ IndexValues readIndices(const ParsedGltf& parsed, int accessor, std::size_t vert
 void readFloatsInto(const ParsedGltf& parsed, int accessor, const Context& context, float* out,
                     std::size_t width);
 
+// The bytes of an accessor stored exactly as a std::vector of its elements would hold them:
+// `width` components of `componentType` back to back, no sparse part, at an address aligned to
+// `alignment`. nullptr for anything else.
+const std::uint8_t* packedBytes(const ParsedGltf& parsed, int accessor, int componentType,
+                                std::size_t width, std::size_t alignment);
+
 // One glm float vector per element, written straight into the result (no intermediate array):
-// a packed float accessor of the same width is one memcpy. Components the file lacks (COLOR_0
+// a packed float accessor of the same width is copied once. Components the file lacks (COLOR_0
 // stored as VEC3 read into vec4) are 1, so RGB colours get alpha 1.
 template <typename V>
 std::vector<V> readVectors(const ParsedGltf& parsed, int accessor, const Context& context) {
     static_assert(sizeof(V) == V::length() * sizeof(float), "read as a flat array of floats");
     const tinygltf::Accessor& source = parsed.model.accessors[std::size_t(accessor)];
     const std::size_t width = std::size_t(V::length());
-    std::vector<V> out(source.count);  // zeros, by memset
+    // The bytes are the vectors: one memmove into a vector that is not zeroed first. The buffer
+    // is an array of unsigned char, which provides storage for (implicitly creates) the floats;
+    // only an address aligned for them is read this way.
+    if (const std::uint8_t* packed =
+            packedBytes(parsed, accessor, TINYGLTF_COMPONENT_TYPE_FLOAT, width, alignof(V))) {
+        const V* first = reinterpret_cast<const V*>(packed);
+        return std::vector<V>(first, first + source.count);
+    }
+    std::vector<V> out(source.count);
     if (componentCount(source.type) < width) {
         V fill(0.0f);
         for (std::size_t c = componentCount(source.type); c < width; ++c)
