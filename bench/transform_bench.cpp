@@ -6,14 +6,18 @@
 //           flat      every node a child of one root
 //   full    updateAll(): every world matrix recomputed (three.js' updateMatrixWorld(true))
 //   dirty   one frame: new local position and rotation on 1% of the nodes, picked at random,
-//           then update(). The edits are inside the timing: they are part of the frame.
+//           then update(). Only update() is timed: it is the world-matrix update of that frame.
 // items_per_second counts all N nodes in both modes, so full/dirty times compare directly.
+// Cases move/<shape>/<nodes> time the edits of a dirty frame alone (setLocalPositionAndRotation
+// on 1% of the nodes; the update after them untimed), so that the whole frame is on record too:
+// items_per_second counts the edits there.
 // Counters: bytes_per_node (TransformTree::memoryBytes() / N), recomputed (world matrices the
 // update computed / N: in a balanced tree a moved node drags its subtree along), threads.
 // Timings are wall-clock (the update may use several threads).
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -127,20 +131,43 @@ void fullUpdate(benchmark::State& state, Shape shape, int size) {
     reportCounters(state, s, recomputed);
 }
 
+void applyEdits(const std::vector<Scene::Edit>& edits) {
+    for (const Scene::Edit& edit : edits) {
+        sg::Transform node = edit.node;
+        node.setLocalPositionAndRotation(edit.position, edit.rotation);
+    }
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void dirtyFrame(benchmark::State& state, Shape shape, int size) {
     Scene& s = scene(shape, size);
     double recomputed = 0;
     int frame = 0;
     for (auto _ : state) {
-        for (const Scene::Edit& edit : s.frames[frame]) {
-            sg::Transform node = edit.node;
-            node.setLocalPositionAndRotation(edit.position, edit.rotation);
-        }
+        applyEdits(s.frames[frame]);
+        const auto start = std::chrono::steady_clock::now();
         s.tree.update();
+        state.SetIterationTime(secondsSince(start));
         recomputed += double(s.tree.lastUpdateStats().recomputed);
         frame = (frame + 1) % Scene::kFrames;
     }
     reportCounters(state, s, recomputed);
+}
+
+void moves(benchmark::State& state, Shape shape, int size) {
+    Scene& s = scene(shape, size);
+    int frame = 0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        applyEdits(s.frames[frame]);
+        state.SetIterationTime(secondsSince(start));
+        s.tree.update();
+        frame = (frame + 1) % Scene::kFrames;
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * (size / 100));
 }
 
 const bool registered = [] {
@@ -153,7 +180,12 @@ const bool registered = [] {
                 ->UseRealTime();
             benchmark::RegisterBenchmark((name + "dirty").c_str(), dirtyFrame, shape, size)
                 ->Unit(benchmark::kMicrosecond)
-                ->UseRealTime();
+                ->UseManualTime();
+            benchmark::RegisterBenchmark(
+                (std::string("move/") + shapeName(shape) + "/" + std::to_string(size)).c_str(),
+                moves, shape, size)
+                ->Unit(benchmark::kMicrosecond)
+                ->UseManualTime();
         }
     }
     return true;

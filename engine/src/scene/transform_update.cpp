@@ -97,21 +97,37 @@ glm::quat TransformTree::localRotationFor(std::uint32_t id, const glm::quat& wor
     return glm::normalize(glm::inverse(worldRotationOf(parent)) * world);
 }
 
+namespace {
+
+// Both cache lines of a record that may straddle two (40 and 48 bytes at 8- and 16-byte steps).
+template <int Write, typename T>
+void prefetchRecord(const T* record) {
+    static_assert(sizeof(T) <= 64);
+    __builtin_prefetch(record, Write);
+    __builtin_prefetch(reinterpret_cast<const char*>(record) + sizeof(T) - 1, Write);
+}
+
+}  // namespace
+
 // The hot loop, over `count` [begin, end) pairs. Each node's parent comes earlier in its span or
 // lies before it, already current. Long spans stream and the hardware prefetches them; short
 // ones (a dirty frame: scattered single nodes) are independent cache misses that no prefetcher
-// can guess, so their first lines are requested a few spans ahead.
+// can guess, so their lines are requested ahead: the Preorder entry, which names the parent,
+// 2 * kAhead spans ahead, then the local TRS, the world matrix and the parent's world matrix
+// kAhead spans ahead.
 void TransformTree::computeSpans(const std::uint32_t* bounds, std::size_t count) {
     const LocalTrs* __restrict local = local_.data();
     const Preorder* __restrict preorder = preorder_.data();
     affine::Affine* world = world_.data();
     constexpr std::size_t kAhead = 8;
     for (std::size_t s = 0; s < count; ++s) {
+        if (s + 2 * kAhead < count)
+            __builtin_prefetch(&preorder[bounds[2 * (s + 2 * kAhead)]]);
         if (s + kAhead < count) {
             const std::uint32_t next = bounds[2 * (s + kAhead)];
-            __builtin_prefetch(&local[next]);
-            __builtin_prefetch(&preorder[next]);
-            __builtin_prefetch(&world[next], 1);
+            prefetchRecord<0>(&local[next]);
+            prefetchRecord<1>(&world[next]);
+            prefetchRecord<0>(&world[preorder[next].parent]);
         }
         for (std::uint32_t d = bounds[2 * s], end = bounds[2 * s + 1]; d < end; ++d) {
             const affine::Affine m =
