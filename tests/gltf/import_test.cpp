@@ -43,12 +43,15 @@ TEST(GltfImport, HierarchyWorldMatricesMatchIndependentProducts) {
     EXPECT_NEAR(scene.find("test/A/B").position().x, 3.0f, 1e-5f);
 }
 
-TEST(GltfImport, MatrixNodesAreDecomposedAndShearIsWarned) {
+TEST(GltfImport, MatrixNodesAreDecomposedAndShearIsKeptAndWarned) {
     GltfBuilder b;
     b.addRoot(
         b.addNode({{"name", "M"}, {"matrix", {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}}));
-    b.addRoot(b.addNode(
-        {{"name", "Shear"}, {"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}));
+    const int child = b.addNode({{"name", "Child"}, {"translation", {0, 1, 0}}});
+    b.addRoot(b.addNode({{"name", "Shear"},
+                         {"mesh", b.addTriangleMesh()},
+                         {"children", {child}},
+                         {"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 4, 0, 0, 1}}}));
     std::vector<std::string> warnings;
     Scene scene = load(b, &warnings);
     const glm::mat4 expected =
@@ -56,9 +59,51 @@ TEST(GltfImport, MatrixNodesAreDecomposedAndShearIsWarned) {
     EXPECT_TRUE(matricesNear(expected, scene.find("test/M").localToWorldMatrix()));
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0],
-              "test.gltf: /nodes/1/matrix: not a translation-rotation-scale (matrix has shear: "
-              "the columns of its 3x3 part are not orthogonal); replaced by the closest one");
-    EXPECT_NEAR(scene.find("test/Shear").localScale().y, std::sqrt(2.0f), 1e-5f);
+              "test.gltf: /nodes/2/matrix: not a translation-rotation-scale (matrix has shear: "
+              "the columns of its 3x3 part are not orthogonal); kept as given, by an extra parent "
+              "node 'Shear (matrix)'");
+    // The node keeps its name, mesh and children; its world matrix is the file's.
+    glm::mat4 shear(1.0f);
+    shear[1][0] = 1.0f;  // column 1 is (1, 1, 0)
+    shear[3] = {4, 0, 0, 1};
+    const Transform node = scene.find("test/Shear (matrix)/Shear");
+    ASSERT_TRUE(node);
+    EXPECT_TRUE(matricesNear(shear, node.localToWorldMatrix(), 1e-6f));
+    EXPECT_TRUE(scene.meshes().find(node.handle()) != nullptr);
+    // The child at local (0, 1, 0): sheared to (1, 1, 0), then moved by (4, 0, 0).
+    const glm::vec3 at = scene.find("test/Shear (matrix)/Shear/Child").position();
+    EXPECT_NEAR(at.x, 5.0f, 1e-6f);
+    EXPECT_NEAR(at.y, 1.0f, 1e-6f);
+    EXPECT_NEAR(at.z, 0.0f, 1e-6f);
+}
+
+// Where the two-node form cannot be used, the closest TRS stands in, with its reason.
+TEST(GltfImport, AnimatedOrProjectiveMatrixBecomesTheClosestTrs) {
+    GltfBuilder b;
+    const int animated = b.addNode(
+        {{"name", "Animated"}, {"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}});
+    b.addRoot(animated);
+    b.addRoot(b.addNode(
+        {{"name", "Projective"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -1, 0, 0, 0, 1}}}));
+    const int times = b.addAccessor(std::vector<float>{0, 1}, "SCALAR");
+    const int values = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0}, "VEC3");
+    nlohmann::json channel = {{"sampler", 0},
+                              {"target", {{"node", animated}, {"path", "translation"}}}};
+    nlohmann::json sampler = {{"input", times}, {"output", values}};
+    b.doc["animations"] = nlohmann::json::array({{{"samplers", nlohmann::json::array({sampler})},
+                                                  {"channels", nlohmann::json::array({channel})}}});
+    std::vector<std::string> warnings;
+    Scene scene = load(b, &warnings);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_EQ(warnings[0],
+              "test.gltf: /nodes/0/matrix: not a translation-rotation-scale (matrix has shear: "
+              "the columns of its 3x3 part are not orthogonal); the node is animated, so "
+              "replaced by the closest one");
+    EXPECT_EQ(warnings[1],
+              "test.gltf: /nodes/1/matrix: not a translation-rotation-scale (matrix is "
+              "projective: its last row is not (0, 0, 0, 1)); replaced by the closest one");
+    EXPECT_NEAR(scene.find("test/Animated").localScale().y, std::sqrt(2.0f), 1e-5f);
+    EXPECT_TRUE(scene.find("test/Projective"));
 }
 
 TEST(GltfImport, IndexTypesAndNonIndexedGeometry) {

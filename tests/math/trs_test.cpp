@@ -243,4 +243,81 @@ TEST(Mirror, AValueOutsideTheEnumThrows) {
         "mirrorScale(): Mirror value 7 is not PlaneYZ, PlaneXZ, PlaneXY or Origin"));
 }
 
+// splitAffine(): compose(outer) * inner, multiplied out in double, against the matrix.
+template <typename T>
+double splitError(const glm::mat<4, 4, T>& m, const sg::TrsSplit<T>& split) {
+    sg::TRS<double> outer;
+    outer.translation = Vec(split.outer.translation);
+    outer.rotation = glm::dquat(split.outer.rotation);
+    outer.scale = Vec(split.outer.scale);
+    const Mat product = sg::compose(outer) * sg::toMat4(glm::dquat(split.inner));
+    double error = 0.0, size = 1.0;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            error = std::max(error, std::abs(product[c][r] - double(m[c][r])));
+            size = std::max(size, std::abs(double(m[c][r])));
+        }
+    }
+    return error / size;
+}
+
+TYPED_TEST(TrsProperty, SplitAffineKeepsAnyAffineMatrix) {
+    using T = TypeParam;
+    // Relative to the largest entry. The split is computed in double, so for float what is left
+    // is rounding the TRS to float (measured worst 0.25 ulp: 4 ulps leaves room); in double the
+    // eigen-solve of A^T * A itself rounds (measured worst 150 ulps over these cases: 1024 leaves
+    // room, and is still 2e-13, far below any visible shear).
+    const double tolerance = double(kEps<T>) * (sizeof(T) == 4 ? 4.0 : 1024.0);
+    sg::test::RandomRotations<T> random(7u);
+    double worst = 0.0;
+    for (int i = 0; i < kCases; ++i) {
+        glm::mat<4, 4, T> m(T(1));
+        for (int c = 0; c < 3; ++c) {
+            for (int r = 0; r < 3; ++r)
+                m[c][r] = random.uniform(T(-2), T(2));
+            m[3][c] = random.uniform(T(-100), T(100));
+        }
+        const sg::TrsSplit<T> split = sg::splitAffine(m);
+        ASSERT_TRUE(split);
+        ASSERT_NEAR(glm::length(split.inner), T(1), 8 * kEps<T>);
+        ASSERT_NEAR(glm::length(split.outer.rotation), T(1), 8 * kEps<T>);
+        worst = std::max(worst, splitError(m, split));
+        ASSERT_LE(worst, tolerance) << "case " << i;
+    }
+    recordMeasured("worst_relative_error", worst);
+}
+
+TEST(SplitAffine, ShearMirrorsAndZeroAxes) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Mat identity(1.0);
+    const BadMatrixCase cases[] = {
+        {"identity", identity, sg::TrsStatus::Ok},
+        {"shear xy", with(identity, 1, 0, 0.5), sg::TrsStatus::Ok},
+        {"shear and a mirror", with(sg::scaleMatrix(Vec(1, -2, 1)), 2, 0, 3), sg::TrsStatus::Ok},
+        {"zero axis and shear", with(sg::scaleMatrix(Vec(1, 0, 1)), 2, 0, 0.5), sg::TrsStatus::Ok},
+        {"rank one", with(with(sg::scaleMatrix(Vec(1, 0, 0)), 1, 0, 2), 2, 0, 3),
+         sg::TrsStatus::Ok},
+        {"zero 3x3", with(sg::scaleMatrix(Vec(0, 0, 0)), 3, 1, 5), sg::TrsStatus::Ok},
+        {"equal singular values", sg::scaleMatrix(Vec(2, 2, 2)), sg::TrsStatus::Ok},
+        {"projection", with(identity, 2, 3, -1), sg::TrsStatus::Projection},
+        {"NaN", with(identity, 0, 1, nan), sg::TrsStatus::NonFinite},
+    };
+    for (const BadMatrixCase& c : cases) {
+        SCOPED_TRACE(c.name);
+        const sg::TrsSplit<double> split = sg::splitAffine(c.matrix);
+        EXPECT_EQ(split.status, c.expected);
+        if (split) {
+            EXPECT_LE(splitError(c.matrix, split), 1e-14);
+        }
+    }
+    // A TRS matrix splits into itself and no turn.
+    sg::TRS<double> trs;
+    trs.translation = {1, 2, 3};
+    trs.rotation = glm::angleAxis(0.7, glm::normalize(Vec(1, 2, 2)));
+    trs.scale = {3, 2, 1};
+    const sg::TrsSplit<double> split = sg::splitAffine(sg::compose(trs));
+    EXPECT_LE(splitError(sg::compose(trs), split), 1e-15);
+    EXPECT_NEAR(std::abs(glm::dot(split.inner, glm::dquat(1, 0, 0, 0))), 1.0, 1e-12);
+}
+
 }  // namespace

@@ -122,26 +122,60 @@ TRS<float> closestTrs(const glm::mat4& m) {
     return trs;
 }
 
-void setTransform(Transform node, const tinygltf::Model& model, int index, const Context& context) {
+void setTrs(Transform node, const TRS<float>& trs) {
+    node.setLocalPosition(trs.translation);
+    node.setLocalRotation(trs.rotation);
+    node.setLocalScale(trs.scale);
+}
+
+bool isAnimated(const tinygltf::Model& model, int index) {
+    for (const tinygltf::Animation& animation : model.animations) {
+        for (const tinygltf::AnimationChannel& channel : animation.channels) {
+            if (channel.target_node == index)
+                return true;
+        }
+    }
+    return false;
+}
+
+// The Transforms of glTF node `index` under `parent`: returns {the topmost, the node itself}.
+// A matrix that is not a TRS is kept as given by two Transforms (splitAffine()): a parent
+// "<name> (matrix)" with the outer TRS and the node below it with the inner rotation, so that the
+// node's world matrix is the file's. On a node an animation moves (glTF forbids the matrix there)
+// or with a projection, it becomes the closest TRS instead. Both cases are reported.
+std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent,
+                                           const tinygltf::Model& model, int index,
+                                           const std::string& name, const Context& context) {
     const tinygltf::Node& n = model.nodes[std::size_t(index)];
     if (!n.matrix.empty()) {
         glm::mat4 m;
         for (int c = 0; c < 16; ++c)
             glm::value_ptr(m)[c] = float(n.matrix[std::size_t(c)]);
         const TrsDecomposition<float> decomposed = decompose(m);
-        TRS<float> trs = decomposed.trs;
-        if (!decomposed) {
-            trs = closestTrs(m);
-            context.warn(ptr("nodes", index, "matrix"),
-                         "not a translation-rotation-scale (" +
-                             std::string(trsStatusMessage(decomposed.status)) +
-                             "); replaced by the closest one");
+        Transform node = scene.create(decomposed ? name : name + " (matrix)", parent);
+        if (decomposed) {
+            setTrs(node, decomposed.trs);
+            return {node, node};
         }
-        node.setLocalPosition(trs.translation);
-        node.setLocalRotation(trs.rotation);
-        node.setLocalScale(trs.scale);
-        return;
+        const std::string what = "not a translation-rotation-scale (" +
+                                 std::string(trsStatusMessage(decomposed.status)) + "); ";
+        const TrsSplit<float> split = splitAffine(m);
+        if (!split || isAnimated(model, index)) {
+            node.setName(name);
+            setTrs(node, closestTrs(m));
+            context.warn(
+                ptr("nodes", index, "matrix"),
+                what + (split ? "the node is animated, so " : "") + "replaced by the closest one");
+            return {node, node};
+        }
+        setTrs(node, split.outer);
+        Transform inner = scene.create(name, node);
+        inner.setLocalRotation(split.inner);
+        context.warn(ptr("nodes", index, "matrix"),
+                     what + "kept as given, by an extra parent node '" + name + " (matrix)'");
+        return {node, inner};
     }
+    Transform node = scene.create(name, parent);
     if (n.translation.size() == 3)
         node.setLocalPosition(
             {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])});
@@ -150,6 +184,7 @@ void setTransform(Transform node, const tinygltf::Model& model, int index, const
                                        float(n.rotation[2]), float(n.rotation[3])));
     if (n.scale.size() == 3)
         node.setLocalScale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
+    return {node, node};
 }
 
 float toSrgb(double linear) {
@@ -236,12 +271,12 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
     try {
         for (int index : order) {
             const int up = parents[std::size_t(index)];
-            Transform node = scene.create(nodeName(model.nodes[std::size_t(index)], index),
-                                          up >= 0 ? made[std::size_t(up)] : parent);
+            const auto [top, node] =
+                createNode(scene, up >= 0 ? made[std::size_t(up)] : parent, model, index,
+                           nodeName(model.nodes[std::size_t(index)], index), context);
             if (up < 0)
-                roots.push_back(node);
+                roots.push_back(top);
             made[std::size_t(index)] = node;
-            setTransform(node, model, index, context);
             addComponents(scene, node, model, index, prepared);
         }
         for (int index : order) {

@@ -60,6 +60,22 @@ template <typename T>
 TrsDecomposition<T> decompose(const glm::mat<4, 4, T>& m,
                               T tolerance = sizeof(T) >= 8 ? T(1e-9) : T(1e-4));
 
+// Any affine matrix as the product of two TRS: m == compose(outer) * toMat4(inner) to rounding,
+// shear and zero axes included. This is how a matrix that decompose() refuses can still be kept
+// as given in a tree of TRS nodes: a parent with `outer`, a child with rotation `inner`. From the
+// singular value decomposition of the 3x3 part A = U * S * V^T: outer = (translation, U, S) and
+// inner = V^T, both proper rotations; a mirror gives a negative scale.z, a zero axis a zero
+// scale. A NaN or infinite entry or a projection cannot be split (status; the TRS are identity).
+template <typename T>
+struct TrsSplit {
+    TRS<T> outer;
+    glm::qua<T> inner = quatXYZW(T(0), T(0), T(0), T(1));
+    TrsStatus status = TrsStatus::Ok;
+    explicit operator bool() const { return status == TrsStatus::Ok; }
+};
+template <typename T>
+TrsSplit<T> splitAffine(const glm::mat<4, 4, T>& m);
+
 // Reflections. The lecture writes the one about the plane x = 0 as Scale(-1, 0, 0), which is
 // degenerate (it flattens onto that plane); the reflection is Scale(-1, 1, 1).
 enum class Mirror : std::uint8_t {
