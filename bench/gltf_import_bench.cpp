@@ -5,9 +5,10 @@
 // The file is generated once per run into a temporary folder with the engine's own writer
 // (sg/io/gltf_export.hpp): four nodes under a root, each with its own 250,000-triangle grid
 // (positions, normals, TEXCOORD_0, 32-bit indices), about 28 MB. After the benchmarks the run
-// prints each pair's ratio, ours / tinygltf, from the measured real times, and, from memory,
-// where a floor stands: tinygltf's parse plus one copy of the data into MeshData, the least an
-// importer that builds on tinygltf's Model and owns its meshes can spend.
+// prints each pair's ratio, ours / tinygltf, from the measured real times, and, from memory, a
+// reference: tinygltf's parse plus one copy of the data into MeshData, the least an importer
+// spends that reads the meshes from tinygltf's copy of the BIN chunk (ours reads the chunk in
+// place, so it can beat this).
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -134,9 +135,9 @@ void tinygltfFromFile(benchmark::State& state) {
     setCounters(state);
 }
 
-// The least any importer built on tinygltf could spend: its parse, then one memcpy of each
-// attribute and index accessor into MeshData (the file is known to hold packed floats and u32
-// indices, so nothing is converted, validated or checked).
+// The least an importer spends that takes its meshes from tinygltf's Model: its parse (which
+// copies the BIN chunk), then one memcpy of each attribute and index accessor into MeshData (the
+// file is known to hold packed floats and u32 indices, so nothing is converted or checked).
 template <typename T>
 void copyAccessor(const tinygltf::Model& model, int index, std::vector<T>& out) {
     const tinygltf::Accessor& accessor = model.accessors[std::size_t(index)];
@@ -148,7 +149,7 @@ void copyAccessor(const tinygltf::Model& model, int index, std::vector<T>& out) 
         accessor.count * sizeof(T));
 }
 
-void floorFromMemory(benchmark::State& state) {
+void copyAfterTinygltf(benchmark::State& state) {
     const BenchFile& file = benchFile();
     for (auto _ : state) {
         tinygltf::TinyGLTF loader;
@@ -195,8 +196,8 @@ BENCHMARK(tinygltfFromMemory)
     ->Name("gltf_import/memory/tinygltf")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(floorFromMemory)
-    ->Name("gltf_import/memory/floor")
+BENCHMARK(copyAfterTinygltf)
+    ->Name("gltf_import/memory/tinygltf+copy")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(sgFromMemory)
@@ -232,12 +233,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
                 continue;
             std::printf("%-7s sg %.1f ms, tinygltf %.1f ms: ratio %.2fx (target <= 1.5x)\n", source,
                         ours->second, theirs->second, ours->second / theirs->second);
-            if (const auto floor = times_.find(prefix + "floor"); floor != times_.end()) {
+            if (const auto copy = times_.find(prefix + "tinygltf+copy"); copy != times_.end()) {
                 std::printf(
-                    "%-7s floor (tinygltf + one copy into MeshData) %.1f ms: %.2fx "
-                    "tinygltf; sg is %.2fx the floor\n",
-                    source, floor->second, floor->second / theirs->second,
-                    ours->second / floor->second);
+                    "%-7s tinygltf + one copy into MeshData %.1f ms: %.2fx tinygltf; sg is "
+                    "%.2fx that\n",
+                    source, copy->second, copy->second / theirs->second,
+                    ours->second / copy->second);
             }
         }
     }

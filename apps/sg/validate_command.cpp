@@ -1,6 +1,9 @@
-// sg validate: loads a scene file or glTF model the way every other command does and says whether
-// it loads, with its warnings, so that a user can check a file before rendering it.
+// sg validate: checks a glTF model (every error it can find, sg::validateGltf) or loads a scene
+// file the way every other command does, and says whether it loads, with its warnings, so that a
+// user can check a file before rendering it.
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +12,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/scene_loader.hpp"
 
 namespace sg::tool {
@@ -27,11 +31,13 @@ commands make, and prints what it found to stdout, one line each, as
 
   warning: ...   something ignored or approximated (an unsupported optional extension, a
                  matrix that is no translation-rotation-scale); the file still loads
-  error: ...     why the file does not load (loading stops at the first error); the
-                 warnings found before it are printed too (a scene file's models
-                 that loaded; a glTF import that fails keeps none of its own)
+  error: ...     why the file does not load
 
-followed by `ok` when the file loads.
+warnings first, then errors, followed by `ok` when the file loads. A glTF file is checked
+object by object and every error found is listed (at most 100, then a line with how many
+more); a stage that needs everything before it to be valid (tinygltf's parse, reading the
+data, building the scene) is not reached past an error, so fixing errors can reveal others.
+A scene file stops at its first error (with the warnings of the models loaded before it).
 
   --scene S     glTF only: also check that scene S (an index or a name) can be chosen
 
@@ -70,6 +76,39 @@ Options parseArguments(Arguments args) {
     return options;
 }
 
+bool isGltfFile(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    for (char& c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return extension == ".gltf" || extension == ".glb";
+}
+
+void printLines(const char* kind, const std::vector<std::string>& lines, std::size_t more,
+                const std::string& file, std::size_t shown) {
+    for (const std::string& line : lines)
+        std::printf("%s: %s\n", kind, line.c_str());
+    if (more > 0) {
+        std::printf("%s: %s: %zu more %ss not listed (at most %zu are)\n", kind, file.c_str(), more,
+                    kind, shown);
+    }
+}
+
+int validateGltfFile(const Options& options) {
+    GltfValidateOptions validate;
+    validate.scene = parseGltfSceneChoice(options.scene);
+    GltfReport report;
+    try {
+        report = validateGltf(options.file, validate);
+    } catch (const std::exception& e) {  // std::bad_alloc and the like: still an answer
+        report.errors.push_back(std::string("validate: ") + e.what());
+    }
+    printLines("warning", report.warnings, report.moreWarnings, options.file, validate.maxWarnings);
+    printLines("error", report.errors, report.moreErrors, options.file, validate.maxErrors);
+    if (report.loads())
+        std::printf("ok\n");
+    return report.loads() ? kLoads : kFails;
+}
+
 }  // namespace
 
 int runValidate(Arguments args) {
@@ -78,6 +117,8 @@ int runValidate(Arguments args) {
     const std::optional<Options> parsed = parseOrReport("validate", args, parseArguments);
     if (!parsed)
         return kUsage;
+    if (isGltfFile(parsed->file))
+        return validateGltfFile(*parsed);
     std::vector<std::string> warnings;
     SceneLoadOptions load;
     load.scene = parseGltfSceneChoice(parsed->scene);

@@ -1,6 +1,7 @@
 // sg dump and sg validate on glTF files, through the executable as a user runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -118,11 +119,47 @@ TEST(GltfCli, ValidateOkWarningsAndErrors) {
     const std::filesystem::path broken = write("broken.gltf", b.gltf());
     const ToolRun error = run("validate " + broken.string());
     EXPECT_EQ(error.status, 1);
-    // A failed load reports its error only: warnings belong to loads that succeed.
+    // Warnings first (also those of a file that does not load), then the errors; no "ok".
     EXPECT_EQ(
         error.out,
-        "error: " + broken.string() +
-            ": /nodes/1/children/0: node 0 is its own ancestor (the children form a cycle)\n");
+        "warning: " + broken.string() +
+            ": /extensionsUsed/0: extension 'EXT_other' is not supported; ignored\n" +
+            "error: " + broken.string() +
+            ": /nodes/1/children/0: node 0 is its own ancestor (the children form a cycle)\n" +
+            "error: " + broken.string() +
+            ": /scenes/0/nodes/0: node 1 is a child of node 0, so it cannot be a scene root\n");
+}
+
+TEST(GltfCli, ValidateListsEveryError) {
+    GltfBuilder b = turning();
+    b.doc["accessors"][0]["count"] = 3;                           // past its bufferView
+    b.doc["nodes"][0]["mesh"] = 4;                                // no meshes
+    b.doc["animations"][0]["channels"][0]["target"]["node"] = 9;  // 2 nodes
+    const std::filesystem::path file = write("several.gltf", b.gltf());
+    const ToolRun result = run("validate " + file.string());
+    EXPECT_EQ(result.status, 1);
+    const std::string f = file.string();
+    EXPECT_EQ(result.out,
+              "error: " + f +
+                  ": /accessors/0/count: 3 elements of 4 bytes (stride 4) at offset 0 do not fit "
+                  "in bufferView 0 (8 bytes)\n"
+                  "error: " +
+                  f + ": /nodes/0/mesh: mesh 4 does not exist (there are 0)\n" + "error: " + f +
+                  ": /animations/0/channels/0/target/node: node 9 does not exist (there are 2)\n");
+}
+
+TEST(GltfCli, ValidateCapsTheList) {
+    GltfBuilder b = turning();
+    for (int i = 0; i < 130; ++i)
+        b.addNode({{"camera", 0}});
+    const std::filesystem::path file = write("many.gltf", b.gltf());
+    const ToolRun result = run("validate " + file.string());
+    EXPECT_EQ(result.status, 1);
+    EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 101);
+    EXPECT_NE(result.out.find("error: " + file.string() +
+                              ": 30 more errors not listed (at most 100 are)\n"),
+              std::string::npos)
+        << result.out;
 }
 
 TEST(GltfCli, ValidateUsageAndGarbage) {
@@ -140,7 +177,7 @@ TEST(GltfCli, ValidateUsageAndGarbage) {
         << garbage.out;
     const ToolRun missing = run("validate /nonexistent/x.gltf");
     EXPECT_EQ(missing.status, 1);
-    EXPECT_NE(missing.out.find("importGltf(): cannot open '/nonexistent/x.gltf'"),
+    EXPECT_NE(missing.out.find("error: validateGltf(): cannot open '/nonexistent/x.gltf'"),
               std::string::npos);
 }
 

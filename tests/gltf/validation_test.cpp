@@ -1,5 +1,6 @@
-// glTF validation: one malformed file per rule, each refused with its exact message. Every case
-// starts from the same valid document (base()) and breaks one thing.
+// glTF validation: one malformed file per rule, each refused with its exact message (and
+// validateGltf() reporting it first). Every case starts from the same valid document (base(),
+// gltf_test_support.hpp) and breaks one thing. Reports of several errors: report_test.cpp.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -13,47 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-// Nodes: 0 "Root" (children 1) with the mesh and the skin, 1 "Child"; mesh 0 one indexed
-// triangle (accessors 0 positions, 1 u16 indices, 2 inverse bind matrices), an animation with
-// sampler input accessor 3 and output accessor 4, a camera, a PNG image, a light.
-GltfBuilder base() {
-    GltfBuilder b;
-    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-    const int indices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
-    std::vector<float> identity(16, 0.0f);
-    identity[0] = identity[5] = identity[10] = identity[15] = 1.0f;
-    const int ibm = b.addAccessor(identity, "MAT4");
-    const int times = b.addAccessor(std::vector<float>{0, 1}, "SCALAR");
-    const int values = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0}, "VEC3");
-    const int mesh = b.addMesh({{"POSITION", positions}}, indices);
-    const int child = b.addNode({{"name", "Child"}});
-    const int root =
-        b.addNode({{"name", "Root"}, {"mesh", mesh}, {"skin", 0}, {"children", {child}}});
-    b.doc["nodes"][0]["translation"] = {0, 1, 0};
-    b.addRoot(root);
-    b.doc["skins"] = {{{"joints", {child}}, {"inverseBindMatrices", ibm}}};
-    b.doc["animations"] = {
-        {{"samplers", {{{"input", times}, {"output", values}}}},
-         {"channels", {{{"sampler", 0}, {"target", {{"node", child}, {"path", "translation"}}}}}}}};
-    b.doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1}, {"znear", 0.1}}}}};
-    const std::vector<std::uint8_t> png = encodePng(makeImage(1, 1, {1, 2, 3, 255}));
-    b.doc["images"] = {
-        {{"bufferView", b.addView(png.data(), png.size())}, {"mimeType", "image/png"}}};
-    b.doc["textures"] = {{{"source", 0}}};
-    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
-    b.doc["extensionsUsed"] = {"KHR_lights_punctual"};
-    b.doc["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}}}}}}};
-    b.doc["nodes"][1]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}};
-    return b;
-}
-
-// Overwrites bytes of the binary buffer at a bufferView's start.
-void poke(GltfBuilder& b, int view, std::vector<std::uint8_t> bytes) {
-    const std::size_t at = b.doc["bufferViews"][view]["byteOffset"].get<std::size_t>();
-    std::copy(bytes.begin(), bytes.end(), b.bin.begin() + std::ptrdiff_t(at));
-}
-
 // Gives accessor 0 (the triangle's POSITION, 3 vec3s) a sparse part: two u8 indices and
 // `valueFloats` floats of values, each in a bufferView of its own.
 void addSparse(GltfBuilder& b, std::vector<std::uint8_t> indices, std::size_t valueFloats) {
@@ -65,9 +25,11 @@ void addSparse(GltfBuilder& b, std::vector<std::uint8_t> indices, std::size_t va
                                        {"values", {{"bufferView", vv}}}};
 }
 
-void setFloat(GltfBuilder& b, int view, std::size_t index, float value) {
-    const std::size_t at = b.doc["bufferViews"][view]["byteOffset"].get<std::size_t>();
-    std::memcpy(b.bin.data() + at + 4 * index, &value, 4);
+// Writes the buffer as gltf() would, so that a case can break it.
+void writeBuffer(GltfBuilder& b) {
+    b.doc["buffers"] = {
+        {{"byteLength", b.bin.size()},
+         {"uri", "data:application/octet-stream;base64," + base64(b.bin.data(), b.bin.size())}}};
 }
 
 struct Case {
@@ -341,6 +303,131 @@ const Case kCases[] = {
     {"RequiredExtension",
      [](GltfBuilder& b) { b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; },
      "/extensionsRequired/0: required extension 'KHR_draco_mesh_compression' is not supported"},
+    // Required properties and JSON types, checked before tinygltf (which names no place).
+    {"AssetMissing", [](GltfBuilder& b) { b.doc.erase("asset"); }, "/asset: missing (required)"},
+    {"AssetVersionMissing", [](GltfBuilder& b) { b.doc["asset"].erase("version"); },
+     "/asset/version: missing (required)"},
+    {"ArrayNotArray", [](GltfBuilder& b) { b.doc["extensionsRequired"] = "KHR_x"; },
+     "/extensionsRequired: expected an array, got a string"},
+    {"ItemNotObject", [](GltfBuilder& b) { b.doc["accessors"][3] = 5; },
+     "/accessors/3: expected an object, got 5"},
+    {"BufferByteLengthMissing",
+     [](GltfBuilder& b) {
+         writeBuffer(b);
+         b.doc["buffers"][0].erase("byteLength");
+     },
+     "/buffers/0/byteLength: missing (required)"},
+    {"BufferByteLengthMismatch",
+     [](GltfBuilder& b) {
+         writeBuffer(b);
+         b.doc["buffers"][0]["byteLength"] = 200;
+     },
+     "/buffers/0/byteLength: byteLength 200 is not the 210 bytes of the data URI"},
+    {"BufferUriMissing",
+     [](GltfBuilder& b) {
+         writeBuffer(b);
+         b.doc["buffers"][0].erase("uri");
+     },
+     "/buffers/0/uri: missing (required outside a GLB)"},
+    {"DataUriMediaType",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "data:image/webp;base64,AAAA"}};
+     },
+     "/images/0/uri: 'data:image/webp;base64...': a data URI must be base64 with a media type of "
+     "application/octet-stream, application/gltf-buffer, image/png, image/jpeg, image/bmp, "
+     "image/gif or text/plain"},
+    {"ViewBufferMissing", [](GltfBuilder& b) { b.doc["bufferViews"][1].erase("buffer"); },
+     "/bufferViews/1/buffer: missing (required)"},
+    {"ViewByteLengthString", [](GltfBuilder& b) { b.doc["bufferViews"][0]["byteLength"] = "36"; },
+     "/bufferViews/0/byteLength: expected a whole number >= 0, got a string"},
+    {"ComponentTypeMissing", [](GltfBuilder& b) { b.doc["accessors"][2].erase("componentType"); },
+     "/accessors/2/componentType: missing (required)"},
+    {"ComponentTypeOutOfRange", [](GltfBuilder& b) { b.doc["accessors"][0]["componentType"] = 7; },
+     "/accessors/0/componentType: unknown componentType 7"},
+    {"CountMissing", [](GltfBuilder& b) { b.doc["accessors"][0].erase("count"); },
+     "/accessors/0/count: missing (required)"},
+    {"CountNegative", [](GltfBuilder& b) { b.doc["accessors"][0]["count"] = -1; },
+     "/accessors/0/count: expected a whole number >= 0, got -1"},
+    {"TypeMissing", [](GltfBuilder& b) { b.doc["accessors"][0].erase("type"); },
+     "/accessors/0/type: missing (required)"},
+    {"TypeUnknown", [](GltfBuilder& b) { b.doc["accessors"][0]["type"] = "VEC5"; },
+     "/accessors/0/type: type \"VEC5\" is not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4"},
+    {"SparseIndicesMissing",
+     [](GltfBuilder& b) {
+         b.doc["accessors"][0]["sparse"] = {{"count", 1}, {"values", {{"bufferView", 0}}}};
+     },
+     "/accessors/0/sparse/indices: missing (required)"},
+    {"AttributesMissing",
+     [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0].erase("attributes"); },
+     "/meshes/0/primitives/0/attributes: missing (required)"},
+    {"AttributeNotIndex",
+     [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = "0"; },
+     "/meshes/0/primitives/0/attributes/POSITION: expected an index (a whole number), got a "
+     "string"},
+    {"IndicesAccessorIndex",
+     [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0]["indices"] = 40; },
+     "/meshes/0/primitives/0/indices: accessor 40 does not exist (there are 5)"},
+    {"IndicesWithoutBufferView", [](GltfBuilder& b) { b.doc["accessors"][1].erase("bufferView"); },
+     "/meshes/0/primitives/0/indices: accessor 1 has no bufferView, which indices need"},
+    {"SceneNodeNotIndex", [](GltfBuilder& b) { b.doc["scenes"][0]["nodes"].push_back("0"); },
+     "/scenes/0/nodes/1: expected an index (a whole number), got a string"},
+    {"ChildIndexOutOfRange",
+     [](GltfBuilder& b) { b.doc["nodes"][1]["children"] = {std::uint64_t(1) << 32}; },
+     "/nodes/1/children/0: index 4294967296 is out of range"},
+    {"SkinJointsMissing", [](GltfBuilder& b) { b.doc["skins"][0].erase("joints"); },
+     "/skins/0/joints: missing (required)"},
+    {"ChannelSamplerMissing",
+     [](GltfBuilder& b) { b.doc["animations"][0]["channels"][0].erase("sampler"); },
+     "/animations/0/channels/0/sampler: missing (required)"},
+    {"ChannelTargetMissing",
+     [](GltfBuilder& b) { b.doc["animations"][0]["channels"][0].erase("target"); },
+     "/animations/0/channels/0/target: missing (required)"},
+    {"ChannelPathMissing",
+     [](GltfBuilder& b) { b.doc["animations"][0]["channels"][0]["target"].erase("path"); },
+     "/animations/0/channels/0/target/path: missing (required)"},
+    {"SamplerInputMissing",
+     [](GltfBuilder& b) { b.doc["animations"][0]["samplers"][0].erase("input"); },
+     "/animations/0/samplers/0/input: missing (required)"},
+    {"SamplerOutputNotIndex",
+     [](GltfBuilder& b) { b.doc["animations"][0]["samplers"][0]["output"] = 1.5; },
+     "/animations/0/samplers/0/output: expected an index (a whole number), got 1.5"},
+    {"TextureInfoIndexMissing",
+     [](GltfBuilder& b) {
+         b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"texCoord", 0}};
+     },
+     "/materials/0/pbrMetallicRoughness/baseColorTexture/index: missing (required)"},
+    {"BaseColorFactorLength",
+     [](GltfBuilder& b) {
+         b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1, 1, 1};
+     },
+     "/materials/0/pbrMetallicRoughness/baseColorFactor: expected 4 numbers, got 3"},
+    {"EmissiveFactorLength", [](GltfBuilder& b) { b.doc["materials"][0]["emissiveFactor"] = {1}; },
+     "/materials/0/emissiveFactor: expected 3 numbers, got 1"},
+    {"ImageBufferViewIndex", [](GltfBuilder& b) { b.doc["images"][0]["bufferView"] = 9; },
+     "/images/0/bufferView: bufferView 9 does not exist (there are 6)"},
+    {"ImageWithoutSource", [](GltfBuilder& b) { b.doc["images"][0].erase("bufferView"); },
+     "/images/0: give uri or bufferView"},
+    {"ImageWithBothSources",
+     [](GltfBuilder& b) { b.doc["images"][0]["uri"] = "data:image/png;base64,AAAA"; },
+     "/images/0: give either uri or bufferView, not both"},
+    {"PerspectiveMissing", [](GltfBuilder& b) { b.doc["cameras"][0].erase("perspective"); },
+     "/cameras/0/perspective: missing (required)"},
+    {"YfovMissing", [](GltfBuilder& b) { b.doc["cameras"][0]["perspective"].erase("yfov"); },
+     "/cameras/0/perspective/yfov: missing (required)"},
+    {"OrthographicZfarMissing",
+     [](GltfBuilder& b) {
+         b.doc["cameras"][0] = {{"type", "orthographic"},
+                                {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0}}}};
+     },
+     "/cameras/0/orthographic/zfar: missing (required)"},
+    {"LightTypeMissing",
+     [](GltfBuilder& b) { b.doc["extensions"]["KHR_lights_punctual"]["lights"][0].erase("type"); },
+     "/extensions/KHR_lights_punctual/lights/0/type: missing (required)"},
+    {"SpotLightWithoutSpot",
+     [](GltfBuilder& b) {
+         b.doc["extensions"]["KHR_lights_punctual"]["lights"][0]["type"] = "spot";
+     },
+     "/extensions/KHR_lights_punctual/lights/0/spot: missing (required)"},
 };
 
 class GltfValidation : public ::testing::TestWithParam<Case> {};
@@ -349,6 +436,18 @@ TEST_P(GltfValidation, RefusesWithItsMessage) {
     GltfBuilder b = base();
     GetParam().mutate(b);
     EXPECT_EQ(loadError(b.gltf()), std::string("test.gltf: ") + GetParam().message);
+}
+
+// validateGltf() goes on past the first error, but the first it reports is the import's.
+TEST_P(GltfValidation, TheReportStartsWithTheImportError) {
+    GltfBuilder b = base();
+    GetParam().mutate(b);
+    const std::string text = b.gltf();
+    const GltfReport report = validateGltfFromMemory(
+        {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "test.gltf");
+    ASSERT_FALSE(report.errors.empty());
+    EXPECT_EQ(report.errors.front(), std::string("test.gltf: ") + GetParam().message);
+    EXPECT_FALSE(report.loads());
 }
 
 INSTANTIATE_TEST_SUITE_P(Rules, GltfValidation, ::testing::ValuesIn(kCases),

@@ -57,26 +57,28 @@ std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Cont
         // A sampler's width comes from the channel that uses it (validated to agree in type).
         std::vector<std::size_t> width(animation.samplers.size(), 0);
         for (const tinygltf::AnimationChannel& channel : animation.channels) {
-            PreparedChannel& prepared = clip.channels.emplace_back();
-            prepared.node = channel.target_node;
-            prepared.sampler = std::size_t(channel.sampler);
-            const std::string& path = channel.target_path;
-            prepared.path = path == "rotation"  ? AnimationPath::Rotation
-                            : path == "scale"   ? AnimationPath::Scale
-                            : path == "weights" ? AnimationPath::Weights
-                                                : AnimationPath::Translation;
-            std::size_t w = prepared.path == AnimationPath::Rotation ? 4 : 3;
-            if (prepared.path == AnimationPath::Weights) {
-                w = morphTargetCount(
-                    model.meshes[std::size_t(model.nodes[std::size_t(channel.target_node)].mesh)]);
-            }
-            if (width[prepared.sampler] != 0 && width[prepared.sampler] != w) {
-                context.fail(ptr("animations", a, "channels", &channel - animation.channels.data(),
-                                 "sampler"),
-                             "sampler " + str(prepared.sampler) +
-                                 " is shared by channels that need values of different sizes");
-            }
-            width[prepared.sampler] = w;
+            context.check([&] {
+                PreparedChannel& prepared = clip.channels.emplace_back();
+                prepared.node = channel.target_node;
+                prepared.sampler = std::size_t(channel.sampler);
+                const std::string& path = channel.target_path;
+                prepared.path = path == "rotation"  ? AnimationPath::Rotation
+                                : path == "scale"   ? AnimationPath::Scale
+                                : path == "weights" ? AnimationPath::Weights
+                                                    : AnimationPath::Translation;
+                std::size_t w = prepared.path == AnimationPath::Rotation ? 4 : 3;
+                if (prepared.path == AnimationPath::Weights) {
+                    w = morphTargetCount(model.meshes[std::size_t(
+                        model.nodes[std::size_t(channel.target_node)].mesh)]);
+                }
+                if (width[prepared.sampler] != 0 && width[prepared.sampler] != w) {
+                    context.fail(ptr("animations", a, "channels",
+                                     &channel - animation.channels.data(), "sampler"),
+                                 "sampler " + str(prepared.sampler) +
+                                     " is shared by channels that need values of different sizes");
+                }
+                width[prepared.sampler] = w;
+            });
         }
         for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
             // An unused sampler is still checked; its width is whatever divides its values.
@@ -85,8 +87,11 @@ std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Cont
                     ? width[s]
                     : componentCount(
                           model.accessors[std::size_t(animation.samplers[s].output)].type);
-            clip.samplers.push_back(prepareSampler(parsed, a, s, w, context));
-            clip.duration = std::max(clip.duration, double(clip.samplers.back().times.back()));
+            // Collecting, a sampler that fails is left out (nothing is built then).
+            context.check([&] {
+                clip.samplers.push_back(prepareSampler(parsed, a, s, w, context));
+                clip.duration = std::max(clip.duration, double(clip.samplers.back().times.back()));
+            });
         }
         std::erase_if(clip.channels, [](const PreparedChannel& c) { return c.node < 0; });
     }
@@ -102,17 +107,19 @@ std::vector<std::vector<glm::mat4>> prepareSkinMatrices(const ParsedGltf& parsed
         std::vector<glm::mat4>& matrices = skins.emplace_back(skin.joints.size(), glm::mat4(1.0f));
         if (skin.inverseBindMatrices < 0)
             continue;
-        const std::vector<float> flat = readFloats(parsed, skin.inverseBindMatrices, context);
-        for (std::size_t j = 0; j < matrices.size(); ++j) {
-            for (std::size_t c = 0; c < 16; ++c) {
-                const float v = flat[16 * j + c];
-                if (!finiteFloat(v)) {
-                    context.fail(ptr("skins", s, "inverseBindMatrices"),
-                                 "matrix " + str(j) + " has a NaN or infinite entry");
+        context.check([&] {
+            const std::vector<float> flat = readFloats(parsed, skin.inverseBindMatrices, context);
+            for (std::size_t j = 0; j < matrices.size(); ++j) {
+                for (std::size_t c = 0; c < 16; ++c) {
+                    const float v = flat[16 * j + c];
+                    if (!finiteFloat(v)) {
+                        context.fail(ptr("skins", s, "inverseBindMatrices"),
+                                     "matrix " + str(j) + " has a NaN or infinite entry");
+                    }
                 }
+                std::memcpy(&matrices[j][0][0], &flat[16 * j], 16 * sizeof(float));
             }
-            std::memcpy(&matrices[j][0][0], &flat[16 * j], 16 * sizeof(float));
-        }
+        });
     }
     return skins;
 }

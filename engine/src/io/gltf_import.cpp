@@ -13,10 +13,15 @@ LoadedGltf loadGltf(std::span<const std::uint8_t> bytes, const Context& context)
     LoadedGltf loaded;
     loaded.parsed = parseGltf(bytes, context);
     validateModel(loaded.parsed, context);
+    // Reading the data goes through the indices, spans and types the validator vouched for: not
+    // past one error (collecting mode; importing, the first error has ended the import).
+    context.stopIfFailed();
     loaded.prepared.materials = prepareMaterials(loaded.parsed, context);
     loaded.prepared.meshes = prepareMeshes(loaded.parsed, loaded.prepared.materials, context);
     loaded.prepared.clips = prepareAnimations(loaded.parsed, context);
     loaded.prepared.skinMatrices = prepareSkinMatrices(loaded.parsed, context);
+    // Collecting, a failed object was left empty: building would trip over it.
+    context.stopIfFailed();
     return loaded;
 }
 
@@ -73,6 +78,57 @@ Scene importGltf(const std::filesystem::path& path, const GltfImportOptions& opt
     const Transform root = scene.create(rootName(path.string()));
     importInto(scene, root, bytes, makeContext(path.string(), folderOf(path), options), options);
     return scene;
+}
+
+namespace {
+
+// One collecting run, over `bytes` or, when `file` is set, that file's. A stage's error that no
+// Context::check() caught (reading the file, the GLB container, the JSON syntax, tinygltf,
+// building) is the last one.
+GltfReport collect(std::span<const std::uint8_t> bytes, const std::string& source,
+                   const std::filesystem::path& baseDirectory, const GltfValidateOptions& options,
+                   const std::filesystem::path* file) {
+    GltfReport report;
+    gltf::ErrorLog log;
+    log.limit = options.maxErrors;
+    gltf::Context context;
+    context.source = source;
+    context.baseDirectory = baseDirectory;
+    context.warnings = &report.warnings;
+    context.errors = &log;
+    std::vector<std::uint8_t> storage;
+    try {
+        if (file != nullptr) {
+            storage = gltf::readWholeFile(*file, "validateGltf");
+            bytes = storage;
+        }
+        const gltf::LoadedGltf loaded = gltf::loadGltf(bytes, context);
+        Scene scene;
+        const Transform root = scene.create(rootName(source));
+        gltf::buildGltfScene(scene, root, loaded, options.scene, context);
+    } catch (const gltf::Stopped&) {
+    } catch (const Error& e) {
+        context.record(e.what());
+    }
+    report.errors = std::move(log.messages);
+    report.moreErrors = log.dropped;
+    if (report.warnings.size() > options.maxWarnings) {
+        report.moreWarnings = report.warnings.size() - options.maxWarnings;
+        report.warnings.resize(options.maxWarnings);
+    }
+    return report;
+}
+
+}  // namespace
+
+GltfReport validateGltf(const std::filesystem::path& path, const GltfValidateOptions& options) {
+    return collect({}, path.string(), folderOf(path), options, &path);
+}
+
+GltfReport validateGltfFromMemory(std::span<const std::uint8_t> bytes, std::string_view sourceName,
+                                  const std::filesystem::path& baseDirectory,
+                                  const GltfValidateOptions& options) {
+    return collect(bytes, std::string(sourceName), baseDirectory, options, nullptr);
 }
 
 void importGltfInto(Scene& scene, const Transform& parent, const std::filesystem::path& path,

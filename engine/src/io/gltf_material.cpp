@@ -205,8 +205,11 @@ class MaterialBuilder {
             auto texture = std::make_shared<Texture>();
             texture->name = source.name;
             const std::size_t image = std::size_t(source.source);
-            if (!images_.count(image))
-                images_[image] = decodeImage(parsed_, image, context_);
+            if (!images_.count(image)) {
+                // Collecting, an image that fails is null, so that it is reported once.
+                images_[image] = nullptr;
+                context_.check([&] { images_[image] = decodeImage(parsed_, image, context_); });
+            }
             texture->image = images_[image];
             if (source.sampler >= 0) {
                 const tinygltf::Sampler& s = model_.samplers[std::size_t(source.sampler)];
@@ -234,8 +237,11 @@ std::vector<std::shared_ptr<const Material>> prepareMaterials(const ParsedGltf& 
                                                               const Context& context) {
     MaterialBuilder builder(parsed, context);
     std::vector<std::shared_ptr<const Material>> materials;
-    for (std::size_t i = 0; i < parsed.model.materials.size(); ++i)
-        materials.push_back(builder.material(i));
+    for (std::size_t i = 0; i < parsed.model.materials.size(); ++i) {
+        std::shared_ptr<const Material> material;  // collecting, null when it fails
+        context.check([&] { material = builder.material(i); });
+        materials.push_back(std::move(material));
+    }
     return materials;
 }
 

@@ -176,7 +176,8 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
         mesh->name = source.name;
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             MeshPrimitive& primitive = mesh->primitives.emplace_back();
-            primitive.geometry = preparePrimitive(parsed, m, p, context);
+            // Collecting, a primitive that fails is left empty (nothing is built then).
+            context.check([&] { primitive.geometry = preparePrimitive(parsed, m, p, context); });
             const int material = source.primitives[p].material;
             if (material >= 0)
                 primitive.material = materials[std::size_t(material)];

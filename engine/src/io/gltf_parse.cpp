@@ -73,8 +73,71 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
     return chunks;
 }
 
-// data: URIs are tinygltf's; everything else must be a relative path to a regular file inside
-// the model's folder (symbolic links included), no larger than the cap.
+// Where tinygltf would read a file: a data: URI it decodes (base64 with a media type it knows;
+// it reads any other as a file name), or a relative path to a regular file inside the model's
+// folder (symbolic links included), no larger than the cap. A buffer's file must be `byteLength`
+// bytes (when that is a number; tinygltf wants exactly that many).
+void checkOneUri(const std::string& uri, const std::string& object, const json::Json* byteLength,
+                 const Context& context) {
+    const std::string pointer = object + "/uri";
+    if (uri.starts_with("data:")) {
+        if (!tinygltf::IsDataURI(uri)) {
+            const std::string head = uri.substr(0, std::min(uri.find(','), std::size_t(48)));
+            context.fail(pointer, "'" + head +
+                                      "...': a data URI must be base64 with a media type of "
+                                      "application/octet-stream, application/gltf-buffer, "
+                                      "image/png, image/jpeg, image/bmp, image/gif or text/plain");
+        }
+        return;
+    }
+    const auto fail = [&](const std::string& what) {
+        context.fail(pointer, "'" + uri + "': " + what);
+    };
+    if (uri.empty())
+        fail("empty URI");
+    if (uri.find("://") != std::string::npos)
+        fail("only data: URIs and relative file paths are allowed");
+    if (uri[0] == '/' || uri[0] == '\\' || (uri.size() > 1 && uri[1] == ':'))
+        fail("absolute paths are not allowed");
+    if (uri.find('%') != std::string::npos)
+        fail("percent-encoded file names are not supported");
+    std::size_t start = 0;
+    while (start <= uri.size()) {
+        std::size_t end = uri.find_first_of("/\\", start);
+        if (end == std::string::npos)
+            end = uri.size();
+        if (uri.compare(start, end - start, "..") == 0)
+            fail("'..' is not allowed: files must stay inside the model's folder");
+        start = end + 1;
+    }
+    if (context.baseDirectory.empty())
+        fail("external files cannot be loaded from memory");
+    std::error_code error;
+    const std::filesystem::path base =
+        std::filesystem::weakly_canonical(context.baseDirectory, error);
+    const std::filesystem::path file =
+        std::filesystem::weakly_canonical(context.baseDirectory / uri, error);
+    const auto [baseEnd, fileAt] =
+        std::mismatch(base.begin(), base.end(), file.begin(), file.end());
+    if (error || baseEnd != base.end())
+        fail("resolves outside the model's folder");
+    const auto status = std::filesystem::status(file, error);
+    if (!std::filesystem::exists(status))
+        fail("no such file");
+    if (!std::filesystem::is_regular_file(status))
+        fail("not a regular file");
+    const std::uintmax_t size = std::filesystem::file_size(file, error);
+    if (error || size > kMaxGltfFileBytes)
+        fail("file is larger than " + str(kMaxGltfFileBytes) + " bytes");
+    if (byteLength != nullptr && byteLength->is_number_unsigned() &&
+        byteLength->get<std::uint64_t>() != size) {
+        context.fail(object + "/byteLength", "byteLength " + str(byteLength->get<std::uint64_t>()) +
+                                                 " is not the " + str(size) + " bytes of '" + uri +
+                                                 "'");
+    }
+}
+
+// Every URI of one array ("buffers", "images"), each on its own.
 void checkUri(const json::Json& document, std::string_view array, const Context& context) {
     const auto found = document.find(array);
     if (found == document.end() || !found->is_array())
@@ -83,91 +146,13 @@ void checkUri(const json::Json& document, std::string_view array, const Context&
         const json::Json& item = (*found)[i];
         if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string())
             continue;
-        const std::string pointer = ptr(array, i, "uri");
-        const std::string uri = item["uri"].get<std::string>();
-        if (uri.starts_with("data:"))
-            continue;
-        const auto fail = [&](const std::string& what) {
-            context.fail(pointer, "'" + uri + "': " + what);
-        };
-        if (uri.empty())
-            fail("empty URI");
-        if (uri.find("://") != std::string::npos)
-            fail("only data: URIs and relative file paths are allowed");
-        if (uri[0] == '/' || uri[0] == '\\' || (uri.size() > 1 && uri[1] == ':'))
-            fail("absolute paths are not allowed");
-        if (uri.find('%') != std::string::npos)
-            fail("percent-encoded file names are not supported");
-        std::size_t start = 0;
-        while (start <= uri.size()) {
-            std::size_t end = uri.find_first_of("/\\", start);
-            if (end == std::string::npos)
-                end = uri.size();
-            if (uri.compare(start, end - start, "..") == 0)
-                fail("'..' is not allowed: files must stay inside the model's folder");
-            start = end + 1;
-        }
-        if (context.baseDirectory.empty())
-            fail("external files cannot be loaded from memory");
-        std::error_code error;
-        const std::filesystem::path base =
-            std::filesystem::weakly_canonical(context.baseDirectory, error);
-        const std::filesystem::path file =
-            std::filesystem::weakly_canonical(context.baseDirectory / uri, error);
-        const auto [baseEnd, fileAt] =
-            std::mismatch(base.begin(), base.end(), file.begin(), file.end());
-        if (error || baseEnd != base.end())
-            fail("resolves outside the model's folder");
-        const auto status = std::filesystem::status(file, error);
-        if (!std::filesystem::exists(status))
-            fail("no such file");
-        if (!std::filesystem::is_regular_file(status))
-            fail("not a regular file");
-        const std::uintmax_t size = std::filesystem::file_size(file, error);
-        if (error || size > kMaxGltfFileBytes)
-            fail("file is larger than " + str(kMaxGltfFileBytes) + " bytes");
+        const auto length = item.find("byteLength");
+        const json::Json* byteLength =
+            array == "buffers" && length != item.end() ? &*length : nullptr;
+        context.check([&] {
+            checkOneUri(item["uri"].get<std::string>(), ptr(array, i), byteLength, context);
+        });
     }
-}
-
-// Rules tinygltf enforces itself with messages that name no place (or ignores, as a matrix next to
-// a TRS): checked first on the JSON, so that the error has its pointer.
-void checkBeforeTinygltf(const json::Json& document, const Context& context) {
-    const auto each = [&](std::string_view array, auto&& check) {
-        const auto found = document.find(array);
-        if (found == document.end() || !found->is_array())
-            return;
-        for (std::size_t i = 0; i < found->size(); ++i) {
-            if ((*found)[i].is_object())
-                check((*found)[i], i);
-        }
-    };
-    each("nodes", [&](const json::Json& node, std::size_t i) {
-        if (node.contains("matrix") &&
-            (node.contains("translation") || node.contains("rotation") || node.contains("scale")))
-            context.fail(ptr("nodes", i, "matrix"),
-                         "matrix excludes translation, rotation and scale");
-    });
-    each("bufferViews", [&](const json::Json& view, std::size_t i) {
-        const auto stride = view.find("byteStride");
-        if (stride == view.end())
-            return;
-        const bool ok = stride->is_number_unsigned() && stride->get<std::uint64_t>() >= 4 &&
-                        stride->get<std::uint64_t>() <= 252 &&
-                        stride->get<std::uint64_t>() % 4 == 0;
-        if (!ok) {
-            context.fail(ptr("bufferViews", i, "byteStride"),
-                         "byteStride " + stride->dump() + " is not a multiple of 4 in 4..252");
-        }
-    });
-    each("cameras", [&](const json::Json& camera, std::size_t i) {
-        const auto type = camera.find("type");
-        if (type == camera.end() || !type->is_string() ||
-            (*type != "perspective" && *type != "orthographic")) {
-            context.fail(ptr("cameras", i, "type"),
-                         (type == camera.end() ? std::string("missing") : "type " + type->dump()) +
-                             ": expected \"perspective\" or \"orthographic\"");
-        }
-    });
 }
 
 // In a GLB, a buffer without a uri is the BIN chunk, and only the first buffer may be one. Returns
@@ -182,23 +167,27 @@ std::uint64_t binChunkBufferLength(const json::Json& document, const GlbChunks& 
         const json::Json& buffer = (*buffers)[i];
         if (!buffer.is_object() || buffer.contains("uri"))
             continue;
-        if (i > 0) {
-            context.fail(ptr("buffers", i),
-                         "only the first buffer of a GLB may leave out uri (it is the BIN chunk)");
-        }
-        if (chunks.bin.empty())
-            context.fail(ptr("buffers", i), "no uri, and the GLB has no BIN chunk");
-        const auto length = buffer.find("byteLength");
-        if (length == buffer.end() || !length->is_number_unsigned())
-            continue;  // tinygltf names what is wrong
-        result = length->get<std::uint64_t>();
-        if (result == 0)
-            context.fail(ptr("buffers", i, "byteLength"), "byteLength must be at least 1");
-        if (result > chunks.bin.size()) {
-            context.fail(ptr("buffers", i, "byteLength"), "byteLength " + str(result) +
-                                                              " is more than the BIN chunk's " +
-                                                              str(chunks.bin.size()) + " bytes");
-        }
+        context.check([&] {
+            if (i > 0) {
+                context.fail(
+                    ptr("buffers", i),
+                    "only the first buffer of a GLB may leave out uri (it is the BIN chunk)");
+            }
+            if (chunks.bin.empty())
+                context.fail(ptr("buffers", i), "no uri, and the GLB has no BIN chunk");
+            const auto length = buffer.find("byteLength");
+            if (length == buffer.end() || !length->is_number_unsigned())
+                return;  // checkBeforeTinygltf() has named what is wrong
+            const std::uint64_t value = length->get<std::uint64_t>();
+            if (value == 0)
+                context.fail(ptr("buffers", i, "byteLength"), "byteLength must be at least 1");
+            if (value > chunks.bin.size()) {
+                context.fail(ptr("buffers", i, "byteLength"),
+                             "byteLength " + str(value) + " is more than the BIN chunk's " +
+                                 str(chunks.bin.size()) + " bytes");
+            }
+            result = value;  // only when it fits: collecting, a failed check goes on
+        });
     }
     return result;
 }
@@ -308,7 +297,7 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
     checkUri(document, "buffers", context);
     checkUri(document, "images", context);
-    checkBeforeTinygltf(document, context);
+    checkBeforeTinygltf(document, binary, context);
 
     ParsedGltf parsed;
     std::vector<std::uint8_t> stub;
@@ -320,6 +309,9 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
             glb = stub;
         }
     }
+    // tinygltf refuses the rules checked above without a pointer, or reads the refused files:
+    // collecting, it runs only when they all passed.
+    context.stopIfFailed();
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandFilePath, &readFile, &refuseWrite, nullptr});
     loader.SetImageLoader(&keepImageBytes, &parsed.imageBytes);

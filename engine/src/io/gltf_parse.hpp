@@ -39,4 +39,9 @@ std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const
 
 ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context);
 
+// gltf_precheck.cpp: what tinygltf would refuse without naming a place (required properties and
+// their JSON types, and the like), or would silently misread, checked on the JSON before it sees
+// it, each object on its own (Context::check). `binary`: the file is a GLB.
+void checkBeforeTinygltf(const json::Json& document, bool binary, const Context& context);
+
 }  // namespace sg::gltf

@@ -23,12 +23,14 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
                std::end(kSupportedExtensions);
     };
     for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
-        if (!supported(model.extensionsRequired[i])) {
-            context.fail(
-                ptr("extensionsRequired", i),
-                "required extension " + quote(model.extensionsRequired[i]) + " is not supported",
-                ErrorCode::Unsupported);
-        }
+        context.check([&] {
+            if (!supported(model.extensionsRequired[i])) {
+                context.fail(ptr("extensionsRequired", i),
+                             "required extension " + quote(model.extensionsRequired[i]) +
+                                 " is not supported",
+                             ErrorCode::Unsupported);
+            }
+        });
     }
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
         if (!supported(model.extensionsUsed[i])) {
@@ -36,8 +38,10 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
                                                        " is not supported; ignored");
         }
     }
-    if (!model.asset.version.starts_with("2."))
-        context.fail("/asset/version", "version " + quote(model.asset.version) + " is not 2.x");
+    context.check([&] {
+        if (!model.asset.version.starts_with("2."))
+            context.fail("/asset/version", "version " + quote(model.asset.version) + " is not 2.x");
+    });
 }
 
 void validateNode(const tinygltf::Model& model, std::size_t i, const Context& context) {
@@ -85,17 +89,20 @@ void validateGraph(const tinygltf::Model& model, const Context& context) {
     for (std::size_t i = 0; i < n; ++i) {
         const std::vector<int>& children = model.nodes[i].children;
         for (std::size_t k = 0; k < children.size(); ++k) {
-            const std::string at = ptr("nodes", i, "children", k);
-            checkIndex(children[k], n, at, "node", context, false);
-            const std::size_t child = std::size_t(children[k]);
-            if (child == i)
-                context.fail(at, "node " + str(i) + " is its own child");
-            if (parent[child] >= 0) {
-                context.fail(at, "node " + str(child) + " already has parent " +
-                                     std::to_string(parent[child]));
-            }
-            parent[child] = int(i);
-            link[child] = k;
+            // Collecting, a link that fails is left out: parent stays a forest or cycles.
+            context.check([&] {
+                const std::string at = ptr("nodes", i, "children", k);
+                checkIndex(children[k], n, at, "node", context, false);
+                const std::size_t child = std::size_t(children[k]);
+                if (child == i)
+                    context.fail(at, "node " + str(i) + " is its own child");
+                if (parent[child] >= 0) {
+                    context.fail(at, "node " + str(child) + " already has parent " +
+                                         std::to_string(parent[child]));
+                }
+                parent[child] = int(i);
+                link[child] = k;
+            });
         }
     }
     // Each node has at most one parent, so a cycle is a walk up that comes back to itself.
@@ -116,27 +123,33 @@ void validateGraph(const tinygltf::Model& model, const Context& context) {
                 break;
             at = std::size_t(parent[at]);
         }
-        if (cycle) {
-            context.fail(ptr("nodes", parent[at], "children", link[at]),
-                         "node " + str(at) + " is its own ancestor (the children form a cycle)");
-        }
         for (std::size_t visited : walk)
-            state[visited] = 2;
+            state[visited] = 2;  // each cycle is reported once, by the walk that finds it
+        if (cycle) {
+            context.check([&] {
+                context.fail(
+                    ptr("nodes", parent[at], "children", link[at]),
+                    "node " + str(at) + " is its own ancestor (the children form a cycle)");
+            });
+        }
     }
-    checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context);
+    context.check(
+        [&] { checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context); });
     for (std::size_t s = 0; s < model.scenes.size(); ++s) {
         std::set<int> seen;
         const std::vector<int>& roots = model.scenes[s].nodes;
         for (std::size_t k = 0; k < roots.size(); ++k) {
-            const std::string at = ptr("scenes", s, "nodes", k);
-            checkIndex(roots[k], n, at, "node", context, false);
-            if (parent[std::size_t(roots[k])] >= 0) {
-                context.fail(at, "node " + std::to_string(roots[k]) + " is a child of node " +
-                                     std::to_string(parent[std::size_t(roots[k])]) +
-                                     ", so it cannot be a scene root");
-            }
-            if (!seen.insert(roots[k]).second)
-                context.fail(at, "node " + std::to_string(roots[k]) + " is listed twice");
+            context.check([&] {
+                const std::string at = ptr("scenes", s, "nodes", k);
+                checkIndex(roots[k], n, at, "node", context, false);
+                if (parent[std::size_t(roots[k])] >= 0) {
+                    context.fail(at, "node " + std::to_string(roots[k]) + " is a child of node " +
+                                         std::to_string(parent[std::size_t(roots[k])]) +
+                                         ", so it cannot be a scene root");
+                }
+                if (!seen.insert(roots[k]).second)
+                    context.fail(at, "node " + std::to_string(roots[k]) + " is listed twice");
+            });
         }
     }
 }
@@ -269,7 +282,7 @@ void validateMesh(const tinygltf::Model& model, std::size_t m, const Context& co
         context.fail(ptr("meshes", m, "primitives"), "a mesh needs at least one primitive");
     const std::size_t targets = morphTargetCount(mesh);
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-        validatePrimitive(model, m, p, targets, context);
+        context.check([&] { validatePrimitive(model, m, p, targets, context); });
     checkNumbers(mesh.weights, mesh.weights.size(), ptr("meshes", m, "weights"), context);
     if (!mesh.weights.empty() && mesh.weights.size() != targets) {
         context.fail(ptr("meshes", m, "weights"),
@@ -305,78 +318,92 @@ void validateSkin(const tinygltf::Model& model, std::size_t s, const Context& co
     }
 }
 
+void validateAnimationSampler(const tinygltf::Model& model, std::size_t a, std::size_t s,
+                              const Context& context) {
+    const tinygltf::AnimationSampler& sampler = model.animations[a].samplers[s];
+    const std::string at = ptr("animations", a, "samplers", s);
+    checkIndex(sampler.input, model.accessors.size(), at + "/input", "accessor", context, false);
+    checkIndex(sampler.output, model.accessors.size(), at + "/output", "accessor", context, false);
+    const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
+    if (input.type != TINYGLTF_TYPE_SCALAR || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        context.fail(at + "/input", "animation times must be float scalars");
+    if (sampler.interpolation != "LINEAR" && sampler.interpolation != "STEP" &&
+        sampler.interpolation != "CUBICSPLINE") {
+        context.fail(at + "/interpolation", "interpolation " + quote(sampler.interpolation) +
+                                                " is not LINEAR, STEP or CUBICSPLINE");
+    }
+    if (sampler.interpolation == "CUBICSPLINE" && input.count < 2)
+        context.fail(at + "/input", "CUBICSPLINE needs at least two keyframes");
+}
+
+void validateChannel(const tinygltf::Model& model, std::size_t a, std::size_t c,
+                     const std::vector<char>& samplerOk,
+                     std::set<std::pair<int, std::string>>& targets, const Context& context) {
+    const tinygltf::Animation& animation = model.animations[a];
+    const tinygltf::AnimationChannel& channel = animation.channels[c];
+    const std::string at = ptr("animations", a, "channels", c);
+    checkIndex(channel.sampler, animation.samplers.size(), at + "/sampler", "sampler", context,
+               false);
+    checkIndex(channel.target_node, model.nodes.size(), at + "/target/node", "node", context);
+    const std::string& path = channel.target_path;
+    const bool weights = path == "weights";
+    if (path != "translation" && path != "rotation" && path != "scale" && !weights) {
+        context.fail(at + "/target/path",
+                     "path " + quote(path) + " is not translation, rotation, scale or weights");
+    }
+    if (channel.target_node < 0)
+        return;
+    if (!targets.insert({channel.target_node, path}).second) {
+        context.fail(at + "/target", "another channel of this animation animates the " + path +
+                                         " of node " + std::to_string(channel.target_node));
+    }
+    const tinygltf::Node& node = model.nodes[std::size_t(channel.target_node)];
+    if (node.mesh >= 0 && std::size_t(node.mesh) >= model.meshes.size())
+        return;  // collecting only: the node's own check has reported its mesh
+    const std::size_t targetCount =
+        node.mesh >= 0 ? morphTargetCount(model.meshes[std::size_t(node.mesh)]) : 0;
+    if (weights && targetCount == 0) {
+        context.fail(at + "/target/node", "node " + std::to_string(channel.target_node) +
+                                              " has no mesh with morph targets");
+    }
+    if (!samplerOk[std::size_t(channel.sampler)])
+        return;  // collecting only: importing, a failed sampler has ended the import
+    const tinygltf::AnimationSampler& sampler = animation.samplers[std::size_t(channel.sampler)];
+    const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
+    const tinygltf::Accessor& output = model.accessors[std::size_t(sampler.output)];
+    const std::string outputAt = ptr("animations", a, "samplers", channel.sampler, "output");
+    const int type = weights ? TINYGLTF_TYPE_SCALAR
+                             : (path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
+    const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                                   (output.normalized && (path == "rotation" || weights));
+    if (output.type != type || !floatOrNormalized) {
+        context.fail(outputAt,
+                     "the values of a " + path + " channel must be " +
+                         (weights              ? "scalars"
+                          : path == "rotation" ? "VEC4"
+                                               : "VEC3") +
+                         " of floats" +
+                         (path == "rotation" || weights ? " or normalized integers" : ""));
+    }
+    std::size_t expected = input.count;
+    if (!mulSize(expected, sampler.interpolation == "CUBICSPLINE" ? 3 : 1, expected) ||
+        !mulSize(expected, weights ? targetCount : 1, expected) || output.count != expected) {
+        context.fail(outputAt, str(output.count) + " values where " + str(input.count) +
+                                   " keyframes need " + str(expected));
+    }
+}
+
+// Each sampler, then each channel, as an object of its own.
 void validateAnimation(const tinygltf::Model& model, std::size_t a, const Context& context) {
     const tinygltf::Animation& animation = model.animations[a];
-    for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
-        const tinygltf::AnimationSampler& sampler = animation.samplers[s];
-        const std::string at = ptr("animations", a, "samplers", s);
-        checkIndex(sampler.input, model.accessors.size(), at + "/input", "accessor", context,
-                   false);
-        checkIndex(sampler.output, model.accessors.size(), at + "/output", "accessor", context,
-                   false);
-        const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
-        if (input.type != TINYGLTF_TYPE_SCALAR ||
-            input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-            context.fail(at + "/input", "animation times must be float scalars");
-        if (sampler.interpolation != "LINEAR" && sampler.interpolation != "STEP" &&
-            sampler.interpolation != "CUBICSPLINE") {
-            context.fail(at + "/interpolation", "interpolation " + quote(sampler.interpolation) +
-                                                    " is not LINEAR, STEP or CUBICSPLINE");
-        }
-        if (sampler.interpolation == "CUBICSPLINE" && input.count < 2)
-            context.fail(at + "/input", "CUBICSPLINE needs at least two keyframes");
-    }
+    // A channel reads its sampler's accessors: collecting, a channel whose sampler failed stops
+    // after its own indices (samplerOk), the rest would read through unchecked ones.
+    std::vector<char> samplerOk(animation.samplers.size(), 0);
+    for (std::size_t s = 0; s < animation.samplers.size(); ++s)
+        samplerOk[s] = context.check([&] { validateAnimationSampler(model, a, s, context); });
     std::set<std::pair<int, std::string>> targets;
-    for (std::size_t c = 0; c < animation.channels.size(); ++c) {
-        const tinygltf::AnimationChannel& channel = animation.channels[c];
-        const std::string at = ptr("animations", a, "channels", c);
-        checkIndex(channel.sampler, animation.samplers.size(), at + "/sampler", "sampler", context,
-                   false);
-        checkIndex(channel.target_node, model.nodes.size(), at + "/target/node", "node", context);
-        const std::string& path = channel.target_path;
-        const bool weights = path == "weights";
-        if (path != "translation" && path != "rotation" && path != "scale" && !weights) {
-            context.fail(at + "/target/path",
-                         "path " + quote(path) + " is not translation, rotation, scale or weights");
-        }
-        if (channel.target_node < 0)
-            continue;
-        if (!targets.insert({channel.target_node, path}).second) {
-            context.fail(at + "/target", "another channel of this animation animates the " + path +
-                                             " of node " + std::to_string(channel.target_node));
-        }
-        const tinygltf::Node& node = model.nodes[std::size_t(channel.target_node)];
-        const std::size_t targetCount =
-            node.mesh >= 0 ? morphTargetCount(model.meshes[std::size_t(node.mesh)]) : 0;
-        if (weights && targetCount == 0) {
-            context.fail(at + "/target/node", "node " + std::to_string(channel.target_node) +
-                                                  " has no mesh with morph targets");
-        }
-        const tinygltf::AnimationSampler& sampler =
-            animation.samplers[std::size_t(channel.sampler)];
-        const tinygltf::Accessor& input = model.accessors[std::size_t(sampler.input)];
-        const tinygltf::Accessor& output = model.accessors[std::size_t(sampler.output)];
-        const std::string outputAt = ptr("animations", a, "samplers", channel.sampler, "output");
-        const int type = weights ? TINYGLTF_TYPE_SCALAR
-                                 : (path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
-        const bool floatOrNormalized = output.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-                                       (output.normalized && (path == "rotation" || weights));
-        if (output.type != type || !floatOrNormalized) {
-            context.fail(outputAt,
-                         "the values of a " + path + " channel must be " +
-                             (weights              ? "scalars"
-                              : path == "rotation" ? "VEC4"
-                                                   : "VEC3") +
-                             " of floats" +
-                             (path == "rotation" || weights ? " or normalized integers" : ""));
-        }
-        std::size_t expected = input.count;
-        if (!mulSize(expected, sampler.interpolation == "CUBICSPLINE" ? 3 : 1, expected) ||
-            !mulSize(expected, weights ? targetCount : 1, expected) || output.count != expected) {
-            context.fail(outputAt, str(output.count) + " values where " + str(input.count) +
-                                       " keyframes need " + str(expected));
-        }
-    }
+    for (std::size_t c = 0; c < animation.channels.size(); ++c)
+        context.check([&] { validateChannel(model, a, c, samplerOk, targets, context); });
 }
 
 }  // namespace
@@ -464,18 +491,21 @@ void checkRange(double value, double low, double high, const std::string& pointe
 }
 
 void validateModel(const ParsedGltf& parsed, const Context& context) {
+    // Collecting (Context::check), each object is checked on its own: its checks read other
+    // objects only after checking the index that leads there, so a broken object elsewhere costs
+    // no safety. The graph pass checks its own links.
     const tinygltf::Model& model = parsed.model;
     validateExtensions(model, context);
     validateBuffersAndAccessors(parsed, context);
     validateMaterials(model, context);
     validateCamerasAndLights(model, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
-        validateMesh(model, m, context);
+        context.check([&] { validateMesh(model, m, context); });
     for (std::size_t i = 0; i < model.nodes.size(); ++i)
-        validateNode(model, i, context);
+        context.check([&] { validateNode(model, i, context); });
     validateGraph(model, context);
     for (std::size_t s = 0; s < model.skins.size(); ++s)
-        validateSkin(model, s, context);
+        context.check([&] { validateSkin(model, s, context); });
     for (std::size_t a = 0; a < model.animations.size(); ++a)
         validateAnimation(model, a, context);
 }

@@ -194,95 +194,103 @@ bool isWrap(int value) {
            value == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT;
 }
 
+void validateSampler(const tinygltf::Sampler& s, std::size_t i, const Context& context) {
+    if (!isFilter(s.magFilter, true))
+        context.fail(ptr("samplers", i, "magFilter"),
+                     "magFilter " + std::to_string(s.magFilter) + " is not 9728 or 9729");
+    if (!isFilter(s.minFilter, false))
+        context.fail(ptr("samplers", i, "minFilter"),
+                     "minFilter " + std::to_string(s.minFilter) + " is not a glTF filter");
+    if (!isWrap(s.wrapS))
+        context.fail(ptr("samplers", i, "wrapS"),
+                     "wrapS " + std::to_string(s.wrapS) + " is not 10497, 33071 or 33648");
+    if (!isWrap(s.wrapT))
+        context.fail(ptr("samplers", i, "wrapT"),
+                     "wrapT " + std::to_string(s.wrapT) + " is not 10497, 33071 or 33648");
+}
+
+void validateCamera(const tinygltf::Camera& camera, std::size_t i, const Context& context) {
+    if (camera.type == "perspective") {
+        const auto& p = camera.perspective;
+        const std::string at = ptr("cameras", i, "perspective");
+        checkRange(p.yfov, 1e-6, std::numbers::pi - 1e-6, at + "/yfov", context);
+        checkRange(p.znear, 1e-30, 1e30, at + "/znear", context);
+        if (p.zfar != 0.0)
+            checkRange(p.zfar, p.znear * (1.0 + 1e-6), 1e30, at + "/zfar", context);
+        if (p.aspectRatio != 0.0)
+            checkRange(p.aspectRatio, 1e-6, 1e6, at + "/aspectRatio", context);
+    } else if (camera.type == "orthographic") {
+        const auto& o = camera.orthographic;
+        const std::string at = ptr("cameras", i, "orthographic");
+        checkRange(o.xmag, -1e30, 1e30, at + "/xmag", context);
+        checkRange(o.ymag, -1e30, 1e30, at + "/ymag", context);
+        if (o.xmag == 0.0 || o.ymag == 0.0)
+            context.fail(at, "xmag and ymag must not be zero");
+        checkRange(o.znear, 0.0, 1e30, at + "/znear", context);
+        checkRange(o.zfar, o.znear + std::max(1e-30, o.znear * 1e-6), 1e30, at + "/zfar", context);
+    }  // other types were refused on the JSON (parseGltf)
+}
+
+void validateLight(const tinygltf::Light& light, std::size_t i, const Context& context) {
+    const std::string at = ptr("extensions", "KHR_lights_punctual", "lights", i);
+    if (light.type != "directional" && light.type != "point" && light.type != "spot")
+        context.fail(at + "/type", "type '" + light.type + "' is not directional, point or spot");
+    checkNumbers(light.color, 3, at + "/color", context);
+    for (std::size_t c = 0; c < light.color.size(); ++c)
+        checkRange(light.color[c], 0.0, 1.0, at + "/color/" + str(c), context);
+    checkRange(light.intensity, 0.0, 1e30, at + "/intensity", context);
+    checkRange(light.range, 0.0, 1e30, at + "/range", context);
+    if (light.type == "spot") {
+        checkRange(light.spot.outerConeAngle, 1e-6, std::numbers::pi / 2 + 1e-6,
+                   at + "/spot/outerConeAngle", context);
+        checkRange(light.spot.innerConeAngle, 0.0, light.spot.outerConeAngle * (1 - 1e-6),
+                   at + "/spot/innerConeAngle", context);
+    }
+}
+
 }  // namespace
 
 void validateBuffersAndAccessors(const ParsedGltf& parsed, const Context& context) {
     const tinygltf::Model& model = parsed.model;
     for (std::size_t i = 0; i < model.bufferViews.size(); ++i)
-        validateBufferView(parsed, i, context);
+        context.check([&] { validateBufferView(parsed, i, context); });
     for (std::size_t i = 0; i < model.accessors.size(); ++i)
-        validateAccessor(model, i, context);
+        context.check([&] { validateAccessor(model, i, context); });
 }
 
 void validateMaterials(const tinygltf::Model& model, const Context& context) {
-    for (std::size_t i = 0; i < model.samplers.size(); ++i) {
-        const tinygltf::Sampler& s = model.samplers[i];
-        if (!isFilter(s.magFilter, true))
-            context.fail(ptr("samplers", i, "magFilter"),
-                         "magFilter " + std::to_string(s.magFilter) + " is not 9728 or 9729");
-        if (!isFilter(s.minFilter, false))
-            context.fail(ptr("samplers", i, "minFilter"),
-                         "minFilter " + std::to_string(s.minFilter) + " is not a glTF filter");
-        if (!isWrap(s.wrapS))
-            context.fail(ptr("samplers", i, "wrapS"),
-                         "wrapS " + std::to_string(s.wrapS) + " is not 10497, 33071 or 33648");
-        if (!isWrap(s.wrapT))
-            context.fail(ptr("samplers", i, "wrapT"),
-                         "wrapT " + std::to_string(s.wrapT) + " is not 10497, 33071 or 33648");
-    }
+    for (std::size_t i = 0; i < model.samplers.size(); ++i)
+        context.check([&] { validateSampler(model.samplers[i], i, context); });
     for (std::size_t i = 0; i < model.images.size(); ++i) {
-        const tinygltf::Image& image = model.images[i];
-        if (image.bufferView >= 0 && !image.uri.empty())
-            context.fail(ptr("images", i), "give either uri or bufferView, not both");
-        if (image.bufferView < 0 && image.uri.empty())
-            context.fail(ptr("images", i), "give uri or bufferView");
-        checkIndex(image.bufferView, model.bufferViews.size(), ptr("images", i, "bufferView"),
-                   "bufferView", context);
+        context.check([&] {
+            const tinygltf::Image& image = model.images[i];
+            if (image.bufferView >= 0 && !image.uri.empty())
+                context.fail(ptr("images", i), "give either uri or bufferView, not both");
+            if (image.bufferView < 0 && image.uri.empty())
+                context.fail(ptr("images", i), "give uri or bufferView");
+            checkIndex(image.bufferView, model.bufferViews.size(), ptr("images", i, "bufferView"),
+                       "bufferView", context);
+        });
     }
     for (std::size_t i = 0; i < model.textures.size(); ++i) {
-        checkIndex(model.textures[i].sampler, model.samplers.size(), ptr("textures", i, "sampler"),
-                   "sampler", context);
-        checkIndex(model.textures[i].source, model.images.size(), ptr("textures", i, "source"),
-                   "image", context);
-        if (model.textures[i].source < 0)
-            context.warn(ptr("textures", i, "source"), "texture has no image; it is not used");
+        context.check([&] {
+            checkIndex(model.textures[i].sampler, model.samplers.size(),
+                       ptr("textures", i, "sampler"), "sampler", context);
+            checkIndex(model.textures[i].source, model.images.size(), ptr("textures", i, "source"),
+                       "image", context);
+            if (model.textures[i].source < 0)
+                context.warn(ptr("textures", i, "source"), "texture has no image; it is not used");
+        });
     }
     for (std::size_t i = 0; i < model.materials.size(); ++i)
-        validateMaterial(model, i, context);
+        context.check([&] { validateMaterial(model, i, context); });
 }
 
 void validateCamerasAndLights(const tinygltf::Model& model, const Context& context) {
-    for (std::size_t i = 0; i < model.cameras.size(); ++i) {
-        const tinygltf::Camera& camera = model.cameras[i];
-        if (camera.type == "perspective") {
-            const auto& p = camera.perspective;
-            const std::string at = ptr("cameras", i, "perspective");
-            checkRange(p.yfov, 1e-6, std::numbers::pi - 1e-6, at + "/yfov", context);
-            checkRange(p.znear, 1e-30, 1e30, at + "/znear", context);
-            if (p.zfar != 0.0)
-                checkRange(p.zfar, p.znear * (1.0 + 1e-6), 1e30, at + "/zfar", context);
-            if (p.aspectRatio != 0.0)
-                checkRange(p.aspectRatio, 1e-6, 1e6, at + "/aspectRatio", context);
-        } else if (camera.type == "orthographic") {
-            const auto& o = camera.orthographic;
-            const std::string at = ptr("cameras", i, "orthographic");
-            checkRange(o.xmag, -1e30, 1e30, at + "/xmag", context);
-            checkRange(o.ymag, -1e30, 1e30, at + "/ymag", context);
-            if (o.xmag == 0.0 || o.ymag == 0.0)
-                context.fail(at, "xmag and ymag must not be zero");
-            checkRange(o.znear, 0.0, 1e30, at + "/znear", context);
-            checkRange(o.zfar, o.znear + std::max(1e-30, o.znear * 1e-6), 1e30, at + "/zfar",
-                       context);
-        }  // other types were refused on the JSON (parseGltf)
-    }
-    for (std::size_t i = 0; i < model.lights.size(); ++i) {
-        const tinygltf::Light& light = model.lights[i];
-        const std::string at = ptr("extensions", "KHR_lights_punctual", "lights", i);
-        if (light.type != "directional" && light.type != "point" && light.type != "spot")
-            context.fail(at + "/type",
-                         "type '" + light.type + "' is not directional, point or spot");
-        checkNumbers(light.color, 3, at + "/color", context);
-        for (std::size_t c = 0; c < light.color.size(); ++c)
-            checkRange(light.color[c], 0.0, 1.0, at + "/color/" + str(c), context);
-        checkRange(light.intensity, 0.0, 1e30, at + "/intensity", context);
-        checkRange(light.range, 0.0, 1e30, at + "/range", context);
-        if (light.type == "spot") {
-            checkRange(light.spot.outerConeAngle, 1e-6, std::numbers::pi / 2 + 1e-6,
-                       at + "/spot/outerConeAngle", context);
-            checkRange(light.spot.innerConeAngle, 0.0, light.spot.outerConeAngle * (1 - 1e-6),
-                       at + "/spot/innerConeAngle", context);
-        }
-    }
+    for (std::size_t i = 0; i < model.cameras.size(); ++i)
+        context.check([&] { validateCamera(model.cameras[i], i, context); });
+    for (std::size_t i = 0; i < model.lights.size(); ++i)
+        context.check([&] { validateLight(model.lights[i], i, context); });
 }
 
 }  // namespace sg::gltf

@@ -7,6 +7,7 @@
 // the message "<file>: <JSON pointer>: <what>", e.g.
 //     "box.gltf: /nodes/3/children/0: node 7 already has parent 2".
 // Loading stops at the first error. A failed import leaves the scene it was given untouched.
+// validateGltf() instead reports every error it can find in one run (what `sg validate` prints).
 //
 // Pitfalls:
 //   - glTF is right-handed, +Y up, like us: nothing is converted. Cameras look down -Z.
@@ -51,6 +52,38 @@ Scene importGltf(const std::filesystem::path& path, const GltfImportOptions& opt
 Scene importGltfFromMemory(std::span<const std::uint8_t> bytes, std::string_view sourceName,
                            const std::filesystem::path& baseDirectory = {},
                            const GltfImportOptions& options = {});
+
+// What validateGltf() found. Messages read like import errors and warnings,
+// "<file>: <JSON pointer>: <what>".
+struct GltfReport {
+    std::vector<std::string> errors;    // in the order they are checked (docs/gltf.md)
+    std::size_t moreErrors = 0;         // found past GltfValidateOptions::maxErrors, not kept
+    std::vector<std::string> warnings;  // also those of a file that does not load
+    std::size_t moreWarnings = 0;
+    bool loads() const { return errors.empty() && moreErrors == 0; }
+};
+
+struct GltfValidateOptions {
+    GltfSceneChoice scene;  // also checked: that it can be chosen
+    std::size_t maxErrors = 100;
+    std::size_t maxWarnings = 100;
+};
+
+// Everything importGltf() checks, without failing at the first error: each object (accessor,
+// bufferView, mesh primitive, node, material, image, animation sampler and channel...) is checked
+// on its own, and a failed one is reported and skipped. Stages that need all before them to be
+// valid are not reached past an error: tinygltf's parse after the checks on the raw JSON, reading
+// the data (index values, animation keys, images) after the validator, building the scene (a
+// scratch one, thrown away) after reading. So a fix can bring new errors to light, and the first
+// error is always the one importGltf() throws. loads() is true exactly when importGltf() would
+// succeed (the same warnings too). An unreadable file is reported as an error, not thrown; only
+// std::bad_alloc and the like escape.
+GltfReport validateGltf(const std::filesystem::path& path, const GltfValidateOptions& options = {});
+
+// The same from bytes, named and with external files as importGltfFromMemory() takes them.
+GltfReport validateGltfFromMemory(std::span<const std::uint8_t> bytes, std::string_view sourceName,
+                                  const std::filesystem::path& baseDirectory = {},
+                                  const GltfValidateOptions& options = {});
 
 // Into an existing scene: the chosen scene's roots become the last children of `parent` (which
 // must be alive, in `scene`), and a GltfAnimation is added to `parent` when the file has
