@@ -26,7 +26,8 @@ set_tests_properties(render_bench PROPERTIES LABELS benchmark)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SG_BENCH_TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
 add_executable(gltf_import_bench gltf_import_bench.cpp)
-target_link_libraries(gltf_import_bench PRIVATE sg::engine PkgConfig::SG_BENCH_TINYGLTF
-                      benchmark::benchmark sg_build_flags)
+target_link_libraries(gltf_import_bench PRIVATE sg::engine sg::render sg::platform_osmesa
+                      PkgConfig::SG_BENCH_TINYGLTF benchmark::benchmark sg_build_flags)
+target_include_directories(gltf_import_bench PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 add_test(NAME gltf_import_bench COMMAND gltf_import_bench --benchmark_min_time=1)
 set_tests_properties(gltf_import_bench PROPERTIES LABELS benchmark)

@@ -15,6 +15,7 @@
 
 #include <tiny_gltf.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,8 +29,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "render/gpu_primitive.hpp"
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/gltf_import.hpp"
+#include "sg/platform/osmesa/osmesa_context.hpp"
+#include "sg/render/gl_functions.hpp"
 #include "sg/scene/scene.hpp"
 
 namespace {
@@ -191,6 +195,39 @@ void sgFromFile(benchmark::State& state) {
     setCounters(state);
 }
 
+// GPU upload, reported apart from the import: every primitive of a freshly imported scene into
+// the renderer's GPU buffers (render/gpu_primitive.hpp, what the first frame does), up to
+// glFinish. On OSMesa's llvmpipe "GPU" memory is system memory, so this is the driver's copy and
+// buffer set-up, not a bus transfer; a real GPU's figure would differ.
+struct Gpu {
+    sg::OsMesaContext context;  // first: it must outlive everything that uses GL
+    sg::gl::Functions gl{&sg::OsMesaContext::getProcAddress};
+    static Gpu& get() {
+        static Gpu gpu;
+        return gpu;
+    }
+};
+
+void gpuUpload(benchmark::State& state) {
+    const BenchFile& file = benchFile();
+    Gpu& gpu = Gpu::get();
+    for (auto _ : state) {
+        sg::Scene scene = sg::importGltfFromMemory(file.bytes, "grid_1m_triangles.glb");
+        std::vector<std::unique_ptr<sg::render::GpuPrimitive>> uploaded;
+        const auto start = std::chrono::steady_clock::now();
+        for (const sg::MeshComponent& mesh : scene.meshes().values()) {
+            for (const sg::MeshPrimitive& primitive : mesh.asset->primitives) {
+                uploaded.push_back(std::make_unique<sg::render::GpuPrimitive>(
+                    gpu.gl, primitive.geometry, "gltf_import_bench"));
+            }
+        }
+        gpu.gl.Finish();
+        state.SetIterationTime(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    setCounters(state);
+}
+
 // Each pair runs side by side, so that a change in the machine's load hits both alike.
 BENCHMARK(tinygltfFromMemory)
     ->Name("gltf_import/memory/tinygltf")
@@ -209,6 +246,7 @@ BENCHMARK(tinygltfFromFile)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(sgFromFile)->Name("gltf_import/file/sg")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(gpuUpload)->Name("gltf_upload/osmesa")->Unit(benchmark::kMillisecond)->UseManualTime();
 
 // The console report, plus the real time of every run by name, for the ratios.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -240,6 +278,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
                     source, copy->second, copy->second / theirs->second,
                     ours->second / copy->second);
             }
+        }
+        if (const auto upload = times_.find("gltf_upload/osmesa"); upload != times_.end()) {
+            std::printf(
+                "upload  GPU upload of the imported meshes (OSMesa) %.1f ms, apart from "
+                "the import\n",
+                upload->second);
         }
     }
 
