@@ -6,6 +6,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/relative_path.hpp"
 #include "sg/io/gltf_import.hpp"
 
 namespace sg::gltf {
@@ -97,19 +98,12 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
         fail("empty URI");
     if (uri.find("://") != std::string::npos)
         fail("only data: URIs and relative file paths are allowed");
-    if (uri[0] == '/' || uri[0] == '\\' || (uri.size() > 1 && uri[1] == ':'))
+    if (io::isAbsolutePath(uri))
         fail("absolute paths are not allowed");
     if (uri.find('%') != std::string::npos)
         fail("percent-encoded file names are not supported");
-    std::size_t start = 0;
-    while (start <= uri.size()) {
-        std::size_t end = uri.find_first_of("/\\", start);
-        if (end == std::string::npos)
-            end = uri.size();
-        if (uri.compare(start, end - start, "..") == 0)
-            fail("'..' is not allowed: files must stay inside the model's folder");
-        start = end + 1;
-    }
+    if (io::hasParentSegment(uri))
+        fail("'..' is not allowed: files must stay inside the model's folder");
     if (context.baseDirectory.empty())
         fail("external files cannot be loaded from memory");
     std::error_code error;

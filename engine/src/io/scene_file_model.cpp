@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "io/relative_path.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
 
@@ -29,17 +30,10 @@ std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOp
         model.fail("empty path: give a .gltf or .glb file relative to the scene file's folder");
     if (path.find("://") != std::string::npos)
         fail("only relative file paths are allowed");
-    if (path[0] == '/' || path[0] == '\\' || (path.size() > 1 && path[1] == ':'))
+    if (io::isAbsolutePath(path))
         fail("absolute paths are not allowed: a model is relative to the scene file's folder");
-    std::size_t start = 0;
-    while (start <= path.size()) {
-        std::size_t end = path.find_first_of("/\\", start);
-        if (end == std::string::npos)
-            end = path.size();
-        if (path.compare(start, end - start, "..") == 0)
-            fail("'..' is not allowed: a model must stay inside the scene file's folder");
-        start = end + 1;
-    }
+    if (io::hasParentSegment(path))
+        fail("'..' is not allowed: a model must stay inside the scene file's folder");
     const std::string extension = lowerExtension(path);
     if (extension != ".gltf" && extension != ".glb")
         fail("expected a .gltf or .glb file");
