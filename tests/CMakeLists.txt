@@ -22,6 +22,8 @@ target_compile_definitions(io_tests PRIVATE SG_SCENES_DIR="${PROJECT_SOURCE_DIR}
                            SG_GLTF_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf")
 # Renders headless with OSMesa (llvmpipe): needs no GPU or display. Some tests reach the
 # renderer's private headers (render/...) and compare the embedded shaders with shaders/.
+# tests/scene/update_workers_test.cpp tests a private class (scene/update_workers.hpp).
+target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(render_tests PRIVATE sg::platform_osmesa)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(render_tests PRIVATE SG_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -8,6 +8,7 @@
 
 #include "scene/affine.hpp"
 #include "scene/dirty_set.hpp"
+#include "scene/update_workers.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/quaternion.hpp"
 

@@ -7,8 +7,9 @@
 // the size of the moved subtrees.
 //
 // Threads: in preorder, the only nodes at or after a split index s whose parents lie before s are
-// the ancestors of s. So computing the ancestors of each split point first lets every thread run
-// its own span of the ranges, minus those ancestors, with no barrier and no shared writes.
+// the ancestors of s. So computing the ancestors of each split point first makes the parts between
+// split points independent: any thread may run any part (UpdateWorkers hands them out), with no
+// barrier and no shared writes, and the result is the same bits as on one thread.
 
 #include <algorithm>
 #include <string>
@@ -18,6 +19,7 @@
 
 #include "scene/affine.hpp"
 #include "scene/dirty_set.hpp"
+#include "scene/update_workers.hpp"
 #include "sg/core/error.hpp"
 #include "sg/scene/transform_tree.hpp"
 
@@ -139,6 +141,11 @@ void TransformTree::computeSpans(const std::uint32_t* bounds, std::size_t count)
 
 namespace {
 
+// More parts than threads, so that a worker that wakes late still finds some left.
+constexpr std::size_t kPartsPerThread = 4;
+
+// Scattered nodes (a dirty frame) count like streamed ones: a second thread did not make them
+// faster on the machine this was measured on (docs/performance.md), so only the matrices count.
 unsigned threadsFor(const TransformUpdateOptions& options, std::size_t work) {
     const std::size_t perThread = std::max<std::size_t>(1, options.minNodesPerThread);
     if (work < 2 * perThread)
@@ -179,21 +186,24 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
     const unsigned threads = threadsFor(options_, work);
 
     // Split points at equal shares of the work, and the ancestors of each one inside its range.
-    // A deep chain has too many such ancestors to gain anything: then stay on one thread.
+    // A deep chain has too many such ancestors to gain anything: then fewer parts (one per
+    // thread), and if even those have too many, stay on one thread.
     std::vector<std::uint32_t> splits, ancestors;
-    if (threads > 1) {
-        const std::size_t ancestorLimit = work / (4 * threads);
+    const std::size_t ancestorLimit = work / (4 * threads);
+    const auto split = [&](std::size_t parts) {
+        splits.clear();
+        ancestors.clear();
         std::size_t done = 0, range = 0;
-        for (unsigned t = 1; t < threads && ancestors.size() <= ancestorLimit; ++t) {
-            const std::size_t target = work * t / threads;
+        for (std::size_t t = 1; t < parts && ancestors.size() <= ancestorLimit; ++t) {
+            const std::size_t target = work * t / parts;
             while (done + (bounds[range + 1] - bounds[range]) <= target) {
                 done += bounds[range + 1] - bounds[range];
                 range += 2;
             }
             const std::uint32_t begin = bounds[range];
-            const std::uint32_t split = begin + std::uint32_t(target - done);
-            splits.push_back(split);
-            for (std::uint32_t p = preorder_[split].parent; p >= begin && split != begin;
+            const std::uint32_t at = begin + std::uint32_t(target - done);
+            splits.push_back(at);
+            for (std::uint32_t p = preorder_[at].parent; p >= begin && at != begin;
                  p = preorder_[p].parent) {
                 ancestors.push_back(p);
                 if (ancestors.size() > ancestorLimit || p == 0)
@@ -202,7 +212,10 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
         }
         if (ancestors.size() > ancestorLimit)
             splits.clear();
-    }
+        return !splits.empty();
+    };
+    if (threads > 1 && !split(std::size_t(threads) * kPartsPerThread))
+        split(threads);
     if (splits.empty()) {
         computeSpans(bounds.data(), bounds.size() / 2);
         return;
@@ -215,7 +228,7 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
         computeSpans(one, 1);
     }
 
-    // Thread t takes the ranges between splits[t - 1] and splits[t], without the ancestors.
+    // Part t is the ranges between splits[t - 1] and splits[t], without the ancestors.
     std::vector<std::vector<std::uint32_t>> spans(splits.size() + 1);
     std::size_t t = 0;
     for (std::size_t r = 0; r < bounds.size(); r += 2) {
@@ -228,22 +241,21 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
         }
         appendWithout(spans[t], begin, end, ancestors);
     }
-    auto run = [this](const std::vector<std::uint32_t>& span) {
-        computeSpans(span.data(), span.size() / 2);
-    };
-    std::vector<std::thread> workers;
-    workers.reserve(spans.size() - 1);
-    for (std::size_t s = 1; s < spans.size(); ++s) {
-        try {
-            workers.emplace_back(run, std::cref(spans[s]));
-        } catch (const std::system_error&) {
-            run(spans[s]);  // no thread to be had: do its share here, the result is the same
-        }
-    }
-    run(spans[0]);
-    for (std::thread& worker : workers)
-        worker.join();
-    stats_.threads = unsigned(workers.size() + 1);
+    if (!workers_ || workers_->workers() + 1 < threads)
+        workers_ = std::make_unique<UpdateWorkers>(threads - 1);
+    struct Job {
+        TransformTree* tree;
+        const std::vector<std::vector<std::uint32_t>>* spans;
+    } job{this, &spans};
+    workers_->run(
+        spans.size(),
+        [](void* context, std::size_t part) {
+            const Job& j = *static_cast<const Job*>(context);
+            const std::vector<std::uint32_t>& span = (*j.spans)[part];
+            j.tree->computeSpans(span.data(), span.size() / 2);
+        },
+        &job);
+    stats_.threads = threads;
 }
 
 void TransformTree::update() {

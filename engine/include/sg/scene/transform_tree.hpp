@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +40,7 @@
 namespace sg {
 
 class HierarchyRange;
+class UpdateWorkers;  // src/scene/update_workers.hpp
 
 namespace detail {
 // A cached world matrix: the top three rows of the 4x4, row by row (src/scene/affine.hpp).
@@ -49,14 +51,14 @@ struct alignas(16) Affine {
 
 struct TransformUpdateOptions {
     unsigned maxThreads = 0;                // 0: std::thread::hardware_concurrency(), at most 8
-    std::size_t minNodesPerThread = 32768;  // each extra thread needs this much work to start
+    std::size_t minNodesPerThread = 16384;  // each extra thread needs this much work to start
 };
 
 // What the last update() or updateAll() did, for benchmarks and tests.
 struct TransformUpdateStats {
     std::size_t recomputed = 0;  // world matrices computed
     std::size_t ranges = 0;      // contiguous subtree ranges they formed
-    unsigned threads = 1;        // threads that computed them
+    unsigned threads = 1;        // threads they were shared among (a late one may do none)
     bool relayout = false;       // whether the preorder layout was rebuilt first
 };
 
@@ -226,8 +228,9 @@ class TransformTree {
     std::vector<std::uint32_t> appendPath_;
     std::size_t holes_ = 0;
 
-    std::vector<std::uint32_t> moved_;    // update()'s moved nodes, in preorder
-    std::vector<std::uint32_t> scratch_;  // update()'s range bounds
+    std::unique_ptr<UpdateWorkers> workers_;  // parked helper threads, made on first need
+    std::vector<std::uint32_t> moved_;        // update()'s moved nodes, in preorder
+    std::vector<std::uint32_t> scratch_;      // update()'s range bounds
     TransformUpdateOptions options_;
     TransformUpdateStats stats_;
 };

@@ -1,0 +1,80 @@
+#include "scene/update_workers.hpp"
+
+#include <system_error>
+
+namespace sg {
+
+UpdateWorkers::UpdateWorkers(unsigned workers) {
+    threads_.reserve(workers);
+    for (unsigned i = 0; i < workers; ++i) {
+        try {
+            threads_.emplace_back([this] { work(); });
+        } catch (const std::system_error&) {
+            break;  // no thread to be had: the caller does the chunks of the missing ones
+        }
+    }
+}
+
+UpdateWorkers::~UpdateWorkers() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& thread : threads_)
+        thread.join();
+}
+
+unsigned UpdateWorkers::run(std::size_t count, ChunkFn fn, void* context) {
+    {
+        std::lock_guard lock(mutex_);
+        ++generation_;
+        open_ = true;
+        joined_ = 0;
+        fn_ = fn;
+        context_ = context;
+        count_ = count;
+        next_.store(0, std::memory_order_relaxed);
+    }
+    wake_.notify_all();
+    for (std::size_t c; (c = next_.fetch_add(1, std::memory_order_relaxed)) < count;)
+        fn(context, c);
+    // Every chunk is taken. Close the job, so that a worker not in it yet stays out, and wait for
+    // those in it to finish the chunks they took.
+    unsigned joined = 0;
+    {
+        std::lock_guard lock(mutex_);
+        open_ = false;
+        joined = joined_;
+    }
+    for (int spins = 0; busy_.load(std::memory_order_acquire) != 0; ++spins) {
+        if (spins >= 64)
+            std::this_thread::yield();
+    }
+    return joined + 1;
+}
+
+void UpdateWorkers::work() {
+    std::size_t seen = 0;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_)
+            return;
+        seen = generation_;
+        if (!open_)
+            continue;  // woke after the caller had done it all
+        busy_.fetch_add(1, std::memory_order_relaxed);
+        ++joined_;
+        const ChunkFn fn = fn_;
+        void* const context = context_;
+        const std::size_t count = count_;
+        lock.unlock();
+        for (std::size_t c; (c = next_.fetch_add(1, std::memory_order_relaxed)) < count;)
+            fn(context, c);
+        busy_.fetch_sub(1, std::memory_order_release);
+        lock.lock();
+    }
+}
+
+}  // namespace sg
