@@ -39,6 +39,15 @@ void ArgumentReader::rejectOption() const {
     throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(name_) + "'");
 }
 
+void ArgumentReader::takeOnly(std::string& file, bool& taken, std::string_view what) const {
+    if (taken) {
+        throw Error(ErrorCode::InvalidArgument, "too many arguments ('" + std::string(name_) +
+                                                    "'): give one " + std::string(what));
+    }
+    file = std::string(name_);
+    taken = true;
+}
+
 double parseAmount(std::string_view option, std::string_view text, bool zeroAllowed,
                    std::string_view unit) {
     double value = 0.0;

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "sg/core/error.hpp"
@@ -39,6 +40,10 @@ class ArgumentReader {
     std::string_view value();
     // Throws "unknown option '--fast'".
     [[noreturn]] void rejectOption() const;
+    // The current argument as the one positional `what` ("scene file") a command takes: into
+    // `file`, with `taken` set; a second one throws "too many arguments ('b.json'): give one
+    // scene file".
+    void takeOnly(std::string& file, bool& taken, std::string_view what) const;
 
   private:
     Arguments args_;

@@ -95,12 +95,8 @@ Options parseArguments(Arguments args) {
                 throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
         } else if (in.isOption()) {
             in.rejectOption();
-        } else if (!haveScene) {
-            options.scene = std::string(arg);
-            haveScene = true;
         } else {
-            throw Error(ErrorCode::InvalidArgument,
-                        "too many arguments ('" + std::string(arg) + "'): give one scene file");
+            in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
     if (!haveScene)

@@ -112,13 +112,8 @@ Options parseArguments(Arguments args) {
             options.sceneChoice = std::string(in.value());
         } else if (in.isOption()) {
             in.rejectOption();
-        } else if (!haveScene) {
-            options.scene = std::string(in.name());
-            haveScene = true;
         } else {
-            throw Error(
-                ErrorCode::InvalidArgument,
-                "too many arguments ('" + std::string(in.name()) + "'): give one scene file");
+            in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
     const auto usage = [](const std::string& message) {

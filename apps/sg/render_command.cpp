@@ -179,13 +179,8 @@ Options parseArguments(Arguments args) {
             options.fps = parseAmount(in.name(), in.value(), false, "frames per second");
         } else if (in.isOption()) {
             in.rejectOption();
-        } else if (!haveScene) {
-            options.scene = std::string(in.name());
-            haveScene = true;
         } else {
-            throw Error(
-                ErrorCode::InvalidArgument,
-                "too many arguments ('" + std::string(in.name()) + "'): give one scene file");
+            in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
     checkArguments(options, haveScene);

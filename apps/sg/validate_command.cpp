@@ -63,12 +63,8 @@ Options parseArguments(Arguments args) {
                 throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
         } else if (in.isOption()) {
             in.rejectOption();
-        } else if (!haveFile) {
-            options.file = std::string(in.name());
-            haveFile = true;
         } else {
-            throw Error(ErrorCode::InvalidArgument,
-                        "too many arguments ('" + std::string(in.name()) + "'): give one file");
+            in.takeOnly(options.file, haveFile, "file");
         }
     }
     if (!haveFile)

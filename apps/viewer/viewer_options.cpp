@@ -123,11 +123,8 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
             options.dump = nonEmpty(in, "a file");
         } else if (in.isOption()) {
             in.rejectOption();
-        } else if (!haveScene) {
-            options.scene = std::string(in.name());
-            haveScene = true;
         } else {
-            usage("too many arguments ('" + std::string(in.name()) + "'): give one scene file");
+            in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
     if (!options.help)
