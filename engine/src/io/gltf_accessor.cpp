@@ -63,14 +63,10 @@ decltype(auto) withComponentType(int componentType, F&& f) {
 // Byte offset of component c inside an element: matrix columns start 4-byte aligned.
 std::size_t componentOffset(const tinygltf::Accessor& accessor, std::size_t c) {
     const std::size_t size = componentSize(accessor.componentType);
-    const std::size_t rows = accessor.type == TINYGLTF_TYPE_MAT2   ? 2
-                             : accessor.type == TINYGLTF_TYPE_MAT3 ? 3
-                             : accessor.type == TINYGLTF_TYPE_MAT4 ? 4
-                                                                   : 0;
+    const std::size_t rows = matrixSide(accessor.type);
     if (rows == 0)
         return c * size;
-    const std::size_t column = (size * rows + 3) / 4 * 4;
-    return c / rows * column + c % rows * size;
+    return c / rows * matrixColumnBytes(accessor.componentType, rows) + c % rows * size;
 }
 
 // The bufferView part of an accessor into out (count * width values).

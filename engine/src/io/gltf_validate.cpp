@@ -444,16 +444,22 @@ std::size_t componentCount(int type) {
     }
 }
 
+std::size_t matrixSide(int type) {
+    return type == TINYGLTF_TYPE_MAT2   ? 2
+           : type == TINYGLTF_TYPE_MAT3 ? 3
+           : type == TINYGLTF_TYPE_MAT4 ? 4
+                                        : 0;
+}
+
+std::size_t matrixColumnBytes(int componentType, std::size_t side) {
+    return (componentSize(componentType) * side + 3) / 4 * 4;
+}
+
 std::size_t elementSize(const tinygltf::Accessor& accessor) {
-    const std::size_t size = componentSize(accessor.componentType);
-    const std::size_t columns = accessor.type == TINYGLTF_TYPE_MAT2   ? 2
-                                : accessor.type == TINYGLTF_TYPE_MAT3 ? 3
-                                : accessor.type == TINYGLTF_TYPE_MAT4 ? 4
-                                                                      : 0;
+    const std::size_t columns = matrixSide(accessor.type);
     if (columns == 0)
-        return size * componentCount(accessor.type);
-    const std::size_t column = (size * columns + 3) / 4 * 4;  // each column starts 4-aligned
-    return column * columns;
+        return componentSize(accessor.componentType) * componentCount(accessor.type);
+    return matrixColumnBytes(accessor.componentType, columns) * columns;
 }
 
 std::size_t morphTargetCount(const tinygltf::Mesh& mesh) {

@@ -49,6 +49,10 @@ std::size_t elementSize(const tinygltf::Accessor& accessor);
 // Bytes per component (1, 2, 4) and components per element (1 to 16); 0 for invalid values.
 std::size_t componentSize(int componentType);
 std::size_t componentCount(int type);
+// Columns (= rows) of a MAT2/3/4 type, 0 for any other; and the bytes of one column of it, which
+// glTF pads to a multiple of 4.
+std::size_t matrixSide(int type);
+std::size_t matrixColumnBytes(int componentType, std::size_t side);
 
 // The number of morph targets of a mesh (the same in every primitive, as validated).
 std::size_t morphTargetCount(const tinygltf::Mesh& mesh);
