@@ -77,8 +77,8 @@ struct Model {
 TEST(TransformUpdate, RandomEditsDirtyEqualsFullEqualsThreaded) {
     test::RandomRotations<float> random(99);
     TransformTree serial, threaded;
-    serial.setUpdateOptions({1, 1});
-    threaded.setUpdateOptions({3, 1});  // splits even tiny updates
+    serial.setUpdateOptions({1, 32768});  // small subtrees computed on the spot
+    threaded.setUpdateOptions({3, 1});    // splits even tiny updates
     Model model;
     std::vector<TransformHandle> live;
     int threadedUpdates = 0;
@@ -217,6 +217,8 @@ TEST(TransformUpdate, LargeTreeThreadedEqualsSerial) {
         for (int k = 0; k < 200; ++k) {
             nodes[std::size_t(values.uniform(0, 20000))].setLocalPosition({1, 2, 3});
         }
+        nodes[2].setLocalScale({2, 2, 2});  // 2,500 nodes, enough for two threads of 256
+        nodes[7].setLocalScale({2, 2, 2});
         tree.update();
     }
     EXPECT_EQ(trees[0].lastUpdateStats().threads, 1u);
@@ -245,14 +247,14 @@ TEST(TransformUpdate, WorkIsTheSizeOfTheMovedSubtrees) {
     struct Row {
         const char* what;
         std::vector<Transform> moved;
-        std::size_t recomputed, ranges;
+        std::size_t recomputed, subtrees;
     };
     const std::vector<Row> rows = {
         {"nothing", {}, 0, 0},
         {"a leaf", {b}, 1, 1},
         {"a subtree of 4", {a}, 4, 1},
         {"a node and its descendants", {a1, a, a1}, 4, 1},
-        {"adjacent subtrees merge", {a, b}, 5, 1},
+        {"adjacent subtrees", {a, b}, 5, 2},
         {"separate subtrees", {a1, c}, 4, 2},
         {"the root", {root, c, b}, 8, 1},
     };
@@ -261,7 +263,7 @@ TEST(TransformUpdate, WorkIsTheSizeOfTheMovedSubtrees) {
             t.setLocalPosition(t.localPosition() + glm::vec3(1));
         tree.update();
         EXPECT_EQ(tree.lastUpdateStats().recomputed, row.recomputed) << row.what;
-        EXPECT_EQ(tree.lastUpdateStats().ranges, row.ranges) << row.what;
+        EXPECT_EQ(tree.lastUpdateStats().subtrees, row.subtrees) << row.what;
         EXPECT_FALSE(tree.lastUpdateStats().relayout) << row.what;
     }
     tree.updateAll();

@@ -1,12 +1,13 @@
 // Private: TransformTree::DirtySet, the set of dense indices whose world matrix is out of date.
 //
 // Two levels of 64-bit words: bits_ has one bit per dense index, summary_ one bit per word of
-// bits_. consume() therefore reads N / 4096 summary words plus one word per member group, and
+// bits_. take() therefore reads N / 4096 summary words plus one word per member group, and
 // hands out members already sorted, which is the order update() needs (parents before children).
 #pragma once
 
 #include <bit>
 #include <cstdint>
+#include <vector>
 
 #include "sg/scene/transform_tree.hpp"
 
@@ -34,7 +35,7 @@ inline void TransformTree::DirtySet::insert(std::uint32_t index) {
     ++count_;
 }
 
-// Leaves the summary bit set even if the word empties: consume() tolerates empty words.
+// Leaves the summary bit set even if the word empties: take() tolerates empty words.
 inline void TransformTree::DirtySet::erase(std::uint32_t index) {
     std::uint64_t& word = bits_[index >> 6];
     const std::uint64_t bit = std::uint64_t(1) << (index & 63);
@@ -44,10 +45,8 @@ inline void TransformTree::DirtySet::erase(std::uint32_t index) {
     --count_;
 }
 
-template <typename F>
-void TransformTree::DirtySet::consume(F&& visit) {
-    if (count_ == 0)
-        return;
+inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
+    members.clear();
     for (std::size_t s = 0; s < summary_.size(); ++s) {
         std::uint64_t summary = summary_[s];
         summary_[s] = 0;
@@ -57,7 +56,7 @@ void TransformTree::DirtySet::consume(F&& visit) {
             std::uint64_t word = bits_[w];
             bits_[w] = 0;
             while (word != 0) {
-                visit(std::uint32_t(w * 64 + std::size_t(std::countr_zero(word))));
+                members.push_back(std::uint32_t(w * 64 + std::size_t(std::countr_zero(word))));
                 word &= word - 1;
             }
         }

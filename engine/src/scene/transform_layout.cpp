@@ -27,7 +27,7 @@ void TransformTree::appendDenseSlot(std::uint32_t id, std::uint32_t parent) {
     if (!layoutStale_) {
         if (!appendPathValid_) {
             appendPath_.clear();
-            for (std::uint32_t d = dense - 1;; d = preorder_[d].parent) {
+            for (std::uint32_t d = dense - 1;; d = dense_[d].parent) {
                 appendPath_.push_back(d);
                 if (d == 0)
                     break;
@@ -41,7 +41,7 @@ void TransformTree::appendDenseSlot(std::uint32_t id, std::uint32_t parent) {
                             : std::lower_bound(appendPath_.begin(), appendPath_.end(), parentDense);
         if (at != appendPath_.end() && *at == parentDense) {
             for (auto closed = at + 1; closed != appendPath_.end(); ++closed) {
-                preorder_[*closed].size = dense - *closed;
+                dense_[*closed].size = dense - *closed;
             }
             appendPath_.erase(at + 1, appendPath_.end());
             appendPath_.push_back(dense);
@@ -53,9 +53,9 @@ void TransformTree::appendDenseSlot(std::uint32_t id, std::uint32_t parent) {
 
     // A new node counts as moved: its world matrix is computed by the next update() (or by a
     // query before it), like that of any other node whose local values were just set.
-    local_.push_back({glm::vec3(0.0f), quatXYZW(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(1.0f)});
+    dense_.push_back(
+        {glm::vec3(0.0f), parentDense, glm::vec3(1.0f), 1, quatXYZW(0.0f, 0.0f, 0.0f, 1.0f)});
     world_.push_back(affine::identity());
-    preorder_.push_back({parentDense, 1});
     denseId_.push_back(id);
     changed_.push_back(true);
     dirty_.grow(denseId_.size());
@@ -69,7 +69,7 @@ void TransformTree::ensureLayout() {
     } else if (pendingSizes_) {
         const std::uint32_t end = std::uint32_t(denseId_.size());
         for (const std::uint32_t d : appendPath_)
-            preorder_[d].size = end - d;
+            dense_[d].size = end - d;
         pendingSizes_ = false;
     }
 }
@@ -85,7 +85,6 @@ void TransformTree::relayout() {
     std::vector<std::uint32_t> from;  // new dense index -> old dense index
     from.reserve(oldSize);
 
-    // Sizes are written at the new indices; the old sizes are not needed any more.
     std::uint32_t id = kRootId;
     for (bool done = false; !done;) {
         Node& node = nodes_[id];
@@ -95,19 +94,18 @@ void TransformTree::relayout() {
             id = node.firstChild;
             continue;
         }
-        // A leaf closes its own range and those of the ancestors whose last child it ends.
+        // After a leaf comes the next sibling of the nearest node (it or an ancestor) that has one.
         for (;;) {
-            const Node& closing = nodes_[id];
-            preorder_[closing.dense].size = std::uint32_t(from.size()) - closing.dense;
+            const Node& leaving = nodes_[id];
             if (id == kRootId) {
                 done = true;
                 break;
             }
-            if (closing.nextSibling != kNone) {
-                id = closing.nextSibling;
+            if (leaving.nextSibling != kNone) {
+                id = leaving.nextSibling;
                 break;
             }
-            id = closing.parent;
+            id = leaving.parent;
         }
     }
 
@@ -131,7 +129,7 @@ void TransformTree::relayout() {
     for (std::uint32_t start = 0; start < oldSize; ++start) {
         if (placed[start])
             continue;
-        const LocalTrs local = local_[start];
+        const DenseNode local = dense_[start];
         const affine::Affine world = world_[start];
         const std::uint32_t denseId = denseId_[start];
         const bool changed = changed_[start];
@@ -141,27 +139,31 @@ void TransformTree::relayout() {
             const std::uint32_t source = from[j];
             if (source == start)
                 break;
-            local_[j] = local_[source];
+            dense_[j] = dense_[source];
             world_[j] = world_[source];
             denseId_[j] = denseId_[source];
             changed_[j] = changed_[source];
             j = source;
         }
-        local_[j] = local;
+        dense_[j] = local;
         world_[j] = world;
         denseId_[j] = denseId;
         changed_[j] = changed;
     }
 
-    local_.resize(count);
+    dense_.resize(count);
     world_.resize(count);
-    preorder_.resize(count);
     denseId_.resize(count);
     changed_.resize(count);
-    preorder_[0].parent = 0;
+    dense_[0].parent = 0;
+    dense_[0].size = 1;
     for (std::uint32_t d = 1; d < count; ++d) {
-        preorder_[d].parent = nodes_[nodes_[denseId_[d]].parent].dense;
+        dense_[d].parent = nodes_[nodes_[denseId_[d]].parent].dense;
+        dense_[d].size = 1;
     }
+    // Subtree sizes, children first: a parent always comes before its children.
+    for (std::uint32_t d = count - 1; d > 0; --d)
+        dense_[dense_[d].parent].size += dense_[d].size;
     dirty_ = std::move(dirty);
 
     layoutStale_ = false;

@@ -65,7 +65,7 @@ bool TransformTree::isAncestorOrSelf(std::uint32_t ancestor, std::uint32_t id) c
     if (!layoutStale_ && !pendingSizes_) {
         const std::uint32_t a = nodes_[ancestor].dense;
         const std::uint32_t d = nodes_[id].dense;
-        return a <= d && d - a < preorder_[a].size;
+        return a <= d && d - a < dense_[a].size;
     }
     for (std::uint32_t x = id; x != kNone; x = nodes_[x].parent) {
         if (x == ancestor)
@@ -164,9 +164,9 @@ void TransformTree::reparent(std::uint32_t id, std::uint32_t parent, bool keepWo
     layoutStale_ = true;
     if (keepWorld) {
         const std::uint32_t d = nodes_[id].dense;
-        local_[d].position = position;
-        local_[d].rotation = rotation;
-        local_[d].scale = scale;
+        dense_[d].position = position;
+        dense_[d].rotation = rotation;
+        dense_[d].scale = scale;
     }
     markMoved(id);
 }

@@ -28,7 +28,7 @@ void Transform::translate(const glm::vec3& translation, Space space) {
     const glm::vec3 offset =
         space == Space::World ? translation : tree_->worldRotationOf(self) * translation;
     const glm::vec3 position = affine::translation(tree_->worldOf(self)) + offset;
-    tree_->local_[tree_->nodes_[self].dense].position =
+    tree_->dense_[tree_->nodes_[self].dense].position =
         tree_->localPositionFor(self, position, where);
     tree_->markMoved(self);
 }
@@ -51,7 +51,7 @@ void Transform::rotate(const glm::quat& rotation, Space space) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     const glm::quat turn = checks::requireRotation(where, rotation, node);
-    glm::quat& local = tree_->local_[tree_->nodes_[self].dense].rotation;
+    glm::quat& local = tree_->dense_[tree_->nodes_[self].dense].rotation;
     if (space == Space::Self) {
         local = glm::normalize(local * turn);
     } else {
@@ -87,8 +87,8 @@ void Transform::rotateAround(const glm::vec3& point, const glm::vec3& axis, floa
     const glm::quat localRotation =
         tree_->localRotationFor(self, turn * tree_->worldRotationOf(self));
     const std::uint32_t d = tree_->nodes_[self].dense;
-    tree_->local_[d].position = localPosition;
-    tree_->local_[d].rotation = localRotation;
+    tree_->dense_[d].position = localPosition;
+    tree_->dense_[d].rotation = localRotation;
     tree_->markMoved(self);
 }
 
@@ -104,7 +104,7 @@ void Transform::lookAt(const glm::vec3& worldPoint, const glm::vec3& worldUp) {
         return;  // looking at its own position: no direction to turn to
     // Normalized here so lookRotation never sees a vector it would call zero.
     const glm::quat rotation = lookRotation(direction / std::sqrt(length2), worldUp);
-    tree_->local_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, rotation);
+    tree_->dense_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, rotation);
     tree_->markMoved(self);
 }
 

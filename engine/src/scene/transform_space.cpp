@@ -22,7 +22,7 @@ namespace sg {
 
 glm::vec3 Transform::localPosition() const {
     const std::uint32_t self = id("Transform::localPosition()");
-    return tree_->local_[tree_->nodes_[self].dense].position;
+    return tree_->dense_[tree_->nodes_[self].dense].position;
 }
 
 void Transform::setLocalPosition(const glm::vec3& position) {
@@ -30,13 +30,13 @@ void Transform::setLocalPosition(const glm::vec3& position) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, position, node);
-    tree_->local_[tree_->nodes_[self].dense].position = position;
+    tree_->dense_[tree_->nodes_[self].dense].position = position;
     tree_->markMoved(self);
 }
 
 glm::quat Transform::localRotation() const {
     const std::uint32_t self = id("Transform::localRotation()");
-    return tree_->local_[tree_->nodes_[self].dense].rotation;
+    return tree_->dense_[tree_->nodes_[self].dense].rotation;
 }
 
 void Transform::setLocalRotation(const glm::quat& rotation) {
@@ -44,13 +44,13 @@ void Transform::setLocalRotation(const glm::quat& rotation) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     const glm::quat unit = checks::requireRotation(where, rotation, node);
-    tree_->local_[tree_->nodes_[self].dense].rotation = unit;
+    tree_->dense_[tree_->nodes_[self].dense].rotation = unit;
     tree_->markMoved(self);
 }
 
 EulerAngles<float> Transform::localEulerAngles(EulerConvention convention) const {
     const std::uint32_t self = id("Transform::localEulerAngles()");
-    return toEuler(tree_->local_[tree_->nodes_[self].dense].rotation, convention);
+    return toEuler(tree_->dense_[tree_->nodes_[self].dense].rotation, convention);
 }
 
 void Transform::setLocalEulerAngles(const EulerAngles<float>& angles) {
@@ -58,13 +58,13 @@ void Transform::setLocalEulerAngles(const EulerAngles<float>& angles) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, angles, node);
-    tree_->local_[tree_->nodes_[self].dense].rotation = glm::normalize(toQuat(angles));
+    tree_->dense_[tree_->nodes_[self].dense].rotation = glm::normalize(toQuat(angles));
     tree_->markMoved(self);
 }
 
 glm::vec3 Transform::localScale() const {
     const std::uint32_t self = id("Transform::localScale()");
-    return tree_->local_[tree_->nodes_[self].dense].scale;
+    return tree_->dense_[tree_->nodes_[self].dense].scale;
 }
 
 void Transform::setLocalScale(const glm::vec3& scale) {
@@ -72,7 +72,7 @@ void Transform::setLocalScale(const glm::vec3& scale) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, scale, node);
-    tree_->local_[tree_->nodes_[self].dense].scale = scale;
+    tree_->dense_[tree_->nodes_[self].dense].scale = scale;
     tree_->markMoved(self);
 }
 
@@ -83,16 +83,16 @@ void Transform::setLocalPositionAndRotation(const glm::vec3& position, const glm
     checks::requireFinite(where, position, node);
     const glm::quat unit = checks::requireRotation(where, rotation, node);
     const std::uint32_t d = tree_->nodes_[self].dense;
-    tree_->local_[d].position = position;
-    tree_->local_[d].rotation = unit;
+    tree_->dense_[d].position = position;
+    tree_->dense_[d].rotation = unit;
     tree_->markMoved(self);
 }
 
 glm::mat4 Transform::localMatrix() const {
     const std::uint32_t self = id("Transform::localMatrix()");
     const std::uint32_t d = tree_->nodes_[self].dense;
-    return affine::toMat4(affine::compose(tree_->local_[d].position, tree_->local_[d].rotation,
-                                          tree_->local_[d].scale));
+    return affine::toMat4(affine::compose(tree_->dense_[d].position, tree_->dense_[d].rotation,
+                                          tree_->dense_[d].scale));
 }
 
 // --- World ----------------------------------------------------------------------------------
@@ -108,7 +108,7 @@ void Transform::setPosition(const glm::vec3& position) {
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, position, node);
     const glm::vec3 local = tree_->localPositionFor(self, position, where);
-    tree_->local_[tree_->nodes_[self].dense].position = local;
+    tree_->dense_[tree_->nodes_[self].dense].position = local;
     tree_->markMoved(self);
 }
 
@@ -122,7 +122,7 @@ void Transform::setRotation(const glm::quat& rotation) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     const glm::quat unit = checks::requireRotation(where, rotation, node);
-    tree_->local_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, unit);
+    tree_->dense_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, unit);
     tree_->markMoved(self);
 }
 
@@ -136,7 +136,7 @@ void Transform::setEulerAngles(const EulerAngles<float>& angles) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, angles, node);
-    tree_->local_[tree_->nodes_[self].dense].rotation =
+    tree_->dense_[tree_->nodes_[self].dense].rotation =
         tree_->localRotationFor(self, glm::normalize(toQuat(angles)));
     tree_->markMoved(self);
 }
@@ -149,8 +149,8 @@ void Transform::setPositionAndRotation(const glm::vec3& position, const glm::qua
     const glm::quat unit = checks::requireRotation(where, rotation, node);
     const glm::vec3 local = tree_->localPositionFor(self, position, where);
     const std::uint32_t d = tree_->nodes_[self].dense;
-    tree_->local_[d].position = local;
-    tree_->local_[d].rotation = tree_->localRotationFor(self, unit);
+    tree_->dense_[d].position = local;
+    tree_->dense_[d].rotation = tree_->localRotationFor(self, unit);
     tree_->markMoved(self);
 }
 

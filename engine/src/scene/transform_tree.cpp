@@ -20,9 +20,8 @@ TransformTree::TransformTree() {
     nodes_.emplace_back();
     nodes_[kRootId].dense = 0;
     names_.emplace_back();
-    local_.push_back({glm::vec3(0.0f), quatXYZW(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(1.0f)});
+    dense_.push_back({glm::vec3(0.0f), 0, glm::vec3(1.0f), 1, quatXYZW(0.0f, 0.0f, 0.0f, 1.0f)});
     world_.push_back(affine::identity());
-    preorder_.push_back({0, 1});
     denseId_.push_back(kRootId);
     changed_.push_back(false);
     dirty_.grow(1);
@@ -173,9 +172,8 @@ void TransformTree::reserve(std::size_t nodes) {
     const std::size_t slots = nodes + 1;
     nodes_.reserve(slots);
     names_.reserve(slots);
-    local_.reserve(slots);
+    dense_.reserve(slots);
     world_.reserve(slots);
-    preorder_.reserve(slots);
     denseId_.reserve(slots);
     changed_.reserve(slots);
     dirty_.grow(slots);
@@ -207,7 +205,7 @@ HierarchyRange TransformTree::hierarchyOrder(const Transform& subtreeRoot) {
     const std::uint32_t id = resolve(subtreeRoot, "TransformTree::hierarchyOrder()");
     ensureLayout();
     const std::uint32_t dense = nodes_[id].dense;
-    return HierarchyRange(this, dense, dense + preorder_[dense].size);
+    return HierarchyRange(this, dense, dense + dense_[dense].size);
 }
 
 void TransformTree::clearChanged() {
@@ -219,8 +217,7 @@ void TransformTree::clearChanged() {
 std::size_t TransformTree::memoryBytes() const {
     std::size_t bytes =
         nodes_.capacity() * sizeof(Node) + names_.capacity() * sizeof(std::string) +
-        local_.capacity() * sizeof(LocalTrs) + world_.capacity() * sizeof(affine::Affine) +
-        preorder_.capacity() * sizeof(Preorder) +
+        dense_.capacity() * sizeof(DenseNode) + world_.capacity() * sizeof(affine::Affine) +
         (denseId_.capacity() + appendPath_.capacity() + moved_.capacity() + scratch_.capacity()) *
             sizeof(std::uint32_t) +
         changed_.capacity() / 8 + dirty_.memoryBytes();

@@ -1,7 +1,7 @@
 // TransformTree: world matrices. Recording moves, the update pass, and world reads in between.
 //
 // The invariant: for every live node with no moved node at or above it, world_[d] equals
-// multiply(world_[preorder_[d].parent], compose(local TRS)) exactly. A move only records the node's
+// multiply(world_[dense_[d].parent], compose(local TRS)) exactly. A move only records the node's
 // dense index in dirty_; update() visits the recorded indices in preorder and recomputes each
 // one's subtree range once (a range already covered by an earlier one is skipped), so the work is
 // the size of the moved subtrees.
@@ -60,16 +60,16 @@ affine::Affine TransformTree::worldOf(std::uint32_t id) const {
     for (std::size_t i = length; i-- > 0;) {
         const std::uint32_t d = chain[i];
         world = affine::multiply(
-            world, affine::compose(local_[d].position, local_[d].rotation, local_[d].scale));
+            world, affine::compose(dense_[d].position, dense_[d].rotation, dense_[d].scale));
     }
     return world;
 }
 
 // Unity's world rotation: the product of the local rotations up the chain. O(depth).
 glm::quat TransformTree::worldRotationOf(std::uint32_t id) const {
-    glm::quat rotation = local_[nodes_[id].dense].rotation;
+    glm::quat rotation = dense_[nodes_[id].dense].rotation;
     for (std::uint32_t x = nodes_[id].parent; x != kRootId; x = nodes_[x].parent) {
-        rotation = local_[nodes_[x].dense].rotation * rotation;
+        rotation = dense_[nodes_[x].dense].rotation * rotation;
     }
     return glm::normalize(rotation);
 }
@@ -101,7 +101,7 @@ glm::quat TransformTree::localRotationFor(std::uint32_t id, const glm::quat& wor
 
 namespace {
 
-// Both cache lines of a record that may straddle two (40 and 48 bytes at 8- and 16-byte steps).
+// Both cache lines of a record that may straddle two (48 bytes at 16-byte steps).
 template <int Write, typename T>
 void prefetchRecord(const T* record) {
     static_assert(sizeof(T) <= 64);
@@ -109,33 +109,43 @@ void prefetchRecord(const T* record) {
     __builtin_prefetch(reinterpret_cast<const char*>(record) + sizeof(T) - 1, Write);
 }
 
+// Every cache line of count records from `first`, up to kLines of them.
+template <int Write, typename T>
+void prefetchRecords(const T* first, std::size_t count) {
+    constexpr std::size_t kLines = 16;
+    const char* begin = reinterpret_cast<const char*>(first);
+    const char* end = begin + std::min(count * sizeof(T), kLines * 64);
+    for (const char* line = begin; line < end; line += 64)
+        __builtin_prefetch(line, Write);
+    __builtin_prefetch(end - 1, Write);
+}
+
 }  // namespace
 
-// The hot loop, over `count` [begin, end) pairs. Each node's parent comes earlier in its span or
-// lies before it, already current. Long spans stream and the hardware prefetches them; short
-// ones (a dirty frame: scattered single nodes) are independent cache misses that no prefetcher
-// can guess, so their lines are requested ahead: the Preorder entry, which names the parent,
-// 2 * kAhead spans ahead, then the local TRS, the world matrix and the parent's world matrix
-// kAhead spans ahead.
-void TransformTree::computeSpans(const std::uint32_t* bounds, std::size_t count) {
-    const LocalTrs* __restrict local = local_.data();
-    const Preorder* __restrict preorder = preorder_.data();
+// world[d] for d in [begin, end): each node's parent comes earlier in the range or lies before
+// it, already current.
+void TransformTree::computeRange(std::uint32_t begin, std::uint32_t end) {
+    const DenseNode* __restrict node = dense_.data();
     affine::Affine* world = world_.data();
+    for (std::uint32_t d = begin; d < end; ++d) {
+        const affine::Affine m = affine::compose(node[d].position, node[d].rotation, node[d].scale);
+        world[d] = affine::multiply(world[node[d].parent], m);
+    }
+}
+
+// The hot loop, over `count` [begin, end) pairs. Long spans stream and the hardware prefetches
+// them; short ones are independent cache misses that no prefetcher can guess, so their lines are
+// requested kAhead spans ahead: the node's record, its world matrix and its parent's.
+void TransformTree::computeSpans(const std::uint32_t* bounds, std::size_t count) {
     constexpr std::size_t kAhead = 8;
     for (std::size_t s = 0; s < count; ++s) {
-        if (s + 2 * kAhead < count)
-            __builtin_prefetch(&preorder[bounds[2 * (s + 2 * kAhead)]]);
         if (s + kAhead < count) {
             const std::uint32_t next = bounds[2 * (s + kAhead)];
-            prefetchRecord<0>(&local[next]);
-            prefetchRecord<1>(&world[next]);
-            prefetchRecord<0>(&world[preorder[next].parent]);
+            prefetchRecord<0>(&dense_[next]);
+            prefetchRecord<1>(&world_[next]);
+            prefetchRecord<0>(&world_[dense_[next].parent]);
         }
-        for (std::uint32_t d = bounds[2 * s], end = bounds[2 * s + 1]; d < end; ++d) {
-            const affine::Affine m =
-                affine::compose(local[d].position, local[d].rotation, local[d].scale);
-            world[d] = affine::multiply(world[preorder[d].parent], m);
-        }
+        computeRange(bounds[2 * s], bounds[2 * s + 1]);
     }
 }
 
@@ -180,9 +190,6 @@ void appendWithout(std::vector<std::uint32_t>& out, std::uint32_t begin, std::ui
 
 // bounds holds [begin, end) pairs in ascending order, `work` their total length.
 void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std::size_t work) {
-    stats_.ranges = bounds.size() / 2;
-    stats_.recomputed = work;
-    stats_.threads = 1;
     const unsigned threads = threadsFor(options_, work);
 
     // Split points at equal shares of the work, and the ancestors of each one inside its range.
@@ -203,8 +210,8 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
             const std::uint32_t begin = bounds[range];
             const std::uint32_t at = begin + std::uint32_t(target - done);
             splits.push_back(at);
-            for (std::uint32_t p = preorder_[at].parent; p >= begin && at != begin;
-                 p = preorder_[p].parent) {
+            for (std::uint32_t p = dense_[at].parent; p >= begin && at != begin;
+                 p = dense_[p].parent) {
                 ancestors.push_back(p);
                 if (ancestors.size() > ancestorLimit || p == 0)
                     break;
@@ -255,7 +262,7 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
             j.tree->computeSpans(span.data(), span.size() / 2);
         },
         &job);
-    stats_.threads = threads;
+    stats_.threads = std::max(stats_.threads, threads);
 }
 
 void TransformTree::update() {
@@ -265,53 +272,83 @@ void TransformTree::update() {
     if (dirty_.empty())
         return;
 
-    // Moved nodes in preorder; a subtree inside the previous range is already covered, a range
-    // starting where the previous one ends extends it. Listed first, so that each node's
-    // Preorder entry (a cache miss when the moves are scattered) is requested a few nodes ahead.
-    moved_.clear();
-    dirty_.consume([&](std::uint32_t d) { moved_.push_back(d); });
+    // Moved nodes in preorder; one inside the subtree of an earlier one is already covered.
+    // The subtrees of a dirty frame are mostly small and scattered, and each node's record is a
+    // cache miss: small ones are computed on the spot, while their lines are in cache, their
+    // record, world matrix and parent's world matrix requested a few nodes ahead. Large ones are
+    // listed (adjacent ones joined) and computed after, shared among threads if large enough.
+    // Computing in either order is right: a subtree's parent lies in no other recomputed subtree
+    // (or the subtree would be covered by it).
+    // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
+    // all their work goes through the threaded path.)
+    dirty_.take(moved_);
+    constexpr std::size_t kOnTheSpot = 64, kAhead = 16, kAheadParent = 8;
+    const std::size_t onTheSpotMax = std::min(kOnTheSpot, options_.minNodesPerThread / 2);
+    const std::size_t count = moved_.size();
     scratch_.clear();
-    std::size_t work = 0;
-    constexpr std::size_t kAhead = 16;
-    for (std::size_t i = 0; i < moved_.size(); ++i) {
-        if (i + kAhead < moved_.size())
-            __builtin_prefetch(&preorder_[moved_[i + kAhead]]);
+    std::size_t subtrees = 0, recomputed = 0, later = 0;
+    std::uint32_t covered = 0;  // the end of the last subtree
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + kAhead < count) {
+            prefetchRecord<0>(&dense_[moved_[i + kAhead]]);
+            prefetchRecord<1>(&world_[moved_[i + kAhead]]);
+        }
+        if (i + kAheadParent < count) {
+            const std::uint32_t next = moved_[i + kAheadParent];
+            const DenseNode& record = dense_[next];
+            prefetchRecord<0>(&world_[record.parent]);
+            if (record.size > 1 && next >= covered) {
+                prefetchRecords<0>(&record, record.size);
+                prefetchRecords<1>(&world_[next], record.size);
+            }
+        }
         const std::uint32_t d = moved_[i];
-        if (!scratch_.empty() && d < scratch_.back())
+        if (d < covered)
             continue;
-        const std::uint32_t end = d + preorder_[d].size;
+        const std::uint32_t size = dense_[d].size;
+        covered = d + size;
+        if (size == 1) {
+            changed_[d] = true;  // the common case in a dirty frame: no fill call
+        } else {
+            std::fill(changed_.begin() + d, changed_.begin() + covered, true);
+        }
+        ++subtrees;
+        recomputed += size;
+        if (size <= onTheSpotMax) {
+            computeRange(d, covered);
+            continue;
+        }
+        later += size;
         if (!scratch_.empty() && scratch_.back() == d) {
-            scratch_.back() = end;
+            scratch_.back() = covered;
         } else {
             scratch_.push_back(d);
-            scratch_.push_back(end);
-        }
-        work += end - d;
-    }
-    for (std::size_t r = 0; r < scratch_.size(); r += 2) {
-        if (scratch_[r + 1] - scratch_[r] == 1) {
-            changed_[scratch_[r]] = true;  // the common case in a dirty frame: no fill call
-        } else {
-            std::fill(changed_.begin() + scratch_[r], changed_.begin() + scratch_[r + 1], true);
+            scratch_.push_back(covered);
         }
     }
-    computeRanges(scratch_, work);
+    stats_.subtrees = subtrees;
+    stats_.recomputed = recomputed;
+    if (later > 0)
+        computeRanges(scratch_, later);
 }
 
 void TransformTree::updateAll() {
     stats_ = {};
     stats_.relayout = layoutStale_;
     ensureLayout();
+    dirty_.take(moved_);
     std::uint32_t covered = 0;
-    dirty_.consume([&](std::uint32_t d) {
+    for (const std::uint32_t d : moved_) {
         if (d < covered)
-            return;
-        covered = d + preorder_[d].size;
+            continue;
+        covered = d + dense_[d].size;
         std::fill(changed_.begin() + d, changed_.begin() + covered, true);
-    });
+    }
     const std::uint32_t end = std::uint32_t(denseId_.size());
     if (end <= 1)
         return;
+    stats_.subtrees = 1;
+    stats_.recomputed = end - 1;
     scratch_.assign({1u, end});
     computeRanges(scratch_, end - 1);
 }

@@ -57,7 +57,7 @@ struct TransformUpdateOptions {
 // What the last update() or updateAll() did, for benchmarks and tests.
 struct TransformUpdateStats {
     std::size_t recomputed = 0;  // world matrices computed
-    std::size_t ranges = 0;      // contiguous subtree ranges they formed
+    std::size_t subtrees = 0;    // moved subtrees they formed (one inside another counts once)
     unsigned threads = 1;        // threads they were shared among (a late one may do none)
     bool relayout = false;       // whether the preorder layout was rebuilt first
 };
@@ -141,8 +141,8 @@ class TransformTree {
         void insert(std::uint32_t index);
         void erase(std::uint32_t index);
         bool empty() const { return count_ == 0; }
-        template <typename F>
-        void consume(F&& visit);  // visits members in ascending order, leaves the set empty
+        // Replaces `members` with the members in ascending order and leaves the set empty.
+        void take(std::vector<std::uint32_t>& members);
         std::size_t memoryBytes() const;
 
       private:
@@ -191,6 +191,7 @@ class TransformTree {
     // The local value that gives id this world value under its current parent.
     glm::vec3 localPositionFor(std::uint32_t id, const glm::vec3& world, const char* where) const;
     glm::quat localRotationFor(std::uint32_t id, const glm::quat& world) const;
+    void computeRange(std::uint32_t begin, std::uint32_t end);
     void computeSpans(const std::uint32_t* bounds, std::size_t count);
     void computeRanges(const std::vector<std::uint32_t>& bounds, std::size_t work);
 
@@ -200,20 +201,21 @@ class TransformTree {
     std::size_t liveCount_ = 0;
 
     // Dense arrays, one entry per slot of the layout (dense 0 is the super-root, world identity).
-    // Grouped by who touches them together: a move writes one LocalTrs (one cache miss, not
-    // three), update() reads one Preorder per node.
-    struct LocalTrs {  // 40 bytes
+    // A DenseNode holds what update() reads for a node: its local TRS and its place in the
+    // preorder, one record so that a scattered moved node costs one miss there, not two (and
+    // the move has just written that record: it may still be in cache). The fields are in this
+    // order so that writing position and rotation touches every cache line the record spans, at
+    // each of its four offsets in a line.
+    struct DenseNode {  // 48 bytes
         glm::vec3 position;
-        glm::quat rotation;  // unit
-        glm::vec3 scale;
-    };
-    struct Preorder {          // 8 bytes
         std::uint32_t parent;  // the parent's dense index (0 for the super-root itself)
-        std::uint32_t size;    // nodes in the subtree, the node included
+        glm::vec3 scale;
+        std::uint32_t size;  // nodes in the subtree, the node included
+        glm::quat rotation;  // unit
     };
-    std::vector<LocalTrs> local_;
+    static_assert(sizeof(DenseNode) == 48);
+    std::vector<DenseNode> dense_;
     std::vector<detail::Affine> world_;
-    std::vector<Preorder> preorder_;
     std::vector<std::uint32_t> denseId_;  // kNone: a hole left by destroy()
     std::vector<bool> changed_;           // hasChanged() as stored by update()
     DirtySet dirty_;
@@ -272,7 +274,7 @@ class HierarchyRange {
         // lie inside the range, so this never passes end_; the min() only makes sure.)
         void skipHoles() {
             while (dense_ < end_ && tree_->denseId_[dense_] == TransformTree::kNone) {
-                dense_ = std::min(end_, dense_ + tree_->preorder_[dense_].size);
+                dense_ = std::min(end_, dense_ + tree_->dense_[dense_].size);
             }
         }
         TransformTree* tree_ = nullptr;
