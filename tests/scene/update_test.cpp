@@ -71,24 +71,28 @@ struct Model {
     }
 };
 
-// Applies the same random edits to a serial tree, a threaded tree and the model, checking after
+// Applies the same random edits to a serial tree, two threaded trees and the model, checking after
 // every batch: links and order against the model, world matrices against GLM, and bit equality
-// of query-before-update, dirty update, full update and threaded update.
+// of query-before-update, dirty update, full update and threaded updates.
 TEST(TransformUpdate, RandomEditsDirtyEqualsFullEqualsThreaded) {
     test::RandomRotations<float> random(99);
-    TransformTree serial, threaded;
+    TransformTree serial, threaded, parts;
     serial.setUpdateOptions({1, 32768});  // small subtrees computed on the spot
     threaded.setUpdateOptions({3, 1});    // splits even tiny updates
+    parts.setUpdateOptions({2, 16});      // moved nodes shared out, small subtrees on the spot
     Model model;
     std::vector<TransformHandle> live;
-    int threadedUpdates = 0;
+    int threadedUpdates = 0, partsUpdates = 0;
     auto pick = [&] { return live[std::size_t(random.uniform(0, float(live.size())))]; };
     auto both = [&](auto&& edit) {
         edit(serial);
         edit(threaded);
+        edit(parts);
     };
 
     for (int batch = 0; batch < 150; ++batch) {
+        serial.clearChanged();  // so that hasChanged() says what this batch's update recomputed
+        parts.clearChanged();
         const int edits = 1 + int(random.uniform(0, 25));
         for (int e = 0; e < edits; ++e) {
             const float op = live.size() < 5 ? 0.0f : random.uniform(0, 1);
@@ -180,12 +184,17 @@ TEST(TransformUpdate, RandomEditsDirtyEqualsFullEqualsThreaded) {
             before.push_back(serial.get(h).worldAffine());
         serial.update();
         threaded.update();
+        parts.update();
         if (threaded.lastUpdateStats().threads > 1)
             ++threadedUpdates;
+        if (parts.lastUpdateStats().threads > 1)
+            ++partsUpdates;
         for (std::size_t i = 0; i < order.size(); ++i) {
             const glm::mat4x3 cached = serial.get(order[i]).worldAffine();
             ASSERT_TRUE(sameBits(cached, before[i])) << "query before update, batch " << batch;
             ASSERT_TRUE(sameBits(threaded.get(order[i]).worldAffine(), cached)) << "threaded";
+            ASSERT_TRUE(sameBits(parts.get(order[i]).worldAffine(), cached)) << "parts";
+            ASSERT_EQ(parts.get(order[i]).hasChanged(), serial.get(order[i]).hasChanged());
             EXPECT_TRUE(
                 test::near(test::toMat4(cached), test::referenceWorld(serial.get(order[i])), 1e-4));
         }
@@ -197,6 +206,7 @@ TEST(TransformUpdate, RandomEditsDirtyEqualsFullEqualsThreaded) {
     }
     EXPECT_GT(serial.size(), 20u);
     EXPECT_GT(threadedUpdates, 20);  // the split path really ran
+    EXPECT_GT(partsUpdates, 10);     // and the shared pass over the moved nodes
 }
 
 // A balanced tree big enough for the automatic thread choice to split it.
@@ -231,6 +241,57 @@ TEST(TransformUpdate, LargeTreeThreadedEqualsSerial) {
     trees[1].updateAll();
     EXPECT_EQ(trees[1].lastUpdateStats().threads, 2u);
     EXPECT_EQ(trees[1].lastUpdateStats().recomputed, 20000u);
+}
+
+// The pass over the moved nodes shared among threads: parts that start inside the subtree of a
+// node moved in an earlier part, and a chain too deep to split (the ancestor walk gives up).
+TEST(TransformUpdate, MovedNodesSharedAmongThreadsEqualOneThread) {
+    struct Row {
+        const char* what;
+        int nodes;
+        int (*parentOf)(int);    // of node i > 0
+        std::vector<int> moved;  // node indices
+        unsigned threads;        // of the shared tree's update
+    };
+    std::vector<int> every3rd, everyNode;
+    for (int i = 1; i < 3000; i += 3)
+        every3rd.push_back(i);
+    every3rd.push_back(1);  // a subtree of 375 nodes, reaching into later parts
+    for (int i = 0; i < 3000; ++i)
+        everyNode.push_back(i);
+    const std::vector<Row> rows = {
+        {"balanced", 3000, [](int i) { return (i - 1) / 8; }, every3rd, 2},
+        {"a deep chain", 3000, [](int i) { return i - 1; }, everyNode, 1},
+    };
+    for (const Row& row : rows) {
+        TransformTree one, shared;
+        one.setUpdateOptions({1, 32768});
+        shared.setUpdateOptions({2, 64});
+        for (TransformTree* tree : {&one, &shared}) {
+            test::RandomRotations<float> values(3);
+            std::vector<Transform> nodes;
+            for (int i = 0; i < row.nodes; ++i) {
+                Transform t =
+                    tree->create("", i == 0 ? Transform() : nodes[std::size_t(row.parentOf(i))]);
+                t.setLocalPositionAndRotation({values.uniform(-1, 1), 0.5f, 0}, values.next());
+                nodes.push_back(t);
+            }
+            tree->update();
+            tree->clearChanged();
+            for (const int i : row.moved)
+                nodes[std::size_t(i)].setLocalPosition({values.uniform(-1, 1), 2, 3});
+            tree->update();
+        }
+        EXPECT_EQ(shared.lastUpdateStats().threads, row.threads) << row.what;
+        EXPECT_EQ(shared.lastUpdateStats().recomputed, one.lastUpdateStats().recomputed)
+            << row.what;
+        EXPECT_EQ(shared.lastUpdateStats().subtrees, one.lastUpdateStats().subtrees) << row.what;
+        auto a = one.hierarchyOrder(), b = shared.hierarchyOrder();
+        for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j) {
+            ASSERT_TRUE(sameBits((*i).worldAffine(), (*j).worldAffine())) << row.what;
+            ASSERT_EQ((*i).hasChanged(), (*j).hasChanged()) << row.what;
+        }
+    }
 }
 
 TEST(TransformUpdate, WorkIsTheSizeOfTheMovedSubtrees) {

@@ -154,8 +154,17 @@ namespace {
 // More parts than threads, so that a worker that wakes late still finds some left.
 constexpr std::size_t kPartsPerThread = 4;
 
-// Scattered nodes (a dirty frame) count like streamed ones: a second thread did not make them
-// faster on the machine this was measured on (docs/performance.md), so only the matrices count.
+// A scattered moved node (a dirty frame) costs about as much as this many matrices of a long
+// range: several cache misses against a streamed record (docs/performance.md).
+constexpr std::size_t kMovedNodeWork = 8;
+
+// A subtree at most this large is computed in the pass over the moved nodes, on the spot.
+constexpr std::size_t kOnTheSpot = 64;
+
+// How far up a part's first moved node the search for a moved ancestor goes before the pass over
+// the moved nodes gives up splitting (a deep chain).
+constexpr std::size_t kMaxAncestorWalk = 1024;
+
 unsigned threadsFor(const TransformUpdateOptions& options, std::size_t work) {
     const std::size_t perThread = std::max<std::size_t>(1, options.minNodesPerThread);
     if (work < 2 * perThread)
@@ -248,13 +257,11 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
         }
         appendWithout(spans[t], begin, end, ancestors);
     }
-    if (!workers_ || workers_->workers() + 1 < threads)
-        workers_ = std::make_unique<UpdateWorkers>(threads - 1);
     struct Job {
         TransformTree* tree;
         const std::vector<std::vector<std::uint32_t>>* spans;
     } job{this, &spans};
-    workers_->run(
+    workersFor(threads).run(
         spans.size(),
         [](void* context, std::size_t part) {
             const Job& j = *static_cast<const Job*>(context);
@@ -265,36 +272,41 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
     stats_.threads = std::max(stats_.threads, threads);
 }
 
-void TransformTree::update() {
-    stats_ = {};
-    stats_.relayout = layoutStale_;
-    ensureLayout();
-    if (dirty_.empty())
-        return;
+UpdateWorkers& TransformTree::workersFor(unsigned threads) {
+    if (!workers_ || workers_->workers() + 1 < threads)
+        workers_ = std::make_unique<UpdateWorkers>(threads - 1);
+    return *workers_;
+}
 
-    // Moved nodes in preorder; one inside the subtree of an earlier one is already covered.
-    // The subtrees of a dirty frame are mostly small and scattered, and each node's record is a
-    // cache miss: small ones are computed on the spot, while their lines are in cache, their
-    // record, world matrix and parent's world matrix requested a few nodes ahead. Large ones are
-    // listed (adjacent ones joined) and computed after, shared among threads if large enough.
-    // Computing in either order is right: a subtree's parent lies in no other recomputed subtree
-    // (or the subtree would be covered by it).
-    // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
-    // all their work goes through the threaded path.)
-    dirty_.take(moved_);
-    constexpr std::size_t kOnTheSpot = 64, kAhead = 16, kAheadParent = 8;
-    const std::size_t onTheSpotMax = std::min(kOnTheSpot, options_.minNodesPerThread / 2);
-    const std::size_t count = moved_.size();
-    scratch_.clear();
+void TransformTree::markChanged(std::uint32_t begin, std::uint32_t end) {
+    if (end - begin == 1) {
+        changed_[begin] = true;  // the common case in a dirty frame: no fill call
+    } else {
+        std::fill(changed_.begin() + begin, changed_.begin() + end, true);
+    }
+}
+
+// The pass over part.first..part.last of moved_ (in preorder). A node below `covered` lies in
+// the subtree of an earlier one. Small subtrees are computed on the spot, while their lines are
+// in cache (each scattered node's record is a miss, and its record, world matrix and parent's
+// world matrix are requested a few nodes ahead); larger ones are listed (adjacent ones joined)
+// for computeRanges(). Either order is right: a subtree's parent lies in no other recomputed
+// subtree, or the subtree would be covered by it.
+void TransformTree::computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool mark) {
+    constexpr std::size_t kAhead = 16, kAheadParent = 8;
+    const std::uint32_t* moved = moved_.data();
+    const std::size_t last = part.last;
+    std::uint32_t covered = part.covered;
     std::size_t subtrees = 0, recomputed = 0, later = 0;
-    std::uint32_t covered = 0;  // the end of the last subtree
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i + kAhead < count) {
-            prefetchRecord<0>(&dense_[moved_[i + kAhead]]);
-            prefetchRecord<1>(&world_[moved_[i + kAhead]]);
+    part.subtrees.clear();
+    part.later.clear();
+    for (std::size_t i = part.first; i < last; ++i) {
+        if (i + kAhead < last) {
+            prefetchRecord<0>(&dense_[moved[i + kAhead]]);
+            prefetchRecord<1>(&world_[moved[i + kAhead]]);
         }
-        if (i + kAheadParent < count) {
-            const std::uint32_t next = moved_[i + kAheadParent];
+        if (i + kAheadParent < last) {
+            const std::uint32_t next = moved[i + kAheadParent];
             const DenseNode& record = dense_[next];
             prefetchRecord<0>(&world_[record.parent]);
             if (record.size > 1 && next >= covered) {
@@ -302,34 +314,115 @@ void TransformTree::update() {
                 prefetchRecords<1>(&world_[next], record.size);
             }
         }
-        const std::uint32_t d = moved_[i];
+        const std::uint32_t d = moved[i];
         if (d < covered)
             continue;
         const std::uint32_t size = dense_[d].size;
         covered = d + size;
-        if (size == 1) {
-            changed_[d] = true;  // the common case in a dirty frame: no fill call
-        } else {
-            std::fill(changed_.begin() + d, changed_.begin() + covered, true);
-        }
         ++subtrees;
         recomputed += size;
+        if (mark) {
+            markChanged(d, covered);
+        } else {
+            part.subtrees.push_back(d);
+            part.subtrees.push_back(covered);
+        }
         if (size <= onTheSpotMax) {
             computeRange(d, covered);
             continue;
         }
         later += size;
-        if (!scratch_.empty() && scratch_.back() == d) {
-            scratch_.back() = covered;
+        if (!part.later.empty() && part.later.back() == d) {
+            part.later.back() = covered;
         } else {
-            scratch_.push_back(d);
-            scratch_.push_back(covered);
+            part.later.push_back(d);
+            part.later.push_back(covered);
         }
     }
-    stats_.subtrees = subtrees;
-    stats_.recomputed = recomputed;
-    if (later > 0)
-        computeRanges(scratch_, later);
+    part.subtreeCount = subtrees;
+    part.recomputed = recomputed;
+    part.laterWork = later;
+}
+
+// Splits moved_ into `parts` equal parts, each starting with `covered` past the subtree of its
+// first node's topmost moved ancestor (parts are then independent: a subtree that reaches into a
+// later part belongs to an ancestor of that part's first node). False when an ancestor walk is
+// too long to be worth it.
+bool TransformTree::splitMoved(std::size_t parts) {
+    const std::size_t count = moved_.size();
+    movedParts_.resize(parts);
+    for (std::size_t t = 0; t < parts; ++t) {
+        MovedPart& part = movedParts_[t];
+        part.first = count * t / parts;
+        part.last = count * (t + 1) / parts;
+        part.covered = 0;
+        if (t == 0)
+            continue;
+        const auto before = moved_.begin() + std::ptrdiff_t(part.first);
+        std::size_t steps = 0;
+        for (std::uint32_t x = dense_[moved_[part.first]].parent; x != 0; x = dense_[x].parent) {
+            if (++steps > kMaxAncestorWalk)
+                return false;
+            if (std::binary_search(moved_.begin(), before, x))
+                part.covered = x + dense_[x].size;
+        }
+    }
+    return true;
+}
+
+void TransformTree::update() {
+    stats_ = {};
+    stats_.relayout = layoutStale_;
+    ensureLayout();
+    if (dirty_.empty())
+        return;
+
+    dirty_.take(moved_);
+    // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
+    // all their work goes through the threaded split of computeRanges().)
+    const std::size_t onTheSpotMax = std::min(kOnTheSpot, options_.minNodesPerThread / 2);
+    const unsigned threads = threadsFor(options_, moved_.size() * kMovedNodeWork);
+    const std::size_t parts = threads * kPartsPerThread;
+    const std::vector<std::uint32_t>* later = &scratch_;
+    std::size_t laterWork = 0;
+    if (threads > 1 && splitMoved(parts)) {
+        struct Job {
+            TransformTree* tree;
+            std::size_t onTheSpotMax;
+        } job{this, onTheSpotMax};
+        workersFor(threads).run(
+            parts,
+            [](void* context, std::size_t part) {
+                const Job& j = *static_cast<const Job*>(context);
+                j.tree->computeMoved(j.tree->movedParts_[part], j.onTheSpotMax, false);
+            },
+            &job);
+        stats_.threads = threads;
+        // Marked here: neighbouring parts may share a word of changed_.
+        scratch_.clear();
+        for (std::size_t t = 0; t < parts; ++t) {
+            const MovedPart& part = movedParts_[t];
+            for (std::size_t r = 0; r < part.subtrees.size(); r += 2)
+                markChanged(part.subtrees[r], part.subtrees[r + 1]);
+            scratch_.insert(scratch_.end(), part.later.begin(), part.later.end());
+            stats_.subtrees += part.subtreeCount;
+            stats_.recomputed += part.recomputed;
+            laterWork += part.laterWork;
+        }
+    } else {
+        movedParts_.resize(1);
+        MovedPart& part = movedParts_[0];
+        part.first = 0;
+        part.last = moved_.size();
+        part.covered = 0;
+        computeMoved(part, onTheSpotMax, true);
+        stats_.subtrees = part.subtreeCount;
+        stats_.recomputed = part.recomputed;
+        laterWork = part.laterWork;
+        later = &part.later;
+    }
+    if (laterWork > 0)
+        computeRanges(*later, laterWork);
 }
 
 void TransformTree::updateAll() {

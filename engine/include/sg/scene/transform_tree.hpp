@@ -191,6 +191,19 @@ class TransformTree {
     // The local value that gives id this world value under its current parent.
     glm::vec3 localPositionFor(std::uint32_t id, const glm::vec3& world, const char* where) const;
     glm::quat localRotationFor(std::uint32_t id, const glm::quat& world) const;
+    // One part of update()'s pass over the moved nodes: moved_[first, last), nodes below
+    // `covered` already taken by an earlier part; what it found and left for computeRanges().
+    struct MovedPart {
+        std::size_t first = 0, last = 0;
+        std::uint32_t covered = 0;
+        std::vector<std::uint32_t> subtrees;  // [begin, end) pairs, for changed_
+        std::vector<std::uint32_t> later;     // [begin, end) pairs too large to do on the spot
+        std::size_t subtreeCount = 0, recomputed = 0, laterWork = 0;
+    };
+    UpdateWorkers& workersFor(unsigned threads);
+    void markChanged(std::uint32_t begin, std::uint32_t end);
+    void computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool mark);
+    bool splitMoved(std::size_t parts);
     void computeRange(std::uint32_t begin, std::uint32_t end);
     void computeSpans(const std::uint32_t* bounds, std::size_t count);
     void computeRanges(const std::vector<std::uint32_t>& bounds, std::size_t work);
@@ -233,6 +246,7 @@ class TransformTree {
     std::unique_ptr<UpdateWorkers> workers_;  // parked helper threads, made on first need
     std::vector<std::uint32_t> moved_;        // update()'s moved nodes, in preorder
     std::vector<std::uint32_t> scratch_;      // update()'s range bounds
+    std::vector<MovedPart> movedParts_;       // update()'s pass over moved_, by part
     TransformUpdateOptions options_;
     TransformUpdateStats stats_;
 };
