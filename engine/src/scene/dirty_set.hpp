@@ -46,7 +46,8 @@ inline void TransformTree::DirtySet::erase(std::uint32_t index) {
 }
 
 inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
-    members.clear();
+    members.resize(count_ + 4);
+    std::uint32_t* out = members.data();
     for (std::size_t s = 0; s < summary_.size(); ++s) {
         std::uint64_t summary = summary_[s];
         summary_[s] = 0;
@@ -55,12 +56,17 @@ inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
             summary &= summary - 1;
             std::uint64_t word = bits_[w];
             bits_[w] = 0;
+            const std::uint32_t base = std::uint32_t(w * 64);
+            out[0] = base + std::uint32_t(std::countr_zero(word));
+            out += word != 0;
+            word &= word - 1;
             while (word != 0) {
-                members.push_back(std::uint32_t(w * 64 + std::size_t(std::countr_zero(word))));
+                *out++ = base + std::uint32_t(std::countr_zero(word));
                 word &= word - 1;
             }
         }
     }
+    members.resize(count_);
     count_ = 0;
 }
 

@@ -158,8 +158,10 @@ constexpr std::size_t kPartsPerThread = 4;
 // range: several cache misses against a streamed record (docs/performance.md).
 constexpr std::size_t kMovedNodeWork = 8;
 
-// A subtree at most this large is computed in the pass over the moved nodes, on the spot.
-constexpr std::size_t kOnTheSpot = 64;
+// A subtree at most this large is computed in the pass over the moved nodes, on the spot: when
+// that pass runs on one thread, and when it is shared among threads (then larger subtrees are
+// shared too, so only those worth a split of their own are left for computeRanges()).
+constexpr std::size_t kOnTheSpot = 64, kOnTheSpotShared = 4096;
 
 // How far up a part's first moved node the search for a moved ancestor goes before the pass over
 // the moved nodes gives up splitting (a deep chain).
@@ -380,7 +382,7 @@ void TransformTree::update() {
     dirty_.take(moved_);
     // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
     // all their work goes through the threaded split of computeRanges().)
-    const std::size_t onTheSpotMax = std::min(kOnTheSpot, options_.minNodesPerThread / 2);
+    const std::size_t halfShare = options_.minNodesPerThread / 2;
     const unsigned threads = threadsFor(options_, moved_.size() * kMovedNodeWork);
     const std::size_t parts = threads * kPartsPerThread;
     const std::vector<std::uint32_t>* later = &scratch_;
@@ -389,7 +391,7 @@ void TransformTree::update() {
         struct Job {
             TransformTree* tree;
             std::size_t onTheSpotMax;
-        } job{this, onTheSpotMax};
+        } job{this, std::min(kOnTheSpotShared, halfShare)};
         workersFor(threads).run(
             parts,
             [](void* context, std::size_t part) {
@@ -415,7 +417,7 @@ void TransformTree::update() {
         part.first = 0;
         part.last = moved_.size();
         part.covered = 0;
-        computeMoved(part, onTheSpotMax, true);
+        computeMoved(part, std::min(kOnTheSpot, halfShare), true);
         stats_.subtrees = part.subtreeCount;
         stats_.recomputed = part.recomputed;
         laterWork = part.laterWork;
