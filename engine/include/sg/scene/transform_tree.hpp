@@ -193,7 +193,7 @@ class TransformTree {
     glm::quat localRotationFor(std::uint32_t id, const glm::quat& world) const;
     // One part of update()'s pass over the moved nodes: moved_[first, last), nodes below
     // `covered` already taken by an earlier part; what it found and left for computeRanges().
-    struct MovedPart {
+    struct alignas(64) MovedPart {  // a cache line apart: parts run on several threads
         std::size_t first = 0, last = 0;
         std::uint32_t covered = 0;
         std::vector<std::uint32_t> subtrees;  // [begin, end) pairs, for changed_
