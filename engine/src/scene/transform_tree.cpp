@@ -220,7 +220,9 @@ std::size_t TransformTree::memoryBytes() const {
         dense_.capacity() * sizeof(DenseNode) + world_.capacity() * sizeof(affine::Affine) +
         (denseId_.capacity() + appendPath_.capacity() + moved_.capacity() + scratch_.capacity()) *
             sizeof(std::uint32_t) +
-        changed_.capacity() / 8 + dirty_.memoryBytes();
+        changed_.capacity() / 8 + dirty_.memoryBytes() + movedParts_.capacity() * sizeof(MovedPart);
+    for (const MovedPart& part : movedParts_)
+        bytes += (part.subtrees.capacity() + part.later.capacity()) * sizeof(std::uint32_t);
     for (const std::string& name : names_) {
         const char* object = reinterpret_cast<const char*>(&name);
         const bool inSitu = name.data() >= object && name.data() < object + sizeof(name);

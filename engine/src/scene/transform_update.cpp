@@ -437,7 +437,7 @@ void TransformTree::updateAll() {
         if (d < covered)
             continue;
         covered = d + dense_[d].size;
-        std::fill(changed_.begin() + d, changed_.begin() + covered, true);
+        markChanged(d, covered);
     }
     const std::uint32_t end = std::uint32_t(denseId_.size());
     if (end <= 1)
