@@ -106,20 +106,12 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
         fail("'..' is not allowed: files must stay inside the model's folder");
     if (context.baseDirectory.empty())
         fail("external files cannot be loaded from memory");
+    const std::filesystem::path file = context.baseDirectory / uri;
+    if (const std::string problem =
+            io::fileInsideProblem(context.baseDirectory, file, "the model's folder");
+        !problem.empty())
+        fail(problem);
     std::error_code error;
-    const std::filesystem::path base =
-        std::filesystem::weakly_canonical(context.baseDirectory, error);
-    const std::filesystem::path file =
-        std::filesystem::weakly_canonical(context.baseDirectory / uri, error);
-    const auto [baseEnd, fileAt] =
-        std::mismatch(base.begin(), base.end(), file.begin(), file.end());
-    if (error || baseEnd != base.end())
-        fail("resolves outside the model's folder");
-    const auto status = std::filesystem::status(file, error);
-    if (!std::filesystem::exists(status))
-        fail("no such file");
-    if (!std::filesystem::is_regular_file(status))
-        fail("not a regular file");
     const std::uintmax_t size = std::filesystem::file_size(file, error);
     if (error || size > kMaxGltfFileBytes)
         fail("file is larger than " + str(kMaxGltfFileBytes) + " bytes");

@@ -2,7 +2,11 @@
 // that what a file can reach is decided in one place: only paths below its own folder.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
+#include <string>
 #include <string_view>
+#include <system_error>
 
 namespace sg::io {
 
@@ -24,6 +28,27 @@ inline bool hasParentSegment(std::string_view path) {
         start = end + 1;
     }
     return false;
+}
+
+// Why `file` (a path below `folder`) cannot be read, or empty when it can: it must resolve,
+// symbolic links followed, inside the folder (`folderName` in the message) to a regular file.
+inline std::string fileInsideProblem(const std::filesystem::path& folder,
+                                     const std::filesystem::path& file,
+                                     std::string_view folderName) {
+    std::error_code error;
+    const std::filesystem::path base =
+        std::filesystem::weakly_canonical(folder.empty() ? "." : folder, error);
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(file, error);
+    const auto [baseEnd, fileAt] =
+        std::mismatch(base.begin(), base.end(), resolved.begin(), resolved.end());
+    if (error || baseEnd != base.end())
+        return "resolves outside " + std::string(folderName);
+    const auto status = std::filesystem::status(file, error);
+    if (!std::filesystem::exists(status))
+        return "no such file";
+    if (!std::filesystem::is_regular_file(status))
+        return "not a regular file";
+    return {};
 }
 
 }  // namespace sg::io

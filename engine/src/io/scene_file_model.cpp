@@ -41,19 +41,9 @@ std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOp
         fail("a scene file read from memory cannot load models (load it from its file)");
     const std::filesystem::path folder = *options.modelFolder;
     const std::filesystem::path file = folder / path;
-    std::error_code error;
-    const std::filesystem::path base =
-        std::filesystem::weakly_canonical(folder.empty() ? "." : folder, error);
-    const std::filesystem::path resolved = std::filesystem::weakly_canonical(file, error);
-    const auto [baseEnd, fileAt] =
-        std::mismatch(base.begin(), base.end(), resolved.begin(), resolved.end());
-    if (error || baseEnd != base.end())
-        fail("resolves outside the scene file's folder");
-    const auto status = std::filesystem::status(file, error);
-    if (!std::filesystem::exists(status))
-        fail("no such file");
-    if (!std::filesystem::is_regular_file(status))
-        fail("not a regular file");
+    if (const std::string problem = io::fileInsideProblem(folder, file, "the scene file's folder");
+        !problem.empty())
+        fail(problem);
     return file;
 }
 
