@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -245,51 +246,74 @@ TEST(TransformUpdate, LargeTreeThreadedEqualsSerial) {
 
 // The pass over the moved nodes shared among threads: parts that start inside the subtree of a
 // node moved in an earlier part, and a chain too deep to split (the ancestor walk gives up).
+// The pass over the moved nodes, shared among threads: each part takes its own words of the
+// moved-node bitmap, starts past the subtree of a moved ancestor of its first node, and sets the
+// hasChanged flags inside its own words (the rest is the caller's). Rounds of moves on trees
+// whose moved subtrees cross parts must give the bits and flags of one thread.
 TEST(TransformUpdate, MovedNodesSharedAmongThreadsEqualOneThread) {
     struct Row {
         const char* what;
-        int nodes;
-        int (*parentOf)(int);    // of node i > 0
-        std::vector<int> moved;  // node indices
-        unsigned threads;        // of the shared tree's update
+        int (*parentOf)(int i, unsigned random);   // of node i > 0
+        int (*movedNode)(int k, unsigned random);  // the k-th move of a round, in [0, kNodes)
+        unsigned threads;                          // of the shared tree's updates
     };
-    std::vector<int> every3rd, everyNode;
-    for (int i = 1; i < 3000; i += 3)
-        every3rd.push_back(i);
-    every3rd.push_back(1);  // a subtree of 375 nodes, reaching into later parts
-    for (int i = 0; i < 3000; ++i)
-        everyNode.push_back(i);
-    const std::vector<Row> rows = {
-        {"balanced", 3000, [](int i) { return (i - 1) / 8; }, every3rd, 2},
-        {"a deep chain", 3000, [](int i) { return i - 1; }, everyNode, 1},
+    constexpr int kNodes = 3000, kMovesPerRound = 900, kRounds = 5;
+    const Row rows[] = {
+        {"balanced, random moves", [](int i, unsigned) { return (i - 1) / 8; },
+         [](int, unsigned r) { return int(r % kNodes); }, 2},
+        {"balanced, every 3rd node and a 375-node subtree",
+         [](int i, unsigned) { return (i - 1) / 8; },
+         [](int k, unsigned) { return k == 0 ? 1 : std::min(kNodes - 1, 3 * k + 1); }, 2},
+        {"flat, random moves", [](int, unsigned) { return 0; },
+         [](int, unsigned r) { return int(r % kNodes); }, 2},
+        {"random parents, random moves", [](int i, unsigned r) { return int(r % unsigned(i)); },
+         [](int, unsigned r) { return int(r % kNodes); }, 2},
+        {"balanced, moves crowded into the first tenth",
+         [](int i, unsigned) { return (i - 1) / 8; },
+         [](int, unsigned r) { return int(r % (kNodes / 10)); }, 2},
+        {"a deep chain (the walk up gives up)", [](int i, unsigned) { return i - 1; },
+         [](int k, unsigned) { return 3 * k + 2; }, 1},
     };
     for (const Row& row : rows) {
         TransformTree one, shared;
         one.setUpdateOptions({1, 32768});
         shared.setUpdateOptions({2, 64});
-        for (TransformTree* tree : {&one, &shared}) {
+        std::vector<Transform> nodes[2];
+        TransformTree* trees[2] = {&one, &shared};
+        for (int t = 0; t < 2; ++t) {
             test::RandomRotations<float> values(3);
-            std::vector<Transform> nodes;
-            for (int i = 0; i < row.nodes; ++i) {
-                Transform t =
-                    tree->create("", i == 0 ? Transform() : nodes[std::size_t(row.parentOf(i))]);
-                t.setLocalPositionAndRotation({values.uniform(-1, 1), 0.5f, 0}, values.next());
-                nodes.push_back(t);
+            std::mt19937 random(11);
+            for (int i = 0; i < kNodes; ++i) {
+                const Transform parent =
+                    i == 0 ? Transform() : nodes[t][std::size_t(row.parentOf(i, random()))];
+                Transform node = trees[t]->create("", parent);
+                node.setLocalPositionAndRotation({values.uniform(-1, 1), 0.5f, 0}, values.next());
+                nodes[t].push_back(node);
             }
-            tree->update();
-            tree->clearChanged();
-            for (const int i : row.moved)
-                nodes[std::size_t(i)].setLocalPosition({values.uniform(-1, 1), 2, 3});
-            tree->update();
+            trees[t]->update();
         }
-        EXPECT_EQ(shared.lastUpdateStats().threads, row.threads) << row.what;
-        EXPECT_EQ(shared.lastUpdateStats().recomputed, one.lastUpdateStats().recomputed)
-            << row.what;
-        EXPECT_EQ(shared.lastUpdateStats().subtrees, one.lastUpdateStats().subtrees) << row.what;
-        auto a = one.hierarchyOrder(), b = shared.hierarchyOrder();
-        for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j) {
-            ASSERT_TRUE(sameBits((*i).worldAffine(), (*j).worldAffine())) << row.what;
-            ASSERT_EQ((*i).hasChanged(), (*j).hasChanged()) << row.what;
+        std::mt19937 random(5);
+        for (int round = 0; round < kRounds; ++round) {
+            const unsigned seed = random();
+            for (int t = 0; t < 2; ++t) {
+                trees[t]->clearChanged();
+                std::mt19937 moves(seed);
+                test::RandomRotations<float> values(seed);
+                for (int k = 0; k < kMovesPerRound; ++k) {
+                    nodes[t][std::size_t(row.movedNode(k, moves()))].setLocalPositionAndRotation(
+                        {values.uniform(-1, 1), 2, 3}, values.next());
+                }
+                trees[t]->update();
+            }
+            SCOPED_TRACE(std::string(row.what) + ", round " + std::to_string(round));
+            EXPECT_EQ(shared.lastUpdateStats().threads, row.threads);
+            EXPECT_EQ(shared.lastUpdateStats().recomputed, one.lastUpdateStats().recomputed);
+            EXPECT_EQ(shared.lastUpdateStats().subtrees, one.lastUpdateStats().subtrees);
+            for (std::size_t i = 0; i < nodes[0].size(); ++i) {
+                ASSERT_TRUE(sameBits(nodes[0][i].worldAffine(), nodes[1][i].worldAffine()))
+                    << "node " << i;
+                ASSERT_EQ(nodes[0][i].hasChanged(), nodes[1][i].hasChanged()) << "node " << i;
+            }
         }
     }
 }

@@ -5,6 +5,7 @@
 // hands out members already sorted, which is the order update() needs (parents before children).
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -45,19 +46,28 @@ inline void TransformTree::DirtySet::erase(std::uint32_t index) {
     --count_;
 }
 
-inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
-    members.resize(count_ + 4);
-    std::uint32_t* out = members.data();
-    for (std::size_t s = 0; s < summary_.size(); ++s) {
-        std::uint64_t summary = summary_[s];
-        summary_[s] = 0;
+// Summary word s's bits for the words in [begin, end).
+inline std::uint64_t TransformTree::DirtySet::summaryMask(std::size_t s, std::size_t begin,
+                                                          std::size_t end) {
+    const std::size_t lo = std::max(begin, s * 64) - s * 64,
+                      hi = std::min(end, s * 64 + 64) - s * 64;
+    const std::uint64_t below = hi == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << hi) - 1;
+    return below & ~((std::uint64_t(1) << lo) - 1);
+}
+
+// Writes the members in words [begin, end) to out (room for them plus one), clears those words
+// and returns the end of what it wrote. Summary bits stay: neighbouring ranges share their words.
+inline std::uint32_t* TransformTree::DirtySet::takeWords(std::size_t begin, std::size_t end,
+                                                         std::uint32_t* out) {
+    for (std::size_t s = begin / 64; s * 64 < end; ++s) {
+        std::uint64_t summary = summary_[s] & summaryMask(s, begin, end);
         while (summary != 0) {
             const std::size_t w = s * 64 + std::size_t(std::countr_zero(summary));
             summary &= summary - 1;
             std::uint64_t word = bits_[w];
             bits_[w] = 0;
             const std::uint32_t base = std::uint32_t(w * 64);
-            out[0] = base + std::uint32_t(std::countr_zero(word));
+            out[0] = base + std::uint32_t(std::countr_zero(word));  // an emptied word: overwritten
             out += word != 0;
             word &= word - 1;
             while (word != 0) {
@@ -66,8 +76,40 @@ inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
             }
         }
     }
-    members.resize(count_);
+    return out;
+}
+
+inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
+    members.resize(count_ + 1);
+    const std::uint32_t* end = takeWords(0, bits_.size(), members.data());
+    members.resize(std::size_t(end - members.data()));
+    endTakes();
+}
+
+inline std::size_t TransformTree::DirtySet::takeWords(std::size_t begin, std::size_t end,
+                                                      std::vector<std::uint32_t>& members) {
+    const std::size_t room = std::min(count_, (end - begin) * 64) + 1;
+    if (members.size() < room)
+        members.resize(room);  // kept at its largest: resizing would zero what is overwritten
+    return std::size_t(takeWords(begin, end, members.data()) - members.data());
+}
+
+inline void TransformTree::DirtySet::endTakes() {
+    std::fill(summary_.begin(), summary_.end(), 0);
     count_ = 0;
+}
+
+inline std::uint32_t TransformTree::DirtySet::firstInWords(std::size_t begin,
+                                                           std::size_t end) const {
+    for (std::size_t s = begin / 64; s * 64 < end; ++s) {
+        std::uint64_t summary = summary_[s] & summaryMask(s, begin, end);
+        for (; summary != 0; summary &= summary - 1) {
+            const std::size_t w = s * 64 + std::size_t(std::countr_zero(summary));
+            if (bits_[w] != 0)
+                return std::uint32_t(w * 64) + std::uint32_t(std::countr_zero(bits_[w]));
+        }
+    }
+    return kNone;
 }
 
 inline void TransformTree::markMoved(std::uint32_t id) {

@@ -222,7 +222,8 @@ std::size_t TransformTree::memoryBytes() const {
             sizeof(std::uint32_t) +
         changed_.capacity() / 8 + dirty_.memoryBytes() + movedParts_.capacity() * sizeof(MovedPart);
     for (const MovedPart& part : movedParts_)
-        bytes += (part.subtrees.capacity() + part.later.capacity()) * sizeof(std::uint32_t);
+        bytes += (part.moved.capacity() + part.subtrees.capacity() + part.later.capacity()) *
+                 sizeof(std::uint32_t);
     for (const std::string& name : names_) {
         const char* object = reinterpret_cast<const char*>(&name);
         const bool inSitu = name.data() >= object && name.data() < object + sizeof(name);

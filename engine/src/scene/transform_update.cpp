@@ -288,21 +288,21 @@ void TransformTree::markChanged(std::uint32_t begin, std::uint32_t end) {
     }
 }
 
-// The pass over part.first..part.last of moved_ (in preorder). A node below `covered` lies in
-// the subtree of an earlier one. Small subtrees are computed on the spot, while their lines are
-// in cache (each scattered node's record is a miss, and its record, world matrix and parent's
-// world matrix are requested a few nodes ahead); larger ones are listed (adjacent ones joined)
-// for computeRanges(). Either order is right: a subtree's parent lies in no other recomputed
-// subtree, or the subtree would be covered by it.
-void TransformTree::computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool mark) {
+// The pass over a part's moved nodes, moved[0, last) in preorder. A node below `covered` lies in
+// the subtree of an earlier one. hasChanged is set here below markEnd; beyond it (in other
+// parts' words of changed_) the subtrees are listed for the caller. Small subtrees are computed on
+// the spot, while their lines are in cache (each scattered node's record is a miss, and its record,
+// world matrix and parent's world matrix are requested a few nodes ahead); larger ones are listed
+// (adjacent ones joined) for computeRanges(). Either order is right: a subtree's parent lies in no
+// other recomputed subtree, or the subtree would be covered by it.
+void TransformTree::computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t last,
+                                 std::size_t onTheSpotMax, std::uint32_t markEnd) {
     constexpr std::size_t kAhead = 16, kAheadParent = 8;
-    const std::uint32_t* moved = moved_.data();
-    const std::size_t last = part.last;
     std::uint32_t covered = part.covered;
     std::size_t subtrees = 0, recomputed = 0, later = 0;
     part.subtrees.clear();
     part.later.clear();
-    for (std::size_t i = part.first; i < last; ++i) {
+    for (std::size_t i = 0; i < last; ++i) {
         if (i + kAhead < last) {
             prefetchRecord<0>(&dense_[moved[i + kAhead]]);
             prefetchRecord<1>(&world_[moved[i + kAhead]]);
@@ -323,10 +323,12 @@ void TransformTree::computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool
         covered = d + size;
         ++subtrees;
         recomputed += size;
-        if (mark) {
+        if (covered <= markEnd) {
             markChanged(d, covered);
         } else {
-            part.subtrees.push_back(d);
+            if (d < markEnd)
+                markChanged(d, markEnd);
+            part.subtrees.push_back(std::max(d, markEnd));
             part.subtrees.push_back(covered);
         }
         if (size <= onTheSpotMax) {
@@ -346,26 +348,27 @@ void TransformTree::computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool
     part.laterWork = later;
 }
 
-// Splits moved_ into `parts` equal parts, each starting with `covered` past the subtree of its
-// first node's topmost moved ancestor (parts are then independent: a subtree that reaches into a
-// later part belongs to an ancestor of that part's first node). False when an ancestor walk is
-// too long to be worth it.
-bool TransformTree::splitMoved(std::size_t parts) {
-    const std::size_t count = moved_.size();
+// Splits dirty_'s words into `parts` equal ranges, each starting with `covered` past the
+// subtree of its first moved node's topmost moved ancestor (parts are then independent: a subtree
+// that reaches into a later part belongs to an ancestor of that part's first node). False when
+// an ancestor walk is too long to be worth it (a deep chain).
+bool TransformTree::splitDirty(std::size_t parts) {
+    const std::size_t words = dirty_.words();
     movedParts_.resize(parts);
     for (std::size_t t = 0; t < parts; ++t) {
         MovedPart& part = movedParts_[t];
-        part.first = count * t / parts;
-        part.last = count * (t + 1) / parts;
+        part.wordBegin = words * t / parts;
+        part.wordEnd = words * (t + 1) / parts;
         part.covered = 0;
-        if (t == 0)
+        const std::uint32_t first =
+            t == 0 ? kNone : dirty_.firstInWords(part.wordBegin, part.wordEnd);
+        if (first == kNone)
             continue;
-        const auto before = moved_.begin() + std::ptrdiff_t(part.first);
         std::size_t steps = 0;
-        for (std::uint32_t x = dense_[moved_[part.first]].parent; x != 0; x = dense_[x].parent) {
+        for (std::uint32_t x = dense_[first].parent; x != 0; x = dense_[x].parent) {
             if (++steps > kMaxAncestorWalk)
                 return false;
-            if (std::binary_search(moved_.begin(), before, x))
+            if (dirty_.contains(x))
                 part.covered = x + dense_[x].size;
         }
     }
@@ -379,28 +382,36 @@ void TransformTree::update() {
     if (dirty_.empty())
         return;
 
-    dirty_.take(moved_);
     // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
     // all their work goes through the threaded split of computeRanges().)
     const std::size_t halfShare = options_.minNodesPerThread / 2;
-    const unsigned threads = threadsFor(options_, moved_.size() * kMovedNodeWork);
+    const unsigned threads = threadsFor(options_, dirty_.size() * kMovedNodeWork);
     const std::size_t parts = threads * kPartsPerThread;
     const std::vector<std::uint32_t>* later = &scratch_;
     std::size_t laterWork = 0;
-    if (threads > 1 && splitMoved(parts)) {
+    if (threads > 1 && splitDirty(parts)) {
+        // Each part takes its own moved nodes from dirty_, so that is shared too, and sets the
+        // hasChanged flags in its own range of changed_: parts start at multiples of 64 nodes, so
+        // no two parts write one word of it (std::vector<bool> packs flags into words of at most
+        // 64 bits: unsigned long in libstdc++).
         struct Job {
             TransformTree* tree;
             std::size_t onTheSpotMax;
         } job{this, std::min(kOnTheSpotShared, halfShare)};
         workersFor(threads).run(
             parts,
-            [](void* context, std::size_t part) {
+            [](void* context, std::size_t t) {
                 const Job& j = *static_cast<const Job*>(context);
-                j.tree->computeMoved(j.tree->movedParts_[part], j.onTheSpotMax, false);
+                MovedPart& part = j.tree->movedParts_[t];
+                const std::size_t count =
+                    j.tree->dirty_.takeWords(part.wordBegin, part.wordEnd, part.moved);
+                j.tree->computeMoved(part, part.moved.data(), count, j.onTheSpotMax,
+                                     std::uint32_t(part.wordEnd * 64));
             },
             &job);
+        dirty_.endTakes();
         stats_.threads = threads;
-        // Marked here: neighbouring parts may share a word of changed_.
+        // What the parts could not mark themselves: the ends of subtrees that reach past them.
         scratch_.clear();
         for (std::size_t t = 0; t < parts; ++t) {
             const MovedPart& part = movedParts_[t];
@@ -412,12 +423,11 @@ void TransformTree::update() {
             laterWork += part.laterWork;
         }
     } else {
+        dirty_.take(moved_);
         movedParts_.resize(1);
         MovedPart& part = movedParts_[0];
-        part.first = 0;
-        part.last = moved_.size();
         part.covered = 0;
-        computeMoved(part, std::min(kOnTheSpot, halfShare), true);
+        computeMoved(part, moved_.data(), moved_.size(), std::min(kOnTheSpot, halfShare), kNone);
         stats_.subtrees = part.subtreeCount;
         stats_.recomputed = part.recomputed;
         laterWork = part.laterWork;

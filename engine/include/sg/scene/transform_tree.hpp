@@ -141,11 +141,24 @@ class TransformTree {
         void insert(std::uint32_t index);
         void erase(std::uint32_t index);
         bool empty() const { return count_ == 0; }
+        std::size_t size() const { return count_; }
         // Replaces `members` with the members in ascending order and leaves the set empty.
         void take(std::vector<std::uint32_t>& members);
+        // The same in parts, which may run on several threads: takeWords() moves the members
+        // in words [begin, end) of the bitmap (64 indices each) to members[0, returned count);
+        // once every word is taken, endTakes() empties the set. Meanwhile contains() is wrong.
+        std::size_t words() const { return bits_.size(); }
+        std::size_t takeWords(std::size_t begin, std::size_t end,
+                              std::vector<std::uint32_t>& members);
+        void endTakes();
+        // The smallest member in words [begin, end), or kNone.
+        std::uint32_t firstInWords(std::size_t begin, std::size_t end) const;
         std::size_t memoryBytes() const;
 
       private:
+        std::uint32_t* takeWords(std::size_t begin, std::size_t end, std::uint32_t* out);
+        static std::uint64_t summaryMask(std::size_t s, std::size_t begin, std::size_t end);
+
         std::vector<std::uint64_t> bits_;
         std::vector<std::uint64_t> summary_;  // bit w: bits_[w] != 0
         std::size_t count_ = 0;
@@ -191,19 +204,23 @@ class TransformTree {
     // The local value that gives id this world value under its current parent.
     glm::vec3 localPositionFor(std::uint32_t id, const glm::vec3& world, const char* where) const;
     glm::quat localRotationFor(std::uint32_t id, const glm::quat& world) const;
-    // One part of update()'s pass over the moved nodes: moved_[first, last), nodes below
-    // `covered` already taken by an earlier part; what it found and left for computeRanges().
+    // One part of update()'s pass over the moved nodes: those in words [wordBegin, wordEnd) of
+    // dirty_, nodes below `covered` already taken by an earlier part; what it found and left for
+    // computeRanges().
     struct alignas(64) MovedPart {  // a cache line apart: parts run on several threads
-        std::size_t first = 0, last = 0;
+        std::size_t wordBegin = 0, wordEnd = 0;
         std::uint32_t covered = 0;
-        std::vector<std::uint32_t> subtrees;  // [begin, end) pairs, for changed_
+        std::vector<std::uint32_t> moved;  // its moved nodes, from dirty_ (the first movedCount)
+        std::size_t movedCount = 0;
+        std::vector<std::uint32_t> subtrees;  // [begin, end) pairs past wordEnd, for changed_
         std::vector<std::uint32_t> later;     // [begin, end) pairs too large to do on the spot
         std::size_t subtreeCount = 0, recomputed = 0, laterWork = 0;
     };
     UpdateWorkers& workersFor(unsigned threads);
     void markChanged(std::uint32_t begin, std::uint32_t end);
-    void computeMoved(MovedPart& part, std::size_t onTheSpotMax, bool mark);
-    bool splitMoved(std::size_t parts);
+    void computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t count,
+                      std::size_t onTheSpotMax, std::uint32_t markEnd);
+    bool splitDirty(std::size_t parts);
     void computeRange(std::uint32_t begin, std::uint32_t end);
     void computeSpans(const std::uint32_t* bounds, std::size_t count);
     void computeRanges(const std::vector<std::uint32_t>& bounds, std::size_t work);
