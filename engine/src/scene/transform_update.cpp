@@ -288,26 +288,26 @@ void TransformTree::markChanged(std::uint32_t begin, std::uint32_t end) {
     }
 }
 
-// The pass over a part's moved nodes, moved[0, last) in preorder. A node below `covered` lies in
+// The pass over a part's moved nodes, moved[0, count) in preorder. A node below `covered` lies in
 // the subtree of an earlier one. hasChanged is set here below markEnd; beyond it (in other
 // parts' words of changed_) the subtrees are listed for the caller. Small subtrees are computed on
 // the spot, while their lines are in cache (each scattered node's record is a miss, and its record,
 // world matrix and parent's world matrix are requested a few nodes ahead); larger ones are listed
 // (adjacent ones joined) for computeRanges(). Either order is right: a subtree's parent lies in no
 // other recomputed subtree, or the subtree would be covered by it.
-void TransformTree::computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t last,
+void TransformTree::computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t count,
                                  std::size_t onTheSpotMax, std::uint32_t markEnd) {
     constexpr std::size_t kAhead = 16, kAheadParent = 8;
     std::uint32_t covered = part.covered;
     std::size_t subtrees = 0, recomputed = 0, later = 0;
     part.subtrees.clear();
     part.later.clear();
-    for (std::size_t i = 0; i < last; ++i) {
-        if (i + kAhead < last) {
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + kAhead < count) {
             prefetchRecord<0>(&dense_[moved[i + kAhead]]);
             prefetchRecord<1>(&world_[moved[i + kAhead]]);
         }
-        if (i + kAheadParent < last) {
+        if (i + kAheadParent < count) {
             const std::uint32_t next = moved[i + kAheadParent];
             const DenseNode& record = dense_[next];
             prefetchRecord<0>(&world_[record.parent]);

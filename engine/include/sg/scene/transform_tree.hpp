@@ -146,7 +146,8 @@ class TransformTree {
         void take(std::vector<std::uint32_t>& members);
         // The same in parts, which may run on several threads: takeWords() moves the members
         // in words [begin, end) of the bitmap (64 indices each) to members[0, returned count);
-        // once every word is taken, endTakes() empties the set. Meanwhile contains() is wrong.
+        // once every word is taken, endTakes() empties the set. In between, contains() and
+        // size() are wrong.
         std::size_t words() const { return bits_.size(); }
         std::size_t takeWords(std::size_t begin, std::size_t end,
                               std::vector<std::uint32_t>& members);
@@ -210,8 +211,7 @@ class TransformTree {
     struct alignas(64) MovedPart {  // a cache line apart: parts run on several threads
         std::size_t wordBegin = 0, wordEnd = 0;
         std::uint32_t covered = 0;
-        std::vector<std::uint32_t> moved;  // its moved nodes, from dirty_ (the first movedCount)
-        std::size_t movedCount = 0;
+        std::vector<std::uint32_t> moved;     // its moved nodes, taken from dirty_ (a prefix of it)
         std::vector<std::uint32_t> subtrees;  // [begin, end) pairs past wordEnd, for changed_
         std::vector<std::uint32_t> later;     // [begin, end) pairs too large to do on the spot
         std::size_t subtreeCount = 0, recomputed = 0, laterWork = 0;
