@@ -271,6 +271,8 @@ TEST(TransformUpdate, MovedNodesSharedAmongThreadsEqualOneThread) {
         {"balanced, moves crowded into the first tenth",
          [](int i, unsigned) { return (i - 1) / 8; },
          [](int, unsigned r) { return int(r % (kNodes / 10)); }, 2},
+        {"flat, moves in two words of the bitmap (fewer than the parts)",
+         [](int, unsigned) { return 0; }, [](int k, unsigned) { return 1 + k % 126; }, 2},
         {"a deep chain (the walk up gives up)", [](int i, unsigned) { return i - 1; },
          [](int k, unsigned) { return 3 * k + 2; }, 1},
     };

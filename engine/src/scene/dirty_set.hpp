@@ -112,6 +112,32 @@ inline std::uint32_t TransformTree::DirtySet::firstInWords(std::size_t begin,
     return kNone;
 }
 
+inline void TransformTree::DirtySet::splitWords(std::size_t parts,
+                                                std::vector<std::size_t>& starts) const {
+    std::size_t total = 0;
+    for (const std::uint64_t summary : summary_)
+        total += std::size_t(std::popcount(summary));
+    starts.assign(1, 0);
+    std::size_t seen = 0;  // non-empty words before summary word s
+    for (std::size_t s = 0; s < summary_.size() && starts.size() < parts; ++s) {
+        std::uint64_t summary = summary_[s];
+        const std::size_t here = std::size_t(std::popcount(summary));
+        std::size_t dropped = 0;  // of summary's bits
+        while (starts.size() < parts) {
+            // Part t starts at non-empty word number total * t / parts.
+            const std::size_t target = total * starts.size() / parts;
+            if (target >= seen + here)
+                break;
+            for (; seen + dropped < target; ++dropped)
+                summary &= summary - 1;
+            const std::size_t word = s * 64 + std::size_t(std::countr_zero(summary));
+            starts.push_back(std::max(starts.back(), word));
+        }
+        seen += here;
+    }
+    starts.resize(parts, words());
+}
+
 inline void TransformTree::markMoved(std::uint32_t id) {
     dirty_.insert(nodes_[id].dense);
 }

@@ -220,7 +220,8 @@ std::size_t TransformTree::memoryBytes() const {
         dense_.capacity() * sizeof(DenseNode) + world_.capacity() * sizeof(affine::Affine) +
         (denseId_.capacity() + appendPath_.capacity() + moved_.capacity() + scratch_.capacity()) *
             sizeof(std::uint32_t) +
-        changed_.capacity() / 8 + dirty_.memoryBytes() + movedParts_.capacity() * sizeof(MovedPart);
+        changed_.capacity() / 8 + dirty_.memoryBytes() +
+        movedParts_.capacity() * sizeof(MovedPart) + partStarts_.capacity() * sizeof(std::size_t);
     for (const MovedPart& part : movedParts_)
         bytes += (part.moved.capacity() + part.subtrees.capacity() + part.later.capacity()) *
                  sizeof(std::uint32_t);

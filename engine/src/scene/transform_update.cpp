@@ -348,17 +348,18 @@ void TransformTree::computeMoved(MovedPart& part, const std::uint32_t* moved, st
     part.laterWork = later;
 }
 
-// Splits dirty_'s words into `parts` equal ranges, each starting with `covered` past the
+// Splits dirty_'s words into `parts` ranges with about as many non-empty words each (moves
+// crowded into one range of the tree are shared too), each starting with `covered` past the
 // subtree of its first moved node's topmost moved ancestor (parts are then independent: a subtree
 // that reaches into a later part belongs to an ancestor of that part's first node). False when
 // an ancestor walk is too long to be worth it (a deep chain).
 bool TransformTree::splitDirty(std::size_t parts) {
-    const std::size_t words = dirty_.words();
+    dirty_.splitWords(parts, partStarts_);
     movedParts_.resize(parts);
     for (std::size_t t = 0; t < parts; ++t) {
         MovedPart& part = movedParts_[t];
-        part.wordBegin = words * t / parts;
-        part.wordEnd = words * (t + 1) / parts;
+        part.wordBegin = partStarts_[t];
+        part.wordEnd = t + 1 < parts ? partStarts_[t + 1] : dirty_.words();
         part.covered = 0;
         const std::uint32_t first =
             t == 0 ? kNone : dirty_.firstInWords(part.wordBegin, part.wordEnd);

@@ -154,6 +154,9 @@ class TransformTree {
         void endTakes();
         // The smallest member in words [begin, end), or kNone.
         std::uint32_t firstInWords(std::size_t begin, std::size_t end) const;
+        // Where each of `parts` word ranges begins, so that each holds about as many non-empty
+        // words (starts[0] == 0; the last range ends at words()).
+        void splitWords(std::size_t parts, std::vector<std::size_t>& starts) const;
         std::size_t memoryBytes() const;
 
       private:
@@ -263,7 +266,8 @@ class TransformTree {
     std::unique_ptr<UpdateWorkers> workers_;  // parked helper threads, made on first need
     std::vector<std::uint32_t> moved_;        // update()'s moved nodes, in preorder
     std::vector<std::uint32_t> scratch_;      // update()'s range bounds
-    std::vector<MovedPart> movedParts_;       // update()'s pass over moved_, by part
+    std::vector<MovedPart> movedParts_;       // update()'s pass over the moved nodes, by part
+    std::vector<std::size_t> partStarts_;     // where those parts begin in dirty_'s words
     TransformUpdateOptions options_;
     TransformUpdateStats stats_;
 };
