@@ -319,10 +319,19 @@ void TransformTree::computeMoved(MovedPart& part, const std::uint32_t* moved, st
         const std::uint32_t d = moved[i];
         if (d < covered)
             continue;
-        const std::uint32_t size = dense_[d].size;
+        const DenseNode& record = dense_[d];
+        const std::uint32_t size = record.size;
         covered = d + size;
         ++subtrees;
         recomputed += size;
+        if (size == 1 && covered <= markEnd) {
+            // Most moved nodes in a dirty frame are leaves: no call, no range loop.
+            changed_[d] = true;
+            world_[d] =
+                affine::multiply(world_[record.parent],
+                                 affine::compose(record.position, record.rotation, record.scale));
+            continue;
+        }
         if (covered <= markEnd) {
             markChanged(d, covered);
         } else {
