@@ -261,30 +261,76 @@ double splitError(const glm::mat<4, 4, T>& m, const sg::TrsSplit<T>& split) {
     return error / size;
 }
 
+// The 3x3 parts the split is tried on: entries uniform in [-2, 2) (full rank, now and then ill
+// conditioned), singular values spread over 12 orders of magnitude, and rank 2 and rank 1 (the
+// last columns combinations of the first: exact up to the rounding of the combination).
+enum class SplitShape { Uniform, Spread, RankTwo, RankOne };
+
+template <typename T>
+glm::mat<4, 4, T> randomAffine(sg::test::RandomRotations<T>& random, SplitShape shape) {
+    glm::mat<4, 4, T> m(T(1));
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r)
+            m[c][r] = random.uniform(T(-2), T(2));
+        m[3][c] = random.uniform(T(-100), T(100));
+    }
+    const auto column = [&](int c) { return glm::vec<3, T>(m[c]); };
+    const auto setColumn = [&](int c, const glm::vec<3, T>& v) { m[c] = glm::vec<4, T>(v, T(0)); };
+    switch (shape) {
+        case SplitShape::Uniform:
+            break;
+        case SplitShape::Spread: {
+            const glm::mat<3, 3, T> u = sg::toMat3(random.next()), v = sg::toMat3(random.next());
+            glm::mat<3, 3, T> s(T(0));
+            for (int i = 0; i < 3; ++i)
+                s[i][i] = std::pow(T(10), random.uniform(T(-6), T(6)));
+            const glm::mat<3, 3, T> a = u * s * glm::transpose(v);
+            for (int c = 0; c < 3; ++c)
+                setColumn(c, a[c]);
+            break;
+        }
+        case SplitShape::RankTwo:
+            setColumn(2, random.uniform(T(-2), T(2)) * column(0) +
+                             random.uniform(T(-2), T(2)) * column(1));
+            break;
+        case SplitShape::RankOne:
+            setColumn(1, random.uniform(T(-2), T(2)) * column(0));
+            setColumn(2, random.uniform(T(-2), T(2)) * column(0));
+            break;
+    }
+    return m;
+}
+
 TYPED_TEST(TrsProperty, SplitAffineKeepsAnyAffineMatrix) {
     using T = TypeParam;
     // Relative to the largest entry. The split is computed in double, so for float what is left
-    // is rounding the TRS to float (measured worst 0.25 ulp: 4 ulps leaves room); in double the
-    // eigen-solve of A^T * A itself rounds (measured worst 150 ulps over these cases: 1024 leaves
-    // room, and is still 2e-13, far below any visible shear).
-    const double tolerance = double(kEps<T>) * (sizeof(T) == 4 ? 4.0 : 1024.0);
+    // is rounding the TRS to float (measured worst 1.1 ulps, with singular values spread over 12
+    // orders of magnitude: 4 leaves room); in double the Jacobi rotations and the quaternions
+    // round (measured worst 5.5 ulps, spread singular values; ranks 1 and 2 at most 2.2: 32
+    // leaves room, and is 7e-15, far below any visible shear).
+    const double tolerance = double(kEps<T>) * (sizeof(T) == 4 ? 4.0 : 32.0);
+    const struct {
+        const char* name;  // also the key of the measured worst in the XML report
+        SplitShape shape;
+    } shapes[] = {{"worst_relative_error_uniform", SplitShape::Uniform},
+                  {"worst_relative_error_spread", SplitShape::Spread},
+                  {"worst_relative_error_rank_2", SplitShape::RankTwo},
+                  {"worst_relative_error_rank_1", SplitShape::RankOne}};
     sg::test::RandomRotations<T> random(7u);
-    double worst = 0.0;
-    for (int i = 0; i < kCases; ++i) {
-        glm::mat<4, 4, T> m(T(1));
-        for (int c = 0; c < 3; ++c) {
-            for (int r = 0; r < 3; ++r)
-                m[c][r] = random.uniform(T(-2), T(2));
-            m[3][c] = random.uniform(T(-100), T(100));
+    for (const auto& shape : shapes) {
+        SCOPED_TRACE(shape.name);
+        double worst = 0.0;
+        for (int i = 0; i < kCases; ++i) {
+            const glm::mat<4, 4, T> m = randomAffine(random, shape.shape);
+            const sg::TrsSplit<T> split = sg::splitAffine(m);
+            ASSERT_TRUE(split);
+            ASSERT_NEAR(glm::length(split.inner), T(1), 8 * kEps<T>);
+            ASSERT_NEAR(glm::length(split.outer.rotation), T(1), 8 * kEps<T>);
+            worst = std::max(worst, splitError(m, split));
+            ASSERT_LE(worst, tolerance) << "case " << i;
         }
-        const sg::TrsSplit<T> split = sg::splitAffine(m);
-        ASSERT_TRUE(split);
-        ASSERT_NEAR(glm::length(split.inner), T(1), 8 * kEps<T>);
-        ASSERT_NEAR(glm::length(split.outer.rotation), T(1), 8 * kEps<T>);
-        worst = std::max(worst, splitError(m, split));
-        ASSERT_LE(worst, tolerance) << "case " << i;
+        recordMeasured(shape.name, worst);
     }
-    recordMeasured("worst_relative_error", worst);
 }
 
 TEST(SplitAffine, ShearMirrorsAndZeroAxes) {
@@ -299,6 +345,11 @@ TEST(SplitAffine, ShearMirrorsAndZeroAxes) {
          sg::TrsStatus::Ok},
         {"zero 3x3", with(sg::scaleMatrix(Vec(0, 0, 0)), 3, 1, 5), sg::TrsStatus::Ok},
         {"equal singular values", sg::scaleMatrix(Vec(2, 2, 2)), sg::TrsStatus::Ok},
+        // A^T * A would give this a third singular value of 1e-8 and a U column of noise.
+        {"rank two, not axis-aligned",
+         Mat(glm::dvec4(-2, -2, -2, 0), glm::dvec4(-2, -2, 0, 0), glm::dvec4(-4, -4, 0, 0),
+             glm::dvec4(0, 0, 0, 1)),
+         sg::TrsStatus::Ok},
         {"projection", with(identity, 2, 3, -1), sg::TrsStatus::Projection},
         {"NaN", with(identity, 0, 1, nan), sg::TrsStatus::NonFinite},
     };
@@ -310,6 +361,16 @@ TEST(SplitAffine, ShearMirrorsAndZeroAxes) {
             EXPECT_LE(splitError(c.matrix, split), 1e-14);
         }
     }
+    // A float matrix of rank 2 that once gave a NaN rotation.
+    glm::mat4 rankTwo(1.0f);
+    rankTwo[0] = {1.5089284f, 1.5406451f, 0.49213296f, 0.0f};
+    rankTwo[1] = {0.3641063f, 1.3897356f, -0.64614254f, 0.0f};
+    rankTwo[2] = {0.7282126f, 2.7794712f, -1.2922851f, 0.0f};
+    const sg::TrsSplit<float> rankTwoSplit = sg::splitAffine(rankTwo);
+    ASSERT_TRUE(rankTwoSplit);
+    EXPECT_LE(splitError(rankTwo, rankTwoSplit), 4 * kEps<float>);
+    EXPECT_LE(std::abs(rankTwoSplit.outer.scale.z), 1e-6f) << "the third singular value is 0";
+
     // A TRS matrix splits into itself and no turn.
     sg::TRS<double> trs;
     trs.translation = {1, 2, 3};

@@ -1,6 +1,9 @@
 // splitAffine(): an affine matrix as the product of two TRS, by the singular value decomposition
-// of its 3x3 part, A = U * S * V^T, computed in double from the eigenvectors of A^T * A (cyclic
-// Jacobi: a 3x3 needs a handful of sweeps and never fails to converge).
+// of its 3x3 part, A = U * S * V^T, computed in double by one-sided Jacobi (Hestenes): plane
+// rotations V applied to A's columns until W = A * V has orthogonal columns; then S holds their
+// lengths and U their directions. Working on A itself, not on A^T * A, keeps small singular
+// values as accurate as large ones (A^T * A squares them, so a rank-deficient A came back with
+// singular values of 1e-8 instead of 0 and U's matching column was noise).
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -14,45 +17,46 @@ namespace {
 using Mat3 = glm::dmat3;
 using Vec3 = glm::dvec3;
 
-// Eigenvalues (descending) and unit eigenvectors (the columns of `vectors`, det +1) of a
-// symmetric 3x3 matrix.
-void symmetricEigen(Mat3 a, Vec3& values, Mat3& vectors) {
-    vectors = Mat3(1.0);
+// w = a * v with orthogonal columns (|w_i . w_j| <= eps |w_i| |w_j|), v a rotation, the columns
+// ordered by length, longest first.
+void orthogonalizeColumns(const Mat3& a, Mat3& w, Mat3& v) {
+    constexpr double kEps = 0x1p-52;
+    w = a;
+    v = Mat3(1.0);
     for (int sweep = 0; sweep < 32; ++sweep) {
-        const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-        const double diagonal = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
-        if (off <= 1e-32 * diagonal || off == 0.0)
-            break;
+        bool rotated = false;
         for (const auto& [p, q] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
-            if (a[p][q] == 0.0)
+            const double alpha = glm::dot(w[p], w[p]), beta = glm::dot(w[q], w[q]);
+            const double gamma = glm::dot(w[p], w[q]);
+            if (!(std::abs(gamma) > kEps * std::sqrt(alpha) * std::sqrt(beta)))
                 continue;
-            // The rotation in the (p, q) plane that zeroes a[p][q] (Golub and Van Loan, 8.5.2).
-            const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            // The rotation that makes columns p and q orthogonal (Golub and Van Loan, 8.6.3).
+            const double zeta = (beta - alpha) / (2.0 * gamma);
             const double t =
-                std::copysign(1.0, theta) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-            const double c = 1.0 / std::sqrt(t * t + 1.0);
-            const double s = t * c;
-            Mat3 j(1.0);
-            j[p][p] = c;
-            j[q][q] = c;
-            j[q][p] = s;  // column q, row p
-            j[p][q] = -s;
-            a = glm::transpose(j) * a * j;
-            vectors = vectors * j;
+                std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(zeta * zeta + 1.0));
+            const double c = 1.0 / std::sqrt(t * t + 1.0), s = c * t;
+            const Vec3 wp = w[p], vp = v[p];
+            w[p] = c * wp - s * w[q];
+            w[q] = s * wp + c * w[q];
+            v[p] = c * vp - s * v[q];
+            v[q] = s * vp + c * v[q];
+            rotated = true;
         }
+        if (!rotated)
+            break;
     }
-    values = {a[0][0], a[1][1], a[2][2]};
-    // Descending, so that any zero singular values come last.
+    // Longest first, so that zero singular values come last; swapping two columns of v turns its
+    // determinant negative, which negating one of them (and its w) undoes.
     for (int i = 0; i < 2; ++i) {
         for (int k = 0; k < 2 - i; ++k) {
-            if (values[k] < values[k + 1]) {
-                std::swap(values[k], values[k + 1]);
-                std::swap(vectors[k], vectors[k + 1]);
+            if (glm::dot(w[k], w[k]) < glm::dot(w[k + 1], w[k + 1])) {
+                std::swap(w[k], w[k + 1]);
+                std::swap(v[k], v[k + 1]);
+                w[k] = -w[k];
+                v[k] = -v[k];
             }
         }
     }
-    if (glm::determinant(vectors) < 0.0)
-        vectors[2] = -vectors[2];
 }
 
 // A unit vector orthogonal to the unit vector u.
@@ -78,28 +82,34 @@ TrsSplit<T> splitAffine(const glm::mat<4, 4, T>& m) {
         split.status = TrsStatus::Projection;
         return split;
     }
-    const Mat3 a{glm::dmat4(m)};
-    Vec3 eigenvalues;
-    Mat3 v;
-    symmetricEigen(glm::transpose(a) * a, eigenvalues, v);
-    Vec3 sigma;
-    for (int i = 0; i < 3; ++i)
-        sigma[i] = std::sqrt(std::max(eigenvalues[i], 0.0));
+    // Scaled to a largest entry of about 1, so that no product below over- or underflows.
+    Mat3 a{glm::dmat4(m)};
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        largest = std::max({largest, std::abs(a[c].x), std::abs(a[c].y), std::abs(a[c].z)});
+    const double unit = largest > 0.0 ? largest : 1.0;
+    a /= unit;
+    Mat3 w, v;
+    orthogonalizeColumns(a, w, v);
 
-    // U's columns are A v / sigma where sigma is not negligible; the rest complete a rotation.
+    // U's columns are w's directions where w is more than rounding (a column of a few ulps of the
+    // largest is what a zero singular value leaves); the rest complete a rotation.
+    Vec3 sigma(0.0);
     Mat3 u;
     int known = 0;
-    const double negligible = std::max(sigma[0], 1e-300) * 1e-12;
-    for (; known < 3 && sigma[known] > negligible; ++known)
-        u[known] = glm::normalize(a * v[known]);
+    for (; known < 3; ++known) {
+        const double length = glm::length(w[known]);
+        if (!(length > 16 * 0x1p-52 * glm::length(w[0])))
+            break;
+        sigma[known] = length;
+        u[known] = w[known] / length;
+    }
     if (known == 0)
         u[0] = Vec3(1, 0, 0);
     if (known <= 1)
         u[1] = anyOrthogonal(u[0]);
     if (known <= 2)
-        u[2] = glm::cross(u[0], u[1]);
-    for (int i = known; i < 3; ++i)
-        sigma[i] = 0.0;
+        u[2] = glm::normalize(glm::cross(u[0], u[1]));
     // A mirror: U has det -1, which its last column and singular value absorb.
     if (glm::determinant(u) < 0.0) {
         u[2] = -u[2];
@@ -108,7 +118,7 @@ TrsSplit<T> splitAffine(const glm::mat<4, 4, T>& m) {
 
     split.outer.translation = glm::vec<3, T>(m[3]);
     split.outer.rotation = glm::qua<T>(toQuat(u));
-    split.outer.scale = glm::vec<3, T>(sigma);
+    split.outer.scale = glm::vec<3, T>(sigma * unit);
     split.inner = glm::qua<T>(toQuat(glm::transpose(v)));
     return split;
 }
