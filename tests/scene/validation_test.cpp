@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -11,6 +12,7 @@
 
 #include "scene/scene_reference.hpp"
 #include "sg/core/error.hpp"
+#include "sg/math/quaternion.hpp"
 #include "sg/scene/transform_tree.hpp"
 
 namespace sg {
@@ -109,6 +111,10 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
          "Transform::lookAt(): non-finite value (nan, 0, 0)" + node},
         {[&] { wheel.lookAt(Transform()); }, ErrorCode::StaleHandle,
          "Transform::lookAt(): null target" + node},
+        {[&] { wheel.setLocalRotation(quatXYZW(1e-20f, 0.0f, 0.0f, 0.0f)); }, ErrorCode::ZeroVector,
+         "Transform::setLocalRotation(): quaternion too short to normalize (|q|^2 below 1.2e-38) "
+         "(1e-20, 0, 0, 0)" +
+             node},
     };
     for (const Row& row : rows) {
         EXPECT_EQ(errorMessage(row.call, row.code), row.message);
@@ -121,6 +127,38 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
     }
     tree.update();
     EXPECT_EQ(tree.lastUpdateStats().recomputed, 0u);
+}
+
+// Huge and tiny (but not too tiny) values are directions like any other.
+TEST(TransformValidation, HugeAndTinyRotationsAndAxesAreNormalized) {
+    TransformTree tree;
+    Transform node = tree.create("N");
+    const float half = std::sqrt(0.5f);
+    node.setLocalRotation(quatXYZW(2e19f, 2e19f, 0.0f, 0.0f));  // |q|^2 overflows a float
+    EXPECT_EQ(node.localRotation(), quatXYZW(half, half, 0.0f, 0.0f));
+    node.setLocalRotation(quatXYZW(1e-18f, 0.0f, 0.0f, 1e-18f));  // |q|^2 = 2e-36: a normal float
+    EXPECT_EQ(node.localRotation(), quatXYZW(half, 0.0f, 0.0f, half));
+    node.setLocalRotation(quatXYZW(0.0f, 0.0f, 0.0f, 1.0f));
+    node.rotate(glm::vec3(0, 3e38f, 0), glm::radians(90.0f));   // |axis|^2 overflows
+    node.rotate(glm::vec3(0, 1e-30f, 0), glm::radians(90.0f));  // |axis|^2 underflows
+    const glm::quat turned = node.localRotation();
+    EXPECT_NEAR(std::abs(turned.y), 1.0f, 1e-6f) << "half a turn about +Y";
+    // A finite translation whose result is not: refused like a non-finite input, nothing moved.
+    node.setLocalPosition({3e38f, 0, 0});
+    EXPECT_EQ(errorMessage(
+                  [&] {
+                      node.translate({3e38f, 0, 0}, Space::World);
+                  },
+                  ErrorCode::NonFinite),
+              "Transform::translate(): the new local position (inf, 0, 0) of 'N' is not finite "
+              "(it overflows)");
+    EXPECT_EQ(node.localPosition(), glm::vec3(3e38f, 0, 0));
+    // Points far apart: their float difference overflows, the direction does not.
+    Transform far = tree.create("Far");
+    far.setLocalPosition({-3e38f, 0, 0});
+    far.lookAt(glm::vec3(3e38f, 0, 0));
+    const glm::vec3 forward = far.forward();
+    EXPECT_NEAR(forward.x, 1.0f, 1e-6f);
 }
 
 }  // namespace

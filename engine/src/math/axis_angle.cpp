@@ -29,14 +29,14 @@ glm::qua<T> identityQuat() {
 
 template <typename T>
 glm::qua<T> toQuat(const AxisAngle<T>& axisAngle, bool* degenerate) {
-    const T length = detail::stableLength(axisAngle.axis);
-    const bool unusable = !detail::isUsableLength(length) || !std::isfinite(axisAngle.angle);
+    const bool unusable = !detail::hasDirection(axisAngle.axis) || !std::isfinite(axisAngle.angle);
     if (degenerate)
         *degenerate = unusable;
     if (unusable)
         return identityQuat<T>();
     const T half = axisAngle.angle / T(2);
-    const glm::vec<3, T> v = axisAngle.axis * (std::sin(half) / length);
+    // The unit axis first: sin / |axis| overflows for a subnormal axis, and |axis| for a huge one.
+    const glm::vec<3, T> v = detail::stableUnit(axisAngle.axis) * std::sin(half);
     return glm::qua<T>(std::cos(half), v.x, v.y, v.z);
 }
 
@@ -70,10 +70,9 @@ RotationVector<T> toRotationVector(const glm::qua<T>& rotation) {
 
 template <typename T>
 glm::mat<3, 3, T> toMat3(const AxisAngle<T>& axisAngle) {
-    const T length = detail::stableLength(axisAngle.axis);
-    if (!detail::isUsableLength(length) || !std::isfinite(axisAngle.angle))
+    if (!detail::hasDirection(axisAngle.axis) || !std::isfinite(axisAngle.angle))
         return glm::mat<3, 3, T>(T(1));
-    const glm::vec<3, T> a = axisAngle.axis / length;
+    const glm::vec<3, T> a = detail::stableUnit(axisAngle.axis);
     const T c = std::cos(axisAngle.angle), s = std::sin(axisAngle.angle);
     // 1 - cos computed as 2 sin^2(angle / 2): the same number without the cancellation that
     // leaves small angles with no correct digits in the symmetric part.

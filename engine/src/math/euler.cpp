@@ -190,6 +190,8 @@ glm::mat<3, 3, T> toMat3(const EulerAngles<T>& euler) {
 // by a small number, and one code path for all 24 conventions.
 template <typename T>
 EulerAngles<T> toEuler(const glm::qua<T>& rotation, EulerConvention convention) {
+    if (rotation == glm::qua<T>(T(0), T(0), T(0), T(0)))  // the identity, as toMat3() reads it
+        return toEuler(glm::qua<T>(T(1), T(0), T(0), T(0)), convention);
     const bool intrinsic = convention.frame == EulerFrame::Intrinsic;
     const std::array<Axis, 3> axes = extrinsicAxes(convention);
     const bool proper = axes[0] == axes[2];

@@ -19,13 +19,12 @@ void report(bool* degenerate, bool value) {
         *degenerate = value;
 }
 
-// v / |v|, for any finite non-zero v (stableLength keeps tiny and huge ones); nullopt otherwise.
+// v / |v|, for any finite non-zero v (tiny and huge ones included); nullopt otherwise.
 template <typename T>
 std::optional<glm::vec<3, T>> unitDirection(const glm::vec<3, T>& v) {
-    const T length = detail::stableLength(v);
-    if (!detail::isUsableLength(length))
+    if (!detail::hasDirection(v))
         return std::nullopt;
-    return v / length;
+    return detail::stableUnit(v);
 }
 
 // The coordinate axis least aligned with unit v (the first on ties).

@@ -57,6 +57,12 @@ bool isDegenerate(const glm::qua<T>& q) {
     return !(finite && glm::dot(c, c) >= std::numeric_limits<T>::min());
 }
 
+// The largest |component|: dividing by it brings a huge q back into range.
+template <typename T>
+T largestMagnitude(const glm::qua<T>& q) {
+    return std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z), std::abs(q.w)});
+}
+
 }  // namespace
 
 template <typename T>
@@ -66,7 +72,8 @@ glm::qua<T> normalize(const glm::qua<T>& q, bool* degenerate) {
     if (isZero)
         return glm::identity<glm::qua<T>>();
     // Four divisions rather than one reciprocal and four products: one rounding per component.
-    return q / detail::stableLength(components(q));
+    const glm::vec<4, T> unit = detail::stableUnit(components(q));
+    return quatXYZW(unit.x, unit.y, unit.z, unit.w);
 }
 
 template <typename T>
@@ -80,9 +87,13 @@ glm::qua<T> inverse(const glm::qua<T>& q, bool* degenerate) {
     report(degenerate, isZero);
     if (isZero)
         return glm::identity<glm::qua<T>>();
-    // Dividing by |q| twice instead of by |q|^2 once: |q|^2 of a huge q overflows.
+    // Dividing by |q| twice instead of by |q|^2 once: |q|^2 of a huge q overflows. Where |q|
+    // itself does, conjugate(q) / |q| is taken as the unit quaternion's conjugate.
     const T length = detail::stableLength(components(q));
-    return sg::conjugate(q) / length / length;
+    if (length <= std::numeric_limits<T>::max())
+        return sg::conjugate(q) / length / length;
+    return sg::conjugate(sg::normalize(q)) / largestMagnitude(q) /
+           glm::length(components(q) / largestMagnitude(q));
 }
 
 template <typename T>
@@ -118,15 +129,20 @@ glm::qua<T> exp(const glm::qua<T>& q) {
 
 template <typename T>
 glm::qua<T> log(const glm::qua<T>& q) {
-    const glm::vec<3, T> v = vectorPart(q);
-    const T logLength = std::log(detail::stableLength(components(q)));
+    // A q whose length overflows: ln |q| = ln m + ln |q / m|, and the angle is that of q / m.
+    const T length = detail::stableLength(components(q));
+    const bool huge = std::isinf(length) && !isDegenerate(q);
+    const T m = huge ? largestMagnitude(q) : T(1);
+    const T logLength =
+        huge ? std::log(m) + std::log(glm::length(components(q) / m)) : std::log(length);
+    const glm::vec<3, T> v = vectorPart(q) / m;
     const T vLength = detail::stableLength(v);
     if (vLength == T(0)) {
         const T halfTurn = q.w < T(0) ? pi<T> : T(0);
         return quatXYZW(halfTurn, T(0), T(0), logLength);
     }
     // atan2 and the division are both accurate for any |v| > 0, tiny ones included: no series.
-    const glm::vec<3, T> u = (std::atan2(vLength, q.w) / vLength) * v;
+    const glm::vec<3, T> u = (std::atan2(vLength, q.w / m) / vLength) * v;
     return quatXYZW(u.x, u.y, u.z, logLength);
 }
 

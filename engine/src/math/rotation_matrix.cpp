@@ -57,10 +57,9 @@ glm::mat<3, 3, T> toMat3(const glm::qua<T>& rotation) {
     static const T kSafeHigh = std::sqrt(std::numeric_limits<T>::max());
     T norm2 = glm::dot(q, q);
     if (!(norm2 >= kSafeLow && norm2 <= kSafeHigh)) {
-        const T length = detail::stableLength(q);
-        if (!detail::isUsableLength(length))
+        if (!detail::hasDirection(q))
             return glm::mat<3, 3, T>(T(1));
-        q /= length;
+        q = detail::stableUnit(q);
         norm2 = glm::dot(q, q);
     }
     // The lecture's unit-quaternion formula with 2 replaced by s = 2 / |q|^2 is exactly
@@ -122,7 +121,7 @@ glm::qua<T> toQuat(const glm::mat<3, 3, T>& rotation) {
     if (q.w < T(0))
         q = -q;
     // Exact rotations give |q| = 1 to rounding; nearly orthonormal ones need the division.
-    q /= detail::stableLength(q);
+    q = detail::stableUnit(q);
     return glm::qua<T>(q.w, q.x, q.y, q.z);  // (w, x, y, z)
 }
 

@@ -32,6 +32,35 @@ T stableLength(const glm::vec<N, T>& v) {
     return largest * std::sqrt(glm::dot(scaled, scaled));
 }
 
+// v / |v| for a finite v that is not zero, tiny, subnormal and huge ones included: where |v|
+// would underflow or overflow, v is divided by its largest component first (exactly +-1 then),
+// so the length divided by is between 1 and sqrt(N). Where |v|^2 is a normal number this is
+// v / sqrt(dot(v, v)), the plain formula's bits. Check the input first: a zero or non-finite v
+// gives NaN.
+template <glm::length_t N, typename T>
+glm::vec<N, T> stableUnit(const glm::vec<N, T>& v) {
+    const T squared = glm::dot(v, v);
+    if (squared >= std::numeric_limits<T>::min() && squared <= std::numeric_limits<T>::max())
+        return v / std::sqrt(squared);
+    T largest = T(0);
+    for (glm::length_t i = 0; i < N; ++i)
+        largest = std::max(largest, std::abs(v[i]));
+    const glm::vec<N, T> scaled = v / largest;
+    return scaled / std::sqrt(glm::dot(scaled, scaled));
+}
+
+// True when v is finite and not zero: stableUnit(v) is then a unit vector.
+template <glm::length_t N, typename T>
+bool hasDirection(const glm::vec<N, T>& v) {
+    bool nonZero = false;
+    for (glm::length_t i = 0; i < N; ++i) {
+        if (!std::isfinite(v[i]))
+            return false;
+        nonZero = nonZero || v[i] != T(0);
+    }
+    return nonZero;
+}
+
 // True when `length` can divide a vector into a unit one.
 template <typename T>
 bool isUsableLength(T length) {

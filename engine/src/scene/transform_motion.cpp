@@ -98,12 +98,12 @@ void Transform::lookAt(const glm::vec3& worldPoint, const glm::vec3& worldUp) {
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, worldPoint, node);
     checks::requireFinite(where, worldUp, node);
-    const glm::vec3 direction = worldPoint - affine::translation(tree_->worldOf(self));
-    const float length2 = glm::dot(direction, direction);
-    if (!(length2 > 0.0f))
+    const glm::vec3 position = affine::translation(tree_->worldOf(self));
+    if (worldPoint == position)
         return;  // looking at its own position: no direction to turn to
-    // Normalized here so lookRotation never sees a vector it would call zero.
-    const glm::quat rotation = lookRotation(direction / std::sqrt(length2), worldUp);
+    // In double: the float difference of two far-apart points can overflow.
+    const glm::quat rotation =
+        glm::quat(lookRotation(glm::dvec3(worldPoint) - glm::dvec3(position), glm::dvec3(worldUp)));
     tree_->dense_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, rotation);
     tree_->markMoved(self);
 }

@@ -20,6 +20,7 @@
 #include "scene/affine.hpp"
 #include "scene/dirty_set.hpp"
 #include "scene/update_workers.hpp"
+#include "scene/value_checks.hpp"
 #include "sg/core/error.hpp"
 #include "sg/scene/transform_tree.hpp"
 
@@ -87,9 +88,15 @@ affine::Affine TransformTree::inverseWorldOf(std::uint32_t id, const char* where
 glm::vec3 TransformTree::localPositionFor(std::uint32_t id, const glm::vec3& world,
                                           const char* where) const {
     const std::uint32_t parent = nodes_[id].parent;
-    if (parent == kRootId)
-        return world;
-    return affine::transformPoint(inverseWorldOf(parent, where), world);
+    const glm::vec3 local =
+        parent == kRootId ? world : affine::transformPoint(inverseWorldOf(parent, where), world);
+    // Finite inputs can still overflow here (a translate by 3e38 from x = 3e38).
+    if (!checks::finite(local)) {
+        throw Error(ErrorCode::NonFinite, std::string(where) + ": the new local position " +
+                                              checks::format(local) + " of " + describe(id) +
+                                              " is not finite (it overflows)");
+    }
+    return local;
 }
 
 glm::quat TransformTree::localRotationFor(std::uint32_t id, const glm::quat& world) const {

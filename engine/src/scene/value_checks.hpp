@@ -5,10 +5,13 @@
 // it entered instead of frames later in a world matrix.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
@@ -64,28 +67,39 @@ void requireFinite(const char* where, const EulerAngles<float>& angles, Describe
         throwNonFinite(where, format(angles.angles), node());
 }
 
-// Unit length, or ZeroVector for a quaternion too short to give a direction.
+// Unit length, as sg::normalize() makes it (huge quaternions included), or ZeroVector for one
+// that it calls degenerate: zero, or so short that |q|^2 is below the smallest normal float.
 template <typename Describe>
 glm::quat requireRotation(const char* where, const glm::quat& q, Describe&& node) {
     requireFinite(where, q, node);
-    const float length = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-    if (!(length > 1e-12f)) {
+    bool degenerate = false;
+    const glm::quat unit = sg::normalize(q, &degenerate);
+    if (degenerate) {
+        const char* what = q == glm::quat(0.0f, 0.0f, 0.0f, 0.0f)
+                               ? ": zero quaternion "
+                               : ": quaternion too short to normalize (|q|^2 below 1.2e-38) ";
         throw Error(ErrorCode::ZeroVector,
-                    std::string(where) + ": zero quaternion " + format(q) + " for " + node());
+                    std::string(where) + what + format(q) + " for " + node());
     }
-    return quatXYZW(q.x / length, q.y / length, q.z / length, q.w / length);
+    return unit;
 }
 
-// A unit axis, or ZeroVector for one too short to give a direction.
+// A unit axis, for any finite axis but zero (tiny and huge ones included), or ZeroVector.
 template <typename Describe>
 glm::vec3 requireAxis(const char* where, const glm::vec3& axis, Describe&& node) {
     requireFinite(where, axis, node);
-    const float length = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-    if (!(length > 1e-12f)) {
+    if (axis == glm::vec3(0.0f)) {
         throw Error(ErrorCode::ZeroVector,
                     std::string(where) + ": zero-length axis " + format(axis) + " for " + node());
     }
-    return axis / length;
+    const float squared = glm::dot(axis, axis);
+    if (squared >= std::numeric_limits<float>::min() &&
+        squared <= std::numeric_limits<float>::max())
+        return axis / std::sqrt(squared);
+    // Tiny or huge: brought into range first (the largest component becomes +-1).
+    const float largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+    const glm::vec3 scaled = axis / largest;
+    return scaled / std::sqrt(glm::dot(scaled, scaled));
 }
 
 }  // namespace sg::checks

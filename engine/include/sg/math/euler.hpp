@@ -83,7 +83,8 @@ glm::qua<T> toQuat(const EulerAngles<T>& euler);
 template <typename T>
 glm::mat<3, 3, T> toMat3(const EulerAngles<T>& euler);
 
-// The quaternion need not be unit length.
+// The quaternion need not be unit length; the zero quaternion reads as the identity, as in
+// toMat3().
 template <typename T>
 EulerAngles<T> toEuler(const glm::qua<T>& rotation, EulerConvention convention = kUnityEuler);
 template <typename T>

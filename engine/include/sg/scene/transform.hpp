@@ -101,8 +101,9 @@ class Transform {
     void setLocalPositionAndRotation(const glm::vec3& position, const glm::quat& rotation);
     glm::mat4 localMatrix() const;  // T * R * S
 
-    // --- World. The setters solve for the local values, so they need the parent's world matrix
-    // to be invertible (InvalidArgument otherwise: a zero scale above).
+    // --- World. The position setters solve for the local position, so they need the parent's
+    // world matrix to be invertible (InvalidArgument otherwise: a zero scale above); the rotation
+    // setters need only the parents' rotations (Unity's world rotation ignores scale).
     glm::vec3 position() const;
     void setPosition(const glm::vec3& position);
     glm::quat rotation() const;

@@ -1,0 +1,112 @@
+// Rotations built from huge, tiny and subnormal inputs: the directions the maths promises for
+// "any finite, non-zero length", where a plain length overflows to infinity or a reciprocal
+// does (each row once gave a zero quaternion, the identity or NaN).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "sg/math/angle.hpp"
+#include "sg/math/axis_angle.hpp"
+#include "sg/math/euler.hpp"
+#include "sg/math/look_rotation.hpp"
+#include "sg/math/quaternion.hpp"
+#include "sg/math/rotation_matrix.hpp"
+
+namespace {
+
+using sg::quatXYZW;
+using Vec = glm::dvec3;
+using Quat = glm::dquat;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+const double kHalf = std::sqrt(0.5);
+
+// q and -q are one rotation.
+double rotationDifference(const Quat& a, const Quat& b) {
+    const double same = std::max(
+        {std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z), std::abs(a.w - b.w)});
+    const double opposite = std::max(
+        {std::abs(a.x + b.x), std::abs(a.y + b.y), std::abs(a.z + b.z), std::abs(a.w + b.w)});
+    return std::min(same, opposite);
+}
+
+struct ExtremeCase {
+    std::string name;
+    Quat (*rotation)(bool* degenerate);
+    Quat expected;
+};
+
+TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
+    const Quat halfTurnXY = quatXYZW(kHalf, kHalf, 0.0, 0.0);  // half a turn about (1, 1, 0)
+    const ExtremeCase cases[] = {
+        {"normalize: |q| overflows",
+         [](bool* d) { return sg::normalize(quatXYZW(1.5e308, 1.5e308, 0.0, 0.0), d); },
+         halfTurnXY},
+        {"toQuat(AxisAngle): subnormal axis",
+         [](bool* d) {
+             return sg::toQuat(sg::AxisAngle<double>{{4.9e-321, 0, 0}, 1.0}, d);
+         },
+         quatXYZW(std::sin(0.5), 0.0, 0.0, std::cos(0.5))},
+        {"toQuat(AxisAngle): |axis| overflows",
+         [](bool* d) {
+             return sg::toQuat(sg::AxisAngle<double>{{1.7e308, 1.7e308, 0}, 3.0}, d);
+         },
+         quatXYZW(kHalf * std::sin(1.5), kHalf * std::sin(1.5), 0.0, std::cos(1.5))},
+        {"lookRotation: |forward| overflows",
+         [](bool* d) { return sg::lookRotation(Vec(1.7e308, 0, 1.7e308), Vec(0, 1, 0), d); },
+         quatXYZW(0.0, std::sin(sg::pi<double> / 8), 0.0, std::cos(sg::pi<double> / 8))},
+        {"lookRotation: |up| overflows",
+         [](bool* d) { return sg::lookRotation(Vec(0, 0, 1), Vec(-1.7e308, 1.7e308, 0), d); },
+         quatXYZW(0.0, 0.0, std::sin(sg::pi<double> / 8), std::cos(sg::pi<double> / 8))},
+        {"fromToRotation: |to| overflows",
+         [](bool* d) { return sg::fromToRotation(Vec(1, 0, 0), Vec(0, 1.7e308, 0), d); },
+         quatXYZW(0.0, 0.0, kHalf, kHalf)},
+    };
+    for (const ExtremeCase& c : cases) {
+        SCOPED_TRACE(c.name);
+        bool degenerate = true;
+        const Quat q = c.rotation(&degenerate);
+        EXPECT_FALSE(degenerate);
+        // A few roundings in the scaling, the length and the formulas: 8 ulps.
+        EXPECT_LE(rotationDifference(q, c.expected), 8 * kEps)
+            << q.x << " " << q.y << " " << q.z << " " << q.w;
+    }
+}
+
+TEST(ExtremeMagnitudes, AHugeQuaternionTurnsMatricesVectorsAndLogsAsItsUnitOne) {
+    const Quat huge = quatXYZW(0.0, 1.5e308, 1.5e308, 0.0), unit = sg::normalize(huge);
+    const glm::dmat3 expected = sg::toMat3(unit), matrix = sg::toMat3(huge);
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r)
+            EXPECT_NEAR(matrix[c][r], expected[c][r], 4 * kEps) << c << r;
+    }
+    EXPECT_NEAR(expected[0][0], -1.0, 4 * kEps) << "half a turn about (0, 1, 1): x -> -x";
+    // ln|q| = ln(1.5e308 sqrt 2); the vector part is that of the unit quaternion's log.
+    const Quat log = sg::log(huge), unitLog = sg::log(unit);
+    EXPECT_NEAR(log.w, std::log(1.5e308) + std::log(std::sqrt(2.0)), 1e-12);
+    EXPECT_NEAR(log.y, unitLog.y, 4 * kEps);
+    EXPECT_NEAR(log.z, unitLog.z, 4 * kEps);
+    // inverse(q) * q == identity, though |q|^2 and even |q| overflow. 1 / |q| is subnormal here
+    // (4.7e-309: 50 significant bits, not 53), hence 32 ulps.
+    const Quat product = sg::inverse(huge) * huge;
+    EXPECT_NEAR(product.w, 1.0, 32 * kEps);
+    EXPECT_NEAR(std::abs(product.x) + std::abs(product.y) + std::abs(product.z), 0.0, 32 * kEps);
+}
+
+TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {
+    const Quat zero(0.0, 0.0, 0.0, 0.0);
+    EXPECT_EQ(sg::toMat3(zero), glm::dmat3(1.0));
+    for (const sg::EulerConvention convention :
+         {sg::kUnityEuler, sg::EulerConvention{sg::EulerOrder::XYZ, sg::EulerFrame::Intrinsic},
+          sg::EulerConvention{sg::EulerOrder::ZXZ, sg::EulerFrame::Extrinsic}}) {
+        EXPECT_EQ(sg::toEuler(zero, convention).angles, Vec(0.0))
+            << "was (0, -90, 0) degrees for ZXY: a quarter turn";
+    }
+}
+
+}  // namespace
