@@ -117,6 +117,24 @@ TEST(GltfAnimationBehaviour, SceneTimeDrivesTheChannels) {
     EXPECT_NEAR(box.localPosition().x, 1.0f, 1e-5f);
 }
 
+// Each looping period is (0, duration]: at t = duration (and its multiples) the clip shows its
+// last key, as a bake's key times promise (docs/gltf-export.md); just past it, the first again.
+TEST(GltfAnimationBehaviour, LoopingShowsTheLastKeyAtTheDuration) {
+    Scene scene = load(animated());
+    Transform root = scene.find("test");
+    auto* animation = dynamic_cast<GltfAnimation*>(scene.behavioursOf(root).at(0));
+    ASSERT_NE(animation, nullptr);
+    Transform box = scene.find("test/Box");
+    const struct {
+        double time;
+        float x;
+    } kCases[] = {{0.0, 0.0f}, {2.0, 4.0f}, {4.0, 4.0f}, {2.5, 1.0f}, {-2.0, 0.0f}};
+    for (const auto& c : kCases) {
+        animation->apply(scene, c.time);
+        EXPECT_NEAR(box.localPosition().x, c.x, 1e-5f) << "t = " << c.time;
+    }
+}
+
 TEST(GltfAnimationBehaviour, WithoutLoopTheLastValuesHold) {
     Scene scene = load(animated());
     Transform root = scene.find("test");

@@ -100,9 +100,9 @@ TEST(GltfRoundTrip, EveryLectureSceneKeepsItsWorldMatrices) {
 
 TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
     constexpr double kEnd = 4.0;
-    // Key times (30 fps), strictly inside the clip: where an importer loops a clip, its end is
-    // also its start.
-    const std::vector<double> times = {0.0, 0.5, 1.0, 4.0 / 3.0, 2.5, 3.9};
+    // Key times (30 fps), the last one (the clip's duration) included: a looping clip shows its
+    // last key there, not its first.
+    const std::vector<double> times = {0.0, 0.5, 1.0, 4.0 / 3.0, 2.5, 3.9, kEnd};
     for (const fs::path& path : lectureScenes()) {
         // Key presses for the scenes that only move when asked: the car drives and turns, the
         // cube's net folds.

@@ -109,10 +109,15 @@ void GltfAnimation::apply(Scene& scene, double time) const {
     std::vector<float> value;
     for (const AnimationClip& clip : clips) {
         double local = scaled;
+        // Looping, each period is (0, duration]: a time on the end of one (t = duration, 2
+        // duration, ...) shows the last key, as the file's key times promise; only t = 0 itself
+        // (and the times before it) starts at the first.
         if (loop && clip.duration > 0.0) {
             local = std::fmod(scaled, clip.duration);
             if (local < 0.0)
                 local += clip.duration;
+            if (local == 0.0 && scaled > 0.0)
+                local = clip.duration;
         }
         for (const AnimationChannel& channel : clip.channels) {
             if (!channel.node.alive() || channel.sampler >= clip.samplers.size())

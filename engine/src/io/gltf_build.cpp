@@ -4,8 +4,11 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "io/gltf_validate.hpp"
+#include "sg/math/quaternion.hpp"
 #include "sg/math/rotation_matrix.hpp"
 #include "sg/math/trs.hpp"
 
@@ -180,8 +183,9 @@ std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent
         node.setLocalPosition(
             {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])});
     if (n.rotation.size() == 4)
-        node.setLocalRotation(quatXYZW(float(n.rotation[0]), float(n.rotation[1]),
-                                       float(n.rotation[2]), float(n.rotation[3])));
+        // sg::normalize: glm::normalize overflows on huge (finite) components.
+        node.setLocalRotation(sg::normalize(quatXYZW(float(n.rotation[0]), float(n.rotation[1]),
+                                                     float(n.rotation[2]), float(n.rotation[3]))));
     if (n.scale.size() == 3)
         node.setLocalScale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
     return {node, node};
@@ -251,6 +255,24 @@ std::string nodeName(const tinygltf::Node& node, int index) {
     return name;
 }
 
+// The names taken among one parent's children: a later sibling with a taken name becomes
+// "<name>_1", "<name>_2", ... (the first free one), so that every node has a path of its own.
+struct SiblingNames {
+    std::unordered_set<std::string> taken;
+    std::unordered_map<std::string, std::size_t> nextSuffix;
+
+    std::string claim(const std::string& name) {
+        if (taken.insert(name).second)
+            return name;
+        std::size_t& suffix = nextSuffix[name];
+        for (;;) {
+            std::string candidate = name + "_" + std::to_string(++suffix);
+            if (taken.insert(candidate).second)
+                return candidate;
+        }
+    }
+};
+
 }  // namespace
 
 void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
@@ -268,12 +290,24 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
             parents[std::size_t(child)] = int(i);
     }
     std::vector<Transform> roots;
+    // Sibling names per glTF parent (-1: the scene roots, next to what `parent` already holds).
+    std::unordered_map<int, SiblingNames> siblings;
+    for (const Transform& child : parent.children())
+        siblings[-1].taken.insert(child.name());
     try {
         for (int index : order) {
             const int up = parents[std::size_t(index)];
-            const auto [top, node] =
-                createNode(scene, up >= 0 ? made[std::size_t(up)] : parent, model, index,
-                           nodeName(model.nodes[std::size_t(index)], index), context);
+            const std::string wanted = nodeName(model.nodes[std::size_t(index)], index);
+            SiblingNames& names = siblings[up];
+            const std::string name = names.claim(wanted);
+            if (name != wanted) {
+                context.warn(ptr("nodes", index), "another node under the same parent is named '" +
+                                                      wanted + "'; imported as '" + name + "'");
+            }
+            const auto [top, node] = createNode(scene, up >= 0 ? made[std::size_t(up)] : parent,
+                                                model, index, name, context);
+            if (top != node)
+                names.taken.insert(top.name());  // "<name> (matrix)"
             if (up < 0)
                 roots.push_back(top);
             made[std::size_t(index)] = node;

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -93,12 +94,49 @@ std::vector<std::uint8_t> glb(const gltfexport::GltfDocument& document, const st
     return out;
 }
 
+// The first NaN or infinite number in the document ("" when there is none), as a JSON pointer:
+// JSON has no such numbers (nlohmann writes null), so none may reach the file whatever part of
+// the writer made it.
+std::string firstNonFinite(const Json& json, const std::string& at) {
+    if (json.is_number_float())
+        return std::isfinite(json.get<double>()) ? "" : (at.empty() ? "/" : at);
+    if (json.is_array()) {
+        for (std::size_t i = 0; i < json.size(); ++i) {
+            if (std::string found = firstNonFinite(json[i], at + "/" + std::to_string(i));
+                !found.empty())
+                return found;
+        }
+    } else if (json.is_object()) {
+        for (const auto& [key, value] : json.items()) {
+            if (std::string found = firstNonFinite(value, at + "/" + key); !found.empty())
+                return found;
+        }
+    }
+    return "";
+}
+
+void refuseNonFinite(const Json& json, const std::string& where) {
+    const std::string at = firstNonFinite(json, "");
+    if (at.empty())
+        return;
+    std::string node;
+    if (at.starts_with("/nodes/")) {
+        const std::size_t index = std::stoul(at.substr(7));
+        const Json& n = json["nodes"][index];
+        if (n.contains("name") && n["name"].is_string())
+            node = " (node '" + n["name"].get<std::string>() + "')";
+    }
+    throw Error(ErrorCode::NonFinite,
+                where + ": " + at + node + ": NaN or infinite, which glTF cannot hold");
+}
+
 std::vector<std::uint8_t> encode(const Scene& scene, GltfContainer container,
                                  const GltfExportOptions& options, const std::string& where) {
     // TransformTree's traversal is non-const only because it may rebuild its layout cache;
     // nothing observable about the scene changes here.
     Scene& readable = const_cast<Scene&>(scene);
     gltfexport::GltfDocument document = gltfexport::buildDocument(readable, options, where);
+    refuseNonFinite(document.json, where);
     if (!document.bin.empty()) {
         Json buffer = {{"byteLength", document.bin.size()}};
         if (container == GltfContainer::Json)

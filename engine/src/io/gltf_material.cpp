@@ -6,11 +6,13 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include <stb_image.h>
 
 #include "io/gltf_prepare.hpp"
 #include "io/gltf_validate.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/image.hpp"
 
 namespace sg::gltf {
@@ -32,9 +34,9 @@ std::span<const std::uint8_t> imageBytes(const ParsedGltf& parsed, std::size_t i
     return bufferBytes(parsed, std::size_t(view.buffer)).subspan(view.byteOffset, view.byteLength);
 }
 
-// Signature and header only: nothing is allocated for the pixels yet.
-void checkImageHeader(std::span<const std::uint8_t> bytes, const std::string& at,
-                      const Context& context) {
+// Signature and header only: nothing is allocated for the pixels yet. Returns the pixel count.
+std::size_t checkImageHeader(std::span<const std::uint8_t> bytes, const std::string& at,
+                             const Context& context) {
     if (bytes.empty())
         context.fail(at, "image has no bytes");
     if (!startsWith(bytes, kPngSignature) && !startsWith(bytes, kJpegSignature))
@@ -52,6 +54,29 @@ void checkImageHeader(std::span<const std::uint8_t> bytes, const std::string& at
                              " pixels exceeds the cap (" + std::to_string(kMaxImageDimension) +
                              " a side, " + str(kMaxImagePixels) + " pixels)");
     }
+    return std::size_t(width) * std::size_t(height);
+}
+
+// The images some material's texture slot shows (the ones decoded).
+std::vector<char> usedImages(const tinygltf::Model& model) {
+    std::vector<char> used(model.images.size(), 0);
+    // texCoord is not looked at: KHR_texture_transform may change it.
+    const auto use = [&](int index) {
+        if (index < 0 || std::size_t(index) >= model.textures.size())
+            return;
+        const int source = model.textures[std::size_t(index)].source;
+        if (source >= 0 && std::size_t(source) < used.size())
+            used[std::size_t(source)] = 1;
+    };
+    for (const tinygltf::Material& m : model.materials) {
+        const auto& pbr = m.pbrMetallicRoughness;
+        use(pbr.baseColorTexture.index);
+        use(pbr.metallicRoughnessTexture.index);
+        use(m.normalTexture.index);
+        use(m.occlusionTexture.index);
+        use(m.emissiveTexture.index);
+    }
+    return used;
 }
 
 std::shared_ptr<const Image> decodeImage(const ParsedGltf& parsed, std::size_t i,
@@ -66,8 +91,13 @@ std::shared_ptr<const Image> decodeImage(const ParsedGltf& parsed, std::size_t i
     std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
         stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4),
         stbi_image_free);
-    if (!pixels)
-        context.fail(at, std::string("corrupt image (") + stbi_failure_reason() + ")");
+    if (!pixels) {
+        const std::string reason = stbi_failure_reason();
+        if (reason == "outofmem")
+            context.fail(at, "out of memory decoding the image of " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " pixels");
+        context.fail(at, "corrupt image (" + reason + ")");
+    }
     auto image = std::make_shared<Image>();
     image->width = width;
     image->height = height;
@@ -111,8 +141,21 @@ class MaterialBuilder {
         : parsed_(parsed), model_(parsed.model), context_(context) {
         // Every image is checked, used or not, so that a broken file is refused as a whole;
         // only used ones are decoded (in texture()).
+        std::vector<std::size_t> pixels(model_.images.size(), 0);
         for (std::size_t i = 0; i < model_.images.size(); ++i)
-            checkImageHeader(imageBytes(parsed_, i), ptr("images", i), context_);
+            pixels[i] = checkImageHeader(imageBytes(parsed_, i), ptr("images", i), context_);
+        // The images decoded in all, from their headers, before any is decoded.
+        const std::vector<char> used = usedImages(model_);
+        std::size_t total = 0;
+        for (std::size_t i = 0; i < model_.images.size(); ++i) {
+            total += used[i] ? pixels[i] : 0;  // each at most kMaxImagePixels: no overflow
+            if (total > kMaxGltfImagePixels) {
+                context_.fail(ptr("images", i),
+                              "the images the materials use come to " + str(total) +
+                                  " pixels with this one, which exceeds the model's budget of " +
+                                  str(kMaxGltfImagePixels) + " pixels");
+            }
+        }
     }
 
     std::shared_ptr<const Material> material(std::size_t i) {

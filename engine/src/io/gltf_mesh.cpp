@@ -2,6 +2,8 @@
 // normals where the file has none (as glTF requires), index values checked.
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
@@ -12,12 +14,42 @@
 namespace sg::gltf {
 namespace {
 
+// Every component finite (the renderer draws nothing of a NaN vertex, the exporter refuses it),
+// and for weights not negative (glTF 2.0 §3.7.3.3): checked in one branch-free pass, the first
+// bad element looked for only when there is one.
+template <typename V>
+void checkValues(const std::vector<V>& values, int accessor, std::string_view semantic,
+                 const Context& context) {
+    const bool weights = semantic == "WEIGHTS_0";
+    const auto bad = [&](const V& v) {
+        bool out = false;
+        for (typename V::length_type c = 0; c < V::length(); ++c)
+            out |= !std::isfinite(v[c]) || (weights && v[c] < 0.0f);
+        return out;
+    };
+    bool any = false;
+    for (const V& v : values)
+        any |= bad(v);
+    if (!any)
+        return;
+    const std::size_t e =
+        std::size_t(std::find_if(values.begin(), values.end(), bad) - values.begin());
+    bool allFinite = true;
+    for (typename V::length_type c = 0; c < V::length(); ++c)
+        allFinite = allFinite && std::isfinite(values[e][c]);
+    context.fail(ptr("accessors", accessor),
+                 std::string(semantic) + " element " + str(e) +
+                     (allFinite ? " has a negative weight" : " is not finite"));
+}
+
 template <typename V>
 void readAttribute(const tinygltf::Primitive& primitive, const char* semantic,
                    const ParsedGltf& parsed, const Context& context, std::vector<V>& out) {
     const auto found = primitive.attributes.find(semantic);
-    if (found != primitive.attributes.end())
-        out = readVectors<V>(parsed, found->second, context);
+    if (found == primitive.attributes.end())
+        return;
+    out = readVectors<V>(parsed, found->second, context);
+    checkValues(out, found->second, semantic, context);
 }
 
 // glTF 2.0 §3.7.2.1: strips and fans keep the winding of their first triangle. Lists are
@@ -125,12 +157,14 @@ MeshData preparePrimitive(const ParsedGltf& parsed, std::size_t m, std::size_t p
     for (const auto& target : primitive.targets) {
         MorphTarget& morph = mesh.morphTargets.emplace_back();
         for (const auto& [semantic, index] : target) {
-            if (semantic == "POSITION")
-                morph.positions = readVectors<glm::vec3>(parsed, index, context);
-            else if (semantic == "NORMAL")
-                morph.normals = readVectors<glm::vec3>(parsed, index, context);
-            else if (semantic == "TANGENT")
-                morph.tangents = readVectors<glm::vec3>(parsed, index, context);
+            std::vector<glm::vec3>* out = semantic == "POSITION"  ? &morph.positions
+                                          : semantic == "NORMAL"  ? &morph.normals
+                                          : semantic == "TANGENT" ? &morph.tangents
+                                                                  : nullptr;
+            if (out != nullptr) {
+                *out = readVectors<glm::vec3>(parsed, index, context);
+                checkValues(*out, index, "morph target " + semantic, context);
+            }
         }
     }
     const std::size_t vertices = mesh.positions.size();

@@ -89,8 +89,12 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
                                       "application/octet-stream, application/gltf-buffer, "
                                       "image/png, image/jpeg, image/bmp, image/gif or text/plain");
         }
+        if (!isBase64(std::string_view(uri).substr(uri.find(',') + 1)))
+            context.fail(pointer, "malformed base64 data URI");
         return;
     }
+    if (uri.find('\0') != std::string::npos)
+        context.fail(pointer, "a file name with a NUL character in it is not allowed");
     const auto fail = [&](const std::string& what) {
         context.fail(pointer, "'" + uri + "': " + what);
     };
@@ -241,6 +245,24 @@ bool keepImageBytes(tinygltf::Image* image, const int index, std::string*, std::
 }
 
 }  // namespace
+
+bool isBase64(std::string_view digits) {
+    std::size_t end = digits.size();
+    std::size_t padding = 0;
+    while (end > 0 && digits[end - 1] == '=' && padding < 2) {
+        --end;
+        ++padding;
+    }
+    for (std::size_t i = 0; i < end; ++i) {
+        const char c = digits[i];
+        const bool digit = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                           (c >= '0' && c <= '9') || c == '+' || c == '/';
+        if (!digit)
+            return false;
+    }
+    // Padded: whole groups of four. Unpadded: a last group of 2 or 3 digits, never 1.
+    return padding > 0 ? digits.size() % 4 == 0 : end % 4 != 1;
+}
 
 std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function) {
     std::ifstream in(path, std::ios::binary);

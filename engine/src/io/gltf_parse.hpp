@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tiny_gltf.h>
@@ -37,11 +38,23 @@ std::span<const std::uint8_t> bufferBytes(const ParsedGltf& parsed, std::size_t 
 // IoError "<function>(): cannot open '<path>': <reason>" or a size over kMaxGltfFileBytes.
 std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function);
 
+// Whether `digits` (a data URI's text after the comma) is well-formed base64: the 64 digits, then
+// at most two '=' of padding, with no digit count that leaves one lone digit.
+bool isBase64(std::string_view digits);
+
 ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context);
 
 // gltf_precheck.cpp: what tinygltf would refuse without naming a place (required properties and
 // their JSON types, and the like), or would silently misread, checked on the JSON before it sees
 // it, each object on its own (Context::check). `binary`: the file is a GLB.
 void checkBeforeTinygltf(const json::Json& document, bool binary, const Context& context);
+
+// gltf_precheck_types.cpp: the JSON type of every optional property of `object` that the
+// importer reads (tinygltf drops one of the wrong type without a word): fails with
+// "<pointer>: expected <type>, got <json>" at the first. `kind` is the top-level array the object
+// is an item of ("nodes"), or "(root)", "asset", "light", "primitive", "animation sampler",
+// "channel".
+void checkPropertyTypes(const json::Json& object, std::string_view kind, const std::string& at,
+                        const Context& context);
 
 }  // namespace sg::gltf

@@ -2,8 +2,9 @@
 // property is missing in Accessor."), or misreads without a word (a primitive without attributes
 // or a channel without a sampler is dropped, shifting the index of every later one; a non-integer
 // in a list of node indices cuts the list short; a non-array "nodes" is no nodes), checked on the
-// JSON before tinygltf sees it, so that the error has its JSON pointer. What tinygltf ignores
-// as the spec allows (an optional property of the wrong type, say) is left to the validator.
+// JSON before tinygltf sees it, so that the error has its JSON pointer. The optional properties,
+// which tinygltf drops without a word when their JSON type is wrong, are checked by one table
+// (gltf_precheck_types.cpp) on each object after the checks here.
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -32,6 +33,7 @@ class Precheck {
             if (found != document_.end() && !found->is_array())
                 context_.check([&] { fail(ptr(name), "expected an array, got " + got(*found)); });
         }
+        context_.check([&] { checkPropertyTypes(document_, "(root)", "", context_); });
         context_.check([&] { asset(); });
         each("buffers", [&](const Json& o, const std::string& at) { buffer(o, at); });
         each("bufferViews", [&](const Json& o, const std::string& at) {
@@ -84,7 +86,10 @@ class Precheck {
             return;
         for (std::size_t i = 0; i < found->size(); ++i) {
             const std::string at = ptr(array, i);
-            context_.check([&] { check(object((*found)[i], at), at); });
+            context_.check([&] {
+                check(object((*found)[i], at), at);
+                checkPropertyTypes((*found)[i], array, at, context_);
+            });
         }
     }
 
@@ -157,6 +162,7 @@ class Precheck {
         if (found == document_.end())
             fail("/asset", "missing (required)");
         string(required(object(*found, "/asset"), "version", "/asset"), "/asset/version");
+        checkPropertyTypes(*found, "asset", "/asset", context_);
     }
 
     void buffer(const Json& o, const std::string& at) const {
@@ -174,6 +180,8 @@ class Precheck {
         if (!text.starts_with("data:"))
             return;
         const std::size_t comma = text.find(',');
+        if (comma == std::string::npos || !isBase64(std::string_view(text).substr(comma + 1)))
+            return;              // checkUri() has named it
         std::size_t digits = 0;  // base64 digits, up to the padding
         for (std::size_t c = comma + 1; c < text.size() && text[c] != '='; ++c)
             ++digits;
@@ -210,6 +218,21 @@ class Precheck {
             fail(at + "/type",
                  "type " + kind.dump() + " is not SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3 or MAT4");
         }
+        // min and max: one number per component (their types: checkPropertyTypes()).
+        const std::size_t components = kind == "SCALAR" ? 1
+                                       : kind == "VEC2" ? 2
+                                       : kind == "VEC3" ? 3
+                                       : kind == "MAT3" ? 9
+                                       : kind == "MAT4" ? 16
+                                                        : 4;
+        for (const char* bound : {"min", "max"}) {
+            const Json* values = optional(o, bound);
+            if (values != nullptr && values->is_array() && values->size() != components) {
+                fail(at + "/" + bound, "expected " + str(components) + " numbers (one per " +
+                                           "component of " + kind.get<std::string>() + "), got " +
+                                           str(values->size()));
+            }
+        }
         const Json* sparse = optional(o, "sparse");
         if (sparse == nullptr)
             return;
@@ -229,7 +252,10 @@ class Precheck {
             return;  // no primitives: the validator says a mesh needs one
         for (std::size_t p = 0; p < primitives->size(); ++p) {
             const std::string where = at + "/primitives/" + str(p);
-            context_.check([&] { primitive(object((*primitives)[p], where), where); });
+            context_.check([&] {
+                primitive(object((*primitives)[p], where), where);
+                checkPropertyTypes((*primitives)[p], "primitive", where, context_);
+            });
         }
     }
 
@@ -270,27 +296,13 @@ class Precheck {
             index(required(object(*info, where), "index", where), where + "/index");
         }
     }
-    void factor(const Json& o, const char* key, std::size_t size, const std::string& at) const {
-        const Json* values = optional(o, key);
-        if (values == nullptr || !values->is_array())
-            return;
-        for (const Json& value : *values) {
-            if (!value.is_number())
-                return;  // tinygltf ignores such a list; the validator sees the default
-        }
-        if (values->size() != size) {
-            fail(at + "/" + key, "expected " + str(size) + " numbers, got " + str(values->size()));
-        }
-    }
     void material(const Json& o, const std::string& at) const {
-        factor(o, "emissiveFactor", 3, at);
         textureInfo(o, "normalTexture", at);
         textureInfo(o, "occlusionTexture", at);
         textureInfo(o, "emissiveTexture", at);
         if (const Json* pbr = optional(o, "pbrMetallicRoughness");
             pbr != nullptr && pbr->is_object()) {
             const std::string where = at + "/pbrMetallicRoughness";
-            factor(*pbr, "baseColorFactor", 4, where);
             textureInfo(*pbr, "baseColorTexture", where);
             textureInfo(*pbr, "metallicRoughnessTexture", where);
         }
@@ -324,6 +336,7 @@ class Precheck {
                 const Json& sampler = object((*samplers)[s], where);
                 index(required(sampler, "input", where), where + "/input");
                 index(required(sampler, "output", where), where + "/output");
+                checkPropertyTypes(sampler, "animation sampler", where, context_);
             });
         }
         const Json* channels = optional(o, "channels");
@@ -337,6 +350,7 @@ class Precheck {
                 if (const Json* node = optional(target, "node"); node != nullptr)
                     index(*node, where + "/target/node");
                 string(required(target, "path", where + "/target"), where + "/target/path");
+                checkPropertyTypes(channel, "channel", where, context_);
             });
         }
     }
@@ -359,6 +373,11 @@ class Precheck {
             if (needed)
                 number(required(values, name, where), where + "/" + name);
         }
+        // tinygltf reads an absent aspectRatio as 0, so the validator cannot tell 0 from none.
+        if (const Json* aspect = optional(values, "aspectRatio");
+            perspective && aspect != nullptr && aspect->is_number() &&
+            !(aspect->get<double>() > 0.0))
+            fail(where + "/aspectRatio", "aspectRatio " + aspect->dump() + " is not > 0");
     }
 
     void lights() const {
@@ -379,6 +398,7 @@ class Precheck {
                 string(type, at + "/type");
                 if (type == "spot")
                     object(required(light, "spot", at), at + "/spot");
+                checkPropertyTypes(light, "light", at, context_);
             });
         }
     }

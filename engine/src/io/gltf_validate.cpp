@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "sg/io/gltf_import.hpp"
+
 namespace sg::gltf {
 namespace {
 
@@ -38,9 +40,24 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
                                                        " is not supported; ignored");
         }
     }
+    // "<major>.<minor>", as the schema's pattern has it; this importer reads 2.0.
+    const auto isVersion = [](const std::string& v) {
+        const std::size_t dot = v.find('.');
+        const auto digits = [&](std::size_t from, std::size_t to) {
+            return to > from &&
+                   std::all_of(v.begin() + std::ptrdiff_t(from), v.begin() + std::ptrdiff_t(to),
+                               [](char c) { return c >= '0' && c <= '9'; });
+        };
+        return dot != std::string::npos && digits(0, dot) && digits(dot + 1, v.size());
+    };
     context.check([&] {
-        if (!model.asset.version.starts_with("2."))
+        if (!model.asset.version.starts_with("2.") || !isVersion(model.asset.version))
             context.fail("/asset/version", "version " + quote(model.asset.version) + " is not 2.x");
+        const std::string& minimum = model.asset.minVersion;
+        if (!minimum.empty() && minimum != "2.0") {
+            context.fail("/asset/minVersion", "minVersion " + quote(minimum) +
+                                                  " is not 2.0, the version this importer reads");
+        }
     });
 }
 
@@ -78,6 +95,39 @@ void validateNode(const tinygltf::Model& model, std::size_t i, const Context& co
         if (!index.IsInt())
             context.fail(at, "expected a light index");
         checkIndex(index.Get<int>(), model.lights.size(), at, "light", context, false);
+    }
+}
+
+// Every node at most kMaxGltfNodeDepth levels deep (roots at 1), in one pass up each chain that
+// stops where the depth is known; each link to a node one level too deep is reported (so a long
+// chain is reported once). Nodes on a cycle (collecting only) get some depth, never a loop.
+void checkDepth(const std::vector<int>& parent, const std::vector<std::size_t>& link,
+                const Context& context) {
+    const std::size_t n = parent.size();
+    std::vector<std::size_t> depth(n, 0);  // 0: not known yet
+    std::vector<char> walked(n, 0);
+    std::vector<std::size_t> walk;
+    for (std::size_t start = 0; start < n; ++start) {
+        walk.clear();
+        for (std::size_t at = start; depth[at] == 0 && !walked[at];) {
+            walked[at] = 1;
+            walk.push_back(at);
+            if (parent[at] < 0)
+                break;
+            at = std::size_t(parent[at]);
+        }
+        for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+            const int up = parent[*it];
+            depth[*it] = up < 0 ? 1 : depth[std::size_t(up)] + 1;
+            if (depth[*it] == kMaxGltfNodeDepth + 1) {
+                context.check([&] {
+                    context.fail(ptr("nodes", up, "children", link[*it]),
+                                 "node " + str(*it) + " is at depth " + str(depth[*it]) +
+                                     ", deeper than the " + str(kMaxGltfNodeDepth) +
+                                     " levels a model may have");
+                });
+            }
+        }
     }
 }
 
@@ -133,6 +183,7 @@ void validateGraph(const tinygltf::Model& model, const Context& context) {
             });
         }
     }
+    checkDepth(parent, link, context);
     context.check(
         [&] { checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context); });
     for (std::size_t s = 0; s < model.scenes.size(); ++s) {
@@ -514,6 +565,7 @@ void validateModel(const ParsedGltf& parsed, const Context& context) {
         context.check([&] { validateSkin(model, s, context); });
     for (std::size_t a = 0; a < model.animations.size(); ++a)
         validateAnimation(model, a, context);
+    checkDecodingBudget(model, context);
 }
 
 }  // namespace sg::gltf

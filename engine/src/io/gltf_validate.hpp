@@ -32,6 +32,10 @@ void validateBuffersAndAccessors(const ParsedGltf& parsed, const Context& contex
 void validateMaterials(const tinygltf::Model& model, const Context& context);
 void validateCamerasAndLights(const tinygltf::Model& model, const Context& context);
 
+// gltf_budget.cpp: what decoding the model would allocate, from the accessors' counts, within
+// kMaxGltfDecodedBytes; reported at the primitive, animation sampler or skin that goes past it.
+void checkDecodingBudget(const tinygltf::Model& model, const Context& context);
+
 // Fails unless `index` names one of `size` objects of `kind` ("accessor"); -1 (absent) passes
 // when `optional`.
 void checkIndex(int index, std::size_t size, const std::string& pointer, std::string_view kind,

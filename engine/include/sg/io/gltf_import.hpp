@@ -37,6 +37,17 @@ inline constexpr std::size_t kMaxGltfJsonDepth = 64;
 // Elements of an accessor with no bufferView (all zeros plus sparse values), which no byte in the
 // file backs, so the count alone could ask for any amount of memory.
 inline constexpr std::size_t kMaxGltfUnbackedElements = std::size_t(1) << 24;
+// What decoding a model may allocate in all, checked from the accessors' counts before anything
+// is decoded: every primitive's vertices (each primitive decodes its own, flat normals expand
+// them to one per corner), indices and morph targets, every animation sampler's keys, every
+// skin's matrices. A small file can ask for any amount (an accessor without a bufferView, used by
+// many primitives).
+inline constexpr std::size_t kMaxGltfDecodedBytes = std::size_t(1) << 30;
+// Pixels of all the images a model's materials use, decoded to RGBA8 (1 GiB), checked from the
+// images' headers before any is decoded.
+inline constexpr std::size_t kMaxGltfImagePixels = std::size_t(1) << 28;
+// Levels of the node hierarchy (a scene root is level 1); a deeper node is refused.
+inline constexpr std::size_t kMaxGltfNodeDepth = 256;
 
 struct GltfImportOptions {
     GltfSceneChoice scene;                         // default: the file's "scene", else scene 0

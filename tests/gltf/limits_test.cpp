@@ -1,0 +1,216 @@
+// What a small file could otherwise make the importer do without bound (the decoding budget, the
+// images' pixel budget, the hierarchy's depth), vertex data glTF forbids (non-finite values,
+// negative weights), sibling names made unique, huge rotations normalized, and the exporter's
+// last guard against non-finite numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "gltf_test_support.hpp"
+#include "sg/io/gltf_export.hpp"
+#include "support/expect_error.hpp"
+
+namespace sg::test {
+namespace {
+
+using nlohmann::json;
+
+GltfReport validateText(const std::string& text) {
+    return validateGltfFromMemory({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()},
+                                  "test.gltf");
+}
+
+// The first error of both an import and a report (which must agree).
+std::string firstError(const std::string& text) {
+    const std::string imported = loadError(text);
+    const GltfReport report = validateText(text);
+    EXPECT_EQ(report.errors.empty() ? "" : report.errors.front(), imported);
+    return imported;
+}
+
+// One accessor of 2^24 - 1 VEC3s with no bufferView (no byte in the file), used by 40
+// primitives without normals: each would decode its own 940 MB.
+TEST(GltfLimits, DecodingBudgetIsCheckedBeforeDecoding) {
+    json doc = {{"asset", {{"version", "2.0"}}},
+                {"scenes", {{{"nodes", {0}}}}},
+                {"nodes", {{{"mesh", 0}}}},
+                {"accessors", {{{"componentType", 5126}, {"count", 16777215}, {"type", "VEC3"}}}}};
+    doc["meshes"] = {{{"primitives", json::array()}}};
+    for (int p = 0; p < 40; ++p)
+        doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", 0}}}});
+    EXPECT_EQ(firstError(doc.dump()),
+              "test.gltf: /meshes/0/primitives/1: decoding the model up to here takes 1879048080 "
+              "bytes, which exceeds the model's budget of 1073741824 bytes");
+}
+
+TEST(GltfLimits, AnimationKeysCountTowardsTheBudget) {
+    GltfBuilder b = base();
+    b.doc["accessors"].push_back({{"componentType", 5126}, {"count", 16777216}, {"type", "VEC3"}});
+    const int big = int(b.doc["accessors"].size()) - 1;
+    for (int s = 0; s < 6; ++s)
+        b.doc["animations"][0]["samplers"].push_back({{"input", 3}, {"output", big}});
+    // 168 bytes of the triangle, 32 of the base's sampler, then 201326600 bytes a sampler.
+    const std::string text = b.gltf();
+    const GltfReport report = validateText(text);
+    ASSERT_FALSE(report.errors.empty());
+    EXPECT_EQ(report.errors.front(),
+              "test.gltf: /animations/0/samplers/6: decoding the model up to here takes "
+              "1207959800 bytes, which exceeds the model's budget of 1073741824 bytes");
+}
+
+// A PNG's signature and IHDR chunk only: enough for the header check (stb_image reads no CRC).
+std::vector<std::uint8_t> pngHeader(std::uint32_t width, std::uint32_t height) {
+    std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n',
+                                     0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+    for (std::uint32_t v : {width, height}) {
+        for (int shift = 24; shift >= 0; shift -= 8)
+            out.push_back(std::uint8_t(v >> shift));
+    }
+    out.insert(out.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});  // RGBA8, then a CRC
+    return out;
+}
+
+TEST(GltfLimits, ImagePixelBudgetIsCheckedFromTheHeaders) {
+    GltfBuilder b = base();
+    const std::vector<std::uint8_t> png = pngHeader(8192, 8192);
+    const int view = b.addView(png.data(), png.size());
+    b.doc["images"] = json::array();
+    b.doc["textures"] = json::array();
+    for (int i = 0; i < 5; ++i) {
+        b.doc["images"].push_back({{"bufferView", view}, {"mimeType", "image/png"}});
+        b.doc["textures"].push_back({{"source", i}});
+    }
+    b.doc["materials"][0] = {
+        {"pbrMetallicRoughness",
+         {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},
+        {"normalTexture", {{"index", 2}}},
+        {"occlusionTexture", {{"index", 3}}},
+        {"emissiveTexture", {{"index", 4}}}};
+    EXPECT_EQ(firstError(b.gltf()),
+              "test.gltf: /images/4: the images the materials use come to 335544320 pixels with "
+              "this one, which exceeds the model's budget of 268435456 pixels");
+}
+
+// A chain of nodes one level deeper than kMaxGltfNodeDepth: refused at the link that goes too
+// deep, once, and quickly (no path of every node is built).
+TEST(GltfLimits, HierarchyDepthIsCapped) {
+    GltfBuilder b;
+    const int n = int(kMaxGltfNodeDepth) + 200;
+    for (int i = 0; i < n; ++i)
+        b.addNode(i + 1 < n ? json{{"children", {i + 1}}} : json::object());
+    b.addRoot(0);
+    const std::string text = b.gltf();
+    EXPECT_EQ(firstError(text),
+              "test.gltf: /nodes/255/children/0: node 256 is at depth 257, deeper than the 256 "
+              "levels a model may have");
+    EXPECT_EQ(validateText(text).errors.size(), 1u);
+
+    GltfBuilder ok;
+    for (int i = 0; i < int(kMaxGltfNodeDepth); ++i)
+        ok.addNode(i + 1 < int(kMaxGltfNodeDepth) ? json{{"children", {i + 1}}} : json::object());
+    ok.addRoot(0);
+    EXPECT_EQ(loadError(ok.gltf()), "");
+}
+
+struct VertexCase {
+    const char* name;
+    const char* semantic;
+    float value;
+    const char* message;  // after "test.gltf: /accessors/<n>: "
+};
+
+const VertexCase kVertexCases[] = {
+    {"PositionNaN", "POSITION", std::numeric_limits<float>::quiet_NaN(),
+     "POSITION element 1 is not finite"},
+    {"NormalInfinite", "NORMAL", std::numeric_limits<float>::infinity(),
+     "NORMAL element 1 is not finite"},
+    {"TexcoordNaN", "TEXCOORD_0", std::numeric_limits<float>::quiet_NaN(),
+     "TEXCOORD_0 element 1 is not finite"},
+    {"WeightsInfinite", "WEIGHTS_0", -std::numeric_limits<float>::infinity(),
+     "WEIGHTS_0 element 1 is not finite"},
+    {"WeightsNegative", "WEIGHTS_0", -0.5f, "WEIGHTS_0 element 1 has a negative weight"},
+};
+
+class GltfVertexData : public ::testing::TestWithParam<VertexCase> {};
+
+// A triangle whose attribute `semantic` has `value` in element 1 (weights with joints).
+TEST_P(GltfVertexData, IsRefusedAtItsAccessor) {
+    const VertexCase& c = GetParam();
+    GltfBuilder b = base();
+    const std::string semantic = c.semantic;
+    const int width = semantic == "WEIGHTS_0" ? 4 : semantic == "TEXCOORD_0" ? 2 : 3;
+    std::vector<float> values(std::size_t(3 * width), 0.0f);
+    if (semantic == "WEIGHTS_0") {
+        for (int e = 0; e < 3; ++e)
+            values[std::size_t(e * 4)] = 1.0f;
+        const int joints = b.addAccessor(std::vector<std::uint8_t>(12, 0), "VEC4");
+        b.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = joints;
+    }
+    if (semantic == "NORMAL") {
+        for (int e = 0; e < 3; ++e)
+            values[std::size_t(e * 3 + 2)] = 1.0f;
+    }
+    values[std::size_t(width)] = c.value;
+    const int accessor = b.addAccessor(values, width == 4 ? "VEC4" : width == 2 ? "VEC2" : "VEC3");
+    b.doc["meshes"][0]["primitives"][0]["attributes"][semantic] = accessor;
+    EXPECT_EQ(firstError(b.gltf()),
+              "test.gltf: /accessors/" + std::to_string(accessor) + ": " + c.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Values, GltfVertexData, ::testing::ValuesIn(kVertexCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// Siblings with one name (glTF allows it) get "_1", "_2", ... in file order, with a warning, so
+// that a path names one node; names under different parents stay as they are.
+TEST(GltfLimits, SiblingNamesAreMadeUnique) {
+    GltfBuilder b;
+    const int leaf = b.addNode({{"name", "A"}});
+    for (const json& node : {json{{"name", "A"}, {"children", {leaf}}}, json{{"name", "A"}},
+                             json{{"name", "A_1"}}, json::object(), json{{"name", "node4"}}})
+        b.addRoot(b.addNode(node));
+    std::vector<std::string> warnings;
+    Scene scene = load(b, &warnings);
+    for (const char* path :
+         {"test/A", "test/A/A", "test/A_1", "test/A_1_1", "test/node4", "test/node4_1"})
+        EXPECT_TRUE(scene.find(path)) << path;
+    EXPECT_EQ(scene.find("test/A_1").childCount(), 0u);  // the second A, not the first
+    EXPECT_EQ(warnings,
+              (std::vector<std::string>{
+                  "test.gltf: /nodes/2: another node under the same parent is named 'A'; "
+                  "imported as 'A_1'",
+                  "test.gltf: /nodes/3: another node under the same parent is named 'A_1'; "
+                  "imported as 'A_1_1'",
+                  "test.gltf: /nodes/5: another node under the same parent is named 'node4'; "
+                  "imported as 'node4_1'"}));
+    EXPECT_EQ(validateText(b.gltf()).warnings, warnings);
+}
+
+// Components near the float limit: normalized without overflow (not a zero quaternion).
+TEST(GltfLimits, HugeRotationsAreNormalized) {
+    for (const double big : {1e30, 3e38}) {
+        GltfBuilder b;
+        b.addRoot(b.addNode({{"name", "R"}, {"rotation", {big, big, 0, 0}}}));
+        Scene scene = load(b);
+        const glm::quat q = scene.find("test/R").localRotation();
+        EXPECT_NEAR(q.x, std::sqrt(0.5f), 1e-6f) << big;
+        EXPECT_NEAR(q.y, std::sqrt(0.5f), 1e-6f) << big;
+        EXPECT_EQ(q.z, 0.0f);
+        EXPECT_EQ(q.w, 0.0f);
+    }
+}
+
+// However a NaN got into a scene (here its ambient colour, which no other check looks at), the
+// exporter writes no null in its place.
+TEST(GltfLimits, ExportRefusesNonFiniteNumbersAnywhere) {
+    Scene scene;
+    scene.create("Moon");
+    scene.ambient = glm::vec3(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f);
+    EXPECT_TRUE(throwsError([&] { encodeGltf(scene, GltfContainer::Json); }, ErrorCode::NonFinite,
+                            "encodeGltf(): /scenes/0/extras/sg/ambient/0: NaN or infinite, which "
+                            "glTF cannot hold"));
+}
+
+}  // namespace
+}  // namespace sg::test

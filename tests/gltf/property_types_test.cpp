@@ -1,0 +1,232 @@
+// The JSON types of the optional properties (gltf_precheck_types.cpp), which tinygltf would drop
+// without a word, and the other checks on the raw JSON (base64, NUL in file names, versions,
+// min/max lengths, aspectRatio): one malformed file per rule, each refused with its exact message,
+// and validateGltf() reporting it first. Every case breaks the validation tests' base document.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "gltf_test_support.hpp"
+
+namespace sg::test {
+namespace {
+
+using nlohmann::json;
+
+struct Case {
+    const char* name;
+    std::function<void(GltfBuilder&)> mutate;
+    const char* message;  // after "test.gltf: "
+};
+
+json& node(GltfBuilder& b, int i) {
+    return b.doc["nodes"][i];
+}
+json& material(GltfBuilder& b) {
+    return b.doc["materials"][0];
+}
+json& light(GltfBuilder& b) {
+    return b.doc["extensions"]["KHR_lights_punctual"]["lights"][0];
+}
+
+const Case kCases[] = {
+    // Indices: whole numbers >= 0 (tinygltf reads "0" as absent, -1 as "none").
+    {"AccessorBufferViewString", [](GltfBuilder& b) { b.doc["accessors"][0]["bufferView"] = "0"; },
+     "/accessors/0/bufferView: expected an index (a whole number), got a string"},
+    {"NodeMeshString", [](GltfBuilder& b) { node(b, 1)["mesh"] = "0"; },
+     "/nodes/1/mesh: expected an index (a whole number), got a string"},
+    {"NodeCameraString", [](GltfBuilder& b) { node(b, 0)["camera"] = "0"; },
+     "/nodes/0/camera: expected an index (a whole number), got a string"},
+    {"NodeSkinString", [](GltfBuilder& b) { node(b, 1)["skin"] = "0"; },
+     "/nodes/1/skin: expected an index (a whole number), got a string"},
+    {"SkeletonString", [](GltfBuilder& b) { b.doc["skins"][0]["skeleton"] = "0"; },
+     "/skins/0/skeleton: expected an index (a whole number), got a string"},
+    {"InverseBindMatricesString",
+     [](GltfBuilder& b) { b.doc["skins"][0]["inverseBindMatrices"] = "4"; },
+     "/skins/0/inverseBindMatrices: expected an index (a whole number), got a string"},
+    {"PrimitiveMaterialString",
+     [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0]["material"] = "0"; },
+     "/meshes/0/primitives/0/material: expected an index (a whole number), got a string"},
+    {"PrimitiveIndicesNegative",
+     [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0]["indices"] = -1; },
+     "/meshes/0/primitives/0/indices: expected an index (a whole number >= 0), got -1"},
+    {"TextureSamplerString", [](GltfBuilder& b) { b.doc["textures"][0]["sampler"] = "0"; },
+     "/textures/0/sampler: expected an index (a whole number), got a string"},
+    {"TexCoordString",
+     [](GltfBuilder& b) {
+         material(b)["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = "0";
+     },
+     "/materials/0/pbrMetallicRoughness/baseColorTexture/texCoord: expected an index (a whole "
+     "number), got a string"},
+    {"SceneString", [](GltfBuilder& b) { b.doc["scene"] = "0"; },
+     "/scene: expected an index (a whole number), got a string"},
+    {"SceneNegative", [](GltfBuilder& b) { b.doc["scene"] = -1; },
+     "/scene: expected an index (a whole number >= 0), got -1"},
+    // Offsets and enumerations.
+    {"AccessorByteOffsetString", [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = "0"; },
+     "/accessors/0/byteOffset: expected a whole number >= 0, got a string"},
+    {"AccessorByteOffsetNegative", [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = -4; },
+     "/accessors/0/byteOffset: expected a whole number >= 0, got -4"},
+    {"BufferViewByteOffsetString",
+     [](GltfBuilder& b) { b.doc["bufferViews"][0]["byteOffset"] = "0"; },
+     "/bufferViews/0/byteOffset: expected a whole number >= 0, got a string"},
+    {"WrapString",
+     [](GltfBuilder& b) {
+         b.doc["samplers"] = {{{"wrapS", "x"}}};
+     },
+     "/samplers/0/wrapS: expected a whole number, got a string"},
+    {"MinFilterFraction",
+     [](GltfBuilder& b) {
+         b.doc["samplers"] = {{{"minFilter", 9728.5}}};
+     },
+     "/samplers/0/minFilter: expected a whole number, got 9728.5"},
+    // Numbers, booleans, strings, objects.
+    {"NormalizedString", [](GltfBuilder& b) { b.doc["accessors"][0]["normalized"] = "true"; },
+     "/accessors/0/normalized: expected true or false, got a string"},
+    {"DoubleSidedString", [](GltfBuilder& b) { material(b)["doubleSided"] = "yes"; },
+     "/materials/0/doubleSided: expected true or false, got a string"},
+    {"DoubleSidedNumber", [](GltfBuilder& b) { material(b)["doubleSided"] = 1; },
+     "/materials/0/doubleSided: expected true or false, got 1"},
+    {"AlphaCutoffString", [](GltfBuilder& b) { material(b)["alphaCutoff"] = "x"; },
+     "/materials/0/alphaCutoff: expected a number, got a string"},
+    {"AlphaModeNumber", [](GltfBuilder& b) { material(b)["alphaMode"] = 5; },
+     "/materials/0/alphaMode: expected a string, got 5"},
+    {"MetallicFactorString",
+     [](GltfBuilder& b) { material(b)["pbrMetallicRoughness"]["metallicFactor"] = "1"; },
+     "/materials/0/pbrMetallicRoughness/metallicFactor: expected a number, got a string"},
+    {"NormalScaleString",
+     [](GltfBuilder& b) {
+         material(b)["normalTexture"] = {{"index", 0}, {"scale", "x"}};
+     },
+     "/materials/0/normalTexture/scale: expected a number, got a string"},
+    {"PbrString", [](GltfBuilder& b) { material(b)["pbrMetallicRoughness"] = "x"; },
+     "/materials/0/pbrMetallicRoughness: expected an object, got a string"},
+    {"InterpolationNumber",
+     [](GltfBuilder& b) { b.doc["animations"][0]["samplers"][0]["interpolation"] = 3; },
+     "/animations/0/samplers/0/interpolation: expected a string, got 3"},
+    {"LightColorString", [](GltfBuilder& b) { light(b)["color"] = "red"; },
+     "/extensions/KHR_lights_punctual/lights/0/color: expected an array of 3 numbers, got a "
+     "string"},
+    {"LightIntensityString", [](GltfBuilder& b) { light(b)["intensity"] = "5"; },
+     "/extensions/KHR_lights_punctual/lights/0/intensity: expected a number, got a string"},
+    {"SpotAngleString",
+     [](GltfBuilder& b) {
+         light(b) = {{"type", "spot"}, {"spot", {{"outerConeAngle", "x"}}}};
+     },
+     "/extensions/KHR_lights_punctual/lights/0/spot/outerConeAngle: expected a number, got a "
+     "string"},
+    // Arrays of numbers: the array, each element, the length.
+    {"TranslationString", [](GltfBuilder& b) { node(b, 0)["translation"] = "abc"; },
+     "/nodes/0/translation: expected an array of 3 numbers, got a string"},
+    {"TranslationNull", [](GltfBuilder& b) { node(b, 0)["translation"] = nullptr; },
+     "/nodes/0/translation: expected an array of 3 numbers, got null"},
+    {"TranslationNulls",
+     [](GltfBuilder& b) {
+         node(b, 0)["translation"] = {nullptr, nullptr, nullptr};
+     },
+     "/nodes/0/translation/0: expected a number, got null"},
+    {"TranslationOneString",
+     [](GltfBuilder& b) {
+         node(b, 0)["translation"] = {1, "2", 3};
+     },
+     "/nodes/0/translation/1: expected a number, got a string"},
+    {"RotationString", [](GltfBuilder& b) { node(b, 0)["rotation"] = "q"; },
+     "/nodes/0/rotation: expected an array of 4 numbers, got a string"},
+    {"ScaleNumber", [](GltfBuilder& b) { node(b, 0)["scale"] = 2; },
+     "/nodes/0/scale: expected an array of 3 numbers, got 2"},
+    {"MatrixString", [](GltfBuilder& b) { node(b, 1)["matrix"] = "abc"; },
+     "/nodes/1/matrix: expected an array of 16 numbers, got a string"},
+    {"MatrixStrings",
+     [](GltfBuilder& b) {
+         node(b, 1)["matrix"] = json::array({"1", "0"});
+     },
+     "/nodes/1/matrix/0: expected a number, got a string"},
+    {"WeightsString", [](GltfBuilder& b) { node(b, 1)["weights"] = "w"; },
+     "/nodes/1/weights: expected an array of numbers, got a string"},
+    {"WeightsNull", [](GltfBuilder& b) { node(b, 1)["weights"] = {nullptr}; },
+     "/nodes/1/weights/0: expected a number, got null"},
+    {"MeshWeightsString", [](GltfBuilder& b) { b.doc["meshes"][0]["weights"] = {"a"}; },
+     "/meshes/0/weights/0: expected a number, got a string"},
+    {"AccessorMinLength",
+     [](GltfBuilder& b) {
+         b.doc["accessors"][0]["min"] = {0, 0};
+     },
+     "/accessors/0/min: expected 3 numbers (one per component of VEC3), got 2"},
+    {"ExtensionsUsedNumber", [](GltfBuilder& b) { b.doc["extensionsUsed"] = {5}; },
+     "/extensionsUsed/0: expected a string, got 5"},
+    // Versions, URIs, cameras.
+    {"VersionThreeParts", [](GltfBuilder& b) { b.doc["asset"]["version"] = "2.0.1"; },
+     "/asset/version: version '2.0.1' is not 2.x"},
+    {"MinVersionNewer", [](GltfBuilder& b) { b.doc["asset"]["minVersion"] = "2.1"; },
+     "/asset/minVersion: minVersion '2.1' is not 2.0, the version this importer reads"},
+    {"MinVersionNumber", [](GltfBuilder& b) { b.doc["asset"]["minVersion"] = 5; },
+     "/asset/minVersion: expected a string, got 5"},
+    {"AspectRatioZero",
+     [](GltfBuilder& b) { b.doc["cameras"][0]["perspective"]["aspectRatio"] = 0; },
+     "/cameras/0/perspective/aspectRatio: aspectRatio 0 is not > 0"},
+    {"MalformedBase64",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "data:image/png;base64,@@@@"}};
+     },
+     "/images/0/uri: malformed base64 data URI"},
+    {"Base64LoneDigit",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "data:image/png;base64,iVBOR"}};
+     },
+     "/images/0/uri: malformed base64 data URI"},
+    {"NulInFileUri",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", std::string("a\0.png", 6)}};
+     },
+     "/images/0/uri: a file name with a NUL character in it is not allowed"},
+};
+
+class GltfPropertyTypes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GltfPropertyTypes, RefusesWithItsMessage) {
+    GltfBuilder b = base();
+    GetParam().mutate(b);
+    EXPECT_EQ(loadError(b.gltf()), std::string("test.gltf: ") + GetParam().message);
+}
+
+TEST_P(GltfPropertyTypes, TheReportStartsWithTheImportError) {
+    GltfBuilder b = base();
+    GetParam().mutate(b);
+    const std::string text = b.gltf();
+    const GltfReport report = validateGltfFromMemory(
+        {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "test.gltf");
+    ASSERT_FALSE(report.errors.empty());
+    EXPECT_EQ(report.errors.front(), std::string("test.gltf: ") + GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rules, GltfPropertyTypes, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// The buffer's data URI: a malformed one is named as such, not as a byteLength mismatch.
+TEST(GltfPropertyTypes, MalformedBufferDataUri) {
+    GltfBuilder b = base();
+    b.doc["buffers"] = {{{"byteLength", 3}, {"uri", "data:application/octet-stream;base64,@@@@"}}};
+    const std::string text = b.gltf();
+    const GltfReport report = validateGltfFromMemory(
+        {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "test.gltf");
+    ASSERT_FALSE(report.errors.empty());
+    EXPECT_EQ(report.errors.front(), "test.gltf: /buffers/0/uri: malformed base64 data URI");
+    for (const std::string& error : report.errors)
+        EXPECT_EQ(error.find("byteLength"), std::string::npos) << error;
+}
+
+TEST(GltfPropertyTypes, WellTypedOptionalPropertiesLoad) {
+    GltfBuilder b = base();
+    b.doc["asset"]["minVersion"] = "2.0";
+    b.doc["scene"] = 0;
+    material(b)["doubleSided"] = true;
+    material(b)["alphaCutoff"] = 0.25;
+    b.doc["samplers"] = {{{"wrapS", 33071}, {"minFilter", 9728}}};
+    b.doc["textures"][0]["sampler"] = 0;
+    b.doc["cameras"][0]["perspective"]["aspectRatio"] = 1.5;
+    b.doc["accessors"][0]["min"] = {0, 0, 0};
+    EXPECT_EQ(loadError(b.gltf()), "");
+}
+
+}  // namespace
+}  // namespace sg::test
