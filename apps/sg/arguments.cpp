@@ -1,5 +1,6 @@
 #include "arguments.hpp"
 
+#include <cctype>
 #include <cstdio>
 
 #include <charconv>
@@ -91,8 +92,58 @@ PixelSize parsePixelSize(std::string_view text) {
                     "--size wants WIDTHxHEIGHT, each 1.." + std::to_string(kMaxImageDimension) +
                         " (e.g. 1280x720), not '" + std::string(text) + "'");
     }
-    checkImageSize(int(*width), int(*height), "--size");  // the pixel cap
+    const auto pixels = static_cast<unsigned long long>(*width * *height);
+    if (pixels > kMaxImagePixels) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "--size " + std::string(text) + " is " + std::to_string(pixels) +
+                        " pixels, more than the cap of " + std::to_string(kMaxImagePixels) +
+                        " (8192x8192)");
+    }
+    checkImageSize(int(*width), int(*height), "--size");  // the engine's own check, the same caps
     return {int(*width), int(*height)};
+}
+
+void checkStepCount(double endTime, double dt) {
+    if (endTime / dt > kMaxSimulationSteps) {
+        char text[96];
+        std::snprintf(text, sizeof text, "the simulated time %g s / --dt %g s", endTime, dt);
+        throw Error(ErrorCode::InvalidArgument,
+                    std::string(text) + " is more than " +
+                        std::to_string(static_cast<long long>(kMaxSimulationSteps)) +
+                        " steps (the cap); use a larger --dt");
+    }
+}
+
+namespace {
+bool endsWithNoCase(std::string_view text, std::string_view suffix) {
+    if (text.size() < suffix.size())
+        return false;
+    const std::string_view end = text.substr(text.size() - suffix.size());
+    for (std::size_t i = 0; i < suffix.size(); ++i) {
+        if (std::tolower(static_cast<unsigned char>(end[i])) != suffix[i])
+            return false;
+    }
+    return true;
+}
+}  // namespace
+
+bool isGltfPath(std::string_view path) {
+    return endsWithNoCase(path, ".gltf") || endsWithNoCase(path, ".glb");
+}
+
+void checkSceneChoice(std::string_view sceneChoice, std::string_view file) {
+    if (!sceneChoice.empty() && !isGltfPath(file)) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "--scene: a scene choice applies to glTF files only (.gltf, .glb), not '" +
+                        std::string(file) + "'");
+    }
+}
+
+void checkPngOutput(std::string_view option, std::string_view file) {
+    if (!endsWithNoCase(file, ".png")) {
+        throw Error(ErrorCode::InvalidArgument, std::string(option) + " '" + std::string(file) +
+                                                    "' must end in .png (sg writes PNG only)");
+    }
 }
 
 }  // namespace sg::tool

@@ -22,6 +22,7 @@
 #include "sg/core/error.hpp"
 
 #include "commands.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 
@@ -63,13 +64,30 @@ inline double parseSeconds(std::string_view option, std::string_view text, bool 
 // A whole decimal number within [lo, hi], the whole text; nullopt otherwise.
 std::optional<long long> parseWhole(std::string_view text, long long lo, long long hi);
 
-// "WIDTHxHEIGHT", each 1..kMaxImageDimension and within the pixel cap. Throws "--size wants
-// WIDTHxHEIGHT, each 1..16384 (e.g. 1280x720), not '12'".
+// "WIDTHxHEIGHT", each 1..kMaxImageDimension, and at most kMaxImagePixels in all. Throws
+// "--size wants WIDTHxHEIGHT, each 1..16384 (e.g. 1280x720), not '12'", or "--size 16384x16384
+// is 268435456 pixels, more than the cap of 67108864 (8192x8192)".
 struct PixelSize {
     int width = 0;
     int height = 0;
 };
 PixelSize parsePixelSize(std::string_view text);
+
+// The most simulation steps (simulated time / --dt) dump, render and export take: ten million
+// take seconds, and more is almost certainly a mistyped --time, --dt, --frames or --bake.
+inline constexpr double kMaxSimulationSteps = 1e7;
+// Throws "the simulated time 1e+09 s / --dt 0.0166667 s is more than 10000000 steps (the cap);
+// use a larger --dt" when endTime / dt exceeds the cap.
+void checkStepCount(double endTime, double dt);
+
+// Whether the file name ends in .gltf or .glb, in any case.
+bool isGltfPath(std::string_view path);
+// A --scene choice applies to glTF files only: throws "--scene: a scene choice applies to glTF
+// files only (.gltf, .glb), not 'a.json'" when one was given (non-empty) for another file.
+void checkSceneChoice(std::string_view sceneChoice, std::string_view file);
+// Throws "-o 'out.jpg' must end in .png (sg writes PNG only)" unless the name ends in .png in
+// any case. `option` names the option ("-o").
+void checkPngOutput(std::string_view option, std::string_view file);
 
 // The subcommands' common opening. True when --help or -h is among the arguments: `help` has
 // then been printed to stdout and the command should return 0.
@@ -83,8 +101,8 @@ auto parseOrReport(std::string_view command, Arguments args, Parse&& parse)
     try {
         return parse(args);
     } catch (const Error& e) {
-        std::fprintf(stderr, "sg %.*s: %s (see sg %.*s --help)\n", int(command.size()),
-                     command.data(), e.what(), int(command.size()), command.data());
+        reportError(command,
+                    std::string(e.what()) + " (see sg " + std::string(command) + " --help)");
         return std::nullopt;
     }
 }

@@ -1,10 +1,13 @@
 #include "command_scene.hpp"
 
-#include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 #include "sg/behaviours/behaviour_registry.hpp"
+#include "sg/core/error.hpp"
 #include "sg/io/scene_loader.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 
@@ -16,8 +19,7 @@ Scene loadCommandScene(std::string_view command, const std::string& path,
     load.warnings = &warnings;
     Scene scene = loadScene(path, BehaviourRegistry::withBuiltins(), load);
     for (const std::string& warning : warnings) {
-        std::fprintf(stderr, "sg %.*s: warning: %s\n", int(command.size()), command.data(),
-                     warning.c_str());
+        reportError(command, "warning: " + warning);
     }
     return scene;
 }
@@ -25,6 +27,12 @@ Scene loadCommandScene(std::string_view command, const std::string& path,
 std::optional<InputScript> loadInputScript(const std::optional<std::string>& path) {
     if (!path)
         return std::nullopt;
+    // InputScript::load() reads a folder as an empty script: refuse it here.
+    std::error_code ec;
+    if (std::filesystem::is_directory(*path, ec)) {
+        throw Error(ErrorCode::IoError,
+                    "--input '" + *path + "' is a directory, not a key script file");
+    }
     return InputScript::load(*path);
 }
 

@@ -17,7 +17,8 @@ namespace sg::tool {
 Scene loadCommandScene(std::string_view command, const std::string& path,
                        std::string_view gltfScene);
 
-// The --input script when one was given, else nothing. Throws sg::Error for a bad script.
+// The --input script when one was given, else nothing. Throws sg::Error for a bad script, and
+// IoError "--input 'keys' is a directory, not a key script file" for a folder.
 std::optional<InputScript> loadInputScript(const std::optional<std::string>& path);
 
 }  // namespace sg::tool

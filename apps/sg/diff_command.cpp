@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/image_diff.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 namespace {
@@ -28,12 +29,19 @@ channel, and the mean absolute difference over all channels, in 0..255 steps).
                      (0..255, default 0: any difference counts)
   --max-fraction F   the images match when at most this fraction of the pixels differ
                      (0..1, default 0: no pixel may differ)
-  -o, --output FILE  also write a diff image: differing pixels red over a dimmed grey copy
-                     of EXPECTED (not written when the sizes differ)
+  -o, --output FILE  also write a diff image, a name ending in .png (any case): differing
+                     pixels red over a dimmed grey copy of EXPECTED (not written when the
+                     sizes differ)
 
 Images of different sizes never match. Options may also be written --tolerance=N.
 
-Exit status: 0 the images match, 1 they differ, 2 usage or file error.
+Images are read with stb_image, up to 16384 pixels a side and 67108864 pixels in all. It
+checks the structure of a PNG but not its CRCs (a file whose checksums are damaged but whose
+data decodes is compared as it decodes), and a palette index past the end of the palette is
+not refused (what colour such a pixel gets is unspecified): use a PNG checker (pngcheck) to
+tell such files apart.
+
+Exit status: 0 the images match, 1 they differ, 2 usage or file error (stdout included).
 
 Example:
   sg diff golden/cube.png out/cube.png --tolerance 2 --max-fraction 0.001 -o cube_diff.png
@@ -70,6 +78,7 @@ Options parseArguments(Arguments args) {
             options.diff.maxFraction = parseNumber(arg, in.value(), 0.0, 1.0, "0..1");
         } else if (arg == "-o" || arg == "--output") {
             options.output = std::string(in.value());
+            checkPngOutput(arg, *options.output);
         } else if (in.isOption()) {
             in.rejectOption();
         } else if (positional < 2) {
@@ -110,7 +119,7 @@ int runDiff(Arguments args) {
         }
         return result.matches ? kMatch : kDiffer;
     } catch (const Error& e) {
-        std::fprintf(stderr, "sg diff: %s\n", e.what());
+        reportError("diff", e.what());
         return kError;
     }
 }

@@ -1,12 +1,9 @@
 // sg dump: a scene's nodes at a simulated time, as JSON, for tests and for people comparing
 // numbers with the lecture's.
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
@@ -25,8 +22,6 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kFailed = 1;
 constexpr int kUsage = 2;
-// Ten million steps take seconds; more is almost certainly a mistyped --time or --dt.
-constexpr double kMaxSteps = 1e7;
 
 constexpr std::string_view kHelp =
     R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt] [--scene S]
@@ -39,18 +34,20 @@ shortened to land exactly on T) and prints JSON: the time, and every node in hie
 translation is numbers 13 to 15).
 
   --time T      seconds to simulate, T >= 0 (default 0: the scene as loaded)
-  --dt S        time step in seconds, S > 0 (default 1/60)
-  --input FILE  key presses to replay, one a line: `<seconds> <down|up|tap> <KEY>`
+  --dt S        time step in seconds, S > 0 (default 1/60); T / S may be at most 10000000
+                steps
+  --input FILE  key presses to replay (a file, not a folder), one a line: `<seconds> <down|up|tap> <KEY>`
                 (e.g. `0 down W`, `1 up W`, `0.5 tap Space`)
-  --scene S     glTF only: the scene to load, by index or name (default: the file's
-                default scene, else scene 0)
+  --scene S     glTF only (a usage error for a .json scene file): the scene to load, by
+                index or name (default: the file's default scene, else scene 0)
 
 Warnings (e.g. unsupported optional glTF extensions) go to stderr, one a line.
 
 Numbers have the fewest digits that read back as the same float. Options may also be written
 --time=T.
 
-Exit status: 0 printed, 1 the scene or the input script failed to load or to run, 2 usage error.
+Exit status: 0 printed, 1 the scene or the input script failed to load or to run, or stdout
+could not be written, 2 usage error.
 
 Example:
   sg dump assets/scenes/simple_solar.json --time 1
@@ -63,19 +60,6 @@ struct Options {
     std::optional<std::string> input;
     std::string gltfScene;
 };
-
-double parseSeconds(std::string_view option, std::string_view text, bool zeroAllowed) {
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const bool ok = ec == std::errc() && end == text.data() + text.size() && std::isfinite(value) &&
-                    (zeroAllowed ? value >= 0.0 : value > 0.0);
-    if (!ok) {
-        throw Error(ErrorCode::InvalidArgument,
-                    std::string(option) + " wants a number of seconds " +
-                        (zeroAllowed ? ">= 0" : "> 0") + ", not '" + std::string(text) + "'");
-    }
-    return value;
-}
 
 Options parseArguments(Arguments args) {
     Options options;
@@ -101,11 +85,8 @@ Options parseArguments(Arguments args) {
     }
     if (!haveScene)
         throw Error(ErrorCode::InvalidArgument, "give a scene file");
-    if (options.time / options.dt > kMaxSteps) {
-        throw Error(ErrorCode::InvalidArgument, "--time / --dt is more than " +
-                                                    std::to_string(long(kMaxSteps)) +
-                                                    " steps; use a larger --dt");
-    }
+    checkStepCount(options.time, options.dt);
+    checkSceneChoice(options.gltfScene, options.scene);
     return options;
 }
 
@@ -126,7 +107,7 @@ int runDump(Arguments args) {
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     } catch (const Error& e) {
-        std::fprintf(stderr, "sg dump: %s\n", e.what());
+        reportError("dump", e.what());
         return kFailed;
     }
 }

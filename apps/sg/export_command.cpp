@@ -15,6 +15,8 @@
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/input_script.hpp"
 #include "sg/io/scene_loader.hpp"
+#include "sg/scene/simulation.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 namespace {
@@ -22,6 +24,8 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kFailed = 1;
 constexpr int kUsage = 2;
+static_assert(kMaxBakeKeys == 1000000 && kMaxBakeSamples == 10000000 && kMaxSimulationSteps == 1e7,
+              "kHelp states these caps");
 
 constexpr std::string_view kHelp =
     R"(usage: sg export SCENE -o OUT.glb|OUT.gltf [--bake T0:T1 [--fps N] [--dt S] [--input FILE]]
@@ -41,14 +45,18 @@ become one animation of LINEAR channels, and the static pose is the one at T0.
 
   -o, --output FILE  the file to write (.glb or .gltf, chosen by the extension); folders on the
                      way are created
-  --bake T0:T1       sample behaviour motion from T0 to T1 seconds, 0 <= T0 <= T1
+  --bake T0:T1       sample behaviour motion from T0 to T1 seconds, 0 <= T0 <= T1; at most
+                     1000000 keys ((T1 - T0) x N + 1) and 10000000 samples (keys x nodes)
   --fps N            keys per second for --bake, N > 0 (default 30)
-  --dt S             simulation time step for --bake, S > 0 (default 1/60, as sg dump)
-  --input FILE       key presses to replay during --bake: `<seconds> <down|up|tap> <KEY>` a line
-  --scene S          for a glTF input: which of its scenes, by index or name (default: the
-                     file's default scene)
+  --dt S             simulation time step for --bake, S > 0 (default 1/60, as sg dump); T1 / S
+                     may be at most 10000000 steps
+  --input FILE       key presses to replay during --bake (a file, not a folder):
+                     `<seconds> <down|up|tap> <KEY>` a line
+  --scene S          glTF input only (a usage error for a .json scene file): which of its
+                     scenes, by index or name (default: the file's default scene)
 
-Exit status: 0 written, 1 the scene failed to load, to bake or to be written, 2 usage error.
+Exit status: 0 written, 1 the scene failed to load, to bake or to be written (or stdout could
+not be written), 2 usage error.
 
 Examples:
   sg export assets/scenes/simple_solar.json -o solar.glb
@@ -86,13 +94,6 @@ TimeRange parseRange(std::string_view option, std::string_view text) {
     return range;
 }
 
-bool isGltfPath(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    for (char& c : ext)
-        c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return ext == ".gltf" || ext == ".glb";
-}
-
 Options parseArguments(Arguments args) {
     Options options;
     bool haveScene = false;
@@ -110,6 +111,8 @@ Options parseArguments(Arguments args) {
             options.input = std::string(in.value());
         } else if (in.is("--scene")) {
             options.sceneChoice = std::string(in.value());
+            if (options.sceneChoice.empty())
+                throw Error(ErrorCode::InvalidArgument, "--scene needs a scene index or name");
         } else if (in.isOption()) {
             in.rejectOption();
         } else {
@@ -125,6 +128,9 @@ Options parseArguments(Arguments args) {
         usage("give the output file with -o");
     if (!isGltfPath(options.output))
         usage("-o '" + options.output + "' must end in .glb or .gltf");
+    checkSceneChoice(options.sceneChoice, options.scene);
+    if (options.bake)
+        checkStepCount(options.bake->end, options.dt.value_or(kDefaultTimeStep));
     if (!options.bake) {
         for (const auto& [given, name] : {std::pair{options.fps.has_value(), "--fps"},
                                           std::pair{options.dt.has_value(), "--dt"},
@@ -183,7 +189,7 @@ int runExport(Arguments args) {
         std::printf(", %llu bytes)\n", ec ? 0ull : static_cast<unsigned long long>(bytes));
         return kOk;
     } catch (const Error& e) {
-        std::fprintf(stderr, "sg export: %s\n", e.what());
+        reportError("export", e.what());
         return kFailed;
     }
 }

@@ -30,11 +30,12 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kFailed = 1;
 constexpr int kUsage = 2;
-// As in sg dump: more steps than this is almost certainly a mistyped --time, --dt or --frames.
-constexpr double kMaxSteps = 1e7;
 // A million frames is over nine hours at 30 fps; more is a typo, and would fill the disk.
 constexpr long long kMaxFrames = 1'000'000;
 constexpr double kDefaultFps = 30.0;
+static_assert(kMaxImageDimension == 16384 && kMaxImagePixels == 67108864 && kMaxFrames == 1000000 &&
+                  kMaxSimulationSteps == 1e7,
+              "kHelp states these caps");
 
 constexpr std::string_view kHelp =
     R"(usage: sg render SCENE [--time T] [--dt S] [--input SCRIPT.txt] [--size WxH]
@@ -48,26 +49,30 @@ draws on the CPU, so no GPU or display is needed. glTF materials are shaded with
 metallic-roughness model under the scene's lights (docs/rendering.md).
 
   --time T        seconds to simulate first, T >= 0 (default 0: the scene as loaded)
-  --dt S          time step in seconds, S > 0 (default 1/60)
-  --input FILE    key presses to replay, one a line: `<seconds> <down|up|tap> <KEY>`
-                  (e.g. `0.5 tap Space`)
-  --size WxH      image size in pixels, 1..16384 per side (default 1280x720)
+  --dt S          time step in seconds, S > 0 (default 1/60); the simulated time (T, or
+                  B / F) / S may be at most 10000000 steps
+  --input FILE    key presses to replay (a file, not a folder), one a line:
+                  `<seconds> <down|up|tap> <KEY>` (e.g. `0.5 tap Space`)
+  --size WxH      image size in pixels, 1..16384 per side and at most 67108864 pixels in all
+                  (8192x8192) (default 1280x720)
   --camera NAME   the camera to look through: a node path ("Rig/Cam") or name. Default: the
                   first camera in the hierarchy; a scene without cameras gets one that frames
                   every mesh, from the +Z side and 30 degrees above, 60 degree field of view
-  --scene S       glTF only: the scene to load, by index or name (default: the file's default
-                  scene, else scene 0)
+  --scene S       glTF only (a usage error for a .json scene file): the scene to load, by
+                  index or name (default: the file's default scene, else scene 0)
   -o, --output FILE
-                  the PNG to write; folders on the way are created
-  --frames A:B    a sequence instead: frames A to B (A <= B, both included), frame n showing
-                  time n / F. One simulation runs through them all, from frame to frame.
+                  the PNG to write, a name ending in .png (any case; anything else is a
+                  usage error); folders on the way are created
+  --frames A:B    a sequence instead: frames A to B (A <= B, both included, at most 1000000
+                  frames), frame n showing time n / F. One simulation runs through them all, from frame to frame.
                   The -o name then needs the frame number as %d or %04d (%% for a '%').
   --fps F         frames per second for --frames, F > 0 (default 30)
 
 Options may also be written --time=T. On a terminal, sequences show their progress on stderr.
 Warnings (e.g. unsupported optional glTF extensions) go to stderr, one a line.
 
-Exit status: 0 written, 1 the scene, input script, rendering or writing failed, 2 usage error.
+Exit status: 0 written, 1 the scene, input script, rendering or writing (the PNG, or stdout)
+failed, 2 usage error.
 
 Examples:
   sg render assets/scenes/simple_solar.json --time 2 -o solar.png
@@ -105,11 +110,14 @@ Size parseSize(std::string_view text) {
 }
 
 FrameRange parseFrames(std::string_view text) {
+    // Frame numbers up to 10^15: far past any time the step cap lets through, and no overflow
+    // in LAST - FIRST + 1. The frame count is checked on its own, so that its error names it.
+    constexpr long long kMaxFrameNumber = 1'000'000'000'000'000;
     const std::size_t colon = text.find(':');
-    const auto first = parseWhole(text.substr(0, colon), 0, kMaxFrames * 1000);
+    const auto first = parseWhole(text.substr(0, colon), 0, kMaxFrameNumber);
     const auto last = colon == std::string_view::npos
                           ? std::nullopt
-                          : parseWhole(text.substr(colon + 1), 0, kMaxFrames * 1000);
+                          : parseWhole(text.substr(colon + 1), 0, kMaxFrameNumber);
     if (!first || !last || *last < *first) {
         throw Error(ErrorCode::InvalidArgument,
                     "--frames wants FIRST:LAST, whole numbers with 0 <= FIRST <= LAST (e.g. "
@@ -117,8 +125,9 @@ FrameRange parseFrames(std::string_view text) {
                         std::string(text) + "'");
     }
     if (*last - *first + 1 > kMaxFrames) {
-        throw Error(ErrorCode::InvalidArgument, "--frames " + std::string(text) + " is more than " +
-                                                    std::to_string(kMaxFrames) + " frames");
+        throw Error(ErrorCode::InvalidArgument,
+                    "--frames " + std::string(text) + " is " + std::to_string(*last - *first + 1) +
+                        " frames, more than the cap of " + std::to_string(kMaxFrames));
     }
     return {*first, *last};
 }
@@ -141,13 +150,11 @@ void checkArguments(const Options& options, bool haveScene) {
         if (FramePattern::looksLikePattern(options.output))
             usage("-o '" + options.output + "' holds a frame number: add --frames A:B");
     }
-    const double endTime = options.frames
-                               ? double(options.frames->last) / options.fps.value_or(kDefaultFps)
-                               : options.time.value_or(0.0);
-    if (endTime / options.dt > kMaxSteps) {
-        usage("the simulated time / --dt is more than " + std::to_string(long(kMaxSteps)) +
-              " steps; use a larger --dt");
-    }
+    checkPngOutput("-o", options.output);
+    checkSceneChoice(options.gltfScene, options.scene);
+    checkStepCount(options.frames ? double(options.frames->last) / options.fps.value_or(kDefaultFps)
+                                  : options.time.value_or(0.0),
+                   options.dt);
 }
 
 Options parseArguments(Arguments args) {
@@ -293,7 +300,7 @@ int runRender(Arguments args) {
         render(options);
         return kOk;
     } catch (const Error& e) {
-        std::fprintf(stderr, "sg render: %s\n", e.what());
+        reportError("render", e.what());
         return kFailed;
     }
 }

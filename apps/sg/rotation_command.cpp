@@ -1,14 +1,17 @@
 // sg rotation: converts rotations between representations, one JSON object per line.
-#include <cmath>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdio>
-#include <iostream>
+#include <cstring>
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
+#include "line_reader.hpp"
+#include "request_line.hpp"
 #include "rotation_request.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 namespace {
@@ -16,17 +19,28 @@ namespace {
 constexpr std::string_view kHelp = R"(usage: sg rotation < requests.jsonl > responses.jsonl
 
 Reads JSON Lines on stdin and writes one JSON object per request line, in order. Blank lines are
-skipped. The exit status is 1 if any line failed, else 0.
+skipped. Answers are flushed whenever the tool waits for more input, so a program can send one
+line through a pipe and read its answer before sending the next.
+
+Exit status: 0 every line answered, 1 a line failed (its error is in the output) or stdin could
+not be read (a folder, say) or stdout not written, 2 usage error.
+
+Limits, each an error for that line: a line longer than 1048576 bytes (1 MiB, not counting its
+newline), arrays and objects nested more than 64 deep (the line's object counts as one), a NUL
+byte, a key given twice in one object, and a key not listed below (keys are case-sensitive).
 
 Request:
   {"id": any, "from": FORM, "value": VALUE, "to": [TARGET, ...],
    "order": "ZXY", "frame": "extrinsic", "unit": "deg"}
   FORM and its VALUE:
     "euler"       [a0, a1, a2]: angles in the order of "order"'s axis sequence, in "unit"
-    "quat"        [x, y, z, w]: any non-zero length (it is normalized)
+    "quat"        [x, y, z, w], normalized: refused as zero-length when x*x + y*y + z*z + w*w
+                  is below 2.2250738585072014e-308, the smallest normal double (about
+                  |q| < 1.5e-154)
     "matrix"      three rows [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]]: a rotation
                   (orthonormal within 1e-6, determinant +1)
-    "axis_angle"  {"axis": [x, y, z], "angle": a}: any non-zero axis, angle in "unit"
+    "axis_angle"  {"axis": [x, y, z], "angle": a}: any non-zero axis, angle in "unit"; no other
+                  keys
     "rotvec"      [x, y, z]: axis times angle, radians
   "order" (default "ZXY"), "frame" ("extrinsic" default, or "intrinsic") apply to "euler";
   "unit" ("deg" default, or "rad") applies to "euler" and "axis_angle".
@@ -37,16 +51,22 @@ Request:
   R = Ry(c) Rx(b) Rz(a). That is Unity's Quaternion.Euler(b, c, a). Intrinsic turns about the
   moving axes: intrinsic ZXY (a, b, c) = Rz(a) Rx(b) Ry(c).
 
-Response: the "id" echoed (null when absent), then one key per target, spelled as requested:
+Response: the "id" echoed (null when absent; a number exactly as written, an array or object
+with integers beyond 64 bits as doubles), then one key per target, spelled as requested:
   "quat" [x, y, z, w] with w >= 0; "matrix" three rows; "axis_angle" {"axis": [..], "angle":
   radians in [0, pi]}; "rotvec" radians; "euler:..." angles in that order, frame and unit:
   Tait-Bryan middle angle in [-90, 90] degrees, proper Euler middle in [0, 180], the others in
   [-180, 180]; at gimbal lock the third angle is 0.
-A bad line gets {"id": ..., "error": "..."} naming the field, and the tool goes on.
+A bad line gets {"id": ..., "error": "..."} naming the field, and the tool goes on. Its id is
+null when the line was refused before its id had been read (a syntax error before it, say).
 
 Example:
   echo '{"id": 1, "from": "euler", "value": [45, 30, 60], "to": ["quat", "euler:XYZ:intrinsic"]}' | sg rotation
 )";
+
+// The longest request line, without its newline.
+constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;
+static_assert(kMaxLineBytes == 1048576 && kMaxRequestDepth == 64, "kHelp states both caps");
 
 }  // namespace
 
@@ -56,29 +76,40 @@ int runRotation(Arguments args) {
             std::fwrite(kHelp.data(), 1, kHelp.size(), stdout);
             return 0;
         }
-        std::fprintf(stderr, "sg rotation: unknown argument '%.*s' (see sg rotation --help)\n",
-                     int(arg.size()), arg.data());
+        reportError("rotation",
+                    "unknown argument '" + std::string(arg) + "' (see sg rotation --help)");
         return 2;
     }
 
-    std::ios::sync_with_stdio(false);
-    bool anyFailed = false;
-    std::string line;
-    std::string out;
-    while (std::getline(std::cin, line)) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos)
-            continue;
-        const RotationResponse response = answerRotationRequest(line);
-        anyFailed = anyFailed || response.failed;
-        out += response.json;
-        out += '\n';
-        if (out.size() > (1u << 16)) {
-            std::fwrite(out.data(), 1, out.size(), stdout);
-            out.clear();
-        }
+    struct stat info {};
+    if (fstat(STDIN_FILENO, &info) == 0 && S_ISDIR(info.st_mode)) {
+        reportError("rotation", "standard input is a directory, not JSON Lines");
+        return 1;
     }
-    std::fwrite(out.data(), 1, out.size(), stdout);
-    std::fflush(stdout);
+    bool anyFailed = false;
+    LineReader in(STDIN_FILENO, kMaxLineBytes, [] { return flushStandardOutput("rotation"); });
+    std::string line;
+    for (LineReader::Status status; (status = in.next(line)) != LineReader::Status::End;) {
+        if (status == LineReader::Status::Failed) {
+            if (in.errorNumber() != 0) {  // else writing failed, and that has been reported
+                reportError("rotation", std::string("cannot read standard input (") +
+                                            std::strerror(in.errorNumber()) + ")");
+            }
+            return 1;
+        }
+        if (status == LineReader::Status::Line &&
+            line.find_first_not_of(" \t\r") == std::string::npos)
+            continue;
+        RotationResponse response =
+            status == LineReader::Status::TooLong
+                ? rotationErrorResponse("null", "line is longer than " +
+                                                    std::to_string(kMaxLineBytes) +
+                                                    " bytes (the cap; see sg rotation --help)")
+                : answerRotationRequest(line);
+        anyFailed = anyFailed || response.failed;
+        response.json += '\n';
+        std::fwrite(response.json.data(), 1, response.json.size(), stdout);
+    }
     return anyFailed ? 1 : 0;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_line_writer.hpp"
+#include "request_line.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
@@ -22,6 +24,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 using Quat = glm::dquat;
+
+// sg::normalize() refuses a quaternion whose squared length is below the smallest normal double.
+constexpr const char* kSmallestNormalText = "2.2250738585072014e-308";
 
 // A request error: the message names the field. Thrown inside this file only.
 struct RequestError {
@@ -44,6 +49,23 @@ double fromRadians(double angle, Unit unit) {
 const Json* optionalField(const Json& request, const char* name) {
     auto it = request.find(name);
     return it == request.end() ? nullptr : &*it;
+}
+
+// Throws naming the first key of `object` that is not among `names` ("id, from, value, to,
+// order, frame or unit" in the message).
+void allowOnly(const Json& object, std::initializer_list<std::string_view> names,
+               const std::string& where) {
+    for (const auto& [key, value] : object.items()) {
+        if (std::find(names.begin(), names.end(), key) != names.end())
+            continue;
+        std::string expected;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            if (i > 0)
+                expected += i + 1 == names.size() ? " or " : ", ";
+            expected += names.begin()[i];
+        }
+        fail(where + "unknown key '" + key + "' (expected " + expected + ")");
+    }
 }
 
 std::string stringField(const Json& request, const char* name, const char* fallback) {
@@ -119,7 +141,8 @@ Quat parseQuat(const Json& value) {
     bool degenerate = false;
     const Quat q = sg::normalize(quatXYZW(a[0], a[1], a[2], a[3]), &degenerate);
     if (degenerate)
-        fail("field 'value': zero-length quaternion");
+        fail(std::string("field 'value': zero-length quaternion (x*x + y*y + z*z + w*w below ") +
+             kSmallestNormalText + ")");
     return q;
 }
 
@@ -142,6 +165,7 @@ Quat parseMatrix(const Json& value) {
 Quat parseAxisAngle(const Json& request, const Json& value) {
     if (!value.is_object())
         fail("field 'value': expected {\"axis\": [x, y, z], \"angle\": a}");
+    allowOnly(value, {"axis", "angle"}, "field 'value': ");
     const Json* axis = optionalField(value, "axis");
     const Json* angle = optionalField(value, "angle");
     if (axis == nullptr)
@@ -230,35 +254,24 @@ void writeTarget(JsonLineWriter& out, const Quat& q, std::string_view target,
     }
 }
 
-Json parseLine(std::string_view line) {
-    try {
-        return Json::parse(line);
-    } catch (const Json::exception& error) {
-        // Syntax errors and numbers too large for a double (out_of_range.406) land here. what()
-        // reads "[json.exception.parse_error.101] parse error at line 1, column 5: ...": keep
-        // the part after the bracketed tag.
-        std::string_view what = error.what();
-        if (auto tagEnd = what.find("] "); tagEnd != std::string_view::npos)
-            what.remove_prefix(tagEnd + 2);
-        fail("line is not valid JSON: " + std::string(what));
-    }
-}
-
-// Echoed ids and quoted user text may hold invalid UTF-8: replace it rather than throw.
-std::string dumpLine(const Json& json) {
-    return json.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
 }  // namespace
 
+RotationResponse rotationErrorResponse(std::string_view id, std::string_view message) {
+    JsonLineWriter out;
+    out.key("id").rawValue(id).key("error").rawValue(dumpJsonLine(Json(message)));
+    return {std::move(out).finish(), true};
+}
+
 RotationResponse answerRotationRequest(std::string_view line) {
-    std::string id = "null";
+    const RequestLine parsed = parseRequestLine(line);
+    const std::string& id = parsed.id;
     try {
-        const Json request = parseLine(line);
+        if (!parsed.error.empty())
+            fail(parsed.error);
+        const Json& request = parsed.json;
         if (!request.is_object())
             fail("line is not a JSON object");
-        if (const Json* field = optionalField(request, "id"))
-            id = dumpLine(*field);
+        allowOnly(request, {"id", "from", "value", "to", "order", "frame", "unit"}, "");
         const Json* targets = optionalField(request, "to");
         if (targets == nullptr)
             fail("field 'to': missing");
@@ -282,9 +295,7 @@ RotationResponse answerRotationRequest(std::string_view line) {
         }
         return {std::move(out).finish(), false};
     } catch (const RequestError& error) {
-        JsonLineWriter out;
-        out.key("id").rawValue(id).key("error").rawValue(dumpLine(Json(error.message)));
-        return {std::move(out).finish(), true};
+        return rotationErrorResponse(id, error.message);
     }
 }
 

@@ -12,6 +12,12 @@ struct RotationResponse {
     bool failed = false;
 };
 
+// The response to one line; never throws for anything in the line (see request_line.hpp for
+// what a line may hold).
 RotationResponse answerRotationRequest(std::string_view line);
+
+// {"id": <id>, "error": <message>}, for a line refused before it is parsed (too long): id is
+// JSON text ("null").
+RotationResponse rotationErrorResponse(std::string_view id, std::string_view message);
 
 }  // namespace sg::tool

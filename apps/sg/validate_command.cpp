@@ -1,9 +1,7 @@
 // sg validate: checks a glTF model (every error it can find, sg::validateGltf) or loads a scene
 // file the way every other command does, and says whether it loads, with its warnings, so that a
 // user can check a file before rendering it.
-#include <cctype>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +12,7 @@
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
 #include "sg/io/scene_loader.hpp"
+#include "tool_output.hpp"
 
 namespace sg::tool {
 namespace {
@@ -39,9 +38,13 @@ more); a stage that needs everything before it to be valid (tinygltf's parse, re
 data, building the scene) is not reached past an error, so fixing errors can reveal others.
 A scene file stops at its first error (with the warnings of the models loaded before it).
 
-  --scene S     glTF only: also check that scene S (an index or a name) can be chosen
+  --scene S     glTF only (a usage error for a .json scene file): also check that scene S
+                (an index or a name) can be chosen
 
-Exit status: 0 the file loads (warnings allowed), 1 it does not, 2 usage error.
+Control characters in messages are shown as \xHH.
+
+Exit status: 0 the file loads (warnings allowed), 1 it does not or stdout could not be
+written, 2 usage error.
 
 Example:
   sg validate model.glb
@@ -69,20 +72,14 @@ Options parseArguments(Arguments args) {
     }
     if (!haveFile)
         throw Error(ErrorCode::InvalidArgument, "give a file to validate");
+    checkSceneChoice(options.scene, options.file);
     return options;
-}
-
-bool isGltfFile(const std::filesystem::path& path) {
-    std::string extension = path.extension().string();
-    for (char& c : extension)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return extension == ".gltf" || extension == ".glb";
 }
 
 void printLines(const char* kind, const std::vector<std::string>& lines, std::size_t more,
                 const std::string& file, std::size_t shown) {
     for (const std::string& line : lines)
-        std::printf("%s: %s\n", kind, line.c_str());
+        std::printf("%s: %s\n", kind, printable(line).c_str());
     if (more > 0) {
         std::printf("%s: %s: %zu more %ss not listed (at most %zu are)\n", kind, file.c_str(), more,
                     kind, shown);
@@ -113,7 +110,7 @@ int runValidate(Arguments args) {
     const std::optional<Options> parsed = parseOrReport("validate", args, parseArguments);
     if (!parsed)
         return kUsage;
-    if (isGltfFile(parsed->file))
+    if (isGltfPath(parsed->file))
         return validateGltfFile(*parsed);
     std::vector<std::string> warnings;
     SceneLoadOptions load;
@@ -131,11 +128,11 @@ int runValidate(Arguments args) {
         status = kFails;
     }
     for (const std::string& warning : warnings)
-        std::printf("warning: %s\n", warning.c_str());
+        std::printf("warning: %s\n", printable(warning).c_str());
     if (status == kLoads)
         std::printf("ok\n");
     else
-        std::printf("error: %s\n", error.c_str());
+        std::printf("error: %s\n", printable(error).c_str());
     return status;
 }
 

@@ -64,7 +64,7 @@ sg_export_test(missing_value 2 "-o needs a value" a.json -o)
 sg_export_test(unknown_option 2 "unknown option '--fast'" a.json --fast -o x.glb)
 sg_export_test(missing_file 1 "sg export: loadSceneFile\\(\\): cannot open 'nope.json'" nope.json
                -o x.glb)
-sg_export_test(scene_for_json 1 "a scene choice applies to glTF files only"
+sg_export_test(scene_for_json 2 "a scene choice applies to glTF files only"
                ${SG_EXPORT_SCENES}/simple_solar.json --scene 1 -o x.glb)
 sg_export_test(too_many_keys 1 "bakeAnimation\\(\\): the bake has more than 1000000 keys"
                ${SG_EXPORT_SCENES}/simple_solar.json --bake 0:100000 --fps 1000 -o x.glb)

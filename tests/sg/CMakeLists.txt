@@ -1,6 +1,6 @@
 # Tests of the sg command-line tool: in-process (the subcommands' library) and end to end (the
 # executable, as a user runs it).
-add_executable(sg_tool_tests rotation_request_test.cpp)
+add_executable(sg_tool_tests rotation_request_test.cpp line_reader_test.cpp tool_output_test.cpp)
 target_link_libraries(sg_tool_tests PRIVATE sg_tool GTest::gtest GTest::gtest_main sg_build_flags)
 gtest_discover_tests(sg_tool_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -28,12 +28,13 @@ sg_cli_test(rotation.help COMMAND rotation --help PASS "euler:ORDER:FRAME:UNIT")
 sg_cli_test(rotation.bad_argument COMMAND rotation --frobnicate WILL_FAIL)
 sg_cli_test(rotation.all_good COMMAND rotation STDIN ${SG_CLI_DATA}/rotations_good.jsonl
             PASS "\"id\":2,\"quat\":\\[0\\.0,0\\.70710678118654[0-9]*,0\\.0,0\\.70710678118654[0-9]*\\]")
-# A bad line in the middle: its error is printed, the lines after it still answered, exit 1.
+# A bad line in the middle: its error is printed (with the id, read before the syntax error),
+# the lines after it still answered, exit 1.
 # (With PASS_REGULAR_EXPRESSION ctest ignores the exit status, hence two tests.)
 sg_cli_test(rotation.bad_line_exit_status COMMAND rotation
             STDIN ${SG_CLI_DATA}/rotations_one_bad.jsonl WILL_FAIL)
 sg_cli_test(rotation.bad_line_goes_on COMMAND rotation STDIN ${SG_CLI_DATA}/rotations_one_bad.jsonl
-            PASS "\"id\":null,\"error\":\"line is not valid JSON: [^\n]*\"}\n{\"id\":\"after\"")
+            PASS "\"id\":\"bad\",\"error\":\"line is not valid JSON: [^\n]*\"}\n{\"id\":\"after\"")
 
 # sg diff: exact exit statuses (0 match, 1 differ, 2 usage or file error) and what it prints.
 # The images in tests/data/diff are 8x8 (narrow.png 4x8); four_differ.png changes 4 pixels.
@@ -97,14 +98,27 @@ target_compile_definitions(sg_dump_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
 add_dependencies(sg_dump_cli_tests sg)
 gtest_discover_tests(sg_dump_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-function(sg_dump_test name status pattern)
-    string(JOIN "|" args dump ${ARGN})
-    add_test(NAME cli.dump.${name}
+# `sg <command> ARGS...` run in tests/data/scenes, so that files there are named as a user in
+# that folder names them (no folder: "bad_reference.json").
+function(sg_scene_data_test command name status pattern)
+    string(JOIN "|" args ${command} ${ARGN})
+    add_test(NAME cli.${command}.${name}
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sg> "-DARGS=${args}"
                      -DEXPECT_EXIT=${status} "-DEXPECT_OUTPUT=${pattern}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake
              WORKING_DIRECTORY ${SG_SCENE_DATA})
-    set_tests_properties(cli.dump.${name} PROPERTIES LABELS cli)
+    set_tests_properties(cli.${command}.${name} PROPERTIES LABELS cli)
+endfunction()
+# sg on its standard streams (stdin limits, stdout write failures, flushing), end to end.
+add_executable(sg_stream_cli_tests stream_cli_test.cpp)
+target_link_libraries(sg_stream_cli_tests PRIVATE GTest::gtest GTest::gtest_main sg_build_flags)
+target_compile_definitions(sg_stream_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
+                           SG_SCENES_DIR="${SG_SCENES}" SG_DIFF_DIR="${SG_DIFF_DATA}")
+add_dependencies(sg_stream_cli_tests sg)
+gtest_discover_tests(sg_stream_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+function(sg_dump_test name status pattern)
+    sg_scene_data_test(dump ${name} ${status} "${pattern}" ${ARGN})
 endfunction()
 
 sg_dump_test(help 0 "usage: sg dump SCENE.json \\[--time T\\] \\[--dt S\\] \\[--input SCRIPT.txt\\]"
@@ -119,7 +133,18 @@ sg_dump_test(two_scenes 2 "too many arguments \\('b.json'\\): give one scene fil
 sg_dump_test(bad_time 2 "--time wants a number of seconds >= 0, not 'soon'" a.json --time soon)
 sg_dump_test(negative_time 2 "--time wants a number of seconds >= 0, not '-1'" a.json --time -1)
 sg_dump_test(zero_dt 2 "--dt wants a number of seconds > 0, not '0'" a.json --dt 0)
-sg_dump_test(too_many_steps 2 "--time / --dt is more than 10000000 steps" a.json --time 1e9)
+sg_dump_test(too_many_steps 2
+             "the simulated time 1e\\+09 s / --dt 0.0166667 s is more than 10000000 steps \\(the cap\\)"
+             a.json --time 1e9)
+sg_dump_test(scene_choice_for_json 2
+             "sg dump: --scene: a scene choice applies to glTF files only \\(.gltf, .glb\\), not 'a.json'"
+             a.json --scene 1)
+sg_dump_test(input_is_a_folder 1
+             "sg dump: --input '${SG_SCENES}' is a directory, not a key script file"
+             ${SG_SCENES}/simple_solar.json --input ${SG_SCENES})
+# Bytes from the file are shown escaped (here an ESC), never sent to the terminal raw.
+sg_dump_test(input_error_escaped 1 "escape_keys.txt:2: unknown key '\\\\x1b\\[31mW'"
+             ${SG_SCENES}/simple_solar.json --input ${SG_CLI_DATA}/escape_keys.txt)
 sg_dump_test(missing_value 2 "--input needs a value" a.json --input)
 sg_dump_test(unknown_option 2 "unknown option '--fast'" a.json --fast)
 sg_dump_test(missing_file 1 "sg dump: loadSceneFile\\(\\): cannot open 'nope.json': No such file"
@@ -127,6 +152,28 @@ sg_dump_test(missing_file 1 "sg dump: loadSceneFile\\(\\): cannot open 'nope.jso
 sg_dump_test(bad_reference 1 "sg dump: bad_reference.json: /nodes/0/children/1/behaviours/0/objectToOrbit: no node at path 'SimpleSolar/Sunn'"
              bad_reference.json)
 sg_dump_test(missing_input 1 "nope.txt" ${SG_SCENES}/simple_car.json --input nope.txt)
+# Values that are finite in the file but overflow as the scene runs or composes: an error that
+# names the behaviour or node, exit 1, never a null in the output.
+sg_dump_test(mover_overflow 1
+             "sg dump: Mover::update\\(\\) on 'a' at time 4: Transform::translate\\(\\): the new local position \\(0, 0, inf\\) of 'a' is not finite"
+             mover_overflow.json --time 10 --dt 1 --input hold_w.txt)
+sg_dump_test(world_overflow 1
+             "sg dump: world_overflow.json: /nodes/0/children/0: the world matrix of 'a/b' is not finite"
+             world_overflow.json)
+# sg validate makes the checks that dump and render make when they load and run a scene.
+sg_scene_data_test(validate world_overflow 1
+                   "error: world_overflow.json: /nodes/0/children/0: the world matrix of 'a/b' is not finite"
+                   world_overflow.json)
+sg_scene_data_test(validate spinner_zero_axis 1
+                   "error: spinner_zero_axis.json: /nodes/0/behaviours/0/axis: zero vector: it has no direction"
+                   spinner_zero_axis.json)
+sg_scene_data_test(validate orbit_without_target 1
+                   "error: orbit_without_target.json: /nodes/0/behaviours/0/objectToOrbit: missing \\(required\\): Orbit needs its node to orbit around"
+                   orbit_without_target.json)
+# A scene file named without a folder looks for its models in the current folder.
+sg_scene_data_test(validate missing_model_here 1
+                   "error: missing_model.json: /nodes/0/model: 'nope.gltf': no such file"
+                   missing_model.json)
 
 # sg render: exit statuses (0 written, 1 failed, 2 usage) and messages; what it draws is checked
 # by tests/golden, and two tests here check that the tool draws the same (sg diff against a
@@ -167,8 +214,15 @@ sg_exit_test(render bad_size 2
              "--size wants WIDTHxHEIGHT, each 1..16384 \\(e.g. 1280x720\\), not '0x10'"
              a.json --size 0x10 -o x.png)
 sg_exit_test(render size_not_a_size 2 "not '1280'" a.json --size 1280 -o x.png)
-sg_exit_test(render size_over_cap 2 "--size: image size 16384x16384 exceeds the cap"
+sg_exit_test(render size_over_cap 2
+             "--size 16384x16384 is 268435456 pixels, more than the cap of 67108864 \\(8192x8192\\)"
              a.json --size 16384x16384 -o x.png)
+sg_exit_test(render frames_over_cap 2
+             "--frames 0:2147483647 is 2147483648 frames, more than the cap of 1000000"
+             a.json --frames 0:2147483647 -o x%d.png)
+sg_exit_test(render not_png 2 "-o 'out.jpg' must end in .png \\(sg writes PNG only\\)"
+             a.json -o out.jpg)
+sg_exit_test(render png_any_case 2 "give a scene file" -o OUT.PNG)  # passes the name check
 sg_exit_test(render bad_time 2 "--time wants a number of seconds >= 0, not 'soon'"
              a.json --time soon -o x.png)
 sg_exit_test(render negative_time 2 "--time wants a number of seconds >= 0, not '-1'"
@@ -217,8 +271,13 @@ set_tests_properties(cli.render.gltf_golden_size PROPERTIES FIXTURES_SETUP sg_re
 set_tests_properties(cli.diff.gltf_render_matches_golden PROPERTIES FIXTURES_REQUIRED sg_render_gltf)
 sg_exit_test(render gltf_no_such_scene 1 "/scenes: no scene 3 \\(there are 1\\)"
              ${SG_GLTF_DATA}/pbr_scene.gltf --scene 3 --size 16x16 -o x.png)
-sg_exit_test(render scene_choice_for_json 1 "a scene choice applies to glTF files only"
+sg_exit_test(render scene_choice_for_json 2 "a scene choice applies to glTF files only"
              ${SG_SCENES}/simple_solar.json --scene 1 --size 16x16 -o x.png)
+sg_exit_test(validate scene_choice_for_json 2 "a scene choice applies to glTF files only"
+             ${SG_SCENES}/simple_solar.json --scene 1)
+sg_exit_test(export too_many_steps 2 "more than 10000000 steps \\(the cap\\)"
+             ${SG_SCENES}/simple_solar.json --bake 0:1e9 --fps 0.000001 -o x.glb)
+sg_exit_test(diff not_png 2 "-o 'd.jpg' must end in .png" a.png b.png -o d.jpg)
 sg_exit_test(render empty_scene_choice 2 "--scene needs a scene index or name"
              ${SG_SCENES}/simple_solar.json --scene= -o x.png)
 # One simulation runs through a sequence; frame 36 at 24 fps shows the scene at 1.5 s, as a

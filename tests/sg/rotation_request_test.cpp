@@ -1,5 +1,6 @@
 // `sg rotation` request handling, in-process: every form in and out, checked against rotations
 // built independently with GLM's angleAxis, and every error message.
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -137,6 +138,10 @@ struct ErrorCase {
     const char* name;
     const char* line;
     const char* error;
+    std::size_t length;  // of line, which may hold a NUL byte
+    template <std::size_t N>
+    constexpr ErrorCase(const char* n, const char (&l)[N], const char* e)
+        : name(n), line(l), error(e), length(N - 1) {}
 };
 
 const ErrorCase kErrorCases[] = {
@@ -168,7 +173,31 @@ const ErrorCase kErrorCases[] = {
     {"OverflowingAngle", R"({"from": "euler", "value": [1, 1e999, 3], "to": ["quat"]})",
      "line is not valid JSON: number overflow parsing '1e999'"},
     {"ZeroQuaternion", R"({"from": "quat", "value": [0, 0, 0, 0], "to": ["quat"]})",
-     "field 'value': zero-length quaternion"},
+     "field 'value': zero-length quaternion (x*x + y*y + z*z + w*w below "
+     "2.2250738585072014e-308)"},
+    // |q|^2 = 1e-320 is below the smallest normal double: refused, as --help says.
+    {"TinyQuaternion", R"({"from": "quat", "value": [1e-160, 0, 0, 0], "to": ["quat"]})",
+     "field 'value': zero-length quaternion (x*x + y*y + z*z + w*w below "
+     "2.2250738585072014e-308)"},
+    {"UnknownKey", R"({"from": "euler", "units": "rad", "value": [1, 2, 3], "to": ["quat"]})",
+     "unknown key 'units' (expected id, from, value, to, order, frame or unit)"},
+    {"KeysAreCaseSensitive",
+     R"({"from": "euler", "Order": "XYZ", "value": [1, 2, 3], "to": ["quat"]})",
+     "unknown key 'Order' (expected id, from, value, to, order, frame or unit)"},
+    {"AxisAngleExtraKey",
+     R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1, "unit": "rad"},
+         "to": ["quat"]})",
+     "field 'value': unknown key 'unit' (expected axis or angle)"},
+    {"DuplicateKey",
+     R"({"from": "euler", "unit": "deg", "unit": "rad", "value": [1, 2, 3], "to": ["quat"]})",
+     "duplicate key 'unit'"},
+    {"DuplicateNestedKey",
+     R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "axis": [1, 0, 0], "angle": 1},
+         "to": ["quat"]})",
+     "field 'value': duplicate key 'axis'"},
+    {"DuplicateKeyInId", R"({"id": [0, {"a": 1, "a": 2}], "from": "quat", "to": ["quat"]})",
+     "field 'id[1]': duplicate key 'a'"},
+    {"NulByte", "{\"id\": 1}\0{\"id\": 2}", "line holds a NUL byte at column 10"},
     {"ZeroAxis",
      R"({"from": "axis_angle", "value": {"axis": [0, 0, 0], "angle": 10}, "to": ["quat"]})",
      "field 'value.axis': zero-length axis"},
@@ -204,7 +233,8 @@ const ErrorCase kErrorCases[] = {
 class RotationRequestError : public testing::TestWithParam<ErrorCase> {};
 
 TEST_P(RotationRequestError, NamesTheField) {
-    const json r = answer(GetParam().line);
+    // sizeof - 1, not strlen: a line may hold a NUL byte.
+    const json r = answer(std::string(GetParam().line, GetParam().length));
     EXPECT_EQ(r.value("error", ""), GetParam().error);
     EXPECT_EQ(r.size(), 2u) << "only id and error: " << r;
 }
@@ -216,6 +246,84 @@ TEST(RotationRequest, ErrorKeepsTheId) {
     const json r =
         answer(R"({"id": "abc", "from": "quat", "value": [0, 0, 0, 0], "to": ["quat"]})");
     EXPECT_EQ(r["id"], "abc");
+}
+
+// Arrays and objects nested `depth` deep as the id, the line's object around them.
+std::string lineWithIdNestedDeep(std::size_t depth) {
+    return R"({"id": )" + std::string(depth, '[') + std::string(depth, ']') +
+           R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})";
+}
+
+TEST(RotationRequest, DeepNestingIsRefusedNotACrash) {
+    // 100000 levels overflowed the stack in the echo of the id (exit 139).
+    for (const std::size_t depth : {std::size_t(64), std::size_t(100'000)}) {
+        const sg::tool::RotationResponse r =
+            sg::tool::answerRotationRequest(lineWithIdNestedDeep(depth));
+        EXPECT_TRUE(r.failed);
+        EXPECT_EQ(r.json, R"({"id":null,"error":"field 'id': nested more than 64 levels deep"})");
+    }
+    const sg::tool::RotationResponse bare =
+        sg::tool::answerRotationRequest(std::string(100'000, '['));
+    EXPECT_EQ(bare.json,
+              R"({"id":null,"error":"line nests arrays and objects more than 64 levels deep"})");
+}
+
+TEST(RotationRequest, NestingUpToTheCapIsEchoed) {
+    // The line's object and 63 arrays: 64 levels.
+    const sg::tool::RotationResponse r = sg::tool::answerRotationRequest(lineWithIdNestedDeep(63));
+    EXPECT_FALSE(r.failed) << r.json;
+    EXPECT_EQ(r.json, R"({"id":)" + std::string(63, '[') + std::string(63, ']') +
+                          R"(,"quat":[0.0,0.0,0.0,1.0]})");
+}
+
+TEST(RotationRequest, NumberIdsAreEchoedAsWritten) {
+    struct Case {
+        const char* id;
+        const char* echoed;
+    };
+    const Case cases[] = {
+        {"12345678901234567890123", "12345678901234567890123"},  // beyond 64 bits
+        {"-7", "-7"},
+        {"18446744073709551615", "18446744073709551615"},
+        {"1.50", "1.50"},
+        {"1E3", "1E3"},
+        {"\"x\"", "\"x\""},
+        {"{\"k\": [1, 2]}", "{\"k\":[1,2]}"},  // structures as nlohmann prints them
+    };
+    for (const Case& c : cases) {
+        const std::string line = std::string(R"({"id": )") + c.id +
+                                 R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})";
+        EXPECT_EQ(sg::tool::answerRotationRequest(line).json,
+                  std::string(R"({"id":)") + c.echoed + R"(,"quat":[0.0,0.0,0.0,1.0]})")
+            << c.id;
+    }
+}
+
+TEST(RotationRequest, ErrorsAfterTheIdStillEchoIt) {
+    EXPECT_EQ(sg::tool::answerRotationRequest(R"({"id": 9, "unit": "deg", "unit": "rad"})").json,
+              R"({"id":9,"error":"duplicate key 'unit'"})");
+}
+
+TEST(RotationRequest, ManyKeysTakeLinearTime) {
+    // ~90000 keys fit in a 1 MiB line; looking each up in the object so far (ordered_json's
+    // linear search) took 20 s. Now well under a second; 5 s leaves room for a loaded machine.
+    std::string id = "{";
+    for (int i = 0; i < 90'000; ++i)
+        id += (i == 0 ? "\"k" : ",\"k") + std::to_string(i) + "\":0";
+    id += "}";
+    const auto start = std::chrono::steady_clock::now();
+    const sg::tool::RotationResponse r = sg::tool::answerRotationRequest(
+        R"({"id": )" + id + R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})");
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    EXPECT_EQ(r.json, R"({"id":)" + id + R"(,"quat":[0.0,0.0,0.0,1.0]})");
+    EXPECT_LT(took.count(), 5.0);
+}
+
+TEST(RotationRequest, TinyAxisIsAccepted) {
+    // Unlike a quaternion, an axis only has to be non-zero (--help says so).
+    const json r = answer(
+        R"({"from": "axis_angle", "value": {"axis": [1e-200, 0, 0], "angle": 90}, "to": ["quat"]})");
+    expectQuat(r["quat"], about(90, X));
 }
 
 TEST(RotationRequest, InvalidUtf8IsReplacedNotThrown) {

@@ -1,0 +1,65 @@
+// apps/sg/tool_output.hpp: messages with control characters escaped, and the shared caps and
+// name checks of apps/sg/arguments.hpp.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "arguments.hpp"
+#include "support/expect_error.hpp"
+#include "tool_output.hpp"
+
+namespace {
+
+using sg::ErrorCode;
+using sg::test::throwsError;
+
+TEST(Printable, EscapesControlCharactersOnly) {
+    struct Case {
+        std::string in, out;
+    };
+    const Case cases[] = {
+        {"plain text: 'a.json'", "plain text: 'a.json'"},
+        {"\x1b[31mred", "\\x1b[31mred"},
+        {std::string("nul\0here", 8), "nul\\x00here"},
+        {"tab\tnewline\ndel\x7f", "tab\\x09newline\\x0adel\\x7f"},
+        {"caf\xc3\xa9 \xff", "caf\xc3\xa9 \xff"},  // bytes >= 0x80 as they are
+    };
+    for (const Case& c : cases)
+        EXPECT_EQ(sg::tool::printable(c.in), c.out);
+}
+
+TEST(Arguments, RefuseOutputNamesNotEndingInPng) {
+    EXPECT_NO_THROW(sg::tool::checkPngOutput("-o", "out/a.png"));
+    EXPECT_NO_THROW(sg::tool::checkPngOutput("-o", "A.PNG"));
+    EXPECT_NO_THROW(sg::tool::checkPngOutput("-o", "f_%04d.Png"));
+    for (const char* name : {"out.jpg", "png", "out.png.txt", ""}) {
+        EXPECT_TRUE(
+            throwsError([&] { sg::tool::checkPngOutput("-o", name); }, ErrorCode::InvalidArgument,
+                        "-o '" + std::string(name) + "' must end in .png (sg writes PNG only)"));
+    }
+}
+
+TEST(Arguments, SceneChoiceIsForGltfOnly) {
+    EXPECT_NO_THROW(sg::tool::checkSceneChoice("1", "m.GLB"));
+    EXPECT_NO_THROW(sg::tool::checkSceneChoice("Main", "m.gltf"));
+    EXPECT_NO_THROW(sg::tool::checkSceneChoice("", "a.json"));
+    EXPECT_TRUE(throwsError([] { sg::tool::checkSceneChoice("1", "a.json"); },
+                            ErrorCode::InvalidArgument,
+                            "--scene: a scene choice applies to glTF files only (.gltf, .glb), "
+                            "not 'a.json'"));
+}
+
+TEST(Arguments, CapsNameTheirLimit) {
+    EXPECT_NO_THROW(sg::tool::checkStepCount(1e7, 1.0));
+    EXPECT_TRUE(throwsError([] { sg::tool::checkStepCount(1e9, 1.0 / 60); },
+                            ErrorCode::InvalidArgument,
+                            "the simulated time 1e+09 s / --dt 0.0166667 s is more than 10000000 "
+                            "steps (the cap); use a larger --dt"));
+    EXPECT_EQ(sg::tool::parsePixelSize("8192x8192").width, 8192);
+    EXPECT_TRUE(throwsError([] { sg::tool::parsePixelSize("16384x16384"); },
+                            ErrorCode::InvalidArgument,
+                            "--size 16384x16384 is 268435456 pixels, more than the cap of 67108864 "
+                            "(8192x8192)"));
+}
+
+}  // namespace
