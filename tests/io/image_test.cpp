@@ -113,6 +113,21 @@ TEST(Png, RoundTripsInMemory) {
     EXPECT_EQ(back.pixels, image.pixels);
 }
 
+// Only the header's size changed (its CRC no longer matches, which stb does not check): the
+// message names the size and the cap, not "unknown image type" as stb's own limit said.
+TEST(Png, AnImageTooLargeIsCalledThatFromItsHeader) {
+    std::vector<std::uint8_t> png = sg::encodePng(gradient(2, 2));
+    for (const std::size_t at : {16u, 20u}) {  // width, height: 30000 big-endian
+        png[at] = 0;
+        png[at + 1] = 0;
+        png[at + 2] = 30000 >> 8;
+        png[at + 3] = 30000 & 0xff;
+    }
+    EXPECT_TRUE(throwsError([&] { sg::decodePng(png, "big.png"); }, ErrorCode::ParseError,
+                            "decodePng(): 'big.png': image size 30000x30000 is outside 1..16384 "
+                            "per side"));
+}
+
 TEST_F(ImageFileTest, RoundTripsThroughAFile) {
     const Image image = gradient(7, 3);
     sg::writePng(dir / "g.png", image);

@@ -1,5 +1,6 @@
 #include "sg/io/image.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -125,7 +126,21 @@ Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
         throw Error(ErrorCode::ParseError, where + ": file too large");
     }
     const int length = int(bytes.size());
-    // Read the header first so that the size caps apply before stb allocates anything.
+    // The size from the IHDR chunk first (bytes 16-23, big-endian), so that an image too large
+    // is called that: stb refuses one beyond its own limits as "unknown image type".
+    if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
+        const auto word = [&](std::size_t at) {
+            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
+                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
+        };
+        const auto side = [](std::uint32_t v) { return int(std::min<std::uint32_t>(v, INT_MAX)); };
+        try {
+            checkImageSize(side(word(16)), side(word(20)), where);
+        } catch (const Error& e) {
+            throw Error(ErrorCode::ParseError, e.what());
+        }
+    }
+    // Then stb's reading of the header, still before it allocates anything.
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
         throw Error(ErrorCode::ParseError,
