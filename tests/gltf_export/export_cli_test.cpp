@@ -3,6 +3,8 @@
 // tolerances are gltf_roundtrip_test.cpp's, for the reasons given there.
 #include <gtest/gtest.h>
 
+#include "support/run_command.hpp"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -19,26 +21,13 @@ namespace {
 
 using nlohmann::json;
 
-struct Outcome {
-    int status = -1;
-    std::string out;
-};
+using Outcome = sg::test::CommandOutcome;
 
 // Runs `sg ARGS`; stderr is folded into the output only when asked (dump's JSON is on stdout).
 Outcome run(const std::string& args, bool withStderr = true) {
     const std::string command =
         std::string("\"") + SG_TOOL + "\" " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-    Outcome outcome;
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-    if (!pipe)
-        return outcome;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0)
-        outcome.out.append(buffer, n);
-    const int raw = pclose(pipe.release());
-    outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return outcome;
+    return sg::test::runCommand(command);
 }
 
 std::string quoted(const std::string& path) {

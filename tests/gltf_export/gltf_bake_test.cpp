@@ -61,6 +61,30 @@ TEST(GltfBake, KeysAreOnTheFrameGridPlusTheEnd) {
     EXPECT_DOUBLE_EQ(b.times.back(), 0.25);
 }
 
+// The end is sampled whenever it is a key of its own in the file (whose times are floats),
+// however long a frame is; a grid key that equals it as a float is sampled at the end instead.
+TEST(GltfBake, TheEndIsSampledAtAnyFrameRate) {
+    struct Row {
+        double start, end, fps;
+        std::vector<double> times;
+    };
+    const std::vector<Row> rows = {
+        {0.0, 1.0, 1e-6, {0.0, 1.0}},  // a frame of a million seconds
+        {0.0, 1.0, 1e-5, {0.0, 1.0}},  // and of a hundred thousand
+        {0.0, 1.0, 1.0, {0.0, 1.0}},   // the end on the grid
+        {0.0, 2.5, 1.0, {0.0, 1.0, 2.0, 2.5}},
+        {0.0, 1.0 + 1e-9, 1.0, {0.0, 1.0 + 1e-9}},  // off the grid, but not as a float
+        {0.25, 0.25, 30.0, {0.25}},                 // an empty range: one key
+    };
+    for (const Row& row : rows) {
+        Scene scene = load();
+        const BakedAnimation a =
+            bakeAnimation(scene, {.start = row.start, .end = row.end, .fps = row.fps});
+        EXPECT_EQ(a.times, row.times) << row.start << ":" << row.end << " at " << row.fps;
+        EXPECT_EQ(scene.time(), row.end);
+    }
+}
+
 TEST(GltfBake, OnlyMovingNodesAndPathsGetTracks) {
     Scene scene = load();
     const BakedAnimation a = bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 30});

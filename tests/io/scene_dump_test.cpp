@@ -1,6 +1,7 @@
 // dumpSceneJson: the form `sg dump` prints, which sgview's --dump writes too.
 #include <gtest/gtest.h>
 
+#include "sg/core/error.hpp"
 #include "sg/io/scene_dump.hpp"
 #include "sg/scene/scene.hpp"
 
@@ -21,6 +22,26 @@ TEST(SceneDump, EveryNodeInHierarchyOrderWithShortestNumbers) {
               "\"rotation\": [0, 0, 0, 1], \"scale\": [0.5, 1, 0.1]}, \"world\": [0.5, 0, 0, 0, 0, "
               "1, 0, 0, 0, 0, 0.1, 0, 0, 0, 5, 1]}\n"
               "]}\n");
+}
+
+// Every local value finite, their product not: the dump names the node instead of printing null.
+TEST(SceneDump, AWorldMatrixThatOverflowsIsAnErrorNamingTheNode) {
+    sg::Scene scene;
+    sg::Transform a = scene.create("a");
+    a.setLocalScale(glm::vec3(3e38f));
+    scene.create("ok", a);
+    sg::Transform b = scene.create("b", a);
+    b.setLocalPosition({0.0f, 2.0f, 0.0f});
+    try {
+        sg::dumpSceneJson(scene);
+        ADD_FAILURE() << "no error";
+    } catch (const sg::Error& e) {
+        EXPECT_EQ(e.code(), sg::ErrorCode::NonFinite);
+        EXPECT_STREQ(e.what(),
+                     "dumpSceneJson(): at time 0 the world matrix of 'a/b' is not finite: its "
+                     "position and scale, with those of its ancestors, go beyond the range of "
+                     "32-bit floats");
+    }
 }
 
 TEST(SceneDump, AnEmptyScene) {

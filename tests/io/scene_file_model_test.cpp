@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,6 +22,7 @@
 #include "sg/io/scene_file.hpp"
 #include "sg/scene/mesh.hpp"
 #include "sg/scene/simulation.hpp"
+#include "support/scene_file_errors.hpp"
 
 namespace sg {
 namespace {
@@ -25,7 +30,7 @@ namespace {
 const std::string kDir = SG_GLTF_DATA_DIR;
 
 std::string withNodes(const std::string& nodes, const std::string& more = "") {
-    return R"({"format": "sg-scene", "version": 1, "nodes": )" + nodes + more + "}";
+    return test::sceneFileWithNodes(nodes, more);
 }
 
 // As loadSceneFile() would read a "test.json" in tests/data/gltf.
@@ -37,14 +42,7 @@ Scene parse(const std::string& text, std::vector<std::string>* warnings = nullpt
 }
 
 std::string errorOf(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const Error& e) {
-        if (e.code() != ErrorCode::ParseError)
-            return "not a ParseError: " + std::string(e.what());
-        return e.what();
-    }
-    return "loaded without an error";
+    return test::parseErrorOf([&] { parse(text); });
 }
 
 struct Case {
@@ -259,6 +257,45 @@ TEST(SceneFileModel, LoadsFromItsFileWithModelsBesideIt) {
     ASSERT_NE(dynamic_cast<Orbit*>(orbit[0]), nullptr);
     EXPECT_EQ(dynamic_cast<Orbit*>(orbit[0])->objectToOrbit.node, scene.find("Left/Base/Arm/Hand"));
     EXPECT_EQ(scene.behavioursOf(scene.find("Left/Base/Arm")).size(), 1u);
+}
+
+// A scene file named without a folder ("s.json", run in its own folder) has an empty parent
+// path: its models are still looked for, and found, in the current folder.
+TEST(SceneFileModel, ASceneFileInTheCurrentFolderFindsItsModels) {
+    namespace fs = std::filesystem;
+    const fs::path folder =
+        fs::temp_directory_path() / ("sg_scene_file_model_test_" + std::to_string(::getpid()));
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    fs::copy_file(kDir + "/arm.gltf", folder / "arm.gltf");
+    const fs::path before = fs::current_path();
+    fs::current_path(folder);
+    struct Row {
+        const char* model;
+        std::string outcome;
+    };
+    const std::vector<Row> rows = {
+        {"arm.gltf", "loaded"},
+        {"nope.gltf", "s.json: /nodes/0/model: 'nope.gltf': no such file"},
+        {"sub/nope.gltf", "s.json: /nodes/0/model: 'sub/nope.gltf': no such file"},
+        {"./nope.gltf", "s.json: /nodes/0/model: './nope.gltf': no such file"},
+        {"../arm.gltf",
+         "s.json: /nodes/0/model: '../arm.gltf': '..' is not allowed: a model must stay inside "
+         "the scene file's folder"},
+    };
+    for (const Row& row : rows) {
+        std::ofstream(folder / "s.json")
+            << withNodes(R"([{"name": "A", "model": ")" + std::string(row.model) + R"("}])");
+        std::string outcome = "loaded";
+        try {
+            loadSceneFile("s.json", BehaviourRegistry::withBuiltins());
+        } catch (const Error& e) {
+            outcome = e.what();
+        }
+        EXPECT_EQ(outcome, row.outcome) << row.model;
+    }
+    fs::current_path(before);
+    fs::remove_all(folder);
 }
 
 TEST(SceneFileModel, TheAssetSceneLoads) {

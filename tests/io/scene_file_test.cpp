@@ -17,6 +17,7 @@
 #include "sg/core/error.hpp"
 #include "sg/io/scene_file.hpp"
 #include "support/expect_error.hpp"
+#include "support/scene_file_errors.hpp"
 
 namespace sg {
 namespace {
@@ -58,23 +59,11 @@ Scene parse(const std::string& text) {
     return parseSceneFile(text, "test.json", probeRegistry());
 }
 
-// The message of the ParseError that parsing `text` throws, or what happened instead.
 std::string errorOf(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const Error& e) {
-        if (e.code() != ErrorCode::ParseError)
-            return "not a ParseError: " + std::string(e.what());
-        return e.what();
-    }
-    return "loaded without an error";
+    return test::parseErrorOf([&] { parse(text); });
 }
 
-struct Case {
-    const char* name;
-    std::string json;
-    std::string message;  // without the leading "test.json: "
-};
+using Case = test::SceneFileErrorCase;
 
 // clang-format off
 const std::vector<Case> kCases = {

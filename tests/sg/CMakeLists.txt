@@ -95,6 +95,7 @@ target_link_libraries(sg_dump_cli_tests PRIVATE glm::glm nlohmann_json::nlohmann
                       GTest::gtest GTest::gtest_main sg_build_flags)
 target_compile_definitions(sg_dump_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
                            SG_SCENES_DIR="${SG_SCENES}" SG_TEST_DATA="${SG_SCENE_DATA}")
+target_include_directories(sg_dump_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(sg_dump_cli_tests sg)
 gtest_discover_tests(sg_dump_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
@@ -114,6 +115,7 @@ add_executable(sg_stream_cli_tests stream_cli_test.cpp)
 target_link_libraries(sg_stream_cli_tests PRIVATE GTest::gtest GTest::gtest_main sg_build_flags)
 target_compile_definitions(sg_stream_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
                            SG_SCENES_DIR="${SG_SCENES}" SG_DIFF_DIR="${SG_DIFF_DATA}")
+target_include_directories(sg_stream_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(sg_stream_cli_tests sg)
 gtest_discover_tests(sg_stream_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 

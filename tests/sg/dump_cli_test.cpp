@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/run_command.hpp"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -18,25 +20,12 @@ namespace {
 
 using nlohmann::json;
 
-struct Outcome {
-    int status = -1;
-    std::string out;
-};
+using Outcome = sg::test::CommandOutcome;
 
 // Runs `sg dump ARGS` with stderr folded into the output.
 Outcome dump(const std::string& args) {
     const std::string command = std::string("\"") + SG_TOOL + "\" dump " + args + " 2>&1";
-    Outcome run;
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-    if (!pipe)
-        return run;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0)
-        run.out.append(buffer, n);
-    const int raw = pclose(pipe.release());
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
+    return sg::test::runCommand(command);
 }
 
 std::string scene(const char* file) {

@@ -14,29 +14,18 @@
 
 #include <gtest/gtest.h>
 
+#include "support/run_command.hpp"
+
 namespace {
 
-struct Outcome {
-    int status = -1;
-    std::string out;
-};
+using Outcome = sg::test::CommandOutcome;
 
 // Runs `sh -c command` (SG stands for the tool) and collects what it writes to stdout.
 Outcome shell(const std::string& command) {
     std::string line = command;
     for (std::size_t at; (at = line.find("SG")) != std::string::npos;)
         line.replace(at, 2, std::string("\"") + SG_TOOL + "\"");
-    Outcome run;
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(line.c_str(), "r"), pclose);
-    if (!pipe)
-        return run;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0)
-        run.out.append(buffer, n);
-    const int raw = pclose(pipe.release());
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
+    return sg::test::runCommand(line);
 }
 
 std::string writeFile(const std::string& name, const std::string& text) {

@@ -20,7 +20,8 @@ void Mover::update(BehaviourContext& context) {
     Transform& self = context.transform;
     const double dt = context.frame.deltaTime;
     const float step = float(double(speed) * dt);
-    const float turn = float(radians(double(turnSpeed)) * dt);
+    // Whole turns taken out in double: a huge turnSpeed or step would make the float infinite.
+    const float turn = float(wrapSigned(radians(double(turnSpeed)) * dt));
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
 
     if (input.held(Key::W)) {

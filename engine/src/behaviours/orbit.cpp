@@ -14,7 +14,10 @@ namespace sg {
 
 std::vector<Parameter> Orbit::parameters() {
     return {
-        {"objectToOrbit", &objectToOrbit, "node to orbit around"},
+        {.name = "objectToOrbit",
+         .value = &objectToOrbit,
+         .description = "node to orbit around",
+         .required = true},
         {"speed", &speed, "degrees per second"},
     };
 }
@@ -24,8 +27,16 @@ void Orbit::start(BehaviourContext& context) {
         throw Error(ErrorCode::InvalidArgument,
                     "Orbit::start(): '" + context.transform.path() + "' has no objectToOrbit");
     }
-    direction_ = context.transform.position() - objectToOrbit.node.position();
-    radius_ = glm::length(direction_);
+    // In double: the offset and its length may overflow a float even where both positions fit.
+    const glm::dvec3 offset =
+        glm::dvec3(context.transform.position()) - glm::dvec3(objectToOrbit.node.position());
+    direction_ = glm::vec3(offset);
+    radius_ = float(glm::length(offset));
+    if (!std::isfinite(radius_)) {
+        throw Error(ErrorCode::OutOfRange, "Orbit::start(): '" + context.transform.path() +
+                                               "' is too far from '" + objectToOrbit.node.path() +
+                                               "' for a radius in the range of 32-bit floats");
+    }
     angle_ = 0.0;
 }
 

@@ -6,7 +6,10 @@ namespace sg {
 
 std::vector<Parameter> Spinner::parameters() {
     return {
-        {"axis", &axis, "axis to turn about, in the node's own frame"},
+        {.name = "axis",
+         .value = &axis,
+         .description = "axis to turn about, in the node's own frame",
+         .direction = true},
         {"speed", &speed, "degrees per second"},
         {"isRotating", &isRotating, "spinning; Space toggles it"},
     };
@@ -17,7 +20,8 @@ void Spinner::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (!isRotating)
         return;
-    const double angle = radians(double(speed)) * context.frame.deltaTime;
+    // Whole turns taken out in double: a huge speed or step would make the float angle infinite.
+    const double angle = wrapSigned(radians(double(speed)) * context.frame.deltaTime);
     context.transform.rotate(axis, float(angle), Space::Self);
 }
 

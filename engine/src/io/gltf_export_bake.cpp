@@ -20,8 +20,11 @@ constexpr const char* kWhere = "bakeAnimation()";
     throw Error(ErrorCode::InvalidArgument, std::string(kWhere) + ": " + what);
 }
 
-// start, start + 1/fps, ... up to end; end itself is added when it is not on that grid. A key
-// within a millionth of a frame of end counts as on it (rounding in (end - start) * fps).
+// start, start + 1/fps, ... up to end; end itself is added when it is not on that grid. Off the
+// grid means a distinct key in the file, whose times are 32-bit floats; a last grid key that
+// equals end as a float is sampled at end instead. (A grid key within a millionth of a frame past
+// end, rounding in (end - start) * fps, is clamped to end; that tolerance, which at a low fps can
+// be seconds, never decides whether end is sampled.)
 std::vector<double> keyTimes(const GltfBakeOptions& o) {
     const double frames = (o.end - o.start) * o.fps;
     if (!(frames + 1.0 <= double(kMaxBakeKeys)))
@@ -31,8 +34,11 @@ std::vector<double> keyTimes(const GltfBakeOptions& o) {
     times.reserve(whole + 2);
     for (std::size_t i = 0; i <= whole; ++i)
         times.push_back(std::min(o.end, o.start + double(i) / o.fps));
-    if (o.end - times.back() > 1e-6 / o.fps)
+    if (float(o.end) > float(times.back())) {
         times.push_back(o.end);
+    } else if (times.size() > 1) {
+        times.back() = o.end;  // the same key in the file; sampled at end itself
+    }
     return times;
 }
 

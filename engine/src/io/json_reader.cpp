@@ -19,79 +19,6 @@ constexpr std::string_view kComment = "comment";
                 source + ": " + displayPointer(pointer) + ": " + std::string(what));
 }
 
-// Follows the parser through the document so that errors it raises mid-parse (and the checks
-// nlohmann does not make) can name the pointer where they happened.
-class PointerTracker {
-  public:
-    PointerTracker(const std::string& source, std::size_t maxDepth)
-        : source_(source), maxDepth_(maxDepth) {}
-
-    bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-        using Event = Json::parse_event_t;
-        switch (event) {
-            case Event::object_start:
-            case Event::array_start: {
-                std::string pointer = elementPointer();
-                advance();
-                if (stack_.size() >= maxDepth_) {
-                    fail(source_, pointer,
-                         "nested more than " + std::to_string(maxDepth_) + " levels deep");
-                }
-                Container& opened = stack_.emplace_back();
-                opened.object = event == Event::object_start;
-                opened.pointer = std::move(pointer);
-                break;
-            }
-            case Event::key: {
-                Container& top = stack_.back();
-                top.key = parsed.get<std::string>();
-                if (!top.keys.insert(top.key).second) {
-                    fail(source_, top.pointer + "/" + escapePointerToken(top.key),
-                         "duplicate key '" + top.key + "'");
-                }
-                break;
-            }
-            case Event::value:
-                advance();
-                break;
-            case Event::object_end:
-            case Event::array_end:
-                stack_.pop_back();
-                break;
-        }
-        return true;
-    }
-
-    // Where the parser is: the innermost open container, or the element about to be read.
-    std::string containerPointer() const { return stack_.empty() ? "" : stack_.back().pointer; }
-    std::string elementPointer() const {
-        if (stack_.empty())
-            return "";
-        const Container& top = stack_.back();
-        return top.pointer + "/" +
-               (top.object ? escapePointerToken(top.key) : std::to_string(top.nextIndex));
-    }
-
-  private:
-    struct Container {
-        bool object = false;
-        std::string pointer;
-        std::size_t nextIndex = 0;
-        std::string key;
-        std::unordered_set<std::string> keys;
-    };
-
-    // An element of an array was read: the next one has the next index.
-    void advance() {
-        if (!stack_.empty() && !stack_.back().object)
-            ++stack_.back().nextIndex;
-    }
-
-    const std::string& source_;
-    std::size_t maxDepth_;
-    std::vector<Container> stack_;
-};
-
 // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 7: syntax error
 // ..." without the exception's id, which means nothing to a scene author.
 std::string syntaxError(const std::string& what) {
@@ -108,6 +35,118 @@ std::string overflowError(const std::string& what) {
         return "number is out of range (infinite)";
     return "number " + what.substr(open + 1, close - open - 1) + " is out of range (infinite)";
 }
+
+// Builds the document from nlohmann's SAX events, following it so that errors raised mid-parse
+// (and the checks nlohmann does not make: nesting depth, duplicate keys) can name the pointer
+// where they happened. Linear in the size of the text: nlohmann's own callback parser rescans a
+// container's elements each time one of them ends, which made a list of n nodes take O(n^2), and
+// its objects find each key by a linear search; here each value is appended once.
+class DocumentBuilder {
+  public:
+    DocumentBuilder(const std::string& source, std::size_t maxDepth)
+        : source_(source), maxDepth_(maxDepth) {}
+
+    Json take() { return std::move(root_); }
+
+    // The SAX interface (nlohmann::json_sax).
+    bool null() { return add(Json(nullptr)); }
+    bool boolean(bool value) { return add(Json(value)); }
+    bool number_integer(Json::number_integer_t value) { return add(Json(value)); }
+    bool number_unsigned(Json::number_unsigned_t value) { return add(Json(value)); }
+    bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) {
+        return add(Json(value));
+    }
+    bool string(Json::string_t& value) { return add(Json(std::move(value))); }
+    bool binary(Json::binary_t& value) { return add(Json::binary(std::move(value))); }
+    bool start_object(std::size_t /*elements*/) { return open(Json::object(), true); }
+    bool start_array(std::size_t /*elements*/) { return open(Json::array(), false); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+    bool key(Json::string_t& key) {
+        Container& top = stack_.back();
+        top.key = key;
+        if (!top.keys.insert(top.key).second) {
+            fail(source_, top.pointer + "/" + escapePointerToken(top.key),
+                 "duplicate key '" + top.key + "'");
+        }
+        return true;
+    }
+    [[noreturn]] bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
+                                  const Json::exception& e) {
+        if (dynamic_cast<const Json::out_of_range*>(&e) != nullptr)
+            fail(source_, elementPointer(), overflowError(e.what()));
+        fail(source_, containerPointer(), syntaxError(e.what()));
+    }
+
+  private:
+    struct Container {
+        Json* value = nullptr;
+        bool object = false;
+        std::string pointer;
+        std::size_t nextIndex = 0;
+        std::string key;
+        std::unordered_set<std::string> keys;
+    };
+
+    // Where the parser is: the innermost open container, or the element about to be read.
+    std::string containerPointer() const { return stack_.empty() ? "" : stack_.back().pointer; }
+    std::string elementPointer() const {
+        if (stack_.empty())
+            return "";
+        const Container& top = stack_.back();
+        return top.pointer + "/" +
+               (top.object ? escapePointerToken(top.key) : std::to_string(top.nextIndex));
+    }
+
+    // Appends to the open container (keys are unique: key() refused duplicates, so no search),
+    // or is the document itself. The returned element stays put while it is the open container:
+    // only the innermost container grows.
+    Json& insert(Json value) {
+        if (stack_.empty()) {
+            root_ = std::move(value);
+            return root_;
+        }
+        Container& top = stack_.back();
+        if (top.object) {
+            auto& members = top.value->get_ref<Json::object_t&>();
+            members.emplace_back(top.key, std::move(value));
+            return members.back().second;
+        }
+        ++top.nextIndex;
+        auto& elements = top.value->get_ref<Json::array_t&>();
+        elements.push_back(std::move(value));
+        return elements.back();
+    }
+
+    bool add(Json value) {
+        insert(std::move(value));
+        return true;
+    }
+
+    bool open(Json empty, bool object) {
+        std::string pointer = elementPointer();
+        if (stack_.size() >= maxDepth_) {
+            fail(source_, pointer,
+                 "nested more than " + std::to_string(maxDepth_) + " levels deep");
+        }
+        Json& value = insert(std::move(empty));
+        Container& opened = stack_.emplace_back();
+        opened.value = &value;
+        opened.object = object;
+        opened.pointer = std::move(pointer);
+        return true;
+    }
+
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    const std::string& source_;
+    std::size_t maxDepth_;
+    Json root_;
+    std::vector<Container> stack_;
+};
 
 }  // namespace
 
@@ -137,17 +176,9 @@ Json parseJsonDocument(std::string_view text, const std::string& source,
              "the text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
                  std::to_string(limits.maxBytes));
     }
-    PointerTracker tracker(source, limits.maxDepth);
-    // The callback is copied into the parser; a reference wrapper keeps one tracker for the
-    // catch blocks below to ask where the parse stopped.
-    Json::parser_callback_t callback = std::ref(tracker);
-    try {
-        return Json::parse(text.begin(), text.end(), callback);
-    } catch (const Json::parse_error& e) {
-        fail(source, tracker.containerPointer(), syntaxError(e.what()));
-    } catch (const Json::out_of_range& e) {
-        fail(source, tracker.elementPointer(), overflowError(e.what()));
-    }
+    DocumentBuilder builder(source, limits.maxDepth);
+    Json::sax_parse(text.begin(), text.end(), &builder);  // every error throws from the builder
+    return builder.take();
 }
 
 std::string_view describeKind(const Json& json) {

@@ -35,15 +35,21 @@ inline bool hasParentSegment(std::string_view path) {
 inline std::string fileInsideProblem(const std::filesystem::path& folder,
                                      const std::filesystem::path& file,
                                      std::string_view folderName) {
-    std::error_code error;
-    const std::filesystem::path base =
-        std::filesystem::weakly_canonical(folder.empty() ? "." : folder, error);
-    const std::filesystem::path resolved = std::filesystem::weakly_canonical(file, error);
+    // Both made absolute first: weakly_canonical() leaves a relative path relative when its
+    // first element does not exist ("nope.gltf" for a scene file in the current folder), and a
+    // relative path never shares the absolute base's elements.
+    std::error_code baseError;
+    std::error_code fileError;
+    const std::filesystem::path base = std::filesystem::weakly_canonical(
+        std::filesystem::absolute(folder.empty() ? "." : folder, baseError), baseError);
+    const std::filesystem::path resolved =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(file, fileError), fileError);
     const auto [baseEnd, fileAt] =
         std::mismatch(base.begin(), base.end(), resolved.begin(), resolved.end());
-    if (error || baseEnd != base.end())
+    if (baseError || fileError || baseEnd != base.end())
         return "resolves outside " + std::string(folderName);
-    const auto status = std::filesystem::status(file, error);
+    std::error_code statusError;
+    const auto status = std::filesystem::status(file, statusError);
     if (!std::filesystem::exists(status))
         return "no such file";
     if (!std::filesystem::is_regular_file(status))

@@ -2,22 +2,22 @@
 
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "sg/core/error.hpp"
+
 namespace sg {
 namespace {
 
-// Shortest round-trip form; JSON has no NaN or infinity, so those print as null.
+// Shortest round-trip form. Only finite values get here (JSON has no NaN or infinity).
 template <typename T>
 void appendNumber(std::string& out, T value) {
-    if (!std::isfinite(value)) {
-        out += "null";
-        return;
-    }
     char text[32];
     const auto result = std::to_chars(text, text + sizeof text, value);
     out.append(text, result.ptr);
@@ -31,11 +31,47 @@ void appendArray(std::string& out, T... values) {
     out += ']';
 }
 
-void appendNode(std::string& out, const Transform& node) {
+template <typename... T>
+bool finite(T... values) {
+    return (std::isfinite(values) && ...);
+}
+
+bool finite(const glm::mat4& m) {
+    for (int column = 0; column < 4; ++column) {
+        if (!finite(m[column].x, m[column].y, m[column].z, m[column].w))
+            return false;
+    }
+    return true;
+}
+
+// The scene format promises finite values, and a dump that printed null in their place would
+// hide where they went wrong: name the node and the value instead.
+void checkFinite(const Transform& node, const glm::vec3& p, const glm::quat& r, const glm::vec3& s,
+                 const glm::mat4& m, double time) {
+    const char* what = !finite(p.x, p.y, p.z)        ? "local position"
+                       : !finite(r.x, r.y, r.z, r.w) ? "local rotation"
+                       : !finite(s.x, s.y, s.z)      ? "local scale"
+                       : !finite(m)                  ? "world matrix"
+                                                     : nullptr;
+    if (what == nullptr)
+        return;
+    std::string at;
+    appendNumber(at, time);
+    const bool world = std::string_view(what) == "world matrix";  // finite factors overflowed
+    throw Error(ErrorCode::NonFinite,
+                "dumpSceneJson(): at time " + at + " the " + what + " of '" + node.path() +
+                    "' is not finite" +
+                    (world ? ": its position and scale, with those of its ancestors, go beyond "
+                             "the range of 32-bit floats"
+                           : ""));
+}
+
+void appendNode(std::string& out, const Transform& node, double time) {
     const glm::vec3 p = node.localPosition();
     const glm::quat r = node.localRotation();
     const glm::vec3 s = node.localScale();
     const glm::mat4 m = node.localToWorldMatrix();
+    checkFinite(node, p, r, s, m, time);
     out += R"(  {"path": )";
     // Names are free-form bytes; invalid UTF-8 is replaced rather than thrown on.
     out +=
@@ -66,7 +102,7 @@ std::string dumpSceneJson(Scene& scene) {
     const char* separator = "\n";
     for (Transform node : scene.transforms().hierarchyOrder()) {
         out += separator;
-        appendNode(out, node);
+        appendNode(out, node, scene.time());
         separator = ",\n";
     }
     out += "\n]}\n";

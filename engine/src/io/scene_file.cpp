@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -12,9 +14,12 @@
 #include <string>
 #include <system_error>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <glm/mat4x4.hpp>
 
 #include "io/json_reader.hpp"
 #include "io/scene_file_model.hpp"
@@ -81,6 +86,7 @@ class SceneBuilder {
         }
         resolveReferences();
         scene_.transforms().update();
+        checkWorldMatrices(root.source());
     }
 
   private:
@@ -147,12 +153,61 @@ class SceneBuilder {
         return name;
     }
 
+    // Runs a Transform setter; an sg::Error it throws (a value the engine refuses) becomes a
+    // ParseError at the key the value came from, so that it names the file and the place too.
+    template <typename Set>
+    static void atKey(const JsonObject& object, std::string_view key, Set&& set) {
+        try {
+            set();
+        } catch (const Error& e) {
+            object.fail(key, e.what());
+        }
+    }
+
+    // The whole local transform; with a "matrix", every part comes from it.
+    static void setLocal(const JsonObject& object, Transform& target, const TRS<float>& local) {
+        const bool matrix = object.contains("matrix");
+        atKey(object, matrix ? "matrix" : "position",
+              [&] { target.setLocalPosition(local.translation); });
+        atKey(object, matrix ? "matrix" : "rotation",
+              [&] { target.setLocalRotation(local.rotation); });
+        atKey(object, matrix ? "matrix" : "scale", [&] { target.setLocalScale(local.scale); });
+    }
+
+    // Every value is finite, but a world matrix is a product of them: large scales and
+    // positions along a path can overflow it. The first such node in hierarchy order is the
+    // error (its parent's matrix is finite, so its own values are what overflow); a node of a
+    // model is reported at the "model" of the scene file's node above it.
+    void checkWorldMatrices(const std::string& source) {
+        for (Transform node : scene_.transforms().hierarchyOrder()) {
+            const glm::mat4 m = node.localToWorldMatrix();
+            bool finite = true;
+            for (int column = 0; column < 4; ++column) {
+                for (int row = 0; row < 4; ++row)
+                    finite = finite && std::isfinite(m[column][row]);
+            }
+            if (finite)
+                continue;
+            std::string at = "/model";
+            Transform owner = node;
+            auto it = nodePointers_.find(owner.handle().index);
+            for (; it == nodePointers_.end(); it = nodePointers_.find(owner.handle().index))
+                owner = owner.parent();
+            if (owner == node)
+                at.clear();
+            throw Error(ErrorCode::ParseError,
+                        source + ": " + json::displayPointer(it->second + at) +
+                            ": the world matrix of '" + node.path() +
+                            "' is not finite: its position and scale, with those of its "
+                            "ancestors, go beyond the range of 32-bit floats");
+        }
+    }
+
     void readNode(JsonObject& node, const std::string& name, const Transform& parent) {
         const TRS<float> local = scenefile::readLocalTransform(node);
         Transform transform = scene_.create(name, parent);
-        transform.setLocalPosition(local.translation);
-        transform.setLocalRotation(local.rotation);
-        transform.setLocalScale(local.scale);
+        nodePointers_.emplace(transform.handle().index, node.value().pointer());
+        setLocal(node, transform, local);
         if (const auto mesh = node.get("mesh"))
             readMesh(*mesh, transform);
         if (const auto camera = node.get("camera"))
@@ -195,17 +250,20 @@ class SceneBuilder {
         }
         attached_.push_back({target, value.pointer()});
         if (object.contains("matrix")) {
-            const TRS<float> local = scenefile::readLocalTransform(object);
-            target.setLocalPosition(local.translation);
-            target.setLocalRotation(local.rotation);
-            target.setLocalScale(local.scale);
+            setLocal(object, target, scenefile::readLocalTransform(object));
         } else {
-            if (const auto position = object.get("position"))
-                target.setLocalPosition(position->vec3());
-            if (const auto rotation = object.get("rotation"))
-                target.setLocalRotation(scenefile::readRotation(*rotation));
-            if (const auto scale = object.get("scale"))
-                target.setLocalScale(scenefile::readScale(*scale));
+            if (const auto position = object.get("position")) {
+                const glm::vec3 value = position->vec3();
+                atKey(object, "position", [&] { target.setLocalPosition(value); });
+            }
+            if (const auto rotation = object.get("rotation")) {
+                const glm::quat value = scenefile::readRotation(*rotation);
+                atKey(object, "rotation", [&] { target.setLocalRotation(value); });
+            }
+            if (const auto scale = object.get("scale")) {
+                const glm::vec3 value = scenefile::readScale(*scale);
+                atKey(object, "scale", [&] { target.setLocalScale(value); });
+            }
             object.get("matrix");  // known here too, so an unknown-key message lists it
         }
         if (const auto behaviours = object.get("behaviours")) {
@@ -299,6 +357,9 @@ class SceneBuilder {
             parameterNames.emplace_back(parameter.name);
             if (const auto parameterValue = object.get(parameter.name)) {
                 setParameter(parameter, *parameterValue);
+            } else if (parameter.required) {
+                object.fail(parameter.name, "missing (required): " + type + " needs its " +
+                                                std::string(parameter.description));
             }
         }
         if (const auto unknown = object.firstUnknown()) {
@@ -321,6 +382,8 @@ class SceneBuilder {
                     *target = value.boolean();
                 } else if constexpr (std::is_same_v<T, glm::vec3>) {
                     *target = value.vec3();
+                    if (parameter.direction && *target == glm::vec3(0.0f))
+                        value.fail("zero vector: it has no direction");
                 } else {
                     static_assert(std::is_same_v<T, NodeReference>);
                     value.string();  // a path; checked for its type now, resolved at the end
@@ -345,6 +408,8 @@ class SceneBuilder {
     const SceneFileOptions& options_;
     std::vector<PendingReference> references_;
     std::vector<Attached> attached_;
+    // The JSON pointer of each node the file itself made, by slot index (models' nodes have none).
+    std::unordered_map<std::uint32_t, std::string> nodePointers_;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "io/scene_file_values.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -87,9 +89,24 @@ glm::quat readEuler(JsonObject& rotation) {
     return toQuat(EulerAngles<float>{angles * unit, {*order, *frame}});
 }
 
+// A huge (3e38) or tiny (1e-40) but finite vector is divided by its largest magnitude, so that
+// its squares neither overflow nor vanish when it is normalized: any non-zero length will do.
+// Vectors whose squares fit are kept as they are, bit for bit.
+template <std::size_t N>
+std::array<float, N> largestToOne(std::array<float, N> v) {
+    float largest = 0.0f;
+    for (float x : v)
+        largest = std::max(largest, std::abs(x));
+    if (largest > 0.0f && (largest > 1e18f || largest < 1e-18f)) {
+        for (float& x : v)
+            x /= largest;
+    }
+    return v;
+}
+
 glm::quat readQuat(JsonObject& rotation) {
     const JsonValue value = rotation.require("quat");
-    const auto q = value.numbers<4>();
+    const auto q = largestToOne(value.numbers<4>());
     bool degenerate = false;
     const glm::quat unit = sg::normalize(quatXYZW(q[0], q[1], q[2], q[3]), &degenerate);
     if (degenerate)
@@ -99,7 +116,8 @@ glm::quat readQuat(JsonObject& rotation) {
 
 glm::quat readAxisAngle(JsonObject& rotation) {
     const JsonValue axis = rotation.require("axis");
-    const glm::vec3 direction = axis.vec3();
+    const auto a = largestToOne(axis.numbers<3>());
+    const glm::vec3 direction(a[0], a[1], a[2]);
     const float angle = rotation.require("angle").number();
     const float unit = angleUnit(rotation);
     bool degenerate = false;

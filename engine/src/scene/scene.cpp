@@ -11,6 +11,35 @@
 #include "sg/core/error.hpp"
 
 namespace sg {
+namespace {
+
+// "Mover::update() on 'Cube' at time 6.1": where a behaviour's call went wrong.
+std::string behaviourCall(const Behaviour& behaviour, const char* call, const Transform& node,
+                          double time) {
+    const std::string where = node.alive() ? "'" + node.path() + "'" : "a destroyed node";
+    return std::string(behaviour.typeName()) + "::" + call + "() on " + where + " at time " +
+           detail::numberText(time);
+}
+
+// Runs start() or update() (`call`). The Transform calls refuse values that are not finite,
+// those that overflow included (a speed or distance so large that the motion leaves the range of
+// 32-bit floats), with NonFinite; the error gets the behaviour, its node and the time in front,
+// so that it says which behaviour made the motion, not only which node it moved.
+template <typename Call>
+void runNamed(const Behaviour& behaviour, const char* call, const BehaviourContext& context,
+              Call&& run) {
+    try {
+        run();
+    } catch (const Error& e) {
+        if (e.code() != ErrorCode::NonFinite)
+            throw;
+        throw Error(ErrorCode::NonFinite,
+                    behaviourCall(behaviour, call, context.transform, context.frame.time) + ": " +
+                        e.what());
+    }
+}
+
+}  // namespace
 
 // Heap-allocated, so that the frame's snapshot can point at slots while behaviours add others.
 struct Scene::BehaviourSlot {
@@ -173,13 +202,13 @@ void Scene::runFrame(const FrameTime& frame, Input& input) {
             continue;
         BehaviourContext context{*this, Transform(*tree_, slot->node), frame, input};
         slot->started = true;  // before the call: a start() that throws is not retried
-        slot->behaviour->start(context);
+        runNamed(*slot->behaviour, "start", context, [&] { slot->behaviour->start(context); });
     }
     for (BehaviourSlot* slot : frameOrder_) {
         if (gone(slot) || !slot->started || !slot->behaviour->enabled)
             continue;
         BehaviourContext context{*this, Transform(*tree_, slot->node), frame, input};
-        slot->behaviour->update(context);
+        runNamed(*slot->behaviour, "update", context, [&] { slot->behaviour->update(context); });
     }
 }
 

@@ -57,6 +57,11 @@ struct Parameter {
     std::string_view description;  // one line for --help texts and tooltips
     // For vec3 parameters that are Euler angles in degrees (RotateFromTo's From and To).
     bool eulerDegrees = false;
+    // What a scene file must give, so that validating it finds what running it would refuse:
+    // `required`, a parameter without a usable default (Orbit's objectToOrbit); `direction`, a
+    // vec3 used only for its direction (Spinner's axis), which must not be zero.
+    bool required = false;
+    bool direction = false;
 };
 
 // Subclass it, list your fields in parameters(), do the work in update(), and register the class
@@ -67,6 +72,9 @@ struct Parameter {
 //     phases) in double and convert at the end, or they drift after minutes of simulated time.
 //   - A disabled behaviour is neither updated nor started; start() runs before the first update
 //     after it is enabled.
+//   - The Transform calls refuse non-finite results (a motion that overflows a float) with
+//     NonFinite; the Scene puts "<Type>::update() on '<path>' at time <t>: " in front. Wrap
+//     angles in double (wrapSigned) so that a huge speed turns instead of overflowing.
 class Behaviour {
   public:
     virtual ~Behaviour() = default;

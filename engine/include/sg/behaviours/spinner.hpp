@@ -21,6 +21,7 @@ class Spinner : public Behaviour {
     static constexpr std::string_view kTypeName = "Spinner";
 
     glm::vec3 axis{0.0f, 0.0f, 1.0f};  // local; any non-zero length (zero: ZeroVector)
+                                       // (a scene file's zero axis fails as it loads)
     float speed = 30.0f;               // degrees per second
     bool isRotating = true;
 

@@ -4,7 +4,8 @@
 // hierarchy order with its path, local position, rotation (x, y, z, w) and scale, and its world
 // matrix (16 numbers, column-major). docs/scene-format.md shows an example. Numbers have the
 // fewest digits that read back as the same float, so two dumps are equal exactly when the scenes
-// are; non-finite numbers print as null (JSON has no NaN).
+// are. A non-finite value (JSON has no NaN or infinity) is a NonFinite error that names the
+// node and the value, never a null in the text.
 #pragma once
 
 #include <string>

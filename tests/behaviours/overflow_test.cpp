@@ -1,0 +1,164 @@
+// Behaviours with parameters so large that their motion leaves the range of 32-bit floats: every
+// value a scene file loads is finite, so each behaviour either keeps its node finite (angles
+// wrap in double) or fails with an error that names the behaviour, the node and the time before
+// the Transform call's own message, never leaving NaN or infinity behind for a dump to print.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "behaviour_support.hpp"
+#include "sg/behaviours/bouncer.hpp"
+#include "sg/behaviours/mover.hpp"
+#include "sg/behaviours/orbit.hpp"
+#include "sg/behaviours/rotate_from_to.hpp"
+#include "sg/behaviours/spinner.hpp"
+
+namespace sg {
+namespace {
+
+bool finite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(const glm::quat& q) {
+    return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+}
+
+// "<code>: <message>" of what running the scene to `time` in steps of `dt` throws, or "ok".
+std::string outcome(Scene& scene, double time, double dt, const InputScript* script = nullptr) {
+    try {
+        simulate(scene, time, dt, script);
+    } catch (const Error& e) {
+        return std::string(errorCodeName(e.code())) + ": " + e.what();
+    }
+    return "ok";
+}
+
+struct OverflowCase {
+    const char* name;
+    std::function<void(Scene&, Transform&)> setUp;  // adds the behaviour to the node "a"
+    const char* keys;                               // an input script, or "" for none
+    double time;
+    double dt;
+    std::string expected;  // "ok": the node stays finite
+};
+
+// clang-format off
+const std::vector<OverflowCase> kCases = {
+    // W drives 1e38 units a second: at t = 4 the position passes 3.4e38.
+    {"MoverDrivesPastTheFloatRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Mover>(a).speed = 1e38f; }, "0 down W", 10.0, 1.0,
+     "NonFinite: Mover::update() on 'a' at time 4: Transform::translate(): the new local "
+     "position (0, 0, inf) of 'a' is not finite (it overflows)"},
+    // sin(3 t) 3e38 (0, 2, 0): at t = 1/3, 0.84 * 6e38.
+    {"BouncerSwingsPastTheFloatRange",
+     [](Scene& s, Transform& a) {
+         Bouncer& b = s.addBehaviour<Bouncer>(a);
+         b.distance = 3e38f;
+         b.direction = {0.0f, 2.0f, 0.0f};
+     },
+     "", 1.0, 1.0 / 3.0,
+     "NonFinite: Bouncer::update() on 'a' at time 0.3333333333333333: "
+     "Transform::setPosition(): non-finite value (0, inf, 0) for 'a'"},
+    {"OrbitTooFarFromItsTarget",
+     [](Scene& s, Transform& a) {
+         Transform b = s.create("b");
+         b.setLocalPosition({-3e38f, 0.0f, 0.0f});
+         a.setLocalPosition({3e38f, 0.0f, 0.0f});
+         s.addBehaviour<Orbit>(a).objectToOrbit.node = b;
+     },
+     "", 1.0, 0.5,
+     "OutOfRange: Orbit::start(): 'a' is too far from 'b' for a radius in the range of 32-bit "
+     "floats"},
+    // 3e38 degrees a second for 100 s steps: the angle itself would be infinite as a float.
+    {"SpinnerHugeSpeedAndStep",
+     [](Scene& s, Transform& a) { s.addBehaviour<Spinner>(a).speed = 3e38f; }, "",
+     1000.0, 100.0, "ok"},
+    {"SpinnerHugeAxis",
+     [](Scene& s, Transform& a) { s.addBehaviour<Spinner>(a).axis = glm::vec3(3e38f); },
+     "", 1.0, 0.1, "ok"},
+    {"MoverHugeTurnSpeed",
+     [](Scene& s, Transform& a) { s.addBehaviour<Mover>(a).turnSpeed = 3e38f; }, "0 down A", 1000.0,
+     100.0, "ok"},
+    {"MoverHugeTurnSpeedCirclingTheCamera",
+     [](Scene& s, Transform& a) {
+         Transform camera = s.create("camera");
+         s.cameras().set(camera.handle(), CameraComponent{});
+         camera.setLocalPosition({0.0f, 0.0f, 10.0f});
+         Mover& m = s.addBehaviour<Mover>(a);
+         m.turnSpeed = 3e38f;
+         m.isRotating = true;
+     },
+     "", 1000.0, 100.0, "ok"},
+    {"RotateFromToHugeAnglesAndSmooth",
+     [](Scene& s, Transform& a) {
+         RotateFromTo& r = s.addBehaviour<RotateFromTo>(a);
+         r.fromRotation = glm::vec3(3e38f, -3e38f, 1e38f);
+         r.smooth = 3e38f;
+     },
+     "", 10.0, 1.0, "ok"},
+    {"RotateFromToHugeNegativeSmooth",
+     [](Scene& s, Transform& a) {
+         RotateFromTo& r = s.addBehaviour<RotateFromTo>(a);
+         r.fromRotation = glm::vec3(90.0f, 0.0f, 0.0f);
+         r.smooth = -3e38f;
+     },
+     "", 10.0, 1.0, "ok"},
+};
+// clang-format on
+
+class BehaviourOverflow : public ::testing::TestWithParam<OverflowCase> {};
+
+TEST_P(BehaviourOverflow, StaysFiniteOrNamesTheBehaviourAndNode) {
+    const OverflowCase& c = GetParam();
+    Scene scene;
+    Transform a = scene.create("a");
+    c.setUp(scene, a);
+    const InputScript script = InputScript::parse(c.keys);
+    EXPECT_EQ(outcome(scene, c.time, c.dt, &script), c.expected);
+    if (c.expected == "ok") {
+        EXPECT_TRUE(finite(a.localPosition()));
+        EXPECT_TRUE(finite(a.localRotation()));
+        EXPECT_NEAR(glm::length(a.localRotation()), 1.0f, 1e-5f);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Behaviours, BehaviourOverflow, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// A huge but finite axis is a direction like any other.
+TEST(BehaviourOverflow, SpinnerHugeAxisTurnsLikeItsDirection) {
+    Scene scene;
+    Transform huge = scene.create("huge");
+    Transform unit = scene.create("unit");
+    scene.addBehaviour<Spinner>(huge).axis = glm::vec3(3e38f, -3e38f, 1.5e38f);
+    scene.addBehaviour<Spinner>(unit).axis = glm::vec3(2.0f, -2.0f, 1.0f);
+    simulate(scene, 1.0, 0.1);
+    EXPECT_TRUE(test::sameRotation(huge.localRotation(), glm::dquat(unit.localRotation()), 1e-6));
+    EXPECT_TRUE(test::sameRotation(huge.localRotation(), test::aboutAxis(30.0, {2, -2, 1})));
+}
+
+// start() is named too.
+struct Explode : Behaviour {
+    std::string_view typeName() const override { return "Explode"; }
+    void start(BehaviourContext& context) override {
+        context.transform.setLocalScale(glm::vec3(3e38f));
+        context.transform.setLocalScale(context.transform.localScale() * 10.0f);
+    }
+    void update(BehaviourContext&) override {}
+};
+
+TEST(BehaviourOverflow, AScaleMadeInfiniteInStartIsNamed) {
+    Scene scene;
+    Transform a = scene.create("a");
+    scene.addBehaviour<Explode>(a);
+    EXPECT_EQ(outcome(scene, 1.0, 0.5),
+              "NonFinite: Explode::start() on 'a' at time 0.5: Transform::setLocalScale(): "
+              "non-finite value (inf, inf, inf) for 'a'");
+}
+
+}  // namespace
+}  // namespace sg

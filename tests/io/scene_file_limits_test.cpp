@@ -1,0 +1,135 @@
+// Scene files at the edges of what loads: behaviour parameters that running would refuse (a zero
+// axis, a missing reference), values that are finite but huge (normalized, or refused with the
+// file and pointer), and world matrices that overflow although every value in the file is finite.
+// So that `sg validate` finds at load time what `sg dump` and `sg render` would fail on.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
+
+#include "sg/behaviours/behaviour_registry.hpp"
+#include "sg/behaviours/spinner.hpp"
+#include "sg/core/error.hpp"
+#include "sg/io/scene_file.hpp"
+#include "sg/scene/simulation.hpp"
+#include "support/scene_file_errors.hpp"
+
+namespace sg {
+namespace {
+
+std::string withNodes(const std::string& nodes, const std::string& more = "") {
+    return test::sceneFileWithNodes(nodes, more);
+}
+
+Scene parse(const std::string& text) {
+    return parseSceneFile(text, "test.json", BehaviourRegistry::withBuiltins());
+}
+
+std::string errorOf(const std::string& text) {
+    return test::parseErrorOf([&] { parse(text); });
+}
+
+using Case = test::SceneFileErrorCase;
+
+const std::string kWorldOverflow =
+    ": the world matrix of '{path}' is not finite: its position and scale, with those of its "
+    "ancestors, go beyond the range of 32-bit floats";
+
+std::string worldOverflow(const std::string& pointer, const std::string& path) {
+    std::string what = kWorldOverflow;
+    what.replace(what.find("{path}"), 6, path);
+    return pointer + what;
+}
+
+// clang-format off
+const std::vector<Case> kCases = {
+    // Behaviour parameters, checked as they load rather than when the behaviour first runs.
+    {"SpinnerZeroAxis", withNodes(R"([{"name": "a", "behaviours": [{"type": "Spinner", "axis": [0, 0, 0]}]}])"),
+     "/nodes/0/behaviours/0/axis: zero vector: it has no direction"},
+    {"SpinnerNegativeZeroAxis", withNodes(R"([{"name": "a", "behaviours": [{"type": "Spinner", "axis": [-0.0, 0, -0.0]}]}])"),
+     "/nodes/0/behaviours/0/axis: zero vector: it has no direction"},
+    {"OrbitWithoutTarget", withNodes(R"([{"name": "a", "behaviours": [{"type": "Orbit"}]}])"),
+     "/nodes/0/behaviours/0/objectToOrbit: missing (required): Orbit needs its node to orbit around"},
+    {"OrbitWithoutTargetInAttach", withNodes(R"([{"name": "a"}])", R"(, "attach": [{"path": "a", "behaviours": [{"type": "Spinner"}, {"type": "Orbit", "speed": 5}]}])"),
+     "/attach/0/behaviours/1/objectToOrbit: missing (required): Orbit needs its node to orbit around"},
+    // World matrices: each value is finite, their product is not.
+    {"ScaledChildOfScaledParent", withNodes(R"([{"name": "a", "scale": 3e38, "children": [{"name": "b", "scale": 3e38}]}])"),
+     worldOverflow("/nodes/0/children/0", "a/b")},
+    {"FarChildOfScaledParent", withNodes(R"([{"name": "a", "children": [{"name": "b", "scale": 1e30, "children": [{"name": "c", "position": [0, 1e10, 0]}]}]}])"),
+     worldOverflow("/nodes/0/children/0/children/0", "a/b/c")},
+    {"ScaledByAnAttachment", withNodes(R"([{"name": "a", "children": [{"name": "b", "position": [1e30, 0, 0]}]}])",
+                                       R"(, "attach": [{"path": "a", "scale": [1e10, 1, 1]}])"),
+     worldOverflow("/nodes/0/children/0", "a/b")},
+    // Huge matrices: columns longer than the float range (4.2e38) make a scale the Transform
+    // refuses; its message comes with the file and the matrix's pointer.
+    {"MatrixHugeButInRange", withNodes(R"([{"name": "a", "matrix": [3e38,0,0,0, 0,3e38,0,0, 0,0,3e38,0, 0,0,0,1]}])"),
+     "loaded without an error"},
+    {"MatrixScaleBeyondTheFloatRange", withNodes(R"([{"name": "a", "matrix": [3e38,3e38,0,0, -3e38,3e38,0,0, 0,0,3e38,0, 0,0,0,1]}])"),
+     "/nodes/0/matrix: Transform::setLocalScale(): non-finite value (inf, inf, 3e+38) for 'a'"},
+    {"AttachedMatrixScaleBeyondTheFloatRange", withNodes(R"([{"name": "a"}])", R"(, "attach": [{"path": "a", "matrix": [3e38,3e38,0,0, -3e38,3e38,0,0, 0,0,3e38,0, 0,0,0,1]}])"),
+     "/attach/0/matrix: Transform::setLocalScale(): non-finite value (inf, inf, 3e+38) for 'a'"},
+};
+// clang-format on
+
+class LoadTimeCheck : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LoadTimeCheck, NamesFilePointerAndProblem) {
+    const std::string expected = GetParam().message;
+    EXPECT_EQ(errorOf(GetParam().json),
+              expected == "loaded without an error" ? expected : "test.json: " + expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneFile, LoadTimeCheck, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+glm::quat rotationOf(const std::string& rotation) {
+    Scene scene = parse(withNodes(R"([{"name": "a", "rotation": )" + rotation + "}]"));
+    return scene.find("a").localRotation();
+}
+
+struct HugeCase {
+    const char* name;
+    std::string rotation;
+    std::string same;  // the same rotation with numbers of ordinary size
+};
+
+// Normalized after scaling by the largest component, so neither the squares of huge numbers
+// overflow nor those of tiny ones vanish.
+const std::vector<HugeCase> kHuge = {
+    {"HugeQuaternion", R"({"quat": [3e38, 3e38, 3e38, 3e38]})", R"({"quat": [1, 1, 1, 1]})"},
+    {"HugeUnevenQuaternion", R"({"quat": [-3e38, 0, 1.5e38, 3e38]})", R"({"quat": [-2, 0, 1, 2]})"},
+    {"TinyQuaternion", R"({"quat": [0, 1e-40, 0, 1e-40]})", R"({"quat": [0, 1, 0, 1]})"},
+    {"HugeAxis", R"({"axis": [3e38, 3e38, 3e38], "angle": 90})",
+     R"({"axis": [1, 1, 1], "angle": 90})"},
+    {"TinyAxis", R"({"axis": [0, 0, 1e-44], "angle": 30})", R"({"axis": [0, 0, 1], "angle": 30})"},
+};
+
+class HugeRotation : public ::testing::TestWithParam<HugeCase> {};
+
+TEST_P(HugeRotation, IsTheRotationOfItsDirection) {
+    const glm::quat huge = rotationOf(GetParam().rotation);
+    const glm::quat same = rotationOf(GetParam().same);
+    EXPECT_NEAR(std::abs(glm::dot(huge, same)), 1.0f, 1e-6f)
+        << huge.x << " " << huge.y << " " << huge.z << " " << huge.w;
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneFile, HugeRotation, ::testing::ValuesIn(kHuge),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// A huge but finite axis is a valid direction: it loads and spins.
+TEST(SceneFileLimits, SpinnerHugeAxisLoadsAndSpins) {
+    Scene scene = parse(withNodes(
+        R"([{"name": "a", "behaviours": [{"type": "Spinner", "axis": [3e38, 3e38, 3e38], "speed": 90}]}])"));
+    simulate(scene, 1.0, 0.5);
+    const glm::quat expected = glm::angleAxis(glm::radians(90.0f), glm::normalize(glm::vec3(1.0f)));
+    EXPECT_NEAR(std::abs(glm::dot(scene.find("a").localRotation(), expected)), 1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace sg
