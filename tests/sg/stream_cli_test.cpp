@@ -56,9 +56,9 @@ TEST(RotationCli, DeepNestingIsAnErrorLineAndTheToolGoesOn) {
 TEST(RotationCli, OverlongLineIsAnErrorLineAndTheToolGoesOn) {
     const std::string path =
         writeFile("long.jsonl", R"({"id": ")" + std::string(3 << 20, 'x') + "\"}\n" + kGoodLine);
-    // 3 MiB of line must not need much more than the 1 MiB cap: 200 MB of address space is
-    // plenty for the tool, and far too little for a tool that keeps 200 MB lines.
-    const Outcome run = shell("ulimit -v 200000; SG rotation < '" + path + "'");
+    // (No address-space limit here: the sanitizer build reserves terabytes of it. The reader
+    // keeps at most the cap of a line: line_reader_test.)
+    const Outcome run = shell("SG rotation < '" + path + "'");
     EXPECT_EQ(run.status, 1);
     EXPECT_EQ(
         run.out,
