@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -123,6 +124,7 @@ const std::vector<Case> kCases = {
     {"ScaleString", withNodes(R"([{"name": "A", "scale": "big"}])"), "/nodes/0/scale: expected a number or [x, y, z], got a string"},
     {"ScaleShort", withNodes(R"([{"name": "A", "scale": [1, 2]}])"), "/nodes/0/scale: expected 3 elements, got 2"},
     {"ScaleInfinite", withNodes(R"([{"name": "A", "scale": 1e40}])"), "/nodes/0/scale: number 1e+40 is out of range for a float (infinite)"},
+    {"JustBeyondFloat", withNodes(R"([{"name": "A", "position": [3.4028236e38, 0, 0]}])"), "/nodes/0/position/0: number 3.4028236e+38 is out of range for a float (infinite)"},
     // Rotations.
     {"RotationArray", withNodes(R"([{"name": "A", "rotation": [0, 90, 0]}])"), "/nodes/0/rotation: expected an object, got an array"},
     {"RotationEmpty", withNodes(R"([{"name": "A", "rotation": {}}])"), "/nodes/0/rotation: give exactly one of \"euler\", \"quat\" or \"axis\""},
@@ -220,6 +222,12 @@ TEST_P(ValidationRule, NamesFilePointerAndProblem) {
 
 INSTANTIATE_TEST_SUITE_P(SceneFile, ValidationRule, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The shortest text of the largest float (what dump and export print) reads back as it.
+TEST(SceneFile, TheLargestFloatLoads) {
+    Scene scene = parse(withNodes(R"([{"name": "A", "position": [3.4028235e38, 0, 0]}])"));
+    EXPECT_EQ(scene.find("A").localPosition().x, std::numeric_limits<float>::max());
+}
 
 TEST(SceneFile, UnknownBehaviourListsTheBuiltins) {
     try {
