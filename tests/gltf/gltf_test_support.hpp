@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,19 @@ inline ::testing::AssertionResult matricesNear(const glm::mat4& expected, const 
         }
     }
     return ::testing::AssertionSuccess();
+}
+
+// A row of the tables of documents that must not load: base() changed by `mutate` fails to
+// import with "test.gltf: " + message, which is also the first error validateGltf() reports.
+// The tests are in validation_test.cpp; a table elsewhere instantiates them for its rows.
+struct GltfRuleCase {
+    const char* name;
+    std::function<void(GltfBuilder&)> mutate;
+    const char* message;  // after "test.gltf: "
+};
+class GltfRule : public ::testing::TestWithParam<GltfRuleCase> {};
+inline std::string ruleName(const ::testing::TestParamInfo<GltfRuleCase>& info) {
+    return info.param.name;
 }
 
 }  // namespace sg::test

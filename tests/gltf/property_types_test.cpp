@@ -13,11 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-struct Case {
-    const char* name;
-    std::function<void(GltfBuilder&)> mutate;
-    const char* message;  // after "test.gltf: "
-};
+using Case = GltfRuleCase;
 
 json& node(GltfBuilder& b, int i) {
     return b.doc["nodes"][i];
@@ -181,26 +177,8 @@ const Case kCases[] = {
      "/images/0/uri: a file name with a NUL character in it is not allowed"},
 };
 
-class GltfPropertyTypes : public ::testing::TestWithParam<Case> {};
-
-TEST_P(GltfPropertyTypes, RefusesWithItsMessage) {
-    GltfBuilder b = base();
-    GetParam().mutate(b);
-    EXPECT_EQ(loadError(b.gltf()), std::string("test.gltf: ") + GetParam().message);
-}
-
-TEST_P(GltfPropertyTypes, TheReportStartsWithTheImportError) {
-    GltfBuilder b = base();
-    GetParam().mutate(b);
-    const std::string text = b.gltf();
-    const GltfReport report = validateGltfFromMemory(
-        {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "test.gltf");
-    ASSERT_FALSE(report.errors.empty());
-    EXPECT_EQ(report.errors.front(), std::string("test.gltf: ") + GetParam().message);
-}
-
-INSTANTIATE_TEST_SUITE_P(Rules, GltfPropertyTypes, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+// The tests themselves are GltfRule's, in validation_test.cpp.
+INSTANTIATE_TEST_SUITE_P(PropertyTypes, GltfRule, ::testing::ValuesIn(kCases), ruleName);
 
 // The buffer's data URI: a malformed one is named as such, not as a byteLength mismatch.
 TEST(GltfPropertyTypes, MalformedBufferDataUri) {

@@ -32,11 +32,7 @@ void writeBuffer(GltfBuilder& b) {
          {"uri", "data:application/octet-stream;base64," + base64(b.bin.data(), b.bin.size())}}};
 }
 
-struct Case {
-    const char* name;
-    std::function<void(GltfBuilder&)> mutate;
-    const char* message;  // after "test.gltf: "
-};
+using Case = GltfRuleCase;
 
 const Case kCases[] = {
     // Object indices.
@@ -430,16 +426,14 @@ const Case kCases[] = {
      "/extensions/KHR_lights_punctual/lights/0/spot: missing (required)"},
 };
 
-class GltfValidation : public ::testing::TestWithParam<Case> {};
-
-TEST_P(GltfValidation, RefusesWithItsMessage) {
+TEST_P(GltfRule, RefusesWithItsMessage) {
     GltfBuilder b = base();
     GetParam().mutate(b);
     EXPECT_EQ(loadError(b.gltf()), std::string("test.gltf: ") + GetParam().message);
 }
 
 // validateGltf() goes on past the first error, but the first it reports is the import's.
-TEST_P(GltfValidation, TheReportStartsWithTheImportError) {
+TEST_P(GltfRule, TheReportStartsWithTheImportError) {
     GltfBuilder b = base();
     GetParam().mutate(b);
     const std::string text = b.gltf();
@@ -450,8 +444,7 @@ TEST_P(GltfValidation, TheReportStartsWithTheImportError) {
     EXPECT_FALSE(report.loads());
 }
 
-INSTANTIATE_TEST_SUITE_P(Rules, GltfValidation, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Rules, GltfRule, ::testing::ValuesIn(kCases), ruleName);
 
 TEST(GltfValidation, TheBaseDocumentLoads) {
     GltfBuilder b = base();
