@@ -89,9 +89,9 @@ glm::quat readEuler(JsonObject& rotation) {
     return toQuat(EulerAngles<float>{angles * unit, {*order, *frame}});
 }
 
-// A huge (3e38) or tiny (1e-40) but finite vector is divided by its largest magnitude, so that
-// its squares neither overflow nor vanish when it is normalized: any non-zero length will do.
-// Vectors whose squares fit are kept as they are, bit for bit.
+// A huge (3e38) or tiny (1e-40) but finite quaternion is divided by its largest magnitude, so
+// that any non-zero one loads: sg::normalize() takes huge ones but calls one with |q|^2 below
+// the smallest normal float degenerate. Quaternions whose squares fit are kept bit for bit.
 template <std::size_t N>
 std::array<float, N> largestToOne(std::array<float, N> v) {
     float largest = 0.0f;
@@ -116,8 +116,7 @@ glm::quat readQuat(JsonObject& rotation) {
 
 glm::quat readAxisAngle(JsonObject& rotation) {
     const JsonValue axis = rotation.require("axis");
-    const auto a = largestToOne(axis.numbers<3>());
-    const glm::vec3 direction(a[0], a[1], a[2]);
+    const glm::vec3 direction = axis.vec3();  // toQuat() takes any finite non-zero length
     const float angle = rotation.require("angle").number();
     const float unit = angleUnit(rotation);
     bool degenerate = false;

@@ -61,10 +61,4 @@ bool hasDirection(const glm::vec<N, T>& v) {
     return nonZero;
 }
 
-// True when `length` can divide a vector into a unit one.
-template <typename T>
-bool isUsableLength(T length) {
-    return length > T(0) && length <= std::numeric_limits<T>::max();
-}
-
 }  // namespace sg::detail
