@@ -11,6 +11,7 @@ option(SG_WERROR "Treat compiler warnings as errors" OFF)
 option(SG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SG_BUILD_TESTS "Build the unit tests" ON)
 option(SG_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; ctest -L fuzz)" OFF)
+option(SG_TEST_EACH_CASE "Register each GoogleTest case as its own ctest test (OFF: each executable)" ON)
 option(SG_BUILD_BENCHMARKS "Build the benchmarks (label 'benchmark', not in the default run)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

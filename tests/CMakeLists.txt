@@ -1,11 +1,26 @@
 # Unit tests: one executable per engine area, each test registered with ctest by gtest.
 include(GoogleTest)
 
+# sg_gtest(TARGET LABEL label [PREFIX prefix]): registers a GoogleTest executable with ctest,
+# each case as its own test (SG_TEST_EACH_CASE, the default), or else the executable as one
+# test, which the sanitizer build does: a process start costs it some 0.3 s, more than most
+# cases take.
+function(sg_gtest target)
+    cmake_parse_arguments(ARG "" "LABEL;PREFIX" "" ${ARGN})
+    if(SG_TEST_EACH_CASE)
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}"
+                             PROPERTIES LABELS ${ARG_LABEL})
+    else()
+        add_test(NAME ${ARG_PREFIX}${target} COMMAND ${target})
+        set_tests_properties(${ARG_PREFIX}${target} PROPERTIES LABELS ${ARG_LABEL})
+    endif()
+endfunction()
+
 function(sg_add_test_suite name)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE sg::engine GTest::gtest GTest::gtest_main sg_build_flags)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "support/..."
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    sg_gtest(${name} LABEL unit)
 endfunction()
 
 # One suite per engine area, named <area>_tests, from tests/<area>/*.cpp.

@@ -10,7 +10,7 @@ target_include_directories(gltf_export_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests
 target_compile_definitions(gltf_export_tests PRIVATE SG_SCENES_DIR="${SG_EXPORT_SCENES}"
                            SG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/scenes"
                            SG_EXPORT_TEST_DATA="${SG_EXPORT_DATA}")
-gtest_discover_tests(gltf_export_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+sg_gtest(gltf_export_tests LABEL unit)
 
 # `sg export` end to end: export, then `sg dump` of the export against `sg dump` of the original.
 add_executable(sg_export_cli_tests export_cli_test.cpp)
@@ -22,7 +22,7 @@ target_compile_definitions(sg_export_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg
                            SG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/scenes"
                            SG_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli")
 add_dependencies(sg_export_cli_tests sg)
-gtest_discover_tests(sg_export_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+sg_gtest(sg_export_cli_tests LABEL cli)
 
 # Exit statuses (0 written, 1 failed, 2 usage) and messages, with tests/sg's checker.
 set(SG_EXPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)

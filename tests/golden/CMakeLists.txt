@@ -11,5 +11,6 @@ target_compile_definitions(golden_tests PRIVATE
     SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SG_GOLDEN_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_output")
-# Each case is its own ctest test (and process), so `ctest -j2` spreads them over both cores.
-gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX golden. PROPERTIES LABELS golden)
+# Each case is its own ctest test (and process) by default, so `ctest -j2` spreads them over both
+# cores.
+sg_gtest(golden_tests LABEL golden PREFIX golden.)

@@ -2,7 +2,7 @@
 # executable, as a user runs it).
 add_executable(sg_tool_tests rotation_request_test.cpp line_reader_test.cpp tool_output_test.cpp)
 target_link_libraries(sg_tool_tests PRIVATE sg_tool GTest::gtest GTest::gtest_main sg_build_flags)
-gtest_discover_tests(sg_tool_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+sg_gtest(sg_tool_tests LABEL unit)
 
 set(SG_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 function(sg_cli_test name)
@@ -97,7 +97,7 @@ target_compile_definitions(sg_dump_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
                            SG_SCENES_DIR="${SG_SCENES}" SG_TEST_DATA="${SG_SCENE_DATA}")
 target_include_directories(sg_dump_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(sg_dump_cli_tests sg)
-gtest_discover_tests(sg_dump_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+sg_gtest(sg_dump_cli_tests LABEL cli)
 
 # `sg <command> ARGS...` run in tests/data/scenes, so that files there are named as a user in
 # that folder names them (no folder: "bad_reference.json").
@@ -117,7 +117,7 @@ target_compile_definitions(sg_stream_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg
                            SG_SCENES_DIR="${SG_SCENES}" SG_DIFF_DIR="${SG_DIFF_DATA}")
 target_include_directories(sg_stream_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(sg_stream_cli_tests sg)
-gtest_discover_tests(sg_stream_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+sg_gtest(sg_stream_cli_tests LABEL cli)
 
 function(sg_dump_test name status pattern)
     sg_scene_data_test(dump ${name} ${status} "${pattern}" ${ARGN})

@@ -18,7 +18,7 @@ target_link_libraries(viewer_tests PRIVATE sg_viewer_core GTest::gtest GTest::gt
                       sg_build_flags)
 target_include_directories(viewer_tests PRIVATE ${GLFW3_INCLUDE_DIRS})  # key codes only
 target_compile_definitions(viewer_tests PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(viewer_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer. PROPERTIES LABELS unit)
+sg_gtest(viewer_tests LABEL unit PREFIX viewer.)
 
 set(SG_VIEWER_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SG_VIEWER_OUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_output)
