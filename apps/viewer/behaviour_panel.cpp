@@ -40,8 +40,15 @@ void parameterField(ViewerSession& session, const Parameter& parameter) {
     } else if (bool* const* flag = std::get_if<bool*>(&parameter.value)) {
         ImGui::Checkbox(label.c_str(), *flag);
     } else if (glm::vec3* const* vector = std::get_if<glm::vec3*>(&parameter.value)) {
+        const glm::vec3 before = **vector;
         ImGui::DragFloat3(label.c_str(), &(*vector)->x, parameter.eulerDegrees ? 0.5f : 0.01f, 0.0f,
                           0.0f, parameter.eulerDegrees ? "%.1f deg" : "%.3f");
+        // A direction dragged or typed to zero has none: keep the last one rather than let the
+        // behaviour fail (and pause the scene) on its next step.
+        if (parameter.direction && **vector == glm::vec3(0.0f) && before != glm::vec3(0.0f)) {
+            **vector = before;
+            session.fail(label + " is a direction and cannot be (0, 0, 0)");
+        }
     } else if (NodeReference* const* reference = std::get_if<NodeReference*>(&parameter.value)) {
         referenceField(session, label, **reference);
     } else {
