@@ -1,4 +1,4 @@
-# Unit tests: one executable per engine area, each test registered with ctest by gtest.
+# Unit tests: one executable per engine area, each registered with ctest by sg_gtest() below.
 include(GoogleTest)
 
 # sg_gtest(TARGET LABEL label [PREFIX prefix]): registers a GoogleTest executable with ctest,
