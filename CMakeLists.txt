@@ -12,6 +12,7 @@ option(SG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(SG_BUILD_TESTS "Build the unit tests" ON)
 option(SG_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; ctest -L fuzz)" OFF)
 option(SG_TEST_EACH_CASE "Register each GoogleTest case as its own ctest test (OFF: each executable)" ON)
+option(SG_UNITY_TESTS "Compile test sources eight to a unit (faster from scratch, slower to edit)" OFF)
 option(SG_BUILD_BENCHMARKS "Build the benchmarks (label 'benchmark', not in the default run)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

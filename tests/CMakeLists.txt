@@ -1,6 +1,15 @@
 # Unit tests: one executable per engine area, each registered with ctest by sg_gtest() below.
 include(GoogleTest)
 
+# With SG_UNITY_TESTS (the ci and asan presets) test sources compile eight to a unit, which
+# halves their share of a build from scratch (docs/performance.md, "CI time"). A test file's
+# helpers then share a scope with other files' of its executable: give them distinct names, or
+# compile the file alone (SKIP_UNITY_BUILD_INCLUSION, as for the files below).
+if(SG_UNITY_TESTS)
+    set(CMAKE_UNITY_BUILD ON)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # sg_gtest(TARGET LABEL label [PREFIX prefix]): registers a GoogleTest executable with ctest,
 # each case as its own test (SG_TEST_EACH_CASE, the default), or else the executable as one
 # test, which the sanitizer build does: a process start costs it some 0.3 s, more than most
@@ -30,6 +39,11 @@ foreach(area math geometry scene behaviours io render)
         sg_add_test_suite(${area}_tests ${area_tests})
     endif()
 endforeach()
+
+# Their helpers (withNodes, parse, errorOf, kPi, expectNear...) share names with other files'.
+set_source_files_properties(io/scene_file_test.cpp io/scene_file_model_test.cpp
+                            render/pbr_renderer_test.cpp render/renderer_test.cpp
+                            render/scene_frame_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # tests/io/lecture_scene_files_test.cpp loads the lecture's scenes from assets/scenes.
 # tests/io/scene_file_model_test.cpp places the hand-written models of tests/data/gltf.

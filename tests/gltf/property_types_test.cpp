@@ -25,7 +25,7 @@ json& light(GltfBuilder& b) {
     return b.doc["extensions"]["KHR_lights_punctual"]["lights"][0];
 }
 
-const Case kCases[] = {
+const Case kTypeCases[] = {
     // Indices: whole numbers >= 0 (tinygltf reads "0" as absent, -1 as "none").
     {"AccessorBufferViewString", [](GltfBuilder& b) { b.doc["accessors"][0]["bufferView"] = "0"; },
      "/accessors/0/bufferView: expected an index (a whole number), got a string"},
@@ -178,7 +178,7 @@ const Case kCases[] = {
 };
 
 // The tests themselves are GltfRule's, in validation_test.cpp.
-INSTANTIATE_TEST_SUITE_P(PropertyTypes, GltfRule, ::testing::ValuesIn(kCases), ruleName);
+INSTANTIATE_TEST_SUITE_P(PropertyTypes, GltfRule, ::testing::ValuesIn(kTypeCases), ruleName);
 
 // The buffer's data URI: a malformed one is named as such, not as a byteLength mismatch.
 TEST(GltfPropertyTypes, MalformedBufferDataUri) {

@@ -21,7 +21,7 @@ using nlohmann::json;
 // A fast spinner (so consecutive keys are far apart on the quaternion sphere, and a full turn
 // flips the quaternion's sign), nodes it does not touch, and an orbit (which moves the
 // translation only: Orbit keeps the node's rotation).
-constexpr const char* kScene = R"({
+constexpr const char* kBakeScene = R"({
   "format": "sg-scene", "version": 1,
   "nodes": [
     {"name": "Still", "position": [1, 2, 3]},
@@ -34,7 +34,7 @@ constexpr const char* kScene = R"({
 })";
 
 Scene load() {
-    return parseSceneFile(kScene, "bake.json", BehaviourRegistry::withBuiltins());
+    return parseSceneFile(kBakeScene, "bake.json", BehaviourRegistry::withBuiltins());
 }
 
 const BakedTrack* trackOf(const BakedAnimation& a, Scene& scene, const char* path) {

@@ -373,7 +373,7 @@ void PrintTo(const GltfGoldenCase& c, std::ostream* out) {
     *out << c.name;
 }
 
-const GltfGoldenCase kCases[] = {
+const GltfGoldenCase kGltfCases[] = {
     // Twelve sphere outlines (about 2,000 edge pixels) and steep GGX highlights at roughness
     // 0.15, where a one-ulp change of n.h moves a highlight pixel by more than 3 levels:
     // 0.1% (77 pixels) lets a few dozen of those flip; a wrong BRDF term or light changes
@@ -389,7 +389,7 @@ const GltfGoldenCase kCases[] = {
     {"gltf_file_0.5s", nullptr, 0.5, sg::test::kGoldenMaxFraction},
 };
 
-std::string testName(const ::testing::TestParamInfo<GltfGoldenCase>& info) {
+std::string gltfTestName(const ::testing::TestParamInfo<GltfGoldenCase>& info) {
     std::string name(info.param.name);
     for (char& ch : name) {
         if (ch == '.')
@@ -434,6 +434,6 @@ TEST_P(GltfGolden, MatchesTheCommittedImage) {
                                   {sg::test::kGoldenTolerance, c.maxFraction});
 }
 
-INSTANTIATE_TEST_SUITE_P(Gltf, GltfGolden, ::testing::ValuesIn(kCases), testName);
+INSTANTIATE_TEST_SUITE_P(Gltf, GltfGolden, ::testing::ValuesIn(kGltfCases), gltfTestName);
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/euler_names.hpp"
 #include "support/random_rotations.hpp"
 
 namespace sg {
@@ -102,10 +103,7 @@ std::vector<EulerConvention> allConventions() {
     return conventions;
 }
 
-std::string conventionName(EulerConvention convention) {
-    return std::string(eulerOrderName(convention.order)) + " " +
-           std::string(eulerFrameName(convention.frame));
-}
+using test::conventionName;
 
 // toEuler's documented ranges: first and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan)
 // or [0, pi] (proper Euler).

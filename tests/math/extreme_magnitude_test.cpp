@@ -23,8 +23,8 @@ using sg::quatXYZW;
 using Vec = glm::dvec3;
 using Quat = glm::dquat;
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-const double kHalf = std::sqrt(0.5);
+constexpr double kExtremeEps = std::numeric_limits<double>::epsilon();
+const double kRootHalf = std::sqrt(0.5);
 
 // q and -q are one rotation.
 double rotationDifference(const Quat& a, const Quat& b) {
@@ -42,7 +42,8 @@ struct ExtremeCase {
 };
 
 TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
-    const Quat halfTurnXY = quatXYZW(kHalf, kHalf, 0.0, 0.0);  // half a turn about (1, 1, 0)
+    const Quat halfTurnXY =
+        quatXYZW(kRootHalf, kRootHalf, 0.0, 0.0);  // half a turn about (1, 1, 0)
     const ExtremeCase cases[] = {
         {"normalize: |q| overflows",
          [](bool* d) { return sg::normalize(quatXYZW(1.5e308, 1.5e308, 0.0, 0.0), d); },
@@ -56,7 +57,7 @@ TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
          [](bool* d) {
              return sg::toQuat(sg::AxisAngle<double>{{1.7e308, 1.7e308, 0}, 3.0}, d);
          },
-         quatXYZW(kHalf * std::sin(1.5), kHalf * std::sin(1.5), 0.0, std::cos(1.5))},
+         quatXYZW(kRootHalf * std::sin(1.5), kRootHalf * std::sin(1.5), 0.0, std::cos(1.5))},
         {"lookRotation: |forward| overflows",
          [](bool* d) { return sg::lookRotation(Vec(1.7e308, 0, 1.7e308), Vec(0, 1, 0), d); },
          quatXYZW(0.0, std::sin(sg::pi<double> / 8), 0.0, std::cos(sg::pi<double> / 8))},
@@ -65,7 +66,7 @@ TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
          quatXYZW(0.0, 0.0, std::sin(sg::pi<double> / 8), std::cos(sg::pi<double> / 8))},
         {"fromToRotation: |to| overflows",
          [](bool* d) { return sg::fromToRotation(Vec(1, 0, 0), Vec(0, 1.7e308, 0), d); },
-         quatXYZW(0.0, 0.0, kHalf, kHalf)},
+         quatXYZW(0.0, 0.0, kRootHalf, kRootHalf)},
     };
     for (const ExtremeCase& c : cases) {
         SCOPED_TRACE(c.name);
@@ -73,7 +74,7 @@ TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
         const Quat q = c.rotation(&degenerate);
         EXPECT_FALSE(degenerate);
         // A few roundings in the scaling, the length and the formulas: 8 ulps.
-        EXPECT_LE(rotationDifference(q, c.expected), 8 * kEps)
+        EXPECT_LE(rotationDifference(q, c.expected), 8 * kExtremeEps)
             << q.x << " " << q.y << " " << q.z << " " << q.w;
     }
 }
@@ -83,19 +84,20 @@ TEST(ExtremeMagnitudes, AHugeQuaternionTurnsMatricesVectorsAndLogsAsItsUnitOne) 
     const glm::dmat3 expected = sg::toMat3(unit), matrix = sg::toMat3(huge);
     for (int c = 0; c < 3; ++c) {
         for (int r = 0; r < 3; ++r)
-            EXPECT_NEAR(matrix[c][r], expected[c][r], 4 * kEps) << c << r;
+            EXPECT_NEAR(matrix[c][r], expected[c][r], 4 * kExtremeEps) << c << r;
     }
-    EXPECT_NEAR(expected[0][0], -1.0, 4 * kEps) << "half a turn about (0, 1, 1): x -> -x";
+    EXPECT_NEAR(expected[0][0], -1.0, 4 * kExtremeEps) << "half a turn about (0, 1, 1): x -> -x";
     // ln|q| = ln(1.5e308 sqrt 2); the vector part is that of the unit quaternion's log.
     const Quat log = sg::log(huge), unitLog = sg::log(unit);
     EXPECT_NEAR(log.w, std::log(1.5e308) + std::log(std::sqrt(2.0)), 1e-12);
-    EXPECT_NEAR(log.y, unitLog.y, 4 * kEps);
-    EXPECT_NEAR(log.z, unitLog.z, 4 * kEps);
+    EXPECT_NEAR(log.y, unitLog.y, 4 * kExtremeEps);
+    EXPECT_NEAR(log.z, unitLog.z, 4 * kExtremeEps);
     // inverse(q) * q == identity, though |q|^2 and even |q| overflow. 1 / |q| is subnormal here
     // (4.7e-309: 50 significant bits, not 53), hence 32 ulps.
     const Quat product = sg::inverse(huge) * huge;
-    EXPECT_NEAR(product.w, 1.0, 32 * kEps);
-    EXPECT_NEAR(std::abs(product.x) + std::abs(product.y) + std::abs(product.z), 0.0, 32 * kEps);
+    EXPECT_NEAR(product.w, 1.0, 32 * kExtremeEps);
+    EXPECT_NEAR(std::abs(product.x) + std::abs(product.y) + std::abs(product.z), 0.0,
+                32 * kExtremeEps);
 }
 
 TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {

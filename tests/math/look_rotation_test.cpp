@@ -21,11 +21,11 @@ using Quat = glm::qua<double>;
 using Vec = glm::dvec3;
 
 template <typename T>
-constexpr T kEps = std::numeric_limits<T>::epsilon();
-constexpr double kHalf = 0.70710678118654752440;  // sin 45 = cos 45
+constexpr T kLookEps = std::numeric_limits<T>::epsilon();
+constexpr double kSin45 = 0.70710678118654752440;  // sin 45 = cos 45
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kCases = 10000;
+constexpr int kLookCases = 10000;
 
 using sg::test::recordMeasured;
 
@@ -66,23 +66,27 @@ TEST(LookRotation, Table) {
     const double smallTilt = 1e-6;
     const LookCase cases[] = {
         {"forward +Z, up +Y: identity", {0, 0, 1}, y, identity, false},
-        {"forward +X: quarter turn about Y", {1, 0, 0}, y, quatXYZW(0.0, kHalf, 0.0, kHalf), false},
-        {"forward -X", {-1, 0, 0}, y, quatXYZW(0.0, -kHalf, 0.0, kHalf), false},
+        {"forward +X: quarter turn about Y",
+         {1, 0, 0},
+         y,
+         quatXYZW(0.0, kSin45, 0.0, kSin45),
+         false},
+        {"forward -X", {-1, 0, 0}, y, quatXYZW(0.0, -kSin45, 0.0, kSin45), false},
         {"forward -Z: half turn about Y", {0, 0, -1}, y, quatXYZW(0.0, 1.0, 0.0, 0.0), false},
         {"lengths ignored", {0, 0, 5}, {0, 1e-3, 0}, identity, false},
-        {"tiny forward", {1e-300, 0, 0}, y, quatXYZW(0.0, kHalf, 0.0, kHalf), false},
-        {"huge forward", {1e300, 0, 0}, y, quatXYZW(0.0, kHalf, 0.0, kHalf), false},
+        {"tiny forward", {1e-300, 0, 0}, y, quatXYZW(0.0, kSin45, 0.0, kSin45), false},
+        {"huge forward", {1e300, 0, 0}, y, quatXYZW(0.0, kSin45, 0.0, kSin45), false},
         {"up not perpendicular: its perpendicular part", {0, 0, 1}, {0, 1, 1}, identity, false},
         {"up +X: roll a quarter turn",
          {0, 0, 1},
          {1, 0, 0},
-         quatXYZW(0.0, 0.0, -kHalf, kHalf),
+         quatXYZW(0.0, 0.0, -kSin45, kSin45),
          false},
         {"up -Y: roll half a turn", {0, 0, 1}, {0, -1, 0}, quatXYZW(0.0, 0.0, 1.0, 0.0), false},
         {"up 1e-6 rad off forward still decides the roll",
          {0, 0, 1},
          {std::sin(smallTilt), 0, std::cos(smallTilt)},
-         quatXYZW(0.0, 0.0, -kHalf, kHalf),
+         quatXYZW(0.0, 0.0, -kSin45, kSin45),
          false},
         {"forward zero: identity", {0, 0, 0}, y, identity, true},
         {"forward NaN: identity", {kNaN, 0, 1}, y, identity, true},
@@ -90,20 +94,24 @@ TEST(LookRotation, Table) {
         {"forward +Y = up: smallest turn of +Z onto +Y",
          {0, 1, 0},
          y,
-         quatXYZW(-kHalf, 0.0, 0.0, kHalf),
+         quatXYZW(-kSin45, 0.0, 0.0, kSin45),
          true},
         {"forward -Y = -up: smallest turn onto -Y",
          {0, -1, 0},
          y,
-         quatXYZW(kHalf, 0.0, 0.0, kHalf),
+         quatXYZW(kSin45, 0.0, 0.0, kSin45),
          true},
         {"up within 1e-9 rad of forward counts as parallel",
          {0, 0, 1},
          {std::sin(tinyTilt), 0, std::cos(tinyTilt)},
          identity,
          true},
-        {"up zero: smallest turn", {1, 0, 0}, {0, 0, 0}, quatXYZW(0.0, kHalf, 0.0, kHalf), true},
-        {"up NaN: smallest turn", {1, 0, 0}, {kNaN, 1, 0}, quatXYZW(0.0, kHalf, 0.0, kHalf), true},
+        {"up zero: smallest turn", {1, 0, 0}, {0, 0, 0}, quatXYZW(0.0, kSin45, 0.0, kSin45), true},
+        {"up NaN: smallest turn",
+         {1, 0, 0},
+         {kNaN, 1, 0},
+         quatXYZW(0.0, kSin45, 0.0, kSin45),
+         true},
     };
     for (const LookCase& c : cases) {
         SCOPED_TRACE(c.name);
@@ -111,8 +119,8 @@ TEST(LookRotation, Table) {
         const Quat q = sg::lookRotation(c.forward, c.up, &degenerate);
         EXPECT_EQ(degenerate, c.degenerate);
         // The basis, then Shepperd's square root and division: a few ulp of an angle.
-        EXPECT_LE(sg::angleBetween(q, c.expected), 8 * kEps<double>);
-        EXPECT_NEAR(glm::length(q), 1.0, 2 * kEps<double>);
+        EXPECT_LE(sg::angleBetween(q, c.expected), 8 * kLookEps<double>);
+        EXPECT_NEAR(glm::length(q), 1.0, 2 * kLookEps<double>);
     }
     EXPECT_EQ(sg::lookRotation(Vec(0, 0, 1)), identity) << "default up is +Y";
 }
@@ -122,16 +130,16 @@ TEST(CameraLookRotation, TurnsMinusZOntoForward) {
     // A camera looking down -Z already: the identity.
     EXPECT_LE(
         sg::angleBetween(sg::cameraLookRotation(Vec(0, 0, -1), y), quatXYZW(0.0, 0.0, 0.0, 1.0)),
-        8 * kEps<double>);
+        8 * kLookEps<double>);
     // Looking along +X: a quarter turn about -Y.
     EXPECT_LE(sg::angleBetween(sg::cameraLookRotation(Vec(1, 0, 0), y),
-                               quatXYZW(0.0, -kHalf, 0.0, kHalf)),
-              8 * kEps<double>);
+                               quatXYZW(0.0, -kSin45, 0.0, kSin45)),
+              8 * kLookEps<double>);
     bool degenerate = false;
     const Quat down = sg::cameraLookRotation(Vec(0, -1, 0), y, &degenerate);
     EXPECT_TRUE(degenerate);
     // The smallest turn of -Z onto -Y: a quarter turn about -X.
-    EXPECT_LE(sg::angleBetween(down, quatXYZW(-kHalf, 0.0, 0.0, kHalf)), 8 * kEps<double>);
+    EXPECT_LE(sg::angleBetween(down, quatXYZW(-kSin45, 0.0, 0.0, kSin45)), 8 * kLookEps<double>);
     sg::cameraLookRotation(Vec(0, 0, 0), y, &degenerate);
     EXPECT_TRUE(degenerate);
 }
@@ -146,7 +154,7 @@ TYPED_TEST(LookRotationProperty, ForwardOntoForwardAndUpInItsPlane) {
     using V = glm::vec<3, T>;
     sg::test::RandomRotations<T> random(21);
     T worstForward = 0, worstPlane = 0, worstLength = 0, worstCamera = 0;
-    for (int i = 0; i < kCases; ++i) {
+    for (int i = 0; i < kLookCases; ++i) {
         const V forward = randomDirection(random), up = randomDirection(random);
         const V f = unit(forward), u = unit(up);
         const V normal = glm::cross(f, u);  // |normal| = sin(up, forward)
@@ -171,12 +179,12 @@ TYPED_TEST(LookRotationProperty, ForwardOntoForwardAndUpInItsPlane) {
     recordMeasured("maxOutOfPlane", worstPlane);
     recordMeasured("maxCameraForwardError", worstCamera);
     // Shepperd's method normalizes: 2 ulp.
-    EXPECT_LE(worstLength, 2 * kEps<T>);
+    EXPECT_LE(worstLength, 2 * kLookEps<T>);
     // The unit basis (~2 ulp), its quaternion (~2 ulp) and rotate() (~4 ulp) back: 8 ulp.
-    EXPECT_LE(worstForward, 8 * kEps<T>);
-    EXPECT_LE(worstCamera, 8 * kEps<T>);
+    EXPECT_LE(worstForward, 8 * kLookEps<T>);
+    EXPECT_LE(worstCamera, 8 * kLookEps<T>);
     // The basis and its quaternion as above, the test's own cross and dot products: 8 ulp.
-    EXPECT_LE(worstPlane, 8 * kEps<T>);
+    EXPECT_LE(worstPlane, 8 * kLookEps<T>);
 }
 
 TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
@@ -184,12 +192,12 @@ TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
     using V = glm::vec<3, T>;
     sg::test::RandomRotations<T> random(24);
     T worst = 0;
-    for (int i = 0; i < kCases; ++i) {
+    for (int i = 0; i < kLookCases; ++i) {
         const V f = unit(randomDirection(random));
         // up tilted off forward by 2 sqrt(eps) .. 0.01 radians: not parallel, but cross(up,
         // forward) is then orthogonal to forward only to eps / tilt unless re-orthogonalized.
         const T tilt =
-            std::pow(T(10), random.uniform(std::log10(T(2) * std::sqrt(kEps<T>)), T(-2)));
+            std::pow(T(10), random.uniform(std::log10(T(2) * std::sqrt(kLookEps<T>)), T(-2)));
         const V side = unit(glm::cross(f, randomDirection(random)));
         const V up = f * std::cos(tilt) + side * std::sin(tilt);
         bool degenerate = true;
@@ -199,7 +207,7 @@ TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
     }
     recordMeasured("maxForwardError", worst);
     // As for well-separated up and forward: the roll is sensitive here, forward must not be.
-    EXPECT_LE(worst, 8 * kEps<T>);
+    EXPECT_LE(worst, 8 * kLookEps<T>);
 }
 
 struct FromToCase {
@@ -216,10 +224,10 @@ TEST(FromToRotation, Table) {
         {"X to Y: quarter turn about Z",
          {1, 0, 0},
          {0, 1, 0},
-         quatXYZW(0.0, 0.0, kHalf, kHalf),
+         quatXYZW(0.0, 0.0, kSin45, kSin45),
          false},
-        {"lengths ignored", {2, 0, 0}, {0, 1e-200, 0}, quatXYZW(0.0, 0.0, kHalf, kHalf), false},
-        {"huge", {1e300, 0, 0}, {0, 1e300, 0}, quatXYZW(0.0, 0.0, kHalf, kHalf), false},
+        {"lengths ignored", {2, 0, 0}, {0, 1e-200, 0}, quatXYZW(0.0, 0.0, kSin45, kSin45), false},
+        {"huge", {1e300, 0, 0}, {0, 1e300, 0}, quatXYZW(0.0, 0.0, kSin45, kSin45), false},
         {"same direction: identity", {1, 2, 3}, {2, 4, 6}, identity, false},
         {"X to -X: half turn about cross(X, Y) = Z",
          {1, 0, 0},
@@ -239,7 +247,7 @@ TEST(FromToRotation, Table) {
         {"(1, 1, 1) to -(3, 3, 3): opposite to rounding, about cross(d, X)",
          {1, 1, 1},
          {-3, -3, -3},
-         quatXYZW(0.0, kHalf, -kHalf, 0.0),
+         quatXYZW(0.0, kSin45, -kSin45, 0.0),
          false},
         {"X to (1, 1, 0): an eighth of a turn about Z",
          {1, 0, 0},
@@ -257,8 +265,8 @@ TEST(FromToRotation, Table) {
         const Quat q = sg::fromToRotation(c.from, c.to, &degenerate);
         EXPECT_EQ(degenerate, c.degenerate);
         // Unit directions (1 ulp), a sum, a cross product and a division: 4 ulp of an angle.
-        EXPECT_LE(sg::angleBetween(q, c.expected), 4 * kEps<double>);
-        EXPECT_NEAR(glm::length(q), 1.0, 2 * kEps<double>);
+        EXPECT_LE(sg::angleBetween(q, c.expected), 4 * kLookEps<double>);
+        EXPECT_NEAR(glm::length(q), 1.0, 2 * kLookEps<double>);
     }
 }
 
@@ -267,7 +275,7 @@ TYPED_TEST(LookRotationProperty, FromToIsTheShortestArcOntoTo) {
     using V = glm::vec<3, T>;
     sg::test::RandomRotations<T> random(22);
     T worstMap = 0, worstLength = 0, worstAngle = 0;
-    for (int i = 0; i < kCases; ++i) {
+    for (int i = 0; i < kLookCases; ++i) {
         const V from = randomDirection(random), to = randomDirection(random);
         const V a = unit(from), b = unit(to);
         bool degenerate = true;
@@ -286,11 +294,11 @@ TYPED_TEST(LookRotationProperty, FromToIsTheShortestArcOntoTo) {
     recordMeasured("maxLengthError", worstLength);
     recordMeasured("maxAngleError", worstAngle);
     // The half-way formula rounds each part once or twice: |q| is 1 within 4 ulp.
-    EXPECT_LE(worstLength, 4 * kEps<T>);
+    EXPECT_LE(worstLength, 4 * kLookEps<T>);
     // q's few-ulp error and rotate()'s: 8 ulp.
-    EXPECT_LE(worstMap, 8 * kEps<T>);
+    EXPECT_LE(worstMap, 8 * kLookEps<T>);
     // Two atan2 measurements of angles up to pi, each a few ulp: 4 ulp of pi.
-    EXPECT_LE(worstAngle, 4 * kEps<T> * T(3.1416));
+    EXPECT_LE(worstAngle, 4 * kLookEps<T> * T(3.1416));
 }
 
 TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
@@ -298,12 +306,12 @@ TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
     using V = glm::vec<3, T>;
     sg::test::RandomRotations<T> random(23);
     T worst = 0;
-    for (int i = 0; i < kCases; ++i) {
+    for (int i = 0; i < kLookCases; ++i) {
         const glm::qua<T> r = random.next();
         const V a = glm::normalize(V(r.x, r.y, r.z));
         // -a tilted by 10^-1 down to 16 eps radians, just above the opposite case (8 eps): where
         // 1 + dot(a, b) in the textbook formula cancels to nothing.
-        const T tilt = std::pow(T(10), random.uniform(std::log10(T(16) * kEps<T>), T(-1)));
+        const T tilt = std::pow(T(10), random.uniform(std::log10(T(16) * kLookEps<T>), T(-1)));
         const V side = unit(glm::cross(a, randomDirection(random)));
         const V b = -a * std::cos(tilt) + side * std::sin(tilt);
         worst = std::max(worst, maxDifference(sg::rotate(sg::fromToRotation(a, b), a), b));
@@ -311,7 +319,7 @@ TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
     recordMeasured("maxMapError", worst);
     // As close to opposite as it gets, the error stays that of the general case (an earlier
     // half-way-vector version, which took a . h = |a + b| / 2, was off by eps / tilt here).
-    EXPECT_LE(worst, 8 * kEps<T>);
+    EXPECT_LE(worst, 8 * kLookEps<T>);
 }
 
 }  // namespace
