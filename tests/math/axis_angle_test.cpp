@@ -14,12 +14,13 @@
 #include "sg/math/angle.hpp"
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 #include "support/random_rotations.hpp"
 
 namespace sg {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
+using sg::test::kEpsilon;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -47,7 +48,7 @@ TEST(AxisAngleToQuaternion, IsAxisSinHalfAngleAndCosHalfAngle) {
         const glm::dquat q = toQuat(c.axisAngle, &degenerate);
         EXPECT_FALSE(degenerate);
         // sin, cos and the axis division each round once.
-        EXPECT_TRUE(glm::all(glm::equal(q, c.expected, 2 * kEps)))
+        EXPECT_TRUE(glm::all(glm::equal(q, c.expected, 2 * kEpsilon<double>)))
             << q.x << " " << q.y << " " << q.z << " " << q.w;
     }
 }
@@ -88,8 +89,8 @@ TEST(QuaternionToAxisAngle, ReturnsTheCanonicalForm) {
     for (const CanonicalCase& c : cases) {
         SCOPED_TRACE(c.name);
         const AxisAngle<double> a = toAxisAngle(c.rotation);
-        EXPECT_TRUE(glm::all(glm::equal(a.axis, c.axis, kEps)));
-        EXPECT_NEAR(a.angle, c.angle, 2 * kEps);  // one atan2, doubled
+        EXPECT_TRUE(glm::all(glm::equal(a.axis, c.axis, kEpsilon<double>)));
+        EXPECT_NEAR(a.angle, c.angle, 2 * kEpsilon<double>);  // one atan2, doubled
     }
 }
 
@@ -98,13 +99,13 @@ TEST(QuaternionToAxisAngle, TinyAnglesKeepEveryDigit) {
     const double angle = 1e-12;
     const glm::dvec3 axis(0.6, 0.0, -0.8);
     const AxisAngle<double> a = toAxisAngle(toQuat(AxisAngle<double>{axis, angle}));
-    EXPECT_NEAR(a.angle / angle, 1.0, 4 * kEps);
-    EXPECT_TRUE(glm::all(glm::equal(a.axis, axis, 2 * kEps)));
+    EXPECT_NEAR(a.angle / angle, 1.0, 4 * kEpsilon<double>);
+    EXPECT_TRUE(glm::all(glm::equal(a.axis, axis, 2 * kEpsilon<double>)));
 }
 
 TEST(RotationVector, LengthIsTheAngle) {
     const RotationVector<double> v = toRotationVector(glm::angleAxis(1.25, glm::dvec3(0, 0, -1)));
-    EXPECT_TRUE(glm::all(glm::equal(v.value, glm::dvec3(0, 0, -1.25), 4 * kEps)));
+    EXPECT_TRUE(glm::all(glm::equal(v.value, glm::dvec3(0, 0, -1.25), 4 * kEpsilon<double>)));
     EXPECT_EQ(toRotationVector(glm::dquat(1, 0, 0, 0)).value, glm::dvec3(0.0));
 }
 
@@ -119,7 +120,8 @@ TEST(RotationVector, MatchesAxisAngleOnBothSidesOfTheSeriesCutoff) {
         SCOPED_TRACE(length);
         const glm::dvec3 axis = glm::normalize(glm::dvec3(1, -2, 2));
         const glm::dquat q = toQuat(RotationVector<double>{axis * length});
-        EXPECT_TRUE(glm::all(glm::equal(q, toQuat(AxisAngle<double>{axis, length}), 2 * kEps)));
+        EXPECT_TRUE(
+            glm::all(glm::equal(q, toQuat(AxisAngle<double>{axis, length}), 2 * kEpsilon<double>)));
     }
     for (float length : {0.01f, 0.018f, 0.02f, 0.1f}) {
         SCOPED_TRACE(length);
@@ -144,7 +146,7 @@ TEST(RotationVector, TinyVectorsRoundTripExactly) {
 
     const glm::dvec3 small(3e-20, -4e-20, 1e-20);
     const glm::dvec3 backSmall = toRotationVector(toQuat(RotationVector<double>{small})).value;
-    EXPECT_TRUE(glm::all(glm::equal(backSmall / small, glm::dvec3(1.0), 4 * kEps)));
+    EXPECT_TRUE(glm::all(glm::equal(backSmall / small, glm::dvec3(1.0), 4 * kEpsilon<double>)));
 }
 
 // The lecture's expanded matrix, row by row as printed (stored m[column][row]).
@@ -171,12 +173,14 @@ TEST(AxisAngleToMatrix, IsTheLecturesRodriguesFormula) {
     for (int row = 0; row < 3; ++row) {
         for (int column = 0; column < 3; ++column) {
             // Same terms, rounded in a different order: a few ulps.
-            EXPECT_NEAR(m[column][row], expected[column][row], 4 * kEps) << row << column;
+            EXPECT_NEAR(m[column][row], expected[column][row], 4 * kEpsilon<double>)
+                << row << column;
         }
     }
-    EXPECT_TRUE(glm::all(glm::equal(m, toMat3(toQuat(AxisAngle<double>{axis, angle})), 4 * kEps)));
-    EXPECT_TRUE(
-        glm::all(glm::equal(toMat3(AxisAngle<double>{{1, 0, 0}, angle}), rotationX(angle), kEps)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(m, toMat3(toQuat(AxisAngle<double>{axis, angle})), 4 * kEpsilon<double>)));
+    EXPECT_TRUE(glm::all(glm::equal(toMat3(AxisAngle<double>{{1, 0, 0}, angle}), rotationX(angle),
+                                    kEpsilon<double>)));
 }
 
 TEST(AxisAngleToMatrix, SmallAnglesKeepTheSymmetricPart) {

@@ -23,6 +23,7 @@
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 #include "support/euler_names.hpp"
 #include "support/random_rotations.hpp"
 
@@ -50,8 +51,7 @@ constexpr double kEulerCrossRoundTrip = 20;
 // Entries of two matrices of one rotation built different ways. 6.5 / 6.0.
 constexpr double kMatrixEntries = 12;
 
-template <typename T>
-constexpr T kEpsilon = std::numeric_limits<T>::epsilon();
+using sg::test::kEpsilon;
 
 // The largest error one property has seen, in epsilons, and which sample gave it.
 template <typename T>

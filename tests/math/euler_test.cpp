@@ -19,13 +19,14 @@
 #include "sg/math/angle.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 #include "support/euler_names.hpp"
 #include "support/random_rotations.hpp"
 
 namespace sg {
 namespace {
 
-constexpr double kEulerEps = std::numeric_limits<double>::epsilon();
+using sg::test::kEpsilon;
 constexpr EulerFrame kExt = EulerFrame::Extrinsic;
 constexpr EulerFrame kInt = EulerFrame::Intrinsic;
 
@@ -136,9 +137,10 @@ TEST(EulerConventions, EveryConventionIsItsProductOfElementaryMatrices) {
             const EulerAngles<double> euler{angles, c.convention};
             const glm::dmat3 expected = c.product(angles[0], angles[1], angles[2]);
             // Two 3x3 products of entries <= 1: each entry sums three rounded products, twice.
-            EXPECT_TRUE(glm::all(glm::equal(toMat3(euler), expected, 4 * kEulerEps)));
+            EXPECT_TRUE(glm::all(glm::equal(toMat3(euler), expected, 4 * kEpsilon<double>)));
             // The quaternion product rounds differently, and its matrix rounds once more.
-            EXPECT_TRUE(glm::all(glm::equal(toMat3(toQuat(euler)), expected, 8 * kEulerEps)));
+            EXPECT_TRUE(
+                glm::all(glm::equal(toMat3(toQuat(euler)), expected, 8 * kEpsilon<double>)));
         }
     }
 }
@@ -165,7 +167,7 @@ TEST(UnityEuler, Euler30_60_45IsRyRxRzNotRzRxRy) {
     const glm::dmat3 ra = toMat3(unityEuler(glm::dvec3(30, 60, 45)));
     const glm::dmat3 rb = Ry(deg(60)) * Rx(deg(30)) * Rz(deg(45));
     const glm::dmat3 rc = Rz(deg(45)) * Rx(deg(30)) * Ry(deg(60));
-    EXPECT_TRUE(glm::all(glm::equal(ra, rb, 4 * kEulerEps)));
+    EXPECT_TRUE(glm::all(glm::equal(ra, rb, 4 * kEpsilon<double>)));
     EXPECT_FALSE(glm::all(glm::equal(rb, rc, 0.1)));
 }
 
@@ -173,8 +175,8 @@ TEST(UnityEuler, TheWorkedExampleOfTheConventionsPage) {
     // docs/conventions.md: extrinsic ZXY (10, 20, 30) = Ry(30) Rx(20) Rz(10)
     // = Unity Quaternion.Euler(20, 30, 10) = intrinsic YXZ (30, 20, 10).
     const EulerAngles<double> e{{deg(10), deg(20), deg(30)}, {EulerOrder::ZXY, kExt}};
-    EXPECT_TRUE(
-        glm::all(glm::equal(toMat3(e), Ry(deg(30)) * Rx(deg(20)) * Rz(deg(10)), 4 * kEulerEps)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(toMat3(e), Ry(deg(30)) * Rx(deg(20)) * Rz(deg(10)), 4 * kEpsilon<double>)));
     EXPECT_EQ(toQuat(unityEuler(glm::dvec3(20, 30, 10))), toQuat(e));
     const EulerAngles<double> intrinsic{{deg(30), deg(20), deg(10)}, {EulerOrder::YXZ, kInt}};
     EXPECT_EQ(toQuat(intrinsic), toQuat(e));
@@ -184,8 +186,9 @@ TEST(UnityEuler, Euler180_0_180IsEuler0_180_0) {
     // The lecture's example of two Euler triples for one orientation.
     const glm::dquat a = toQuat(unityEuler(glm::dvec3(180, 0, 180)));
     const glm::dquat b = toQuat(unityEuler(glm::dvec3(0, 180, 0)));
-    EXPECT_LE(test::rotationDistance(a, b), 4 * kEulerEps);  // sin(fl(pi / 2)) rounding, twice
-    EXPECT_TRUE(glm::all(glm::equal(toMat3(a), toMat3(b), 4 * kEulerEps)));
+    EXPECT_LE(test::rotationDistance(a, b),
+              4 * kEpsilon<double>);  // sin(fl(pi / 2)) rounding, twice
+    EXPECT_TRUE(glm::all(glm::equal(toMat3(a), toMat3(b), 4 * kEpsilon<double>)));
 }
 
 TEST(UnityEuler, EulerAnglesDegreesAreWrappedToZeroTo360) {
@@ -214,7 +217,8 @@ TEST(GimbalLock, TheLecturesExample) {
     const EulerConvention intrinsicXYZ{EulerOrder::XYZ, kInt};
     const EulerAngles<double> e{{deg(30), deg(90), 0.0}, intrinsicXYZ};
     const glm::dmat3 m = toMat3(e);
-    EXPECT_TRUE(glm::all(glm::equal(m[2], glm::dvec3(1, 0, 0), 2 * kEulerEps)));  // rotated Z on X0
+    EXPECT_TRUE(
+        glm::all(glm::equal(m[2], glm::dvec3(1, 0, 0), 2 * kEpsilon<double>)));  // rotated Z on X0
     EXPECT_EQ(gimbalLockDistance(e), 0.0);
     EXPECT_TRUE(isGimbalLocked(e, 0.0));
 
@@ -222,20 +226,20 @@ TEST(GimbalLock, TheLecturesExample) {
     EXPECT_EQ(back.convention, intrinsicXYZ);
     EXPECT_EQ(back.angles[2], 0.0);
     EXPECT_EQ(back.angles[1], pi<double> / 2);
-    EXPECT_NEAR(back.angles[0], deg(30), 8 * kEulerEps);
-    EXPECT_LE(test::rotationDistance(toQuat(back), toQuat(e)), 8 * kEulerEps);
+    EXPECT_NEAR(back.angles[0], deg(30), 8 * kEpsilon<double>);
+    EXPECT_LE(test::rotationDistance(toQuat(back), toQuat(e)), 8 * kEpsilon<double>);
 
     // A turn about the new Z now adds to the first angle: (30, 90, 20) reads back (50, 90, 0).
     const EulerAngles<double> turned{{deg(30), deg(90), deg(20)}, intrinsicXYZ};
     const EulerAngles<double> turnedBack = toEuler(toMat3(turned), intrinsicXYZ);
     EXPECT_EQ(turnedBack.angles[2], 0.0);
-    EXPECT_NEAR(turnedBack.angles[0], deg(50), 8 * kEulerEps);
-    EXPECT_LE(test::rotationDistance(toQuat(turnedBack), toQuat(turned)), 8 * kEulerEps);
+    EXPECT_NEAR(turnedBack.angles[0], deg(50), 8 * kEpsilon<double>);
+    EXPECT_LE(test::rotationDistance(toQuat(turnedBack), toQuat(turned)), 8 * kEpsilon<double>);
 
     // The same rotation as extrinsic ZYX (0, 90, 30) also locks, and puts the turn first.
     const EulerAngles<double> extrinsic = toEuler(toQuat(e), {EulerOrder::ZYX, kExt});
     EXPECT_EQ(extrinsic.angles[2], 0.0);
-    EXPECT_NEAR(extrinsic.angles[0], deg(30), 8 * kEulerEps);
+    EXPECT_NEAR(extrinsic.angles[0], deg(30), 8 * kEpsilon<double>);
 }
 
 TEST(GimbalLock, EveryConventionZeroesTheThirdAngleAtTheLock) {
@@ -252,9 +256,9 @@ TEST(GimbalLock, EveryConventionZeroesTheThirdAngleAtTheLock) {
             EXPECT_EQ(back.angles[1], middle);
             EXPECT_TRUE(isGimbalLocked(back, 0.0));
             // Round trip tolerance as in the property tests: 16 eps.
-            EXPECT_LE(test::rotationDistance(toQuat(back), toQuat(e)), 16 * kEulerEps);
-            EXPECT_TRUE(
-                glm::all(glm::equal(toMat3(back), c.product(0.7, middle, -2.2), 16 * kEulerEps)));
+            EXPECT_LE(test::rotationDistance(toQuat(back), toQuat(e)), 16 * kEpsilon<double>);
+            EXPECT_TRUE(glm::all(
+                glm::equal(toMat3(back), c.product(0.7, middle, -2.2), 16 * kEpsilon<double>)));
         }
     }
 }
@@ -272,7 +276,7 @@ TEST(GimbalLock, DistanceIsMeasuredFromTheNearestSingularValue) {
     for (const auto& [convention, middle, expected] : cases) {
         const EulerAngles<double> e{{1.0, middle, 2.0}, convention};
         // remainder() is exact; only the input's own rounding (of 4 pi, say) shows.
-        EXPECT_NEAR(gimbalLockDistance(e), expected, 8 * kEulerEps) << middle;
+        EXPECT_NEAR(gimbalLockDistance(e), expected, 8 * kEpsilon<double>) << middle;
         EXPECT_TRUE(isGimbalLocked(e, expected + 1e-9));
         EXPECT_EQ(isGimbalLocked(e, expected - 1e-9), false);
     }
@@ -284,13 +288,13 @@ TEST(EulerWrap, MovesEachAngleIntoTheRangeAndKeepsTheRotation) {
     const EulerAngles<double> s = wrap(e, AngleRange::Signed);
     const EulerAngles<double> u = wrap(e, AngleRange::Positive);
     // remainder/fmod by 2 pi are exact; 1.5 pi and 6.5 pi were rounded (by up to 2 ulps of 20).
-    EXPECT_TRUE(
-        glm::all(glm::equal(s.angles, glm::dvec3(-0.5 * p, -0.5 * p, 0.5 * p), 8 * kEulerEps)));
-    EXPECT_TRUE(
-        glm::all(glm::equal(u.angles, glm::dvec3(1.5 * p, 1.5 * p, 0.5 * p), 8 * kEulerEps)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(s.angles, glm::dvec3(-0.5 * p, -0.5 * p, 0.5 * p), 8 * kEpsilon<double>)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(u.angles, glm::dvec3(1.5 * p, 1.5 * p, 0.5 * p), 8 * kEpsilon<double>)));
     EXPECT_EQ(s.convention, e.convention);
     for (const EulerAngles<double>& w : {s, u})
-        EXPECT_LE(test::rotationDistance(toQuat(w), toQuat(e)), 16 * kEulerEps);
+        EXPECT_LE(test::rotationDistance(toQuat(w), toQuat(e)), 16 * kEpsilon<double>);
 }
 
 // Unity is left-handed (+Z into the screen). The same scene in our frame is the mirror image
@@ -305,17 +309,17 @@ TEST(UnityHandedness, MirroredRotationsAreNegatedXYAngles) {
         const glm::dmat3 rUnity = toMat3(qUnity);
         const glm::dmat3 rOurs = S * rUnity * S;
 
-        EXPECT_TRUE(glm::all(
-            glm::equal(toMat3(unityEuler(glm::dvec3(-u.x, -u.y, u.z))), rOurs, 8 * kEulerEps)));
+        EXPECT_TRUE(glm::all(glm::equal(toMat3(unityEuler(glm::dvec3(-u.x, -u.y, u.z))), rOurs,
+                                        8 * kEpsilon<double>)));
         const glm::dquat qOurs(qUnity.w, -qUnity.x, -qUnity.y, qUnity.z);  // (w, x, y, z)
-        EXPECT_TRUE(glm::all(glm::equal(toMat3(qOurs), rOurs, 8 * kEulerEps)));
+        EXPECT_TRUE(glm::all(glm::equal(toMat3(qOurs), rOurs, 8 * kEpsilon<double>)));
 
         // A Unity point and its image agree after the turn; Unity's forward (+Z) is our -Z.
         const glm::dvec3 pUnity(1, 2, 3);
-        EXPECT_TRUE(
-            glm::all(glm::equal(rOurs * (S * pUnity), S * (rUnity * pUnity), 16 * kEulerEps)));
+        EXPECT_TRUE(glm::all(
+            glm::equal(rOurs * (S * pUnity), S * (rUnity * pUnity), 16 * kEpsilon<double>)));
         EXPECT_TRUE(glm::all(glm::equal(rOurs * glm::dvec3(0, 0, -1),
-                                        S * (rUnity * glm::dvec3(0, 0, 1)), 8 * kEulerEps)));
+                                        S * (rUnity * glm::dvec3(0, 0, 1)), 8 * kEpsilon<double>)));
     }
 }
 

@@ -16,6 +16,7 @@
 #include "sg/math/look_rotation.hpp"
 #include "sg/math/quaternion.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ using sg::quatXYZW;
 using Vec = glm::dvec3;
 using Quat = glm::dquat;
 
-constexpr double kExtremeEps = std::numeric_limits<double>::epsilon();
+using sg::test::kEpsilon;
 const double kRootHalf = std::sqrt(0.5);
 
 // q and -q are one rotation.
@@ -74,7 +75,7 @@ TEST(ExtremeMagnitudes, GiveTheRotationTheirDirectionsSay) {
         const Quat q = c.rotation(&degenerate);
         EXPECT_FALSE(degenerate);
         // A few roundings in the scaling, the length and the formulas: 8 ulps.
-        EXPECT_LE(rotationDifference(q, c.expected), 8 * kExtremeEps)
+        EXPECT_LE(rotationDifference(q, c.expected), 8 * kEpsilon<double>)
             << q.x << " " << q.y << " " << q.z << " " << q.w;
     }
 }
@@ -84,20 +85,21 @@ TEST(ExtremeMagnitudes, AHugeQuaternionTurnsMatricesVectorsAndLogsAsItsUnitOne) 
     const glm::dmat3 expected = sg::toMat3(unit), matrix = sg::toMat3(huge);
     for (int c = 0; c < 3; ++c) {
         for (int r = 0; r < 3; ++r)
-            EXPECT_NEAR(matrix[c][r], expected[c][r], 4 * kExtremeEps) << c << r;
+            EXPECT_NEAR(matrix[c][r], expected[c][r], 4 * kEpsilon<double>) << c << r;
     }
-    EXPECT_NEAR(expected[0][0], -1.0, 4 * kExtremeEps) << "half a turn about (0, 1, 1): x -> -x";
+    EXPECT_NEAR(expected[0][0], -1.0, 4 * kEpsilon<double>)
+        << "half a turn about (0, 1, 1): x -> -x";
     // ln|q| = ln(1.5e308 sqrt 2); the vector part is that of the unit quaternion's log.
     const Quat log = sg::log(huge), unitLog = sg::log(unit);
     EXPECT_NEAR(log.w, std::log(1.5e308) + std::log(std::sqrt(2.0)), 1e-12);
-    EXPECT_NEAR(log.y, unitLog.y, 4 * kExtremeEps);
-    EXPECT_NEAR(log.z, unitLog.z, 4 * kExtremeEps);
+    EXPECT_NEAR(log.y, unitLog.y, 4 * kEpsilon<double>);
+    EXPECT_NEAR(log.z, unitLog.z, 4 * kEpsilon<double>);
     // inverse(q) * q == identity, though |q|^2 and even |q| overflow. 1 / |q| is subnormal here
     // (4.7e-309: 50 significant bits, not 53), hence 32 ulps.
     const Quat product = sg::inverse(huge) * huge;
-    EXPECT_NEAR(product.w, 1.0, 32 * kExtremeEps);
+    EXPECT_NEAR(product.w, 1.0, 32 * kEpsilon<double>);
     EXPECT_NEAR(std::abs(product.x) + std::abs(product.y) + std::abs(product.z), 0.0,
-                32 * kExtremeEps);
+                32 * kEpsilon<double>);
 }
 
 TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {

@@ -15,6 +15,7 @@
 #include "sg/math/quaternion.hpp"
 #include "sg/math/rotation_matrix.hpp"
 #include "sg/math/trs.hpp"
+#include "support/epsilon.hpp"
 
 namespace {
 
@@ -24,10 +25,10 @@ using Vec = glm::dvec3;
 using Mat3 = glm::dmat3;
 using Mat4 = glm::dmat4;
 
-constexpr double kLectureEps = std::numeric_limits<double>::epsilon();
+using sg::test::kEpsilon;
 // Products of a few matrices or quaternions of trigonometric values: a few ulp each, 16 ulp
 // bounds them all with room; the "differs" checks below are by 0.1 or more.
-constexpr double kTolerance = 16 * kLectureEps;
+constexpr double kTolerance = 16 * kEpsilon<double>;
 
 double maxDifference(const Mat4& a, const Mat4& b) {
     double worst = 0;
@@ -338,7 +339,7 @@ TEST(LectureExamples, ProductFormulaWithVPrimeCrossVIsHamiltonsProductTheOtherWa
 TEST(LectureExamples, AxisAngleQuaternionsAreUnitAndConvertBack) {
     for (double degrees : {0.0, 1e-6, 30.0, 90.0, 179.0, 180.0, 270.0}) {
         const Quat q = axisAngleDegrees(Vec(3, -4, 12), degrees);
-        EXPECT_NEAR(glm::length(q), 1.0, 2 * kLectureEps);
+        EXPECT_NEAR(glm::length(q), 1.0, 2 * kEpsilon<double>);
         EXPECT_LE(sg::angleBetween(
                       q, sg::toQuat(sg::AxisAngle<double>{Vec(3, -4, 12), sg::radians(degrees)})),
                   kTolerance);
@@ -387,7 +388,7 @@ TEST(LectureExamples, LerpLeavesTheSphereSlerpSplitsTheAngleEvenly) {
     const Quat p = quatXYZW(0.0, 0.0, 0.0, 1.0), q = axisAngleDegrees(Vec(0, 0, 1), 160);
     // Lerp(p, q, t) = (1 - t) p + t q = p + t (q - p): inside the sphere.
     const Quat raw = p * 0.5 + q * 0.5;
-    EXPECT_LE(glm::length(raw - (p + (q - p) * 0.5)), kLectureEps);
+    EXPECT_LE(glm::length(raw - (p + (q - p) * 0.5)), kEpsilon<double>);
     EXPECT_LT(glm::length(raw), 0.99);
     // The secant split in four equal pieces gives unequal angles; slerp's are equal.
     const double quarter = sg::radians(160.0) / 4;

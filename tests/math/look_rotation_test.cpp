@@ -11,6 +11,7 @@
 
 #include "sg/math/angle.hpp"
 #include "sg/math/quaternion.hpp"
+#include "support/epsilon.hpp"
 #include "support/measured.hpp"
 #include "support/random_rotations.hpp"
 
@@ -20,8 +21,7 @@ using sg::quatXYZW;
 using Quat = glm::qua<double>;
 using Vec = glm::dvec3;
 
-template <typename T>
-constexpr T kLookEps = std::numeric_limits<T>::epsilon();
+using sg::test::kEpsilon;
 constexpr double kSin45 = 0.70710678118654752440;  // sin 45 = cos 45
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -119,8 +119,8 @@ TEST(LookRotation, Table) {
         const Quat q = sg::lookRotation(c.forward, c.up, &degenerate);
         EXPECT_EQ(degenerate, c.degenerate);
         // The basis, then Shepperd's square root and division: a few ulp of an angle.
-        EXPECT_LE(sg::angleBetween(q, c.expected), 8 * kLookEps<double>);
-        EXPECT_NEAR(glm::length(q), 1.0, 2 * kLookEps<double>);
+        EXPECT_LE(sg::angleBetween(q, c.expected), 8 * kEpsilon<double>);
+        EXPECT_NEAR(glm::length(q), 1.0, 2 * kEpsilon<double>);
     }
     EXPECT_EQ(sg::lookRotation(Vec(0, 0, 1)), identity) << "default up is +Y";
 }
@@ -130,16 +130,16 @@ TEST(CameraLookRotation, TurnsMinusZOntoForward) {
     // A camera looking down -Z already: the identity.
     EXPECT_LE(
         sg::angleBetween(sg::cameraLookRotation(Vec(0, 0, -1), y), quatXYZW(0.0, 0.0, 0.0, 1.0)),
-        8 * kLookEps<double>);
+        8 * kEpsilon<double>);
     // Looking along +X: a quarter turn about -Y.
     EXPECT_LE(sg::angleBetween(sg::cameraLookRotation(Vec(1, 0, 0), y),
                                quatXYZW(0.0, -kSin45, 0.0, kSin45)),
-              8 * kLookEps<double>);
+              8 * kEpsilon<double>);
     bool degenerate = false;
     const Quat down = sg::cameraLookRotation(Vec(0, -1, 0), y, &degenerate);
     EXPECT_TRUE(degenerate);
     // The smallest turn of -Z onto -Y: a quarter turn about -X.
-    EXPECT_LE(sg::angleBetween(down, quatXYZW(-kSin45, 0.0, 0.0, kSin45)), 8 * kLookEps<double>);
+    EXPECT_LE(sg::angleBetween(down, quatXYZW(-kSin45, 0.0, 0.0, kSin45)), 8 * kEpsilon<double>);
     sg::cameraLookRotation(Vec(0, 0, 0), y, &degenerate);
     EXPECT_TRUE(degenerate);
 }
@@ -179,12 +179,12 @@ TYPED_TEST(LookRotationProperty, ForwardOntoForwardAndUpInItsPlane) {
     recordMeasured("maxOutOfPlane", worstPlane);
     recordMeasured("maxCameraForwardError", worstCamera);
     // Shepperd's method normalizes: 2 ulp.
-    EXPECT_LE(worstLength, 2 * kLookEps<T>);
+    EXPECT_LE(worstLength, 2 * kEpsilon<T>);
     // The unit basis (~2 ulp), its quaternion (~2 ulp) and rotate() (~4 ulp) back: 8 ulp.
-    EXPECT_LE(worstForward, 8 * kLookEps<T>);
-    EXPECT_LE(worstCamera, 8 * kLookEps<T>);
+    EXPECT_LE(worstForward, 8 * kEpsilon<T>);
+    EXPECT_LE(worstCamera, 8 * kEpsilon<T>);
     // The basis and its quaternion as above, the test's own cross and dot products: 8 ulp.
-    EXPECT_LE(worstPlane, 8 * kLookEps<T>);
+    EXPECT_LE(worstPlane, 8 * kEpsilon<T>);
 }
 
 TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
@@ -197,7 +197,7 @@ TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
         // up tilted off forward by 2 sqrt(eps) .. 0.01 radians: not parallel, but cross(up,
         // forward) is then orthogonal to forward only to eps / tilt unless re-orthogonalized.
         const T tilt =
-            std::pow(T(10), random.uniform(std::log10(T(2) * std::sqrt(kLookEps<T>)), T(-2)));
+            std::pow(T(10), random.uniform(std::log10(T(2) * std::sqrt(kEpsilon<T>)), T(-2)));
         const V side = unit(glm::cross(f, randomDirection(random)));
         const V up = f * std::cos(tilt) + side * std::sin(tilt);
         bool degenerate = true;
@@ -207,7 +207,7 @@ TYPED_TEST(LookRotationProperty, ForwardStaysExactWithUpNearlyParallel) {
     }
     recordMeasured("maxForwardError", worst);
     // As for well-separated up and forward: the roll is sensitive here, forward must not be.
-    EXPECT_LE(worst, 8 * kLookEps<T>);
+    EXPECT_LE(worst, 8 * kEpsilon<T>);
 }
 
 struct FromToCase {
@@ -265,8 +265,8 @@ TEST(FromToRotation, Table) {
         const Quat q = sg::fromToRotation(c.from, c.to, &degenerate);
         EXPECT_EQ(degenerate, c.degenerate);
         // Unit directions (1 ulp), a sum, a cross product and a division: 4 ulp of an angle.
-        EXPECT_LE(sg::angleBetween(q, c.expected), 4 * kLookEps<double>);
-        EXPECT_NEAR(glm::length(q), 1.0, 2 * kLookEps<double>);
+        EXPECT_LE(sg::angleBetween(q, c.expected), 4 * kEpsilon<double>);
+        EXPECT_NEAR(glm::length(q), 1.0, 2 * kEpsilon<double>);
     }
 }
 
@@ -294,11 +294,11 @@ TYPED_TEST(LookRotationProperty, FromToIsTheShortestArcOntoTo) {
     recordMeasured("maxLengthError", worstLength);
     recordMeasured("maxAngleError", worstAngle);
     // The half-way formula rounds each part once or twice: |q| is 1 within 4 ulp.
-    EXPECT_LE(worstLength, 4 * kLookEps<T>);
+    EXPECT_LE(worstLength, 4 * kEpsilon<T>);
     // q's few-ulp error and rotate()'s: 8 ulp.
-    EXPECT_LE(worstMap, 8 * kLookEps<T>);
+    EXPECT_LE(worstMap, 8 * kEpsilon<T>);
     // Two atan2 measurements of angles up to pi, each a few ulp: 4 ulp of pi.
-    EXPECT_LE(worstAngle, 4 * kLookEps<T> * T(3.1416));
+    EXPECT_LE(worstAngle, 4 * kEpsilon<T> * T(3.1416));
 }
 
 TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
@@ -311,7 +311,7 @@ TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
         const V a = glm::normalize(V(r.x, r.y, r.z));
         // -a tilted by 10^-1 down to 16 eps radians, just above the opposite case (8 eps): where
         // 1 + dot(a, b) in the textbook formula cancels to nothing.
-        const T tilt = std::pow(T(10), random.uniform(std::log10(T(16) * kLookEps<T>), T(-1)));
+        const T tilt = std::pow(T(10), random.uniform(std::log10(T(16) * kEpsilon<T>), T(-1)));
         const V side = unit(glm::cross(a, randomDirection(random)));
         const V b = -a * std::cos(tilt) + side * std::sin(tilt);
         worst = std::max(worst, maxDifference(sg::rotate(sg::fromToRotation(a, b), a), b));
@@ -319,7 +319,7 @@ TYPED_TEST(LookRotationProperty, FromToStaysAccurateNearOpposite) {
     recordMeasured("maxMapError", worst);
     // As close to opposite as it gets, the error stays that of the general case (an earlier
     // half-way-vector version, which took a . h = |a + b| / 2, was off by eps / tilt here).
-    EXPECT_LE(worst, 8 * kLookEps<T>);
+    EXPECT_LE(worst, 8 * kEpsilon<T>);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "sg/math/angle.hpp"
+#include "support/epsilon.hpp"
 #include "support/measured.hpp"
 #include "support/random_rotations.hpp"
 
@@ -20,8 +21,7 @@ namespace {
 using sg::quatXYZW;
 using Quat = glm::qua<double>;
 
-template <typename T>
-constexpr T kQuatEps = std::numeric_limits<T>::epsilon();
+using sg::test::kEpsilon;
 
 template <typename T>
 T maxDifference(const glm::qua<T>& a, const glm::qua<T>& b) {
@@ -94,7 +94,7 @@ TEST(Normalize, Table) {
         const Quat q = sg::normalize(c.input, &degenerate);
         EXPECT_EQ(degenerate, c.degenerate);
         // One rounding in the length and one in each division: 2 ulp.
-        EXPECT_LE(maxDifference(q, c.expected), 2 * kQuatEps<double>);
+        EXPECT_LE(maxDifference(q, c.expected), 2 * kEpsilon<double>);
         bool inverseDegenerate = !c.degenerate;
         const Quat inverse = sg::inverse(c.input, &inverseDegenerate);
         EXPECT_EQ(inverseDegenerate, c.degenerate) << "inverse reports like normalize";
@@ -120,9 +120,9 @@ TYPED_TEST(QuaternionProperty, NormalizeGivesTheDirectionAtAnyScale) {
     recordMeasured("maxComponentError", worst);
     // The input is unit only to the generator's rounding (~1 ulp), scaling adds 1 ulp, the
     // normalization 2 more: 4 ulp.
-    EXPECT_LE(worst, 4 * kQuatEps<T>);
+    EXPECT_LE(worst, 4 * kEpsilon<T>);
     // The division rounds each component by half an ulp: |q| is 1 within 2 ulp.
-    EXPECT_LE(worstLength, 2 * kQuatEps<T>);
+    EXPECT_LE(worstLength, 2 * kEpsilon<T>);
 }
 
 TYPED_TEST(QuaternionProperty, InverseTimesQuaternionIsIdentity) {
@@ -139,7 +139,7 @@ TYPED_TEST(QuaternionProperty, InverseTimesQuaternionIsIdentity) {
     }
     recordMeasured("maxComponentError", worst);
     // Two divisions by |q| (1 ulp each plus |q|'s own) and a product summing four terms: 8 ulp.
-    EXPECT_LE(worst, 8 * kQuatEps<T>);
+    EXPECT_LE(worst, 8 * kEpsilon<T>);
 }
 
 TEST(Inverse, OfAHugeQuaternionIsFinite) {
@@ -166,13 +166,13 @@ TEST(AngleBetween, KnownAnglesIncludingTinyOnes) {
         const Quat q = axisAngle(axis, angle);
         // Relative: an acos(w) formula would give 0 (or 1.5e-8) for every angle below 1e-8. The
         // components carry 1 ulp each; atan2 and the norms add 3 more: 4 ulp.
-        EXPECT_NEAR(sg::angleBetween(identity, q), angle, 4 * kQuatEps<double> * angle);
-        EXPECT_NEAR(sg::angleBetween(q, identity), angle, 4 * kQuatEps<double> * angle);
-        EXPECT_NEAR(sg::angleBetween(-q, identity), angle, 4 * kQuatEps<double> * angle);
+        EXPECT_NEAR(sg::angleBetween(identity, q), angle, 4 * kEpsilon<double> * angle);
+        EXPECT_NEAR(sg::angleBetween(q, identity), angle, 4 * kEpsilon<double> * angle);
+        EXPECT_NEAR(sg::angleBetween(-q, identity), angle, 4 * kEpsilon<double> * angle);
     }
     // More than half a turn one way is less than half a turn the other way.
     EXPECT_NEAR(sg::angleBetween(identity, axisAngle(axis, 1.5 * sg::pi<double>)),
-                0.5 * sg::pi<double>, 4 * kQuatEps<double>);
+                0.5 * sg::pi<double>, 4 * kEpsilon<double>);
 }
 
 TEST(AngleBetween, QAndMinusQAreTheSameOrientation) {
@@ -199,7 +199,7 @@ TEST(AngleBetween, AgreesWithAcosWhereAcosIsWellConditioned) {
     recordMeasured("maxError", worst);
     EXPECT_GT(compared, kQuatCases / 2);
     // Where |dot| <= 0.9, acos amplifies dot's ~2 ulp error by at most 1 / sqrt(1 - 0.81) = 2.3.
-    EXPECT_LE(worst, 16 * kQuatEps<double>);
+    EXPECT_LE(worst, 16 * kEpsilon<double>);
 }
 
 // --- exp, log, pow ------------------------------------------------------------------------------
@@ -213,7 +213,7 @@ TEST(ExpLog, IdentityAndZero) {
     EXPECT_EQ(logZero.w, -std::numeric_limits<double>::infinity());
     EXPECT_EQ(logZero.x, 0.0);
     // e^w scales: exp((0, 0, 0, 1)) = e.
-    EXPECT_NEAR(sg::exp(quatXYZW(0.0, 0.0, 0.0, 1.0)).w, std::exp(1.0), kQuatEps<double> * 3);
+    EXPECT_NEAR(sg::exp(quatXYZW(0.0, 0.0, 0.0, 1.0)).w, std::exp(1.0), kEpsilon<double> * 3);
 }
 
 TEST(ExpLog, LogOfAxisAngleIsHalfTheRotationVector) {
@@ -224,14 +224,14 @@ TEST(ExpLog, LogOfAxisAngleIsHalfTheRotationVector) {
         const Quat l = sg::log(axisAngle(axis, angle));
         const glm::dvec3 expected = axis * (angle / 2);
         // The components carry 1 ulp each; atan2, |v| and the division 3 more: 4 ulp of angle.
-        const double tolerance = 4 * kQuatEps<double> * std::max(angle, 1.0);
+        const double tolerance = 4 * kEpsilon<double> * std::max(angle, 1.0);
         EXPECT_NEAR(l.x, expected.x, tolerance);
         EXPECT_NEAR(l.y, expected.y, tolerance);
         EXPECT_NEAR(l.z, expected.z, tolerance);
-        EXPECT_NEAR(l.w, 0.0, kQuatEps<double>);  // ln|q| for |q| = 1 within an ulp
+        EXPECT_NEAR(l.w, 0.0, kEpsilon<double>);  // ln|q| for |q| = 1 within an ulp
     }
     // Non-unit: ln|q| appears as the scalar part.
-    EXPECT_NEAR(sg::log(axisAngle(axis, 1.0) * 2.0).w, std::log(2.0), kQuatEps<double>);
+    EXPECT_NEAR(sg::log(axisAngle(axis, 1.0) * 2.0).w, std::log(2.0), kEpsilon<double>);
 }
 
 TEST(ExpLog, LecturesExpOfAPureQuaternion) {
@@ -245,13 +245,13 @@ TEST(ExpLog, LecturesExpOfAPureQuaternion) {
         const glm::dvec3 expected = v * std::sin(theta);
         // sin(theta) / theta (or its series) and the product: 3 ulp relative to sin theta; and
         // |v theta| itself carries an ulp of theta, which sin turns into theta |cos theta| ulp.
-        const double tolerance = kQuatEps<double> * (3 * std::abs(std::sin(theta)) +
+        const double tolerance = kEpsilon<double> * (3 * std::abs(std::sin(theta)) +
                                                      2 * theta * std::abs(std::cos(theta)));
         EXPECT_NEAR(q.x, expected.x, tolerance);
         EXPECT_NEAR(q.y, expected.y, tolerance);
         EXPECT_NEAR(q.z, expected.z, tolerance);
         EXPECT_NEAR(q.w, std::cos(theta),
-                    kQuatEps<double> * (1 + 2 * theta * std::abs(std::sin(theta))));
+                    kEpsilon<double> * (1 + 2 * theta * std::abs(std::sin(theta))));
     }
 }
 
@@ -275,9 +275,9 @@ TYPED_TEST(QuaternionProperty, ExpUndoesLogAndPowScalesTheAngle) {
     recordMeasured("maxRoundTripError", worstRoundTrip);
     recordMeasured("maxPowError", worstPow);
     // log: atan2 and a division, exp: sin, cos and products, each ~1 ulp, on components <= 1.
-    EXPECT_LE(worstRoundTrip, 6 * kQuatEps<T>);
+    EXPECT_LE(worstRoundTrip, 6 * kEpsilon<T>);
     // Two different formulas with ~4 ulp each, the slerp's magnified up to 2 times: 16 ulp.
-    EXPECT_LE(worstPow, 16 * kQuatEps<T>);
+    EXPECT_LE(worstPow, 16 * kEpsilon<T>);
 }
 
 TEST(Pow, KeepsTheHemisphere) {
@@ -285,11 +285,11 @@ TEST(Pow, KeepsTheHemisphere) {
     const double angle = 1.0;
     const Quat q = axisAngle(axis, angle);
     EXPECT_EQ(sg::pow(q, 0.0), quatXYZW(0.0, 0.0, 0.0, 1.0));
-    EXPECT_LE(maxDifference(sg::pow(q, 1.0), q), 2 * kQuatEps<double>);
+    EXPECT_LE(maxDifference(sg::pow(q, 1.0), q), 2 * kEpsilon<double>);
     // -q is the same rotation written the long way round, angle - 2 pi: half of it is half of q
     // and half a turn more, (-q)^(1/2) = q^(1/2) (-1)^(1/2).
     EXPECT_NEAR(sg::angleBetween(sg::pow(q, 0.5), sg::pow(-q, 0.5)), sg::pi<double>,
-                8 * kQuatEps<double>);
+                8 * kEpsilon<double>);
 }
 
 // --- rotate -------------------------------------------------------------------------------------
@@ -309,14 +309,14 @@ TYPED_TEST(QuaternionProperty, RotateIsQVQConjugate) {
     }
     recordMeasured("maxError", worst);
     // Two formulas, each a few products of numbers <= 2 summed: 8 ulp of |v| <= sqrt(3).
-    EXPECT_LE(worst, 8 * kQuatEps<T>);
+    EXPECT_LE(worst, 8 * kEpsilon<T>);
 }
 
 TEST(Rotate, QuarterTurnAboutZ) {
     const Quat q = axisAngle(glm::dvec3(0, 0, 1), sg::pi<double> / 2);
     const glm::dvec3 r = sg::rotate(q, glm::dvec3(1, 0, 0));
-    EXPECT_NEAR(r.x, 0.0, 2 * kQuatEps<double>);  // cos(pi / 2) is not 0 in floating point
-    EXPECT_NEAR(r.y, 1.0, 2 * kQuatEps<double>);
+    EXPECT_NEAR(r.x, 0.0, 2 * kEpsilon<double>);  // cos(pi / 2) is not 0 in floating point
+    EXPECT_NEAR(r.y, 1.0, 2 * kEpsilon<double>);
     EXPECT_EQ(r.z, 0.0);
 }
 
@@ -326,9 +326,9 @@ TEST(Lerp, IsNormalizedAndTakesTheShortWay) {
     const Quat a = axisAngle(glm::dvec3(1, 0, 0), 0.2), b = axisAngle(glm::dvec3(0, 1, 0), 2.5);
     for (double t : {0.0, 0.3, 0.5, 1.0}) {
         EXPECT_EQ(sg::lerp(a, -b, t), sg::lerp(a, b, t));
-        EXPECT_NEAR(glm::length(sg::lerp(a, b, t)), 1.0, 2 * kQuatEps<double>);
+        EXPECT_NEAR(glm::length(sg::lerp(a, b, t)), 1.0, 2 * kEpsilon<double>);
     }
-    EXPECT_LE(maxDifference(sg::lerp(a, -a, 0.5), a), 2 * kQuatEps<double>) << "q, -q: stays put";
+    EXPECT_LE(maxDifference(sg::lerp(a, -a, 0.5), a), 2 * kEpsilon<double>) << "q, -q: stays put";
 }
 
 TEST(Slerp, EndsExactlyAtItsInputs) {
@@ -363,10 +363,10 @@ TYPED_TEST(QuaternionProperty, SlerpTurnsAtConstantSpeed) {
     recordMeasured("maxLengthError", worstLength);
     recordMeasured("maxMidpointError", worstMidpoint);
     // angleBetween (~2 ulp) of a result carrying ~2 ulp, on angles up to pi: 4 ulp of pi.
-    EXPECT_LE(worstAngle, 4 * kQuatEps<T> * sg::pi<T>);
+    EXPECT_LE(worstAngle, 4 * kEpsilon<T> * sg::pi<T>);
     // Two weights (sin, a division) times unit inputs, summed: 4 ulp.
-    EXPECT_LE(worstLength, 4 * kQuatEps<T>);
-    EXPECT_LE(worstMidpoint, 4 * kQuatEps<T>);
+    EXPECT_LE(worstLength, 4 * kEpsilon<T>);
+    EXPECT_LE(worstMidpoint, 4 * kEpsilon<T>);
 }
 
 TEST(Slerp, StableForNearlyEqualAndOppositeInputs) {
@@ -378,15 +378,15 @@ TEST(Slerp, StableForNearlyEqualAndOppositeInputs) {
         const Quat b = a * axisAngle(axis, angle);
         for (double t : {0.25, 0.5, 0.9}) {
             const Quat s = sg::slerp(a, b, t);
-            EXPECT_NEAR(glm::length(s), 1.0, 2 * kQuatEps<double>);
+            EXPECT_NEAR(glm::length(s), 1.0, 2 * kEpsilon<double>);
             // The product a * (turn by angle) has absolute errors ~2 ulp: the angles compare to
             // that, not relative to a tiny angle.
-            EXPECT_NEAR(sg::angleBetween(a, s), t * angle, 8 * kQuatEps<double>);
-            EXPECT_NEAR(sg::angleBetween(s, b), (1 - t) * angle, 8 * kQuatEps<double>);
+            EXPECT_NEAR(sg::angleBetween(a, s), t * angle, 8 * kEpsilon<double>);
+            EXPECT_NEAR(sg::angleBetween(s, b), (1 - t) * angle, 8 * kEpsilon<double>);
         }
     }
     for (double t : {0.0, 0.3, 1.0})
-        EXPECT_LE(maxDifference(sg::slerp(a, -a, t), a), kQuatEps<double>) << "q, -q: stays put";
+        EXPECT_LE(maxDifference(sg::slerp(a, -a, t), a), kEpsilon<double>) << "q, -q: stays put";
 }
 
 TEST(SlerpLong, KeepsTheLongWay) {
@@ -406,7 +406,7 @@ TEST(SlerpLong, KeepsTheLongWay) {
     }
     recordMeasured("maxError", worst);
     // The products, log, exp and the slerp weights: ~4 ulp each on angles up to 2 pi.
-    EXPECT_LE(worst, 16 * kQuatEps<double>);
+    EXPECT_LE(worst, 16 * kEpsilon<double>);
 }
 
 TEST(SlerpLong, FromQToMinusQGoesThroughAPerpendicular) {
@@ -416,9 +416,9 @@ TEST(SlerpLong, FromQToMinusQGoesThroughAPerpendicular) {
     EXPECT_EQ(sg::slerpLong(a, -a, 0.5), quatXYZW(-a.y, a.x, -a.w, a.z));
     for (double t : {0.1, 0.3, 0.7, 0.9}) {
         const Quat s = sg::slerpLong(a, -a, t);
-        EXPECT_NEAR(glm::length(s), 1.0, 2 * kQuatEps<double>);
+        EXPECT_NEAR(glm::length(s), 1.0, 2 * kEpsilon<double>);
         // The 4D angle from a grows as t pi: the dot is cos(t pi).
-        EXPECT_NEAR(sg::dot(a, s), std::cos(t * sg::pi<double>), 4 * kQuatEps<double>);
+        EXPECT_NEAR(sg::dot(a, s), std::cos(t * sg::pi<double>), 4 * kEpsilon<double>);
     }
 }
 
@@ -435,7 +435,7 @@ TEST(Squad, EndsAtItsKeysAndIsSlerpWhenInnerPointsAreTheKeys) {
         const double t = random.uniform(0, 1);
         // The outer slerp between two equal points adds one blend's rounding.
         EXPECT_LE(maxDifference(sg::squad(q1, q2, q1, q2, t), sg::slerp(q1, q2, t)),
-                  2 * kQuatEps<double>);
+                  2 * kEpsilon<double>);
     }
 }
 
@@ -449,7 +449,7 @@ TEST(SquadInnerPoint, IsTheLectureFormulaWithNeighboursInTheSameHemisphere) {
         const Quat expected = current * sg::exp((sg::log(inv * p) + sg::log(inv * n)) * -0.25);
         // glm::inverse divides by |q|^2 where sg uses the conjugate: 4 ulp.
         EXPECT_LE(maxDifference(sg::squadInnerPoint(previous, current, next), expected),
-                  4 * kQuatEps<double>);
+                  4 * kEpsilon<double>);
         EXPECT_EQ(sg::squadInnerPoint(-previous, current, -next),
                   sg::squadInnerPoint(previous, current, next));
     }
@@ -503,7 +503,7 @@ TEST(SquadSpline, EqualsSlerpForEquallySpacedKeysOnAGreatCircle) {
     }
     recordMeasured("maxError", worst);
     // The inner points come out of log and exp as the keys to ~4 ulp; slerp adds ~2.
-    EXPECT_LE(worst, 8 * kQuatEps<double>);
+    EXPECT_LE(worst, 8 * kEpsilon<double>);
 }
 
 // The one-sided derivatives at t, to second order: (3 f(t) - 4 f(t - h) + f(t - 2 h)) / 2h.
@@ -563,7 +563,7 @@ TEST(QuaternionFloat, InterpolationsEndExactly) {
     EXPECT_EQ(sg::squadSpline<float>(keys, 1.0f), b);
     EXPECT_EQ(sg::squadSpline<float>(keys, 2.0f), a);
     // One normalization of an already-unit float quaternion: 2 ulp.
-    EXPECT_LE(maxDifference(sg::lerp(a, b, 0.0f), a), 2 * kQuatEps<float>);
+    EXPECT_LE(maxDifference(sg::lerp(a, b, 0.0f), a), 2 * kEpsilon<float>);
 }
 
 }  // namespace

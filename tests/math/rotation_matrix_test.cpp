@@ -15,12 +15,13 @@
 #include "sg/core/error.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 #include "support/random_rotations.hpp"
 
 namespace sg {
 namespace {
 
-constexpr double kMatrixEps = std::numeric_limits<double>::epsilon();
+using sg::test::kEpsilon;
 
 struct ElementaryCase {
     std::string name;
@@ -48,8 +49,8 @@ TEST(ElementaryRotation, TurnsCounterClockwiseSeenFromTheAxisTip) {
         SCOPED_TRACE(c.name);
         const glm::dvec3 actual = rotationAbout(c.axis, radians(c.angleDegrees)) * c.input;
         // cos(fl(pi / 2)) is 6e-17, not 0: the angle itself is off by that much.
-        EXPECT_TRUE(
-            glm::all(glm::lessThanEqual(glm::abs(actual - c.expected), glm::dvec3(kMatrixEps))))
+        EXPECT_TRUE(glm::all(
+            glm::lessThanEqual(glm::abs(actual - c.expected), glm::dvec3(kEpsilon<double>))))
             << actual.x << " " << actual.y << " " << actual.z;
     }
 }
@@ -66,7 +67,7 @@ TEST(ElementaryRotation, MatchesTheLecturesComponentFormulas) {
     const double x = 0.3, y = -1.2, z = 2.5;
     const glm::dvec3 p(x, y, z);
     // Each entry is one product of two exact-ish numbers plus one more: a couple of roundings.
-    const glm::dvec3 tolerance(4 * kMatrixEps);
+    const glm::dvec3 tolerance(4 * kEpsilon<double>);
     EXPECT_TRUE(glm::all(glm::lessThanEqual(
         glm::abs(rotationZ(t) * p - glm::dvec3(x * c - y * s, x * s + y * c, z)), tolerance)));
     EXPECT_TRUE(glm::all(glm::lessThanEqual(
@@ -80,7 +81,8 @@ TEST(ElementaryRotation, InverseIsTransposeAndNegativeAngle) {
         const glm::dmat3 r = rotationAbout(axis, 1.3);
         // sin is odd and cos even in the C library, so these two are exact.
         EXPECT_EQ(glm::transpose(r), rotationAbout(axis, -1.3));
-        EXPECT_TRUE(glm::all(glm::equal(r * glm::transpose(r), glm::dmat3(1.0), 2 * kMatrixEps)));
+        EXPECT_TRUE(
+            glm::all(glm::equal(r * glm::transpose(r), glm::dmat3(1.0), 2 * kEpsilon<double>)));
     }
 }
 
@@ -114,7 +116,7 @@ TEST(QuaternionToMatrix, IsTheLecturesFormulaEntryByEntry) {
     const double x = 1 / n, y = 2 / n, z = 3 / n, w = 4 / n;
     const glm::dmat3 expected = lectureMatrix(x, y, z, w);
     // Both sides compute the same few products; they may round differently by an ulp or two.
-    const double tolerance = 4 * kMatrixEps;
+    const double tolerance = 4 * kEpsilon<double>;
     for (double scale : {1.0, 3.0, 1e-30, 1e30}) {  // normalized first, so the scale is lost
         SCOPED_TRACE(scale);
         const glm::dmat3 m = toMat3(glm::dquat(scale * w, scale * x, scale * y, scale * z));
@@ -131,18 +133,19 @@ TEST(QuaternionToMatrix, ColumnsAreTheRotatedAxes) {
     for (int i = 0; i < 3; ++i) {
         glm::dvec3 axis(0.0);
         axis[i] = 1;
-        EXPECT_TRUE(glm::all(glm::equal(m[i], q * axis, 4 * kMatrixEps))) << i;  // GLM's q v q*
+        EXPECT_TRUE(glm::all(glm::equal(m[i], q * axis, 4 * kEpsilon<double>)))
+            << i;  // GLM's q v q*
     }
 }
 
 TEST(QuaternionToMatrix, ElementaryQuaternionsGiveElementaryMatrices) {
     const double angle = 2.1, c = std::cos(angle / 2), s = std::sin(angle / 2);
-    EXPECT_TRUE(
-        glm::all(glm::equal(toMat3(glm::dquat(c, s, 0, 0)), rotationX(angle), 4 * kMatrixEps)));
-    EXPECT_TRUE(
-        glm::all(glm::equal(toMat3(glm::dquat(c, 0, s, 0)), rotationY(angle), 4 * kMatrixEps)));
-    EXPECT_TRUE(
-        glm::all(glm::equal(toMat3(glm::dquat(c, 0, 0, s)), rotationZ(angle), 4 * kMatrixEps)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(toMat3(glm::dquat(c, s, 0, 0)), rotationX(angle), 4 * kEpsilon<double>)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(toMat3(glm::dquat(c, 0, s, 0)), rotationY(angle), 4 * kEpsilon<double>)));
+    EXPECT_TRUE(glm::all(
+        glm::equal(toMat3(glm::dquat(c, 0, 0, s)), rotationZ(angle), 4 * kEpsilon<double>)));
 }
 
 TEST(QuaternionToMatrix, ZeroOrNonFiniteQuaternionGivesIdentity) {
@@ -191,7 +194,7 @@ TEST(MatrixToQuaternion, RecoversTheQuaternionWhicheverComponentIsLargest) {
         SCOPED_TRACE(c.name);
         const glm::dquat q = toQuat(toMat3(c.rotation));
         // The matrix entries carry ~2 ulps; Shepperd's divisions by >= 1/2 add a couple more.
-        EXPECT_TRUE(glm::all(glm::equal(q, c.rotation, 4 * kMatrixEps)))
+        EXPECT_TRUE(glm::all(glm::equal(q, c.rotation, 4 * kEpsilon<double>)))
             << q.x << " " << q.y << " " << q.z << " " << q.w;
     }
 }
@@ -201,7 +204,7 @@ TEST(MatrixToQuaternion, ReturnsNonNegativeW) {
     ASSERT_LT(negative.w, 0);
     const glm::dquat q = toQuat(toMat3(negative));
     EXPECT_GE(q.w, 0);
-    EXPECT_TRUE(glm::all(glm::equal(q, -negative, 4 * kMatrixEps)));
+    EXPECT_TRUE(glm::all(glm::equal(q, -negative, 4 * kEpsilon<double>)));
 }
 
 TEST(MatrixToQuaternion, NormalizesANearlyOrthonormalMatrix) {
@@ -209,7 +212,7 @@ TEST(MatrixToQuaternion, NormalizesANearlyOrthonormalMatrix) {
     glm::dmat3 m = toMat3(rotation) * 1.001;
     m[1][2] += 1e-4;
     const glm::dquat q = toQuat(m);
-    EXPECT_NEAR(glm::length(q), 1.0, 2 * kMatrixEps);
+    EXPECT_NEAR(glm::length(q), 1.0, 2 * kEpsilon<double>);
     // The perturbation is 1e-3; the nearest rotation cannot move further than that.
     EXPECT_LT(test::rotationDistance(q, rotation), 1e-3);
 }

@@ -13,6 +13,7 @@
 #include "sg/core/error.hpp"
 #include "sg/math/quaternion.hpp"
 #include "sg/math/rotation_matrix.hpp"
+#include "support/epsilon.hpp"
 #include "support/expect_error.hpp"
 #include "support/measured.hpp"
 #include "support/random_rotations.hpp"
@@ -23,8 +24,7 @@ using sg::quatXYZW;
 using Mat = glm::dmat4;
 using Vec = glm::dvec3;
 
-template <typename T>
-constexpr T kTrsEps = std::numeric_limits<T>::epsilon();
+using sg::test::kEpsilon;
 constexpr int kTrsCases = 10000;
 
 using sg::test::recordMeasured;
@@ -105,10 +105,10 @@ TYPED_TEST(TrsProperty, DecomposeInvertsComposeMirrorsIncluded) {
     recordMeasured("maxRotationLengthError", worstLength);
     // Per column, relative to its scale: the column's length and direction (~2 ulp), Shepperd
     // (~2 ulp) and toMat3 back (~2 ulp): 8 ulp.
-    EXPECT_LE(worstColumn, 8 * kTrsEps<T>);
+    EXPECT_LE(worstColumn, 8 * kEpsilon<T>);
     // toMat3's columns are unit to ~2 ulp; compose() and the length round once more each: 4 ulp.
-    EXPECT_LE(worstScale, 4 * kTrsEps<T>);
-    EXPECT_LE(worstLength, 2 * kTrsEps<T>);
+    EXPECT_LE(worstScale, 4 * kEpsilon<T>);
+    EXPECT_LE(worstLength, 2 * kEpsilon<T>);
 }
 
 TEST(Decompose, FloatScalesWhoseSquaresOverflowOrUnderflow) {
@@ -118,9 +118,9 @@ TEST(Decompose, FloatScalesWhoseSquaresOverflowOrUnderflow) {
     const sg::TrsDecomposition<float> d = sg::decompose(sg::compose(trs));
     ASSERT_TRUE(d) << sg::trsStatusMessage(d.status);
     // One negative scale: it moves to x, and the rotation takes the other half turn.
-    EXPECT_NEAR(d.trs.scale.x, -1e20f, 1e20f * 4 * kTrsEps<float>);
-    EXPECT_NEAR(d.trs.scale.y, 1e-20f, 1e-20f * 4 * kTrsEps<float>);
-    EXPECT_NEAR(d.trs.scale.z, 3.0f, 3.0f * 4 * kTrsEps<float>);
+    EXPECT_NEAR(d.trs.scale.x, -1e20f, 1e20f * 4 * kEpsilon<float>);
+    EXPECT_NEAR(d.trs.scale.y, 1e-20f, 1e-20f * 4 * kEpsilon<float>);
+    EXPECT_NEAR(d.trs.scale.z, 3.0f, 3.0f * 4 * kEpsilon<float>);
 }
 
 struct BadMatrixCase {
@@ -308,7 +308,7 @@ TYPED_TEST(TrsProperty, SplitAffineKeepsAnyAffineMatrix) {
     // orders of magnitude: 4 leaves room); in double the Jacobi rotations and the quaternions
     // round (measured worst 5.5 ulps, spread singular values; ranks 1 and 2 at most 2.2: 32
     // leaves room, and is 7e-15, far below any visible shear).
-    const double tolerance = double(kTrsEps<T>) * (sizeof(T) == 4 ? 4.0 : 32.0);
+    const double tolerance = double(kEpsilon<T>) * (sizeof(T) == 4 ? 4.0 : 32.0);
     const struct {
         const char* name;  // also the key of the measured worst in the XML report
         SplitShape shape;
@@ -324,8 +324,8 @@ TYPED_TEST(TrsProperty, SplitAffineKeepsAnyAffineMatrix) {
             const glm::mat<4, 4, T> m = randomAffine(random, shape.shape);
             const sg::TrsSplit<T> split = sg::splitAffine(m);
             ASSERT_TRUE(split);
-            ASSERT_NEAR(glm::length(split.inner), T(1), 8 * kTrsEps<T>);
-            ASSERT_NEAR(glm::length(split.outer.rotation), T(1), 8 * kTrsEps<T>);
+            ASSERT_NEAR(glm::length(split.inner), T(1), 8 * kEpsilon<T>);
+            ASSERT_NEAR(glm::length(split.outer.rotation), T(1), 8 * kEpsilon<T>);
             worst = std::max(worst, splitError(m, split));
             ASSERT_LE(worst, tolerance) << "case " << i;
         }
@@ -368,7 +368,7 @@ TEST(SplitAffine, ShearMirrorsAndZeroAxes) {
     rankTwo[2] = {0.7282126f, 2.7794712f, -1.2922851f, 0.0f};
     const sg::TrsSplit<float> rankTwoSplit = sg::splitAffine(rankTwo);
     ASSERT_TRUE(rankTwoSplit);
-    EXPECT_LE(splitError(rankTwo, rankTwoSplit), 4 * kTrsEps<float>);
+    EXPECT_LE(splitError(rankTwo, rankTwoSplit), 4 * kEpsilon<float>);
     EXPECT_LE(std::abs(rankTwoSplit.outer.scale.z), 1e-6f) << "the third singular value is 0";
 
     // A TRS matrix splits into itself and no turn.
