@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -280,7 +281,8 @@ TEST(GltfImport, CamerasAndPunctualLights) {
         {{"type", "perspective"},
          {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 50}, {"aspectRatio", 1.5}}}},
         {{"type", "orthographic"},
-         {"orthographic", {{"xmag", 4}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}}};
+         {"orthographic", {{"xmag", 4}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
+        {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
     b.doc["extensionsUsed"] = {"KHR_lights_punctual"};
     b.doc["extensions"] = {
         {"KHR_lights_punctual",
@@ -293,6 +295,7 @@ TEST(GltfImport, CamerasAndPunctualLights) {
             {{"type", "directional"}, {"color", {1, 1, 1}}, {"intensity", 2}}}}}}};
     b.addRoot(b.addNode({{"name", "P"}, {"camera", 0}}));
     b.addRoot(b.addNode({{"name", "O"}, {"camera", 1}}));
+    b.addRoot(b.addNode({{"name", "I"}, {"camera", 2}}));
     b.addRoot(
         b.addNode({{"name", "S"}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}));
     b.addRoot(
@@ -308,6 +311,9 @@ TEST(GltfImport, CamerasAndPunctualLights) {
     EXPECT_EQ(o.projection, CameraComponent::Projection::Orthographic);
     EXPECT_EQ(o.orthoHalfHeight, 2.0f);
     EXPECT_EQ(o.aspect, 2.0f);
+    EXPECT_EQ(scene.cameras().find(scene.find("test/I").handle())->farPlane,
+              std::numeric_limits<float>::infinity())
+        << "no zfar: an infinite perspective";
     const PunctualLightComponent& s = *scene.punctualLights().find(scene.find("test/S").handle());
     EXPECT_EQ(s.type, PunctualLightComponent::Type::Spot);
     EXPECT_EQ(s.color, glm::vec3(1, 0.5f, 0));

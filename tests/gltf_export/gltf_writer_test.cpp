@@ -205,8 +205,16 @@ TEST(GltfWriter, CamerasAndLightsAreGltfs) {
     light.range = 12.0f;
     scene.punctualLights().set(spot.handle(), light);
 
+    Transform endless = scene.create("Endless");
+    CameraComponent infinite;
+    infinite.farPlane = std::numeric_limits<float>::infinity();
+    scene.cameras().set(endless.handle(), infinite);
+
     const GltfFile file = glbOf(scene);
     const json& cameras = file.json.at("cameras");
+    const json& e = cameras[nodeNamed(file, "Endless").at("camera").get<int>()];
+    EXPECT_FALSE(e["perspective"].contains("zfar")) << "glTF's infinite perspective";
+    EXPECT_EQ(e["perspective"]["znear"].get<float>(), CameraComponent{}.nearPlane);
     const json& main = cameras[nodeNamed(file, "Main Camera").at("camera").get<int>()];
     EXPECT_EQ(main.at("type"), "perspective");
     EXPECT_FLOAT_EQ(main["perspective"]["yfov"].get<float>(), glm::radians(60.0f));
@@ -414,6 +422,16 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     EXPECT_TRUE(test::throwsError([&] { encodeGltf(both, GltfContainer::Binary); },
                                   ErrorCode::InvalidArgument,
                                   "node 'Lamp': has a directional and a punctual light"));
+
+    // Only a perspective camera can do without a far plane.
+    Scene endless;
+    CameraComponent ortho;
+    ortho.projection = CameraComponent::Projection::Orthographic;
+    ortho.farPlane = std::numeric_limits<float>::infinity();
+    endless.cameras().set(endless.create("Ortho").handle(), ortho);
+    EXPECT_TRUE(test::throwsError([&] { encodeGltf(endless, GltfContainer::Binary); },
+                                  ErrorCode::NonFinite,
+                                  "node 'Ortho': camera has a NaN or infinite value"));
 }
 
 TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {

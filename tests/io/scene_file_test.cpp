@@ -182,6 +182,8 @@ const std::vector<Case> kCases = {
     {"FovStraight", withNodes(R"([{"name": "A", "camera": {"fov": 180}}])"), "/nodes/0/camera/fov: field of view 180 is outside 0..180 degrees (both excluded)"},
     {"NearZero", withNodes(R"([{"name": "A", "camera": {"near": 0}}])"), "/nodes/0/camera/near: near plane 0 is not above 0"},
     {"FarBeforeNear", withNodes(R"([{"name": "A", "camera": {"near": 1, "far": 0.5}}])"), "/nodes/0/camera/far: far plane 0.5 is not beyond the near plane (1)"},
+    {"FarWord", withNodes(R"([{"name": "A", "camera": {"far": "forever"}}])"),
+     "/nodes/0/camera/far: far plane \"forever\" is neither a number nor \"infinity\""},
     {"NearBeyondDefaultFar", withNodes(R"([{"name": "A", "camera": {"near": 2000}}])"),
      "/nodes/0/camera/near: near plane 2000 is not closer than the default far plane (1000)"},
     {"UnknownCameraKey", withNodes(R"([{"name": "A", "camera": {"fieldOfView": 60}}])"),
@@ -431,6 +433,15 @@ TEST(SceneFileTransform, SameNameUnderDifferentParentsIsFine) {
         R"([{"name": "A", "children": [{"name": "X"}]}, {"name": "B", "children": [{"name": "X"}]}])"));
     EXPECT_NE(scene.find("A/X"), scene.find("B/X"));
     EXPECT_TRUE(scene.find("A/X") && scene.find("B/X"));
+}
+
+TEST(SceneFileComponents, InfinityIsAFarPlane) {
+    Scene scene =
+        parse(withNodes(R"([{"name": "A", "camera": {"near": 5000, "far": "infinity"}}])"));
+    const CameraComponent* camera = scene.cameras().find(scene.find("A").handle());
+    ASSERT_NE(camera, nullptr);
+    EXPECT_EQ(camera->farPlane, std::numeric_limits<float>::infinity());
+    EXPECT_EQ(camera->nearPlane, 5000.0f) << "beyond the default far plane, which is not used";
 }
 
 TEST(SceneFileComponents, DefaultsAndValues) {

@@ -94,6 +94,21 @@ TEST(Perspective, MatchesGlmAndLooksDownMinusZ) {
     EXPECT_NEAR(farCentre.z / farCentre.w, 1.0f, 1e-4f);
 }
 
+TEST(Perspective, AnInfiniteFarPlaneIsGlmsInfinitePerspective) {
+    const float inf = std::numeric_limits<float>::infinity();
+    const glm::mat4 p = sg::render::perspective(kPi / 3, 1.5f, 0.1f, inf);
+    const glm::mat4 expected = glm::infinitePerspective(kPi / 3, 1.5f, 0.1f);
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r)
+            EXPECT_FLOAT_EQ(p[c][r], expected[c][r]);
+    }
+    const glm::vec4 nearCentre = p * glm::vec4(0, 0, -0.1f, 1);
+    const glm::vec4 distant = p * glm::vec4(0, 0, -1e4f, 1);  // depth 1 - 2e-5
+    EXPECT_NEAR(nearCentre.z / nearCentre.w, -1.0f, 1e-6f);
+    EXPECT_LT(distant.z / distant.w, 1.0f) << "still in front of the (absent) far plane";
+    EXPECT_GT(distant.z / distant.w, 0.9999f);
+}
+
 TEST(Perspective, RejectsImpossibleParameters) {
     using sg::render::perspective;
     const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -109,6 +124,11 @@ TEST(Perspective, RejectsImpossibleParameters) {
                             "0 < near < far"));
     EXPECT_TRUE(
         throwsError([] { perspective(1, 1, 1, 1); }, ErrorCode::InvalidArgument, "0 < near < far"));
+    const float inf = std::numeric_limits<float>::infinity();
+    EXPECT_TRUE(throwsError([&] { perspective(1, 1, inf, inf); }, ErrorCode::InvalidArgument,
+                            "0 < near < far"));
+    EXPECT_TRUE(throwsError([&] { perspective(1, 1, 0.1f, nan); }, ErrorCode::InvalidArgument,
+                            "0 < near < far"));
 }
 
 TEST(ViewFromCameraWorld, PutsWhatTheCameraFacesAtNegativeZ) {

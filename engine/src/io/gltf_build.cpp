@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -219,9 +220,9 @@ void addComponents(Scene& scene, Transform node, const tinygltf::Model& model, i
             camera.verticalFov = float(source.perspective.yfov);
             camera.aspect = float(source.perspective.aspectRatio);
             camera.nearPlane = float(source.perspective.znear);
-            // Infinite (no zfar): a far plane 1e6 near planes away keeps depth usable.
-            camera.farPlane = source.perspective.zfar > 0.0 ? float(source.perspective.zfar)
-                                                            : camera.nearPlane * 1e6f;
+            camera.farPlane = source.perspective.zfar > 0.0
+                                  ? float(source.perspective.zfar)
+                                  : std::numeric_limits<float>::infinity();
         }
         scene.cameras().set(node.handle(), camera);
     }

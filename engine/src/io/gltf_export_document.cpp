@@ -1,6 +1,7 @@
 // The glTF writer's JSON document: nodes, cameras, lights, skins and the scene
 // (io/gltf_export_document.hpp).
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -162,8 +163,11 @@ class DocumentBuilder {
     }
 
     int cameraIndex(const CameraComponent& c, const Transform& node) {
+        // A perspective camera's far plane may be +infinity: glTF says so by leaving zfar out.
+        const bool infiniteFar = c.projection == CameraComponent::Projection::Perspective &&
+                                 c.farPlane == std::numeric_limits<float>::infinity();
         const float values[5] = {c.verticalFov, c.orthoHalfHeight, c.aspect, c.nearPlane,
-                                 c.farPlane};
+                                 infiniteFar ? 0.0f : c.farPlane};
         if (!isFinite(values))
             fail(ErrorCode::NonFinite, node, "camera has a NaN or infinite value");
         if (c.farPlane <= c.nearPlane || c.aspect < 0.0f)
@@ -179,7 +183,8 @@ class DocumentBuilder {
             if (c.aspect > 0.0f)
                 p["aspectRatio"] = jsonNumber(c.aspect);
             p["yfov"] = jsonNumber(c.verticalFov);
-            p["zfar"] = jsonNumber(c.farPlane);
+            if (!infiniteFar)
+                p["zfar"] = jsonNumber(c.farPlane);
             p["znear"] = jsonNumber(c.nearPlane);
             json["type"] = "perspective";
             json["perspective"] = std::move(p);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -310,7 +311,15 @@ class SceneBuilder {
             }
         }
         if (const auto farPlane = object.get("far")) {
-            camera.farPlane = farPlane->number();
+            // JSON has no infinity, so "no far plane" is spelt as a word.
+            if (farPlane->json().is_string()) {
+                if (farPlane->string() != "infinity")
+                    farPlane->fail("far plane " + farPlane->json().dump() +
+                                   " is neither a number nor \"infinity\"");
+                camera.farPlane = std::numeric_limits<float>::infinity();
+            } else {
+                camera.farPlane = farPlane->number();
+            }
             if (!(camera.farPlane > camera.nearPlane)) {
                 farPlane->fail("far plane " + farPlane->json().dump() +
                                " is not beyond the near plane (" + text(camera.nearPlane) + ")");

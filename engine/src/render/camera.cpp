@@ -22,11 +22,13 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) 
         throw Error(ErrorCode::InvalidArgument,
                     "perspective(): aspect ratio " + std::to_string(aspect) + " is not positive");
     }
-    if (!(zNear > 0.0f && zFar > zNear && std::isfinite(zFar))) {
+    if (!(zNear > 0.0f && std::isfinite(zNear) && zFar > zNear)) {
         throw Error(ErrorCode::InvalidArgument,
                     "perspective(): clip planes near " + std::to_string(zNear) + ", far " +
                         std::to_string(zFar) + " do not satisfy 0 < near < far");
     }
+    if (std::isinf(zFar))
+        return glm::infinitePerspective(verticalFov, aspect, zNear);
     return glm::perspective(verticalFov, aspect, zNear, zFar);
 }
 

@@ -11,8 +11,10 @@
 namespace sg::render {
 
 // Perspective projection. verticalFov in radians, in (0, pi); aspect = width / height > 0;
-// 0 < zNear < zFar, all finite. Throws InvalidArgument otherwise.
-// Pitfall: depth precision depends on zFar / zNear; keep zNear as large as the scene allows.
+// 0 < zNear < zFar, all finite except that zFar may be +infinity: no far plane (glTF's
+// perspective camera without zfar; GLM's infinitePerspective). Throws InvalidArgument otherwise.
+// Pitfall: depth precision depends on zNear (and on zFar / zNear when finite); keep zNear as
+// large as the scene allows.
 glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar);
 
 // Orthographic projection (glTF's orthographic camera): halfHeight above and below the view

@@ -53,7 +53,7 @@ struct CameraComponent {
     float orthoHalfHeight = 1.0f;
     float aspect = 0.0f;
     float nearPlane = 0.3f;
-    float farPlane = 1000.0f;  // glTF's infinite perspective is imported as a large finite far
+    float farPlane = 1000.0f;  // +infinity: no far plane (perspective only, as in glTF)
 };
 
 // Light from infinitely far away travelling along its node's local -Z (glTF's convention).
