@@ -35,11 +35,11 @@ channel, and the mean absolute difference over all channels, in 0..255 steps).
 
 Images of different sizes never match. Options may also be written --tolerance=N.
 
-Images are read with stb_image, up to 16384 pixels a side and 67108864 pixels in all. It
-checks the structure of a PNG but not its CRCs (a file whose checksums are damaged but whose
-data decodes is compared as it decodes), and a palette index past the end of the palette is
-not refused (what colour such a pixel gets is unspecified): use a PNG checker (pngcheck) to
-tell such files apart.
+Images are read with stb_image, up to 16384 pixels a side and 67108864 pixels in all, after
+a walk over the PNG's chunks that checks each one's CRC-32, length and order (a damaged file is
+refused, naming the chunk and its byte offset). A palette index past the end of the palette is
+not refused (stb gives such a pixel an unspecified colour): use a PNG checker (pngcheck) for
+that.
 
 Exit status: 0 the images match, 1 they differ, 2 usage or file error (stdout included).
 

@@ -12,6 +12,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "io/png_chunks.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg {
@@ -140,6 +141,7 @@ Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
             throw Error(ErrorCode::ParseError, e.what());
         }
     }
+    checkPngChunks(bytes, where);
     // Then stb's reading of the header, still before it allocates anything.
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {

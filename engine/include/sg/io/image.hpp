@@ -47,8 +47,9 @@ Image makeImage(int width, int height, const Rgba8& fill = {0, 0, 0, 0});
 void flipRows(Image& image);
 
 // PNG files. Any PNG that stb_image decodes (grey, grey+alpha, RGB, palette, 16-bit) is
-// converted to RGBA8; files that are not PNG (by signature), truncated, corrupt or over the caps
-// throw ParseError naming the path and the reason; unreadable or unwritable files throw IoError.
+// converted to RGBA8; files that are not PNG (by signature), truncated, corrupt (a chunk's CRC,
+// length or order wrong, or data that does not inflate) or over the caps throw ParseError naming
+// the path and the reason; unreadable or unwritable files throw IoError.
 Image readPng(const std::filesystem::path& path);
 void writePng(const std::filesystem::path& path, const Image& image);
 

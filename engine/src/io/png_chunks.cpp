@@ -1,0 +1,110 @@
+#include "io/png_chunks.hpp"
+
+#include <array>
+#include <cstdio>
+
+#include "sg/core/error.hpp"
+
+namespace sg {
+
+namespace {
+
+constexpr std::size_t kSignatureBytes = 8;
+// PNG limits a chunk's length to 2^31 - 1 so that it fits a signed 32-bit integer.
+constexpr std::uint32_t kMaxChunkLength = 0x7fffffffu;
+constexpr std::uint8_t kPaletteColourType = 3;
+
+// The CRC-32 of ISO 3309 (and zlib, gzip), reflected, polynomial 0xedb88320, as PNG defines it.
+constexpr std::array<std::uint32_t, 256> makeCrcTable() {
+    std::array<std::uint32_t, 256> table{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+        std::uint32_t c = n;
+        for (int k = 0; k < 8; ++k)
+            c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+        table[n] = c;
+    }
+    return table;
+}
+
+constexpr std::array<std::uint32_t, 256> kCrcTable = makeCrcTable();
+
+std::uint32_t crc32(std::span<const std::uint8_t> bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (const std::uint8_t b : bytes)
+        c = kCrcTable[(c ^ b) & 0xffu] ^ (c >> 8);
+    return c ^ 0xffffffffu;
+}
+
+std::uint32_t bigEndian(const std::uint8_t* p) {
+    return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 |
+           std::uint32_t(p[3]);
+}
+
+std::string hex(std::uint32_t value) {
+    char text[11];
+    std::snprintf(text, sizeof text, "0x%08x", value);
+    return text;
+}
+
+// A chunk type is four ASCII letters; anything else is printed as hex so the message stays text.
+std::string typeName(const std::uint8_t* p) {
+    std::string name;
+    for (int i = 0; i < 4; ++i) {
+        const bool letter = (p[i] >= 'A' && p[i] <= 'Z') || (p[i] >= 'a' && p[i] <= 'z');
+        if (!letter)
+            return hex(bigEndian(p));
+    }
+    return "'" + std::string(p, p + 4) + "'";
+}
+
+}  // namespace
+
+void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& where) {
+    const auto fail = [&](std::size_t at, const std::string& what) {
+        throw Error(ErrorCode::ParseError,
+                    where + ": corrupt PNG at byte " + std::to_string(at) + ": " + what);
+    };
+    std::size_t at = kSignatureBytes;
+    std::uint8_t colourType = 0;
+    bool havePalette = false, haveData = false;
+    for (int index = 0;; ++index) {
+        if (bytes.size() - at < 12)
+            fail(at, index == 0 ? "no IHDR chunk" : "no IEND chunk: the file ends early");
+        const std::uint32_t length = bigEndian(&bytes[at]);
+        const std::uint8_t* type = &bytes[at + 4];
+        const std::string name = "chunk " + typeName(type);
+        if (length > kMaxChunkLength || length > bytes.size() - at - 12)
+            fail(at,
+                 name + " of " + std::to_string(length) + " bytes runs past the end of the file");
+        const std::span<const std::uint8_t> typeAndData = bytes.subspan(at + 4, 4 + length);
+        const std::uint32_t stored = bigEndian(&bytes[at + 8 + length]);
+        const std::uint32_t computed = crc32(typeAndData);
+        if (stored != computed) {
+            fail(at, name + ": CRC " + hex(stored) + " does not match its contents (" +
+                         hex(computed) + ")");
+        }
+        const std::string_view kind(reinterpret_cast<const char*>(type), 4);
+        if (index == 0) {
+            if (kind != "IHDR" || length != 13)
+                fail(at, "the first chunk is " + typeName(type) + " of " + std::to_string(length) +
+                             " bytes, not a 13-byte 'IHDR'");
+            colourType = bytes[at + 8 + 9];
+        } else if (kind == "PLTE") {
+            if (length == 0 || length % 3 != 0 || length > 256 * 3)
+                fail(at,
+                     name + " of " + std::to_string(length) + " bytes is not 1 to 256 RGB entries");
+            havePalette = true;
+        } else if (kind == "IDAT") {
+            if (colourType == kPaletteColourType && !havePalette)
+                fail(at, "a palette image has no 'PLTE' chunk before its pixel data");
+            haveData = true;
+        } else if (kind == "IEND") {
+            if (!haveData)
+                fail(at, "no 'IDAT' chunk (pixel data) before 'IEND'");
+            return;
+        }
+        at += 12 + length;
+    }
+}
+
+}  // namespace sg
