@@ -78,9 +78,10 @@ struct Model {
 TEST(TransformUpdate, RandomEditsDirtyEqualsFullEqualsThreaded) {
     test::RandomRotations<float> random(99);
     TransformTree serial, threaded, parts;
-    serial.setUpdateOptions({1, 32768});  // small subtrees computed on the spot
-    threaded.setUpdateOptions({3, 1});    // splits even tiny updates
-    parts.setUpdateOptions({2, 16});      // moved nodes shared out, small subtrees on the spot
+    serial.setUpdateOptions({1, 32768});   // small subtrees computed on the spot
+    threaded.setUpdateOptions({3, 1, 0});  // splits even tiny updates; helpers never spin
+    parts.setUpdateOptions({2, 16});       // moved nodes shared out, small subtrees on the spot;
+                                           // helpers spin for the next update (the default)
     Model model;
     std::vector<TransformHandle> live;
     int threadedUpdates = 0, partsUpdates = 0;

@@ -51,6 +51,35 @@ TEST(UpdateWorkers, NoWorkersMeansTheCallerDoesItAll) {
         EXPECT_EQ(runs.load(), 1);
 }
 
+// Spinning between runs (and after expect()) changes when workers join, never what runs.
+TEST(UpdateWorkers, SpinningWorkersStillRunEveryChunkOnce) {
+    UpdateWorkers workers(2);
+    for (int job = 0; job < 200; ++job) {
+        if (job % 3 == 0)
+            workers.expect(std::chrono::microseconds(job % 2 == 0 ? 0 : 500));
+        const std::size_t count = std::size_t(job % 13);
+        Counts counts(count);
+        counts.slow = job % 11 == 0;
+        workers.run(count, &countChunk, &counts, std::chrono::microseconds(job % 4 * 100));
+        for (std::size_t c = 0; c < count; ++c)
+            ASSERT_EQ(counts.runs[c].load(), 1) << "job " << job << ", chunk " << c;
+    }
+}
+
+// A worker that has just been woken to spin (expect()) or is spinning after a run stops at once
+// when the workers are destroyed: destruction does not wait out the spin.
+TEST(UpdateWorkers, StopsWhileSpinning) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 10; ++i) {
+        UpdateWorkers workers(2);
+        Counts counts(4);
+        workers.run(4, &countChunk, &counts, std::chrono::seconds(10));
+        workers.expect(std::chrono::seconds(10));
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10))
+        << "ten destructions, each of which would otherwise wait out a 10 s spin";
+}
+
 TEST(UpdateWorkers, StopsWhileParked) {
     for (int i = 0; i < 20; ++i) {
         UpdateWorkers workers(3);  // destroyed at once, workers possibly not yet waiting

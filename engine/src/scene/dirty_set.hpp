@@ -140,6 +140,8 @@ inline void TransformTree::DirtySet::splitWords(std::size_t parts,
 
 inline void TransformTree::markMoved(std::uint32_t id) {
     dirty_.insert(nodes_[id].dense);
+    if (dirty_.size() == threadedMoves_) [[unlikely]]
+        expectThreadedUpdate();
 }
 
 inline std::size_t TransformTree::DirtySet::memoryBytes() const {

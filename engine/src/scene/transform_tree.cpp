@@ -27,6 +27,7 @@ TransformTree::TransformTree() {
     dirty_.grow(1);
     appendPath_.push_back(0);
     appendPathValid_ = true;
+    setUpdateOptions(options_);
 }
 
 TransformTree::~TransformTree() = default;

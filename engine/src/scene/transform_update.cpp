@@ -12,6 +12,7 @@
 // barrier and no shared writes, and the result is the same bits as on one thread.
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -174,6 +175,10 @@ constexpr std::size_t kOnTheSpot = 64, kOnTheSpotShared = 4096;
 // the moved nodes gives up splitting (a deep chain).
 constexpr std::size_t kMaxAncestorWalk = 1024;
 
+std::chrono::microseconds workerSpin(const TransformUpdateOptions& options) {
+    return std::chrono::microseconds(options.workerSpinMicroseconds);
+}
+
 unsigned threadsFor(const TransformUpdateOptions& options, std::size_t work) {
     const std::size_t perThread = std::max<std::size_t>(1, options.minNodesPerThread);
     if (work < 2 * perThread)
@@ -277,8 +282,22 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
             const std::vector<std::uint32_t>& span = (*j.spans)[part];
             j.tree->computeSpans(span.data(), span.size() / 2);
         },
-        &job);
+        &job, workerSpin(options_));
     stats_.threads = std::max(stats_.threads, threads);
+}
+
+void TransformTree::setUpdateOptions(const TransformUpdateOptions& options) {
+    options_ = options;
+    // The least dirty_.size() for which threadsFor() gives update() a second thread.
+    const std::size_t perThread = std::max<std::size_t>(1, options.minNodesPerThread);
+    threadedMoves_ =
+        options.maxThreads == 1 ? kNone : (2 * perThread + kMovedNodeWork - 1) / kMovedNodeWork;
+}
+
+// Only a tree that has used its helpers before has any to wake.
+void TransformTree::expectThreadedUpdate() {
+    if (workers_ && options_.workerSpinMicroseconds > 0)
+        workers_->expect(workerSpin(options_));
 }
 
 UpdateWorkers& TransformTree::workersFor(unsigned threads) {
@@ -425,7 +444,7 @@ void TransformTree::update() {
                 j.tree->computeMoved(part, part.moved.data(), count, j.onTheSpotMax,
                                      std::uint32_t(part.wordEnd * 64));
             },
-            &job);
+            &job, workerSpin(options_));
         dirty_.endTakes();
         stats_.threads = threads;
         // What the parts could not mark themselves: the ends of subtrees that reach past them.

@@ -52,6 +52,10 @@ struct alignas(16) Affine {
 struct TransformUpdateOptions {
     unsigned maxThreads = 0;                // 0: std::thread::hardware_concurrency(), at most 8
     std::size_t minNodesPerThread = 16384;  // each extra thread needs this much work to start
+    // How long an idle helper thread spins for the next update before it sleeps: after a threaded
+    // update, and from the move that makes the next update() a threaded one. Waking a sleeping
+    // thread can take longer than a dirty frame (docs/performance.md); 0 sleeps at once.
+    unsigned workerSpinMicroseconds = 1000;
 };
 
 // What the last update() or updateAll() did, for benchmarks and tests.
@@ -104,7 +108,7 @@ class TransformTree {
     const TransformUpdateStats& lastUpdateStats() const { return stats_; }
     // Clears hasChanged on every node (after update(), so pending changes count as seen).
     void clearChanged();
-    void setUpdateOptions(const TransformUpdateOptions& options) { options_ = options; }
+    void setUpdateOptions(const TransformUpdateOptions& options);
     const TransformUpdateOptions& updateOptions() const { return options_; }
 
     // Heap bytes held (capacities, names included), for the bytes-per-node figure.
@@ -201,6 +205,7 @@ class TransformTree {
 
     // World state (transform_update.cpp).
     inline void markMoved(std::uint32_t id);  // in dirty_set.hpp
+    void expectThreadedUpdate();              // wakes the workers ahead of update()
     bool pendingAt(std::uint32_t id) const;   // a move of id or an ancestor awaits update()
     detail::Affine worldOf(std::uint32_t id) const;
     glm::quat worldRotationOf(std::uint32_t id) const;
@@ -264,6 +269,7 @@ class TransformTree {
     std::size_t holes_ = 0;
 
     std::unique_ptr<UpdateWorkers> workers_;  // parked helper threads, made on first need
+    std::size_t threadedMoves_ = 0;           // moved nodes from which update() uses threads
     std::vector<std::uint32_t> moved_;        // update()'s moved nodes, in preorder
     std::vector<std::uint32_t> scratch_;      // update()'s range bounds
     std::vector<MovedPart> movedParts_;       // update()'s pass over the moved nodes, by part
