@@ -69,10 +69,12 @@ Ray rayThroughPixel(const glm::mat4& view, const glm::mat4& projection, const gl
                     const glm::vec2& viewSize) {
     const glm::vec2 ndc(2.0f * pixel.x / viewSize.x - 1.0f, 1.0f - 2.0f * pixel.y / viewSize.y);
     const glm::mat4 inverse = glm::inverse(projection * view);
+    // The second point halfway in depth, not on the far plane: a camera without a far plane
+    // (glTF's infinite perspective) puts that at infinity.
     const glm::vec4 nearPoint = inverse * glm::vec4(ndc, -1.0f, 1.0f);
-    const glm::vec4 farPoint = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+    const glm::vec4 deeperPoint = inverse * glm::vec4(ndc, 0.0f, 1.0f);
     const glm::vec3 a = glm::vec3(nearPoint) / nearPoint.w;
-    const glm::vec3 b = glm::vec3(farPoint) / farPoint.w;
+    const glm::vec3 b = glm::vec3(deeperPoint) / deeperPoint.w;
     return {a, glm::normalize(b - a)};
 }
 

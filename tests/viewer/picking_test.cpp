@@ -1,6 +1,8 @@
 // Picking: rays through pixels, the slab test, the nearest mesh under the cursor, subtree bounds.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -32,6 +34,17 @@ TEST(Picking, RayThroughTheTopEdgeIsHalfTheFieldUp) {
     const Camera c;
     const Ray ray = rayThroughPixel(c.view, c.projection, {400.0f, 0.0f}, c.size);
     EXPECT_NEAR(std::atan2(ray.direction.y, -ray.direction.z), float(30_deg), 1e-4f);
+}
+
+TEST(Picking, ACameraWithoutAFarPlaneGivesTheSameRays) {
+    Camera c;
+    const Ray finite = rayThroughPixel(c.view, c.projection, {100.0f, 300.0f}, c.size);
+    c.projection = render::perspective(60_deg, 2.0f, 0.1f, std::numeric_limits<float>::infinity());
+    const Ray infinite = rayThroughPixel(c.view, c.projection, {100.0f, 300.0f}, c.size);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(infinite.origin[i], finite.origin[i], 1e-4f);
+        EXPECT_NEAR(infinite.direction[i], finite.direction[i], 1e-4f);
+    }
 }
 
 TEST(Picking, SlabTest) {
