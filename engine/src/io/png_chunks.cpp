@@ -48,7 +48,6 @@ std::string hex(std::uint32_t value) {
 
 // A chunk type is four ASCII letters; anything else is printed as hex so the message stays text.
 std::string typeName(const std::uint8_t* p) {
-    std::string name;
     for (int i = 0; i < 4; ++i) {
         const bool letter = (p[i] >= 'A' && p[i] <= 'Z') || (p[i] >= 'a' && p[i] <= 'z');
         if (!letter)
