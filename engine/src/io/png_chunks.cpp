@@ -28,13 +28,6 @@ constexpr std::array<std::uint32_t, 256> makeCrcTable() {
 
 constexpr std::array<std::uint32_t, 256> kCrcTable = makeCrcTable();
 
-std::uint32_t crc32(std::span<const std::uint8_t> bytes) {
-    std::uint32_t c = 0xffffffffu;
-    for (const std::uint8_t b : bytes)
-        c = kCrcTable[(c ^ b) & 0xffu] ^ (c >> 8);
-    return c ^ 0xffffffffu;
-}
-
 std::uint32_t bigEndian(const std::uint8_t* p) {
     return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 |
            std::uint32_t(p[3]);
@@ -58,6 +51,13 @@ std::string typeName(const std::uint8_t* p) {
 
 }  // namespace
 
+std::uint32_t pngCrc32(std::span<const std::uint8_t> bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (const std::uint8_t b : bytes)
+        c = kCrcTable[(c ^ b) & 0xffu] ^ (c >> 8);
+    return c ^ 0xffffffffu;
+}
+
 void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& where) {
     const auto fail = [&](std::size_t at, const std::string& what) {
         throw Error(ErrorCode::ParseError,
@@ -77,7 +77,7 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
                  name + " of " + std::to_string(length) + " bytes runs past the end of the file");
         const std::span<const std::uint8_t> typeAndData = bytes.subspan(at + 4, 4 + length);
         const std::uint32_t stored = bigEndian(&bytes[at + 8 + length]);
-        const std::uint32_t computed = crc32(typeAndData);
+        const std::uint32_t computed = pngCrc32(typeAndData);
         if (stored != computed) {
             fail(at, name + ": CRC " + hex(stored) + " does not match its contents (" +
                          hex(computed) + ")");

@@ -15,4 +15,8 @@ namespace sg {
 // ignored, as decoders do. The 8-byte signature is the caller's to check.
 void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& where);
 
+// The CRC-32 that PNG puts after each chunk (ISO 3309, as zlib's), of `bytes`: the chunk's type
+// and data.
+std::uint32_t pngCrc32(std::span<const std::uint8_t> bytes);
+
 }  // namespace sg
