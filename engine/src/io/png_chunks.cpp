@@ -71,15 +71,16 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
             fail(at, index == 0 ? "no IHDR chunk" : "no IEND chunk: the file ends early");
         const std::uint32_t length = bigEndian(&bytes[at]);
         const std::uint8_t* type = &bytes[at + 4];
-        const std::string name = "chunk " + typeName(type);
+        // Only for messages: a file may have thousands of chunks, and a good one needs no names.
+        const auto name = [&] { return "chunk " + typeName(type); };
         if (length > kMaxChunkLength || length > bytes.size() - at - 12)
             fail(at,
-                 name + " of " + std::to_string(length) + " bytes runs past the end of the file");
+                 name() + " of " + std::to_string(length) + " bytes runs past the end of the file");
         const std::span<const std::uint8_t> typeAndData = bytes.subspan(at + 4, 4 + length);
         const std::uint32_t stored = bigEndian(&bytes[at + 8 + length]);
         const std::uint32_t computed = pngCrc32(typeAndData);
         if (stored != computed) {
-            fail(at, name + ": CRC " + hex(stored) + " does not match its contents (" +
+            fail(at, name() + ": CRC " + hex(stored) + " does not match its contents (" +
                          hex(computed) + ")");
         }
         const std::string_view kind(reinterpret_cast<const char*>(type), 4);
@@ -90,8 +91,8 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
             colourType = bytes[at + 8 + 9];
         } else if (kind == "PLTE") {
             if (length == 0 || length % 3 != 0 || length > 256 * 3)
-                fail(at,
-                     name + " of " + std::to_string(length) + " bytes is not 1 to 256 RGB entries");
+                fail(at, name() + " of " + std::to_string(length) +
+                             " bytes is not 1 to 256 RGB entries");
             havePalette = true;
         } else if (kind == "IDAT") {
             if (colourType == kPaletteColourType && !havePalette)
