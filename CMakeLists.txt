@@ -14,6 +14,8 @@ option(SG_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; ctest -L fuz
 option(SG_TEST_EACH_CASE "Register each GoogleTest case as its own ctest test (OFF: each executable)" ON)
 option(SG_UNITY_TESTS "Compile test sources eight to a unit (faster from scratch, slower to edit)" OFF)
 option(SG_BUILD_BENCHMARKS "Build the benchmarks (label 'benchmark', not in the default run)" ON)
+set(SG_TEST_CXX_FLAGS "" CACHE STRING
+    "Compiler flags for the tests in place of the build type's (empty: the build type's)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

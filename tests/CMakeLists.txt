@@ -10,6 +10,14 @@ if(SG_UNITY_TESTS)
     set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
 
+# SG_TEST_CXX_FLAGS, where set, replaces the build type's flags for everything under tests/: the
+# asan preset tests code built at -O1 (which fuzzes 6x faster than at -O0) with tests built at
+# -O0 (which compile twice as fast as at -O1).
+if(SG_TEST_CXX_FLAGS)
+    string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+    set(CMAKE_CXX_FLAGS_${build_type} "${SG_TEST_CXX_FLAGS}")
+endif()
+
 # sg_gtest(TARGET LABEL label [PREFIX prefix]): registers a GoogleTest executable with ctest,
 # each case as its own test (SG_TEST_EACH_CASE, the default), or else the executable as one
 # test, which the sanitizer build does: a process start costs it some 0.3 s, more than most

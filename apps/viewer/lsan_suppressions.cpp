@@ -4,7 +4,8 @@
 // Mesa's GLX and its software driver keep per-process allocations (the driver's configuration
 // strings, screen and visual lists, LLVM's compiled shader state) until the process ends, and
 // libX11 and GLFW's X11 code keep theirs. Each pattern names a library, so a stack through our
-// own code alone is still reported.
+// own code alone is still reported. Clang's runtime can match them only while the driver is
+// still loaded when it reports, so the viewer tests preload it (tests/viewer/CMakeLists.txt).
 extern "C" const char* __lsan_default_suppressions();
 
 extern "C" const char* __lsan_default_suppressions() {

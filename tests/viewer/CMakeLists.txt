@@ -24,6 +24,20 @@ set(SG_VIEWER_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SG_VIEWER_OUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_output)
 set(SG_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes)
 
+# Clang's LeakSanitizer names a leak's stack frames at exit, after Mesa's GLX has unloaded its
+# driver, so they show as <unknown module> and the suppressions by library name in
+# apps/viewer/lsan_suppressions.cpp cannot match them. A preloaded library is never unloaded, so
+# windowed runs preload the driver there. (GCC's libasan must come first among the preloaded
+# libraries and names the frames without it.)
+if(SG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    find_library(SG_MESA_DRIVER NAMES swrast_dri.so PATH_SUFFIXES dri
+                 DOC "Mesa's software GL driver, preloaded into sgview under clang's LeakSanitizer")
+    if(NOT SG_MESA_DRIVER)
+        message(FATAL_ERROR "Mesa's swrast_dri.so not found (apt-get install libgl1-mesa-dri), "
+                            "or set SG_MESA_DRIVER to its path")
+    endif()
+endif()
+
 # sg_viewer_test(NAME [DISPLAY] CHECKS ... ARGS ...): runs sgview with ARGS through
 # run_viewer_test.sh with its CHECKS (see the script). DISPLAY: the run opens a window.
 function(sg_viewer_test name)
@@ -31,6 +45,9 @@ function(sg_viewer_test name)
     set(checks --out ${SG_VIEWER_OUT}/${name} --sg $<TARGET_FILE:sg> ${ARG_CHECKS})
     if(ARG_DISPLAY)
         list(PREPEND checks --display)
+        if(SG_MESA_DRIVER)
+            list(PREPEND checks --preload ${SG_MESA_DRIVER})
+        endif()
     endif()
     add_test(NAME viewer.run.${name}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${checks}

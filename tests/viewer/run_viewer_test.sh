@@ -21,10 +21,11 @@
 #   --same-as-render "ARGS"
 #                          compare the screenshot with `sg render ARGS -o DIR/render.png`
 #   --tolerance N --max-fraction F   for --golden and --same-as-render
+#   --preload LIB          runs sgview (not the X server) with LIB in LD_PRELOAD
 set -uo pipefail
 
 display=0 out=. sg="" expect_exit=0 expect_output="" dump="" screenshot="" golden=""
-dump_equals="" same_as_render="" tolerance=0 max_fraction=0
+dump_equals="" same_as_render="" tolerance=0 max_fraction=0 preload=""
 dump_has=() dump_lacks=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case "$1" in
@@ -42,6 +43,7 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
         --same-as-render) same_as_render=$2; shift ;;
         --tolerance) tolerance=$2; shift ;;
         --max-fraction) max_fraction=$2; shift ;;
+        --preload) preload=$2; shift ;;
         *) echo "run_viewer_test.sh: unknown check '$1'" >&2; exit 2 ;;
     esac
     shift
@@ -58,6 +60,7 @@ fail() {
 command=("$@")
 [ -n "$dump" ] && command+=(--dump "$out/$dump")
 [ -n "$screenshot" ] && command+=(--screenshot "$out/$screenshot")
+[ -n "$preload" ] && command=(env "LD_PRELOAD=$preload" "${command[@]}")
 if [ "$display" = 1 ]; then
     if ! command -v xvfb-run >/dev/null || ! command -v Xvfb >/dev/null; then
         echo "SKIP: Xvfb is not installed (apt-get install xvfb xauth)"
