@@ -1,4 +1,4 @@
-# The fuzzers, one harness each (<name>_fuzz.cpp). sg_fuzzer(name CORPUS dir SECONDS s
+# The fuzzers, one harness each (<name>_fuzz.cpp). sg_fuzzer(name CORPUS dir... SECONDS s
 # [REGRESSIONS dir] [FUZZ_ARGS ...]) makes <name>_fuzz_regressions (every compiler, label unit,
 # in the normal run), which feeds the seed corpus and every input that ever crashed through the
 # harness; with SG_BUILD_FUZZERS (clang only) it also makes <name>_fuzz, the libFuzzer binary,
@@ -9,8 +9,8 @@ if(SG_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 function(sg_fuzzer name)
-    cmake_parse_arguments(ARG "" "CORPUS;SECONDS;REGRESSIONS" "FUZZ_ARGS" ${ARGN})
-    set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_CORPUS})
+    cmake_parse_arguments(ARG "" "SECONDS;REGRESSIONS" "CORPUS;FUZZ_ARGS" ${ARGN})
+    list(TRANSFORM ARG_CORPUS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE corpus)
     set(harness ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cpp)
     add_executable(${name}_fuzz_regressions ${harness} regression_main.cpp)
     target_link_libraries(${name}_fuzz_regressions PRIVATE sg::engine sg_build_flags)
@@ -44,3 +44,7 @@ sg_fuzzer(gltf CORPUS corpus REGRESSIONS regressions SECONDS 60
           FUZZ_ARGS -dict=${CMAKE_CURRENT_SOURCE_DIR}/gltf.dict -max_len=65536)
 # PNG reading (sg diff's input): a small format, so half a minute.
 sg_fuzzer(png CORPUS png_corpus SECONDS 30 FUZZ_ARGS -max_len=4096)
+# Scene files and input scripts (sg dump --input's pair), from the project's scenes and a few
+# scenes with scripts.
+sg_fuzzer(scene CORPUS ../../assets/scenes scene_corpus SECONDS 30
+          FUZZ_ARGS -dict=${CMAKE_CURRENT_SOURCE_DIR}/scene.dict -max_len=16384)
