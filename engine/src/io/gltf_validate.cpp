@@ -10,14 +10,11 @@
 #include <string>
 #include <utility>
 
+#include "core/in_quotes.hpp"
 #include "sg/io/gltf_import.hpp"
 
 namespace sg::gltf {
 namespace {
-
-std::string quote(std::string_view text) {
-    return "'" + std::string(text) + "'";
-}
 
 void validateExtensions(const tinygltf::Model& model, const Context& context) {
     const auto supported = [](const std::string& name) {
@@ -28,7 +25,7 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
         context.check([&] {
             if (!supported(model.extensionsRequired[i])) {
                 context.fail(ptr("extensionsRequired", i),
-                             "required extension " + quote(model.extensionsRequired[i]) +
+                             "required extension " + inQuotes(model.extensionsRequired[i]) +
                                  " is not supported",
                              ErrorCode::Unsupported);
             }
@@ -36,7 +33,7 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
     }
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
         if (!supported(model.extensionsUsed[i])) {
-            context.warn(ptr("extensionsUsed", i), "extension " + quote(model.extensionsUsed[i]) +
+            context.warn(ptr("extensionsUsed", i), "extension " + inQuotes(model.extensionsUsed[i]) +
                                                        " is not supported; ignored");
         }
     }
@@ -52,10 +49,11 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
     };
     context.check([&] {
         if (!model.asset.version.starts_with("2.") || !isVersion(model.asset.version))
-            context.fail("/asset/version", "version " + quote(model.asset.version) + " is not 2.x");
+            context.fail("/asset/version",
+                         "version " + inQuotes(model.asset.version) + " is not 2.x");
         const std::string& minimum = model.asset.minVersion;
         if (!minimum.empty() && minimum != "2.0") {
-            context.fail("/asset/minVersion", "minVersion " + quote(minimum) +
+            context.fail("/asset/minVersion", "minVersion " + inQuotes(minimum) +
                                                   " is not 2.0, the version this importer reads");
         }
     });
@@ -380,7 +378,7 @@ void validateAnimationSampler(const tinygltf::Model& model, std::size_t a, std::
         context.fail(at + "/input", "animation times must be float scalars");
     if (sampler.interpolation != "LINEAR" && sampler.interpolation != "STEP" &&
         sampler.interpolation != "CUBICSPLINE") {
-        context.fail(at + "/interpolation", "interpolation " + quote(sampler.interpolation) +
+        context.fail(at + "/interpolation", "interpolation " + inQuotes(sampler.interpolation) +
                                                 " is not LINEAR, STEP or CUBICSPLINE");
     }
     if (sampler.interpolation == "CUBICSPLINE" && input.count < 2)
@@ -400,7 +398,7 @@ void validateChannel(const tinygltf::Model& model, std::size_t a, std::size_t c,
     const bool weights = path == "weights";
     if (path != "translation" && path != "rotation" && path != "scale" && !weights) {
         context.fail(at + "/target/path",
-                     "path " + quote(path) + " is not translation, rotation, scale or weights");
+                     "path " + inQuotes(path) + " is not translation, rotation, scale or weights");
     }
     if (channel.target_node < 0)
         return;

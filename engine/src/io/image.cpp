@@ -12,6 +12,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "core/in_quotes.hpp"
 #include "io/png_chunks.hpp"
 #include "sg/core/error.hpp"
 
@@ -26,7 +27,7 @@ constexpr std::uintmax_t kMaxPngFileBytes = std::uintmax_t(1) << 30;
 constexpr std::array<std::uint8_t, 8> kPngSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
+    return inQuotes(path.string());
 }
 
 std::string systemReason() {

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 
+#include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg {
@@ -46,7 +47,7 @@ std::string typeName(const std::uint8_t* p) {
         if (!letter)
             return hex(bigEndian(p));
     }
-    return "'" + std::string(p, p + 4) + "'";
+    return inQuotes(std::string_view(reinterpret_cast<const char*>(p), 4));
 }
 
 }  // namespace

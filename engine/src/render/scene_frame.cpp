@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/in_quotes.hpp"
 #include "render/finite.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
@@ -113,14 +114,10 @@ Transform findCamera(Scene& scene, std::string_view request) {
         return byPath;
     if (byName.size() == 1)
         return byName[0];
-    // Built with += rather than "'" + std::string(...): GCC 12 at -O3 warns (-Wrestrict, a
-    // false positive, PR 105329) about a literal prepended to a temporary string.
-    std::string quoted = "'";
-    quoted += request;
-    quoted += "'";
+    const std::string quotedRequest = inQuotes(request);
     if (byName.empty()) {
-        throw Error(ErrorCode::NotFound,
-                    std::string(kWhere) + ": no camera " + quoted + " (" + cameraList(scene) + ")");
+        throw Error(ErrorCode::NotFound, std::string(kWhere) + ": no camera " + quotedRequest +
+                                             " (" + cameraList(scene) + ")");
     }
     std::string paths;
     for (const Transform& node : byName) {
@@ -129,7 +126,7 @@ Transform findCamera(Scene& scene, std::string_view request) {
     }
     throw Error(ErrorCode::InvalidArgument,
                 std::string(kWhere) + ": " + std::to_string(byName.size()) +
-                    " cameras are called " + quoted + "; give one of their paths: " + paths);
+                    " cameras are called " + quotedRequest + "; give one of their paths: " + paths);
 }
 
 [[noreturn]] void failNonFinite(const Transform& node, const char* what) {
