@@ -129,6 +129,70 @@ TEST(GltfImport, IndexTypesAndNonIndexedGeometry) {
     EXPECT_EQ(points.indices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
 }
 
+// Exporters that give several primitives one vertex buffer: each primitive keeps the vertices its
+// indices use, in their order, with every attribute (morph targets too) and the indices renumbered;
+// fewer indices than a quarter of the vertices are sorted to find them (the second primitive),
+// more are looked up in a table of all the vertices (the third). A primitive with vertex
+// accessors of its own keeps them as they are, used or not.
+TEST(GltfImport, PrimitivesSharingVerticesKeepOnlyThoseTheyUse) {
+    GltfBuilder b;
+    std::vector<float> xyz;
+    std::vector<float> uv;
+    std::vector<float> offsets;
+    std::vector<std::uint16_t> all;
+    for (int v = 0; v < 16; ++v) {
+        xyz.insert(xyz.end(), {float(v), 0, 0});
+        uv.insert(uv.end(), {0, float(v)});
+        offsets.insert(offsets.end(), {0, 0, float(v)});
+        all.push_back(std::uint16_t(v));
+    }
+    all.insert(all.end(), {0, 1});  // 18: whole triangles
+    const int positions = b.addAccessor(xyz, "VEC3");
+    const int normals = b.addAccessor(std::vector<float>(48, 0.5f), "VEC3");
+    const int texcoords = b.addAccessor(uv, "VEC2");
+    const int target = b.addAccessor(offsets, "VEC3");
+    const int few = b.addAccessor(std::vector<std::uint16_t>{5, 1, 4}, "SCALAR");
+    const int more = b.addAccessor(std::vector<std::uint16_t>{9, 3, 12, 12, 3, 7}, "SCALAR");
+    const json attributes = {
+        {"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", texcoords}};
+    const int mesh = b.addMesh(attributes, b.addAccessor(all, "SCALAR"));
+    for (int indices : {few, more})
+        b.doc["meshes"][mesh]["primitives"].push_back(
+            {{"attributes", attributes}, {"indices", indices}});
+    for (json& primitive : b.doc["meshes"][mesh]["primitives"])
+        primitive["targets"] = {{{"POSITION", target}}};
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    const int own = b.addMesh(
+        {{"POSITION", b.addAccessor(xyz, "VEC3")}, {"NORMAL", b.addAccessor(xyz, "VEC3")}}, few);
+    b.addRoot(b.addNode({{"name", "Own"}, {"mesh", own}}));
+    Scene scene = load(b);
+
+    const auto x = [](std::vector<int> values) {
+        std::vector<glm::vec3> out;
+        for (int v : values)
+            out.emplace_back(float(v), 0, 0);
+        return out;
+    };
+    EXPECT_EQ(geometry(scene, "test/Own").positions,
+              x({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
+    EXPECT_EQ(geometry(scene, "test/Own").indices, (std::vector<std::uint32_t>{5, 1, 4}));
+    const MeshData& whole = geometry(scene, "test/M", 0);  // uses every vertex: as in the file
+    EXPECT_EQ(whole.positions.size(), 16u);
+    EXPECT_EQ(whole.indices, std::vector<std::uint32_t>(all.begin(), all.end()));
+    const MeshData& part = geometry(scene, "test/M", 1);  // vertices 1, 4 and 5
+    EXPECT_EQ(part.positions, x({1, 4, 5}));
+    EXPECT_EQ(part.normals, std::vector<glm::vec3>(3, glm::vec3(0.5f)));
+    EXPECT_EQ(part.texcoords0, (std::vector<glm::vec2>{{0, 1}, {0, 4}, {0, 5}}));
+    ASSERT_EQ(part.morphTargets.size(), 1u);
+    EXPECT_EQ(part.morphTargets[0].positions,
+              (std::vector<glm::vec3>{{0, 0, 1}, {0, 0, 4}, {0, 0, 5}}));
+    EXPECT_EQ(part.indices, (std::vector<std::uint32_t>{2, 0, 1}));
+    const MeshData& other = geometry(scene, "test/M", 2);  // vertices 3, 7, 9 and 12
+    EXPECT_EQ(other.positions, x({3, 7, 9, 12}));
+    EXPECT_EQ(other.morphTargets[0].positions[3], glm::vec3(0, 0, 12));
+    EXPECT_EQ(other.indices, (std::vector<std::uint32_t>{2, 0, 3, 3, 0, 1}));
+}
+
 TEST(GltfImport, StripsLoopsAndFansBecomeLists) {
     GltfBuilder b;
     const int positions =

@@ -31,7 +31,8 @@ std::string firstError(const std::string& text) {
 }
 
 // One accessor of 2^24 - 1 VEC3s with no bufferView (no byte in the file), used by 40
-// primitives without normals: each would decode its own 940 MB.
+// primitives without normals: the accessor is decoded once (201 MB), but each primitive expands
+// its vertices to one per corner (940 MB).
 TEST(GltfLimits, DecodingBudgetIsCheckedBeforeDecoding) {
     json doc = {{"asset", {{"version", "2.0"}}},
                 {"scenes", {{{"nodes", {0}}}}},
@@ -41,8 +42,29 @@ TEST(GltfLimits, DecodingBudgetIsCheckedBeforeDecoding) {
     for (int p = 0; p < 40; ++p)
         doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", 0}}}});
     EXPECT_EQ(firstError(doc.dump()),
-              "test.gltf: /meshes/0/primitives/1: decoding the model up to here takes 1879048080 "
+              "test.gltf: /meshes/0/primitives/0: decoding the model up to here takes 1140850620 "
               "bytes, which exceeds the model's budget of 1073741824 bytes");
+}
+
+// Primitives that index 3 vertices of one accessor of `count` VEC3s without a bufferView (zeros:
+// no byte in the file), as POSITION and NORMAL.
+std::string sharedVertices(int primitives, int count) {
+    GltfBuilder b;
+    const int indices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
+    b.doc["accessors"].push_back({{"componentType", 5126}, {"count", count}, {"type", "VEC3"}});
+    const int vertices = int(b.doc["accessors"].size()) - 1;
+    const int mesh = b.addMesh({{"POSITION", vertices}, {"NORMAL", vertices}}, indices);
+    for (int p = 1; p < primitives; ++p)
+        b.doc["meshes"][mesh]["primitives"].push_back(b.doc["meshes"][mesh]["primitives"][0]);
+    b.addRoot(b.addNode({{"mesh", mesh}}));
+    return b.gltf();
+}
+
+// A shared accessor is decoded once and each primitive keeps only the vertices its indices use,
+// so 48 primitives over 2^20 vertices fit the budget, which a copy of them all each (1.2 GB)
+// would not...
+TEST(GltfLimits, SharedVerticesAreDecodedOnce) {
+    EXPECT_EQ(firstError(sharedVertices(48, 1 << 20)), "");
 }
 
 TEST(GltfLimits, AnimationKeysCountTowardsTheBudget) {

@@ -1,9 +1,14 @@
 // The model's decoding budget (kMaxGltfDecodedBytes), checked from the accessors' counts after
-// the rest of the validator and before anything is decoded: every primitive decodes its own
-// vertices (an accessor shared by many primitives is decoded by each), flat normals expand them
-// to one per corner, and an accessor without a bufferView costs nothing in the file, so a file of
-// a few kilobytes could otherwise ask for any amount of memory.
+// the rest of the validator and before anything is decoded. What it counts is what
+// gltf_vertex_accessors.hpp and gltf_mesh.cpp allocate: an accessor several primitives use is
+// decoded once and kept to the end; a primitive that shares one keeps at most as many vertices
+// as it has indices, holding one of its own accessors whole and a 4-byte new index per vertex
+// while it picks them out; flat normals expand the vertices to one per corner. An accessor without
+// a bufferView costs nothing in the file, so a file of a few kilobytes could otherwise ask for any
+// amount of memory.
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "io/gltf_validate.hpp"
 #include "sg/io/gltf_import.hpp"
@@ -34,6 +39,22 @@ std::size_t decodedBytes(const std::string& semantic) {
     return 0;
 }
 
+// Calls visit(accessor, bytes per decoded element) for each vertex accessor the import decodes
+// for the primitive: its attributes and its morph targets' positions, normals and tangents.
+template <typename F>
+void forEachVertexAccessor(const tinygltf::Primitive& primitive, F&& visit) {
+    for (const auto& [semantic, accessor] : primitive.attributes) {
+        if (decodedBytes(semantic) > 0)
+            visit(accessor, decodedBytes(semantic));
+    }
+    for (const auto& target : primitive.targets) {
+        for (const auto& [semantic, accessor] : target) {
+            if (semantic == "POSITION" || semantic == "NORMAL" || semantic == "TANGENT")
+                visit(accessor, std::size_t(12));
+        }
+    }
+}
+
 // Indices after strips, loops and fans become lists (gltf_mesh.cpp's toLists()).
 std::size_t listIndices(int mode, std::size_t n) {
     switch (mode) {
@@ -52,7 +73,7 @@ std::size_t listIndices(int mode, std::size_t n) {
 class Budget {
   public:
     Budget(const tinygltf::Model& model, const Context& context)
-        : model_(model), context_(context) {}
+        : model_(model), context_(context), uses_(vertexAccessorUses(model)) {}
 
     void primitive(std::size_t m, std::size_t p) {
         const tinygltf::Primitive& primitive = model_.meshes[m].primitives[p];
@@ -65,25 +86,46 @@ class Budget {
             perVertex = plus(perVertex, decodedBytes(semantic));
         for (const auto& target : primitive.targets)
             perVertex = plus(perVertex, times(12, target.size()));
+        std::size_t shared = 0;   // accessors other primitives use too, first seen here
+        std::size_t ownMost = 0;  // the largest accessor only this primitive uses
+        forEachVertexAccessor(primitive, [&](int accessor, std::size_t elementBytes) {
+            if (!valid(accessor))
+                return;
+            const std::size_t whole = times(count(accessor), elementBytes);
+            if (uses_[std::size_t(accessor)] < 2)
+                ownMost = std::max(ownMost, whole);
+            else if (!counted_[std::size_t(accessor)]) {
+                counted_[std::size_t(accessor)] = true;
+                shared = plus(shared, whole);
+            }
+        });
         const std::size_t indices = primitive.indices >= 0 ? count(primitive.indices) : vertices;
         const std::size_t lists = listIndices(primitive.mode, indices);
-        // Without normals every attribute is expanded to one vertex per corner, next to the
+        // Sharing, the primitive keeps at most as many vertices as it has indices. Without
+        // normals every attribute is then expanded to one vertex per corner, next to the
         // original, and the normals are added.
+        const bool picks = primitive.indices >= 0 && sharesVertexAccessors(primitive, uses_);
+        const std::size_t kept = picks ? std::min(vertices, indices) : vertices;
         const bool flat = primitive.attributes.count("NORMAL") == 0;
-        const std::size_t decoded = flat ? plus(vertices, lists) : vertices;
-        add(plus(times(decoded, plus(perVertex, flat ? 12 : 0)), times(plus(indices, lists), 4)),
-            ptr("meshes", m, "primitives", p));
+        const std::size_t decoded = flat ? plus(kept, lists) : kept;
+        const std::size_t bytes =
+            plus(times(decoded, plus(perVertex, flat ? 12 : 0)), times(plus(indices, lists), 4));
+        const std::size_t peak = picks ? plus(plus(bytes, times(vertices, 4)), ownMost) : bytes;
+        add(plus(bytes, shared), plus(peak, shared), ptr("meshes", m, "primitives", p));
     }
 
     void animationSampler(std::size_t a, std::size_t s) {
         const tinygltf::AnimationSampler& sampler = model_.animations[a].samplers[s];
-        add(plus(times(count(sampler.input), 4), times(values(sampler.output), 4)),
-            ptr("animations", a, "samplers", s));
+        const std::size_t bytes =
+            plus(times(count(sampler.input), 4), times(values(sampler.output), 4));
+        add(bytes, bytes, ptr("animations", a, "samplers", s));
     }
 
     void skin(std::size_t s) {
-        if (model_.skins[s].inverseBindMatrices >= 0)
-            add(times(count(model_.skins[s].inverseBindMatrices), 64), ptr("skins", s));
+        if (model_.skins[s].inverseBindMatrices >= 0) {
+            const std::size_t bytes = times(count(model_.skins[s].inverseBindMatrices), 64);
+            add(bytes, bytes, ptr("skins", s));
+        }
     }
 
   private:
@@ -98,21 +140,47 @@ class Budget {
                                        componentCount(model_.accessors[std::size_t(accessor)].type))
                                : 0;
     }
-    void add(std::size_t bytes, const std::string& at) {
-        total_ = plus(total_, bytes);
-        if (total_ > kMaxGltfDecodedBytes) {
-            context_.fail(at, "decoding the model up to here takes " + str(total_) +
+    // `bytes` stay allocated after this part is decoded; `peak` are held while it is.
+    void add(std::size_t bytes, std::size_t peak, const std::string& at) {
+        const std::size_t most = plus(total_, peak);
+        if (most > kMaxGltfDecodedBytes) {
+            context_.fail(at, "decoding the model up to here takes " + str(most) +
                                   " bytes, which exceeds the model's budget of " +
                                   str(kMaxGltfDecodedBytes) + " bytes");
         }
+        total_ = plus(total_, bytes);
     }
 
     const tinygltf::Model& model_;
     const Context& context_;
+    std::vector<int> uses_;
+    std::vector<bool> counted_ = std::vector<bool>(model_.accessors.size(), false);
     std::size_t total_ = 0;
 };
 
 }  // namespace
+
+std::vector<int> vertexAccessorUses(const tinygltf::Model& model) {
+    std::vector<int> uses(model.accessors.size(), 0);
+    for (const tinygltf::Mesh& mesh : model.meshes) {
+        for (const tinygltf::Primitive& primitive : mesh.primitives) {
+            forEachVertexAccessor(primitive, [&](int accessor, std::size_t) {
+                if (accessor >= 0 && std::size_t(accessor) < uses.size())
+                    ++uses[std::size_t(accessor)];
+            });
+        }
+    }
+    return uses;
+}
+
+bool sharesVertexAccessors(const tinygltf::Primitive& primitive, const std::vector<int>& uses) {
+    bool shared = false;
+    forEachVertexAccessor(primitive, [&](int accessor, std::size_t) {
+        shared = shared || (accessor >= 0 && std::size_t(accessor) < uses.size() &&
+                            uses[std::size_t(accessor)] > 1);
+    });
+    return shared;
+}
 
 void checkDecodingBudget(const tinygltf::Model& model, const Context& context) {
     context.check([&] {

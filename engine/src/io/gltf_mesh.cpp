@@ -1,56 +1,21 @@
-// glTF meshes to sg::Mesh: attributes to MeshData arrays, strips, loops and fans to lists, flat
-// normals where the file has none (as glTF requires), index values checked.
+// glTF meshes to sg::Mesh: attributes to MeshData arrays (of a shared vertex buffer, only the
+// vertices the indices use), strips, loops and fans to lists, flat normals where the file has none
+// (as glTF requires), index values checked.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <string_view>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
 #include "io/gltf_accessor.hpp"
 #include "io/gltf_prepare.hpp"
 #include "io/gltf_validate.hpp"
+#include "io/gltf_vertex_accessors.hpp"
 
 namespace sg::gltf {
 namespace {
-
-// Every component finite (the renderer draws nothing of a NaN vertex, the exporter refuses it),
-// and for weights not negative (glTF 2.0 §3.7.3.3): checked in one branch-free pass, the first
-// bad element looked for only when there is one.
-template <typename V>
-void checkValues(const std::vector<V>& values, int accessor, std::string_view semantic,
-                 const Context& context) {
-    const bool weights = semantic == "WEIGHTS_0";
-    const auto bad = [&](const V& v) {
-        bool out = false;
-        for (typename V::length_type c = 0; c < V::length(); ++c)
-            out |= !std::isfinite(v[c]) || (weights && v[c] < 0.0f);
-        return out;
-    };
-    bool any = false;
-    for (const V& v : values)
-        any |= bad(v);
-    if (!any)
-        return;
-    const std::size_t e =
-        std::size_t(std::find_if(values.begin(), values.end(), bad) - values.begin());
-    bool allFinite = true;
-    for (typename V::length_type c = 0; c < V::length(); ++c)
-        allFinite = allFinite && std::isfinite(values[e][c]);
-    context.fail(ptr("accessors", accessor),
-                 std::string(semantic) + " element " + str(e) +
-                     (allFinite ? " has a negative weight" : " is not finite"));
-}
-
-template <typename V>
-void readAttribute(const tinygltf::Primitive& primitive, const char* semantic,
-                   const ParsedGltf& parsed, const Context& context, std::vector<V>& out) {
-    const auto found = primitive.attributes.find(semantic);
-    if (found == primitive.attributes.end())
-        return;
-    out = readVectors<V>(parsed, found->second, context);
-    checkValues(out, found->second, semantic, context);
-}
 
 // glTF 2.0 §3.7.2.1: strips and fans keep the winding of their first triangle. Lists are
 // returned as they came (moved, not copied).
@@ -94,30 +59,63 @@ std::vector<std::uint32_t> toLists(int mode, std::vector<std::uint32_t> in,
 }
 
 template <typename V>
-void expand(std::vector<V>& values, const std::vector<std::uint32_t>& indices) {
-    if (values.empty())
-        return;
-    std::vector<V> out;
-    out.reserve(indices.size());
-    for (std::uint32_t i : indices)
-        out.push_back(values[i]);
-    values = std::move(out);
+void gather(std::vector<V>& values, const std::vector<std::uint32_t>& from) {
+    if (!values.empty())
+        values = gathered(values, from);
 }
 
 // Flat normals need a vertex per triangle corner: every attribute is expanded by the indices.
-void generateFlatNormals(MeshData& mesh) {
-    expand(mesh.positions, mesh.indices);
-    expand(mesh.tangents, mesh.indices);
-    expand(mesh.texcoords0, mesh.indices);
-    expand(mesh.texcoords1, mesh.indices);
-    expand(mesh.colors, mesh.indices);
-    expand(mesh.joints, mesh.indices);
-    expand(mesh.weights, mesh.indices);
+void expandToCorners(MeshData& mesh) {
+    const std::vector<std::uint32_t>& from = mesh.indices;
+    gather(mesh.positions, from);
+    gather(mesh.tangents, from);
+    gather(mesh.texcoords0, from);
+    gather(mesh.texcoords1, from);
+    gather(mesh.colors, from);
+    gather(mesh.joints, from);
+    gather(mesh.weights, from);
     for (MorphTarget& target : mesh.morphTargets) {
-        expand(target.positions, mesh.indices);
-        expand(target.normals, mesh.indices);
-        expand(target.tangents, mesh.indices);
+        gather(target.positions, from);
+        gather(target.normals, from);
+        gather(target.tangents, from);
     }
+}
+
+// The vertices the indices use, in their order, with the indices renumbered to them; empty when
+// they use all `vertices`, and then the indices are left as they are. Few indices into many
+// vertices (a primitive's share of a large shared buffer) are sorted, so that a thousand such
+// primitives do not each walk the whole buffer; otherwise each vertex gets its new index.
+std::vector<std::uint32_t> keepUsedVertices(std::size_t vertices,
+                                            std::vector<std::uint32_t>& indices) {
+    if (indices.size() < vertices / 4) {
+        std::vector<std::uint32_t> used = indices;
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+        for (std::uint32_t& i : indices)
+            i = std::uint32_t(std::lower_bound(used.begin(), used.end(), i) - used.begin());
+        return used;
+    }
+    constexpr std::uint32_t kUnused = UINT32_MAX;
+    constexpr std::uint32_t kUsed = 0;
+    std::vector<std::uint32_t> newIndex(vertices, kUnused);
+    for (std::uint32_t i : indices)
+        newIndex[i] = kUsed;
+    std::vector<std::uint32_t> used;
+    for (std::uint32_t v = 0; v < vertices; ++v) {
+        if (newIndex[v] == kUsed) {
+            newIndex[v] = std::uint32_t(used.size());
+            used.push_back(v);
+        }
+    }
+    if (used.size() == vertices)
+        return {};
+    for (std::uint32_t& i : indices)
+        i = newIndex[i];
+    return used;
+}
+
+void generateFlatNormals(MeshData& mesh) {
+    expandToCorners(mesh);
     mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
         mesh.indices[i] = std::uint32_t(i);
@@ -133,42 +131,16 @@ void generateFlatNormals(MeshData& mesh) {
     }
 }
 
-MeshData preparePrimitive(const ParsedGltf& parsed, std::size_t m, std::size_t p,
-                          const Context& context) {
+MeshData preparePrimitive(const ParsedGltf& parsed, VertexAccessors& accessors, std::size_t m,
+                          std::size_t p, const Context& context) {
     const tinygltf::Primitive& primitive = parsed.model.meshes[m].primitives[p];
     const std::string at = ptr("meshes", m, "primitives", p);
-    MeshData mesh;
-    readAttribute(primitive, "POSITION", parsed, context, mesh.positions);
-    readAttribute(primitive, "NORMAL", parsed, context, mesh.normals);
-    readAttribute(primitive, "TANGENT", parsed, context, mesh.tangents);
-    readAttribute(primitive, "TEXCOORD_0", parsed, context, mesh.texcoords0);
-    readAttribute(primitive, "TEXCOORD_1", parsed, context, mesh.texcoords1);
-    readAttribute(primitive, "COLOR_0", parsed, context, mesh.colors);
-    readAttribute(primitive, "WEIGHTS_0", parsed, context, mesh.weights);
-    if (const auto joints = primitive.attributes.find("JOINTS_0");
-        joints != primitive.attributes.end()) {
-        const std::vector<std::uint32_t> flat = readUints(parsed, joints->second, context);
-        mesh.joints.resize(flat.size() / 4);
-        for (std::size_t i = 0; i < mesh.joints.size(); ++i) {
-            mesh.joints[i] =
-                glm::u16vec4(flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]);
-        }
-    }
-    for (const auto& target : primitive.targets) {
-        MorphTarget& morph = mesh.morphTargets.emplace_back();
-        for (const auto& [semantic, index] : target) {
-            std::vector<glm::vec3>* out = semantic == "POSITION"  ? &morph.positions
-                                          : semantic == "NORMAL"  ? &morph.normals
-                                          : semantic == "TANGENT" ? &morph.tangents
-                                                                  : nullptr;
-            if (out != nullptr) {
-                *out = readVectors<glm::vec3>(parsed, index, context);
-                checkValues(*out, index, "morph target " + semantic, context);
-            }
-        }
-    }
-    const std::size_t vertices = mesh.positions.size();
+    const auto position = primitive.attributes.find("POSITION");  // required: validated
+    const std::size_t vertices = position == primitive.attributes.end()
+                                     ? 0
+                                     : parsed.model.accessors[std::size_t(position->second)].count;
     std::vector<std::uint32_t> indices;
+    std::vector<std::uint32_t> used;
     if (primitive.indices >= 0) {
         IndexValues read = readIndices(parsed, primitive.indices, vertices, context);
         indices = std::move(read.values);
@@ -179,10 +151,40 @@ MeshData preparePrimitive(const ParsedGltf& parsed, std::size_t m, std::size_t p
                                               str(std::size_t(bad - indices.begin())) +
                                               ") is not below the vertex count " + str(vertices));
         }
+        if (accessors.shared(primitive))
+            used = keepUsedVertices(vertices, indices);
     } else {
         indices.resize(vertices);
         for (std::size_t i = 0; i < vertices; ++i)
             indices[i] = std::uint32_t(i);
+    }
+    const std::vector<std::uint32_t>* keep = used.empty() ? nullptr : &used;
+
+    MeshData mesh;
+    const auto read = [&](const std::string& semantic, auto& out) {
+        using V = typename std::decay_t<decltype(out)>::value_type;
+        if (const auto found = primitive.attributes.find(semantic);
+            found != primitive.attributes.end())
+            out = accessors.read<V>(found->second, semantic, keep);
+    };
+    read("POSITION", mesh.positions);
+    read("NORMAL", mesh.normals);
+    read("TANGENT", mesh.tangents);
+    read("TEXCOORD_0", mesh.texcoords0);
+    read("TEXCOORD_1", mesh.texcoords1);
+    read("COLOR_0", mesh.colors);
+    read("WEIGHTS_0", mesh.weights);
+    read("JOINTS_0", mesh.joints);
+    for (const auto& target : primitive.targets) {
+        MorphTarget& morph = mesh.morphTargets.emplace_back();
+        for (const auto& [semantic, index] : target) {
+            std::vector<glm::vec3>* out = semantic == "POSITION"  ? &morph.positions
+                                          : semantic == "NORMAL"  ? &morph.normals
+                                          : semantic == "TANGENT" ? &morph.tangents
+                                                                  : nullptr;
+            if (out != nullptr)
+                *out = accessors.read<glm::vec3>(index, "morph target " + semantic, keep);
+        }
     }
     mesh.indices = toLists(primitive.mode, std::move(indices), mesh.mode);
     if (mesh.normals.empty())
@@ -204,6 +206,7 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
     const tinygltf::Model& model = parsed.model;
     std::vector<std::shared_ptr<const Mesh>> meshes;
     meshes.reserve(model.meshes.size());
+    VertexAccessors accessors(parsed, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const tinygltf::Mesh& source = model.meshes[m];
         auto mesh = std::make_shared<Mesh>();
@@ -211,7 +214,8 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             MeshPrimitive& primitive = mesh->primitives.emplace_back();
             // Collecting, a primitive that fails is left empty (nothing is built then).
-            context.check([&] { primitive.geometry = preparePrimitive(parsed, m, p, context); });
+            context.check(
+                [&] { primitive.geometry = preparePrimitive(parsed, accessors, m, p, context); });
             const int material = source.primitives[p].material;
             if (material >= 0)
                 primitive.material = materials[std::size_t(material)];

@@ -35,6 +35,12 @@ void validateCamerasAndLights(const tinygltf::Model& model, const Context& conte
 // gltf_budget.cpp: what decoding the model would allocate, from the accessors' counts, within
 // kMaxGltfDecodedBytes; reported at the primitive, animation sampler or skin that goes past it.
 void checkDecodingBudget(const tinygltf::Model& model, const Context& context);
+// Also there: how many times each accessor is decoded as a primitive's vertex attribute or morph
+// target (gltf_vertex_accessors.hpp decodes one used more than once only once), and whether one
+// of a primitive's is used more than once: such a primitive keeps only the vertices its indices
+// use (gltf_mesh.cpp), so that primitives sharing a vertex buffer do not each hold all of it.
+std::vector<int> vertexAccessorUses(const tinygltf::Model& model);
+bool sharesVertexAccessors(const tinygltf::Primitive& primitive, const std::vector<int>& uses);
 
 // Fails unless `index` names one of `size` objects of `kind` ("accessor"); -1 (absent) passes
 // when `optional`.
