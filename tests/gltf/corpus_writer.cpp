@@ -113,5 +113,32 @@ int main(int argc, char** argv) {
             b.addNode({{"name", "Sparse"}, {"mesh", b.addMesh({{"POSITION", positions}}, -1, 6)}}));
         save(dir, "sparse_fan", b);
     }
+    {
+        // Two primitives sharing one vertex buffer, each indexing part of it (gltf_mesh.cpp picks
+        // out the vertices each uses), with a morph target and joints shared too.
+        GltfBuilder b;
+        const int positions = b.addAccessor(
+            std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 0, 0, 2, 1, 0}, "VEC3");
+        const int normals = b.addAccessor(std::vector<float>(18, 0.0f), "VEC3");
+        const int joints = b.addAccessor(std::vector<std::uint8_t>(24, 0), "VEC4");
+        const int weights = b.addAccessor(std::vector<float>(24, 0.25f), "VEC4");
+        const int offsets = b.addAccessor(std::vector<float>(18, 0.5f), "VEC3");
+        const int left = b.addAccessor(std::vector<std::uint8_t>{0, 1, 2, 2, 1, 3}, "SCALAR");
+        const int right = b.addAccessor(std::vector<std::uint16_t>{4, 5, 3}, "SCALAR");
+        const nlohmann::json attributes = {{"POSITION", positions},
+                                           {"NORMAL", normals},
+                                           {"JOINTS_0", joints},
+                                           {"WEIGHTS_0", weights}};
+        const int mesh = b.addMesh(attributes, left);
+        b.doc["meshes"][mesh]["primitives"].push_back(
+            {{"attributes", attributes}, {"indices", right}});
+        for (auto& primitive : b.doc["meshes"][mesh]["primitives"])
+            primitive["targets"] = {{{"POSITION", offsets}}};
+        const int joint = b.addNode({{"name", "Joint"}});
+        b.addRoot(joint);
+        b.addRoot(b.addNode({{"name", "Shared"}, {"mesh", mesh}, {"skin", 0}}));
+        b.doc["skins"] = {{{"joints", {joint}}}};
+        save(dir, "shared_vertices", b);
+    }
     return 0;
 }
