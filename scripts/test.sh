@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test, as CI does: first an optimized GCC build with warnings as errors,
 # then a clang build of the same tests under AddressSanitizer + UndefinedBehaviorSanitizer, whose
-# test run also fuzzes the glTF loader for a minute, and PNG reading and scene files for half a
-# minute each (libFuzzer).
+# test run also fuzzes the glTF loader for a minute, and PNG reading, scene files and
+# `sg rotation` requests for half a minute each (libFuzzer).
 # Benchmarks carry their own ctest label and stay out of this run; the long fuzzing run is
 # documented in docs/gltf.md.
 set -euo pipefail
