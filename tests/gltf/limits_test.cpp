@@ -67,6 +67,32 @@ TEST(GltfLimits, SharedVerticesAreDecodedOnce) {
     EXPECT_EQ(firstError(sharedVertices(48, 1 << 20)), "");
 }
 
+// ...but while a primitive picks out its vertices it also holds a 4-byte new index per vertex
+// and one accessor of its own whole. Two primitives share 2^24 vertices' POSITION (12 bytes),
+// TEXCOORD_0 (8), COLOR_0 and TANGENT (16 each), 872 MB decoded once; the first keeps 3
+// vertices of 64 bytes and 6 indices (216 bytes) but holds 67 MB of new indices and its own
+// NORMAL (201 MB) meanwhile.
+TEST(GltfLimits, PickingOutVerticesCountsWhatItHolds) {
+    GltfBuilder b;
+    const int indices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
+    const auto unbacked = [&](const char* type) {
+        b.doc["accessors"].push_back({{"componentType", 5126}, {"count", 1 << 24}, {"type", type}});
+        return int(b.doc["accessors"].size()) - 1;
+    };
+    const json shared = {{"POSITION", unbacked("VEC3")},
+                         {"TEXCOORD_0", unbacked("VEC2")},
+                         {"COLOR_0", unbacked("VEC4")},
+                         {"TANGENT", unbacked("VEC4")}};
+    json own = shared;
+    own["NORMAL"] = unbacked("VEC3");
+    const int mesh = b.addMesh(own, indices);
+    b.doc["meshes"][mesh]["primitives"].push_back({{"attributes", shared}, {"indices", indices}});
+    b.addRoot(b.addNode({{"mesh", mesh}}));
+    EXPECT_EQ(firstError(b.gltf()),
+              "test.gltf: /meshes/0/primitives/0: decoding the model up to here takes 1140850904 "
+              "bytes, which exceeds the model's budget of 1073741824 bytes");
+}
+
 TEST(GltfLimits, AnimationKeysCountTowardsTheBudget) {
     GltfBuilder b = base();
     b.doc["accessors"].push_back({{"componentType", 5126}, {"count", 16777216}, {"type", "VEC3"}});
