@@ -33,8 +33,9 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
     }
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
         if (!supported(model.extensionsUsed[i])) {
-            context.warn(ptr("extensionsUsed", i), "extension " + inQuotes(model.extensionsUsed[i]) +
-                                                       " is not supported; ignored");
+            context.warn(
+                ptr("extensionsUsed", i),
+                "extension " + inQuotes(model.extensionsUsed[i]) + " is not supported; ignored");
         }
     }
     // "<major>.<minor>", as the schema's pattern has it; this importer reads 2.0.
