@@ -210,6 +210,23 @@ TEST_P(GltfVertexData, IsRefusedAtItsAccessor) {
 INSTANTIATE_TEST_SUITE_P(Values, GltfVertexData, ::testing::ValuesIn(kVertexCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// An accessor decoded once for two primitives is checked as weights where the second uses it as
+// WEIGHTS_0, though the first used it as a colour, where a negative value is allowed.
+TEST(GltfLimits, SharedWeightsAreCheckedAsWeights) {
+    GltfBuilder b = base();
+    const int values =
+        b.addAccessor(std::vector<float>{1, 0, 0, 0, -0.5f, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+    const int joints = b.addAccessor(std::vector<std::uint8_t>(12, 0), "VEC4");
+    json& primitives = b.doc["meshes"][0]["primitives"];
+    primitives[0]["attributes"]["COLOR_0"] = values;
+    primitives.push_back(primitives[0]);
+    primitives[1]["attributes"].erase("COLOR_0");
+    primitives[1]["attributes"]["WEIGHTS_0"] = values;
+    primitives[1]["attributes"]["JOINTS_0"] = joints;
+    EXPECT_EQ(firstError(b.gltf()), "test.gltf: /accessors/" + std::to_string(values) +
+                                        ": WEIGHTS_0 element 1 has a negative weight");
+}
+
 // Siblings with one name (glTF allows it) get "_1", "_2", ... in file order, with a warning, so
 // that a path names one node; names under different parents stay as they are.
 TEST(GltfLimits, SiblingNamesAreMadeUnique) {

@@ -88,10 +88,14 @@ class VertexAccessors {
         try {
             if (first)
                 found->second = decode<V>(accessor);
-            // Checked at its first use, and for weights at each (the first may have been a colour).
+            // Checked at its first use, and once more as weights if it was first something else
+            // (a colour), since weights must not be negative either.
             if constexpr (!std::is_same_v<V, glm::u16vec4>) {
-                if (first || semantic == "WEIGHTS_0")
+                const bool weights = semantic == "WEIGHTS_0";
+                if (first || (weights && !checkedAsWeights_[std::size_t(accessor)])) {
                     checkVertexValues(found->second, accessor, semantic, context_);
+                    checkedAsWeights_[std::size_t(accessor)] = weights;
+                }
             }
         } catch (...) {
             decoded.erase(found);  // collecting, the next use decodes and reports it again
@@ -124,6 +128,7 @@ class VertexAccessors {
     const Context& context_;
     const std::vector<int> uses_;  // per accessor: the reads in all
     std::vector<int> left_;        // and those still to come
+    std::vector<bool> checkedAsWeights_ = std::vector<bool>(uses_.size(), false);
     std::tuple<std::map<int, std::vector<glm::vec2>>, std::map<int, std::vector<glm::vec3>>,
                std::map<int, std::vector<glm::vec4>>, std::map<int, std::vector<glm::u16vec4>>>
         decoded_;
