@@ -37,9 +37,8 @@ Images of different sizes never match. Options may also be written --tolerance=N
 
 Images are read with stb_image, up to 16384 pixels a side and 67108864 pixels in all, after
 a walk over the PNG's chunks that checks each one's CRC-32, length and order (a damaged file is
-refused, naming the chunk and its byte offset). A palette index past the end of the palette is
-not refused (stb gives such a pixel an unspecified colour): use a PNG checker (pngcheck) for
-that.
+refused, naming the chunk and its byte offset), and a palette image with a pixel whose index
+is past the end of its palette is refused, naming the pixel.
 
 Exit status: 0 the images match, 1 they differ, 2 usage or file error (stdout included).
 

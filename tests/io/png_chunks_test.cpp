@@ -29,6 +29,10 @@ const Bytes kFourBytePlte = {0x00, 0x00, 0x00, 0x04, 0x50, 0x4c, 0x54, 0x45,
 // One row: filter 0, indices 1 and 0.
 const Bytes kIndexIdat = {0x00, 0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x60,
                           0x64, 0x00, 0x00, 0x00, 0x05, 0x00, 0x02, 0xd1, 0x66, 0x33, 0x78};
+// One row: filter 0, indices 0 and 2 (past a two-colour palette).
+const Bytes kIndexPastPaletteIdat = {0x00, 0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54,
+                                     0x78, 0x9c, 0x63, 0x60, 0x60, 0x02, 0x00, 0x00,
+                                     0x05, 0x00, 0x03, 0x1f, 0xe6, 0x86, 0xf6};
 const Bytes kIend = {0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
 
 Bytes pngFromChunks(std::initializer_list<const Bytes*> chunks) {
@@ -49,6 +53,16 @@ TEST(PngChunks, APaletteImageWithValidChunksDecodes) {
     ASSERT_EQ(image.width, 2);
     EXPECT_EQ(image.pixel(0, 0), (sg::Rgba8{0, 0, 255, 255}));
     EXPECT_EQ(image.pixel(1, 0), (sg::Rgba8{255, 0, 0, 255}));
+}
+
+// stb_image would read pixel (1, 0)'s colour from memory it never set.
+TEST(PngChunks, APaletteIndexPastThePaletteIsRefused) {
+    const Bytes png =
+        pngFromChunks({&kPaletteIhdr, &kTwoColourPlte, &kIndexPastPaletteIdat, &kIend});
+    EXPECT_TRUE(sg::test::throwsError([&] { sg::decodePng(png, "t.png"); },
+                                      sg::ErrorCode::ParseError,
+                                      "decodePng(): 't.png': corrupt PNG: pixel (1, 0) has a "
+                                      "palette index past the palette's 2 entries"));
 }
 
 TEST(PngChunks, BytesAfterIendAreIgnored) {

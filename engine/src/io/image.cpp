@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -118,32 +119,10 @@ void flipRows(Image& image) {
 
 namespace {
 
-// `where` is "function(): 'name'", so every message names the caller and the file.
-Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
-    if (bytes.size() < kPngSignature.size() ||
-        std::memcmp(bytes.data(), kPngSignature.data(), kPngSignature.size()) != 0) {
-        throw Error(ErrorCode::ParseError, where + ": not a PNG file (bad signature)");
-    }
-    if (bytes.size() > std::size_t(INT_MAX)) {
-        throw Error(ErrorCode::ParseError, where + ": file too large");
-    }
+// stb's decoding of a file whose size and chunks are checked.
+Image decodeChecked(std::span<const std::uint8_t> bytes, const std::string& where) {
     const int length = int(bytes.size());
-    // The size from the IHDR chunk first (bytes 16-23, big-endian), so that an image too large
-    // is called that: stb refuses one beyond its own limits as "unknown image type".
-    if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
-        const auto word = [&](std::size_t at) {
-            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
-                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
-        };
-        const auto side = [](std::uint32_t v) { return int(std::min<std::uint32_t>(v, INT_MAX)); };
-        try {
-            checkImageSize(side(word(16)), side(word(20)), where);
-        } catch (const Error& e) {
-            throw Error(ErrorCode::ParseError, e.what());
-        }
-    }
-    checkPngChunks(bytes, where);
-    // Then stb's reading of the header, still before it allocates anything.
+    // stb's reading of the header first, still before it allocates anything.
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
         throw Error(ErrorCode::ParseError,
@@ -167,6 +146,52 @@ Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
     Image image{width, height, {}};
     image.pixels.assign(data.get(), data.get() + std::size_t(width) * std::size_t(height) * 4);
     return image;
+}
+
+// `where` is "function(): 'name'", so every message names the caller and the file.
+Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
+    if (bytes.size() < kPngSignature.size() ||
+        std::memcmp(bytes.data(), kPngSignature.data(), kPngSignature.size()) != 0) {
+        throw Error(ErrorCode::ParseError, where + ": not a PNG file (bad signature)");
+    }
+    // Room for a palette padded to 256 entries (the palette check below).
+    if (bytes.size() > std::size_t(INT_MAX) - 256 * 3) {
+        throw Error(ErrorCode::ParseError, where + ": file too large");
+    }
+    // The size from the IHDR chunk first (bytes 16-23, big-endian), so that an image too large
+    // is called that: stb refuses one beyond its own limits as "unknown image type".
+    if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
+        const auto word = [&](std::size_t at) {
+            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
+                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
+        };
+        const auto side = [](std::uint32_t v) { return int(std::min<std::uint32_t>(v, INT_MAX)); };
+        try {
+            checkImageSize(side(word(16)), side(word(20)), where);
+        } catch (const Error& e) {
+            throw Error(ErrorCode::ParseError, e.what());
+        }
+    }
+    checkPngChunks(bytes, where);
+    // A palette shorter than 256 entries is decoded padded twice, with black and with white: a
+    // pixel that differs between the two has an index past the palette.
+    if (const std::optional<PaddedPalette> dark = padPalette(bytes, 0x00)) {
+        Image image = decodeChecked(dark->bytes, where);
+        const Image light = decodeChecked(padPalette(bytes, 0xff)->bytes, where);
+        const auto mismatch =
+            std::mismatch(image.pixels.begin(), image.pixels.end(), light.pixels.begin()).first;
+        if (mismatch != image.pixels.end()) {
+            const std::size_t pixel = std::size_t(mismatch - image.pixels.begin()) / 4;
+            throw Error(ErrorCode::ParseError,
+                        where + ": corrupt PNG: pixel (" +
+                            std::to_string(pixel % std::size_t(image.width)) + ", " +
+                            std::to_string(pixel / std::size_t(image.width)) +
+                            ") has a palette index past the palette's " +
+                            std::to_string(dark->entries) + " entries");
+        }
+        return image;
+    }
+    return decodeChecked(bytes, where);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdio>
+#include <string_view>
 
 #include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
@@ -106,6 +107,34 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
         }
         at += 12 + length;
     }
+}
+
+std::optional<PaddedPalette> padPalette(std::span<const std::uint8_t> bytes, std::uint8_t fill) {
+    constexpr std::size_t kColourTypeAt = kSignatureBytes + 8 + 9;  // in IHDR's data
+    if (bytes[kColourTypeAt] != kPaletteColourType)
+        return std::nullopt;
+    std::size_t at = kSignatureBytes;
+    while (std::string_view(reinterpret_cast<const char*>(&bytes[at + 4]), 4) != "PLTE")
+        at += 12 + bigEndian(&bytes[at]);
+    const std::size_t length = bigEndian(&bytes[at]);
+    if (length == 256 * 3)
+        return std::nullopt;
+    PaddedPalette out{{}, length / 3};
+    out.bytes.reserve(bytes.size() + 256 * 3 - length);
+    const auto put32 = [&](std::uint32_t v) {
+        for (int shift = 24; shift >= 0; shift -= 8)
+            out.bytes.push_back(std::uint8_t(v >> shift));
+    };
+    out.bytes.insert(out.bytes.end(), bytes.begin(), bytes.begin() + std::ptrdiff_t(at));
+    put32(256 * 3);
+    const std::size_t typeAt = out.bytes.size();
+    out.bytes.insert(out.bytes.end(), bytes.begin() + std::ptrdiff_t(at + 4),
+                     bytes.begin() + std::ptrdiff_t(at + 8 + length));
+    out.bytes.insert(out.bytes.end(), 256 * 3 - length, fill);
+    put32(pngCrc32(std::span(out.bytes).subspan(typeAt)));
+    out.bytes.insert(out.bytes.end(), bytes.begin() + std::ptrdiff_t(at + 12 + length),
+                     bytes.end());
+    return out;
 }
 
 }  // namespace sg

@@ -3,9 +3,12 @@
 // as whatever it decodes to; this walk catches that and names the chunk.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace sg {
 
@@ -14,6 +17,17 @@ namespace sg {
 // palette image without a PLTE of 1..256 entries, no IDAT, or no IEND. Bytes after IEND are
 // ignored, as decoders do. The 8-byte signature is the caller's to check.
 void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& where);
+
+// stb_image keeps a palette in a 256-entry array that it does not clear, so a pixel whose index is
+// past a shorter palette would read whatever was there. For a palette image whose PLTE has fewer
+// than 256 entries: the file with its PLTE padded to 256 entries of (fill, fill, fill), the CRC
+// recomputed, and how many entries the file had; nothing for any other image. For a file that
+// checkPngChunks() passed.
+struct PaddedPalette {
+    std::vector<std::uint8_t> bytes;
+    std::size_t entries = 0;
+};
+std::optional<PaddedPalette> padPalette(std::span<const std::uint8_t> bytes, std::uint8_t fill);
 
 // The CRC-32 that PNG puts after each chunk (ISO 3309, as zlib's), of `bytes`: the chunk's type
 // and data.

@@ -48,8 +48,9 @@ void flipRows(Image& image);
 
 // PNG files. Any PNG that stb_image decodes (grey, grey+alpha, RGB, palette, 16-bit) is
 // converted to RGBA8; files that are not PNG (by signature), truncated, corrupt (a chunk's CRC,
-// length or order wrong, or data that does not inflate) or over the caps throw ParseError naming
-// the path and the reason; unreadable or unwritable files throw IoError.
+// length or order wrong, data that does not inflate, a palette index past the palette) or over
+// the caps throw ParseError naming the path and the reason; unreadable or unwritable files throw
+// IoError. A palette of fewer than 256 entries costs a second decode (to find such indices).
 Image readPng(const std::filesystem::path& path);
 void writePng(const std::filesystem::path& path, const Image& image);
 
