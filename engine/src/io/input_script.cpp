@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg {
@@ -44,10 +45,6 @@ std::optional<InputAction> parseAction(std::string_view word) {
     if (word == "tap")
         return InputAction::Tap;
     return std::nullopt;
-}
-
-std::string inQuotes(std::string_view text) {
-    return "'" + std::string(text) + "'";
 }
 
 class LineParser {

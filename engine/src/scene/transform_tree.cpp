@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/in_quotes.hpp"
 #include "scene/affine.hpp"
 #include "scene/dirty_set.hpp"
 #include "scene/update_workers.hpp"
@@ -81,17 +82,10 @@ std::uint32_t TransformTree::resolveParent(const Transform& parent, const char* 
 }
 
 std::string TransformTree::describe(std::uint32_t id) const {
-    // Appended piece by piece: "'" + name + "'" trips a false -Wrestrict in GCC 12 at -O3.
-    std::string text;
-    if (names_[id].empty()) {
-        text += '#';
-        text += std::to_string(id);
-    } else {
-        text.reserve(names_[id].size() + 2);
-        text += '\'';
-        text += names_[id];
-        text += '\'';
-    }
+    if (!names_[id].empty())
+        return inQuotes(names_[id]);
+    std::string text = "#";  // appended: "#" + std::to_string(id) trips the same GCC 12 warning
+    text += std::to_string(id);
     return text;
 }
 
