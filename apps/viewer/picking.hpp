@@ -1,4 +1,4 @@
-// apps/viewer/picking.hpp: which object is under the cursor, and how big a subtree is.
+// apps/viewer/picking.hpp: which object is under the cursor.
 //
 // A click casts a ray from the camera through the pixel; every mesh is tested by its bounding box
 // in its own frame (the shape's box, or a glTF mesh's), which under the node's world matrix is an
@@ -13,7 +13,6 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "sg/render/scene_frame.hpp"
 #include "sg/scene/scene.hpp"
 
 namespace sg::viewer {
@@ -39,9 +38,5 @@ struct PickHit {
 // The nearest node whose mesh's box the ray hits; nullopt when none. Nodes with a singular world
 // matrix (scaled to zero) cannot be hit.
 std::optional<PickHit> pickNode(Scene& scene, const Ray& ray);
-
-// A sphere around the meshes of `root`'s subtree (the node included), for framing the selection;
-// a subtree without meshes gives a unit sphere at the node's position.
-render::BoundingSphere subtreeBounds(Scene& scene, const Transform& root);
 
 }  // namespace sg::viewer

@@ -71,7 +71,7 @@ void gimbalRingsOverlay(const Painter& paint, Scene& scene, const Transform& nod
     const Transform parent = node.parent();
     const glm::quat toWorld = parent ? parent.rotation() : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
     const glm::vec3 center = node.position();
-    const float radius = 1.2f * subtreeBounds(scene, node).radius;
+    const float radius = 1.2f * render::meshBounds(scene, node).radius;
     const float radii[] = {radius, 0.85f * radius, 0.7f * radius};  // outer gimbal largest
     const ImU32 lockColour = IM_COL32(255, 150, 30, 255);
     for (int i = 0; i < 3; ++i) {

@@ -228,7 +228,7 @@ void ViewerSession::frameSelection() {
         return;
     useOrbitCamera();
     if (const Transform node = selected()) {
-        orbit_.frame(subtreeBounds(*scene_, node), aspect_);
+        orbit_.frame(render::meshBounds(*scene_, node), aspect_);
     } else {
         frameAll();
     }

@@ -193,13 +193,13 @@ TEST(BuiltinMesh, CapsuleIsASweptSphere) {
 
 // The boxes that picking and framing use are the shapes' sizes, Unity's.
 TEST(BuiltinMesh, BoundsAreTheShapesSizes) {
-    const sg::MeshBounds& cube = sg::builtinMeshBounds(BuiltinMesh::Cube);
+    const sg::Bounds& cube = sg::builtinMeshBounds(BuiltinMesh::Cube);
     EXPECT_EQ(cube.min, glm::vec3(-0.5f));
     EXPECT_EQ(cube.max, glm::vec3(0.5f));
-    const sg::MeshBounds& plane = sg::builtinMeshBounds(BuiltinMesh::Plane);
+    const sg::Bounds& plane = sg::builtinMeshBounds(BuiltinMesh::Plane);
     EXPECT_EQ(plane.min, glm::vec3(-5.0f, 0.0f, -5.0f));
     EXPECT_EQ(plane.max, glm::vec3(5.0f, 0.0f, 5.0f));
-    const sg::MeshBounds& capsule = sg::builtinMeshBounds(BuiltinMesh::Capsule);
+    const sg::Bounds& capsule = sg::builtinMeshBounds(BuiltinMesh::Capsule);
     EXPECT_NEAR(capsule.min.y, -1.0f, 1e-6f);
     EXPECT_NEAR(capsule.max.x, 0.5f, 1e-6f);
     EXPECT_THROW(sg::builtinMeshBounds(BuiltinMesh(99)), sg::Error);

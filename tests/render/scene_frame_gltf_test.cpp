@@ -163,4 +163,31 @@ TEST(FlattenSceneGltf, FramingCameraSeesAssetBounds) {
     EXPECT_NEAR(bounds.radius, 10.0f * std::sqrt(2.0f), 1e-4f);
 }
 
+// An asset's box is the union of its primitives' (bind pose); one without vertices has none and
+// adds nothing to the scene's sphere (it used to add its node's origin).
+TEST(FlattenSceneGltf, AnAssetsBoundsJoinItsPrimitives) {
+    auto mesh = std::make_shared<sg::Mesh>();
+    mesh->primitives.push_back({sg::test::quad(1.0f), nullptr});
+    mesh->primitives.push_back({sg::test::quad(0.5f, 3.0f), nullptr});
+    sg::MeshComponent component;
+    component.asset = mesh;
+    const sg::Bounds box = sg::localBounds(component);
+    EXPECT_EQ(box.min, glm::vec3(-1, -1, 0));
+    EXPECT_EQ(box.max, glm::vec3(1, 1, 3));
+
+    Scene scene;
+    Transform shown = scene.create("Shown");
+    shown.setLocalPosition({4, 0, 0});
+    scene.meshes().set(shown.handle(), component);
+    Transform hollow = scene.create("Hollow");
+    hollow.setLocalPosition({-100, 0, 0});
+    sg::MeshComponent nothing;
+    nothing.asset = std::make_shared<sg::Mesh>();
+    EXPECT_TRUE(sg::localBounds(nothing).empty());
+    scene.meshes().set(hollow.handle(), nothing);
+    const sg::render::BoundingSphere bounds = sg::render::meshBounds(scene);
+    EXPECT_NEAR(bounds.center.x, 4.0f, 1e-5f);
+    EXPECT_NEAR(bounds.radius, std::sqrt(1.0f + 1.0f + 1.5f * 1.5f), 1e-5f);
+}
+
 }  // namespace

@@ -199,6 +199,39 @@ TEST(MeshBounds, SpheresAroundTheWorldBoxes) {
     EXPECT_NEAR(bounds.radius, std::sqrt(3.0f), 1e-5f);
 }
 
+TEST(MeshBounds, OfASubtreeCoverItsMeshesOnly) {
+    Scene scene;
+    Transform root = scene.create("Root");
+    Transform child = scene.create("Child", root);
+    child.setLocalPosition({10, 0, 0});
+    scene.meshes().set(child.handle(), {});
+    Transform other = scene.create("Other");
+    other.setLocalPosition({-50, 0, 0});
+    scene.meshes().set(other.handle(), {});
+    const sg::render::BoundingSphere bounds = sg::render::meshBounds(scene, root);
+    EXPECT_NEAR(bounds.center.x, 10.0f, 1e-5f);
+    EXPECT_NEAR(bounds.radius, std::sqrt(0.75f), 1e-5f) << "the unit cube's half diagonal";
+    // Nothing to bound: the unit sphere where the node is.
+    Transform empty = scene.create("Empty");
+    empty.setLocalPosition({1, 2, 3});
+    const sg::render::BoundingSphere none = sg::render::meshBounds(scene, empty);
+    EXPECT_EQ(none.center, glm::vec3(1, 2, 3));
+    EXPECT_EQ(none.radius, 1.0f);
+}
+
+// A world matrix that is not finite gives no usable box: the unit sphere, not a NaN sphere.
+TEST(MeshBounds, NonFiniteWorldMatricesGiveTheUnitSphere) {
+    Scene scene;
+    Transform huge = scene.create("Huge");
+    huge.setLocalScale(glm::vec3(3e38f));
+    Transform inner = scene.create("Inner", huge);
+    inner.setLocalScale(glm::vec3(3e38f));  // the product overflows to infinity
+    scene.meshes().set(inner.handle(), {});
+    const sg::render::BoundingSphere bounds = sg::render::meshBounds(scene);
+    EXPECT_EQ(bounds.center, glm::vec3(0.0f));
+    EXPECT_EQ(bounds.radius, 1.0f);
+}
+
 TEST(FlattenScene, TakesTheFirstLightInHierarchyOrder) {
     Scene scene;
     // Fill comes first in the light store, Sun first in the hierarchy: the hierarchy decides.

@@ -100,25 +100,5 @@ TEST(Picking, ShapesUseTheirOwnBoxesAndZeroScaleCannotBeHit) {
     EXPECT_FALSE(pickNode(scene, {{0, 3, 0}, {0, -1, 0}}));
 }
 
-TEST(Picking, SubtreeBoundsCoverChildrenOnly) {
-    Scene scene;
-    Transform root = scene.create("Root");
-    Transform child = scene.create("Child", root);
-    child.setLocalPosition({10, 0, 0});
-    scene.meshes().set(child.handle(), {});
-    Transform other = scene.create("Other");
-    other.setLocalPosition({-50, 0, 0});
-    scene.meshes().set(other.handle(), {});
-    const render::BoundingSphere bounds = subtreeBounds(scene, root);
-    EXPECT_NEAR(bounds.center.x, 10.0f, 1e-5f);
-    EXPECT_NEAR(bounds.radius, std::sqrt(0.75f), 1e-5f);
-    // Nothing to bound: a unit sphere where the node is.
-    Transform empty = scene.create("Empty");
-    empty.setLocalPosition({1, 2, 3});
-    const render::BoundingSphere none = subtreeBounds(scene, empty);
-    EXPECT_EQ(none.center, glm::vec3(1, 2, 3));
-    EXPECT_EQ(none.radius, 1.0f);
-}
-
 }  // namespace
 }  // namespace sg::viewer

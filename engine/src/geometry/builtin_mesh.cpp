@@ -204,17 +204,12 @@ MeshData makeBuiltinMesh(BuiltinMesh mesh) {
                 "makeBuiltinMesh(): unknown mesh kind " + std::to_string(int(mesh)));
 }
 
-const MeshBounds& builtinMeshBounds(BuiltinMesh mesh) {
-    static const std::array<MeshBounds, kBuiltinMeshes.size()> bounds = [] {
-        std::array<MeshBounds, kBuiltinMeshes.size()> result;
+const Bounds& builtinMeshBounds(BuiltinMesh mesh) {
+    static const std::array<Bounds, kBuiltinMeshes.size()> bounds = [] {
+        std::array<Bounds, kBuiltinMeshes.size()> result;
         for (BuiltinMesh kind : kBuiltinMeshes) {
-            const MeshData data = makeBuiltinMesh(kind);
-            MeshBounds& box = result[std::size_t(kind)];
-            box.min = box.max = data.positions.front();
-            for (const glm::vec3& p : data.positions) {
-                box.min = glm::min(box.min, p);
-                box.max = glm::max(box.max, p);
-            }
+            for (const glm::vec3& p : makeBuiltinMesh(kind).positions)
+                result[std::size_t(kind)].add(p);
         }
         return result;
     }();

@@ -26,46 +26,6 @@ namespace {
 
 constexpr const char* kWhere = "flattenScene()";
 
-struct Box {
-    glm::vec3 lo{std::numeric_limits<float>::infinity()};
-    glm::vec3 hi{-std::numeric_limits<float>::infinity()};
-
-    bool empty() const { return lo.x > hi.x; }
-    void add(const glm::vec3& p) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-};
-
-// The local bounds of each built-in shape, from the generated vertices so that they can never
-// disagree with what is drawn. Computed once: generating all six takes a fraction of a
-// millisecond, but flattenScene runs every frame.
-const Box& localBounds(BuiltinMesh mesh) {
-    static const std::array<Box, kBuiltinMeshes.size()> boxes = [] {
-        std::array<Box, kBuiltinMeshes.size()> result;
-        for (BuiltinMesh kind : kBuiltinMeshes) {
-            for (const glm::vec3& p : makeBuiltinMesh(kind).positions) {
-                result[std::size_t(kind)].add(p);
-            }
-        }
-        return result;
-    }();
-    return boxes[std::size_t(mesh)];
-}
-
-// Components can outlive their nodes (Scene's pitfall: transforms().destroy() leaves them in
-// the stores), so every walk skips handles the tree no longer knows.
-template <typename T, typename F>
-void forEachLive(Scene& scene, const ComponentStore<T>& store, F&& visit) {
-    TransformTree& tree = scene.transforms();
-    const auto handles = store.handles();
-    const auto values = store.values();
-    for (std::size_t i = 0; i < handles.size(); ++i) {
-        if (tree.contains(handles[i]))
-            visit(Transform(tree, handles[i]), values[i]);
-    }
-}
-
 // The first node in hierarchy order that has a component in `store`, or null. A single entry
 // needs no walk, which is the common case (one camera, one light).
 template <typename T>
@@ -86,7 +46,7 @@ Transform firstInHierarchy(Scene& scene, const ComponentStore<T>& store) {
 
 std::string cameraList(Scene& scene) {
     std::vector<std::string> paths;
-    forEachLive(scene, scene.cameras(), [&](const Transform& node, const CameraComponent&) {
+    scene.forEachLive(scene.cameras(), [&](const Transform& node, const CameraComponent&) {
         paths.push_back(node.path());
     });
     if (paths.empty())
@@ -104,7 +64,7 @@ std::string cameraList(Scene& scene) {
 Transform findCamera(Scene& scene, std::string_view request) {
     Transform byPath;
     std::vector<Transform> byName;
-    forEachLive(scene, scene.cameras(), [&](const Transform& node, const CameraComponent&) {
+    scene.forEachLive(scene.cameras(), [&](const Transform& node, const CameraComponent&) {
         if (!byPath && node.path() == request)
             byPath = node;
         if (node.name() == request)
@@ -169,21 +129,20 @@ void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {
 // The lights after the key light: further directional lights, then every punctual light, in
 // store order.
 void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
-    forEachLive(scene, scene.lights(),
-                [&](const Transform& node, const DirectionalLightComponent& c) {
-                    if (node.handle() == key.handle())
-                        return;
-                    PunctualLight& light = out.lights.emplace_back();
-                    light.type = PunctualLight::Type::Directional;
-                    light.direction = -node.forward();
-                    light.color = srgbToLinear(c.color);
-                    light.intensity = c.intensity;
-                    if (!isFinite(light.direction) || !isFinite(light.color) ||
-                        !std::isfinite(light.intensity))
-                        failNonFinite(node, "light rotation, colour or intensity");
-                });
-    forEachLive(
-        scene, scene.punctualLights(), [&](const Transform& node, const PunctualLightComponent& c) {
+    scene.forEachLive(scene.lights(), [&](const Transform& node,
+                                          const DirectionalLightComponent& c) {
+        if (node.handle() == key.handle())
+            return;
+        PunctualLight& light = out.lights.emplace_back();
+        light.type = PunctualLight::Type::Directional;
+        light.direction = -node.forward();
+        light.color = srgbToLinear(c.color);
+        light.intensity = c.intensity;
+        if (!isFinite(light.direction) || !isFinite(light.color) || !std::isfinite(light.intensity))
+            failNonFinite(node, "light rotation, colour or intensity");
+    });
+    scene.forEachLive(
+        scene.punctualLights(), [&](const Transform& node, const PunctualLightComponent& c) {
             PunctualLight& light = out.lights.emplace_back();
             light.type = c.type == PunctualLightComponent::Type::Spot ? PunctualLight::Type::Spot
                                                                       : PunctualLight::Type::Point;
@@ -224,19 +183,6 @@ void setLight(Scene& scene, SceneFrame& out) {
         failNonFinite(node, "rotation");
     if (!isFinite(frame.light.color) || !std::isfinite(frame.light.intensity))
         failNonFinite(node, "light colour or intensity");
-}
-
-// The bind-pose box of every primitive's positions. Linear in the vertices; only the framing
-// camera (scenes without one) asks for it.
-Box assetBounds(const Mesh& mesh) {
-    Box box;
-    for (const MeshPrimitive& primitive : mesh.primitives) {
-        for (const glm::vec3& p : primitive.geometry.positions)
-            box.add(p);
-    }
-    if (box.empty())
-        box.add(glm::vec3(0.0f));
-    return box;
 }
 
 const SkinComponent* liveSkin(Scene& scene, const Transform& node) {
@@ -326,24 +272,35 @@ glm::vec3 srgbToLinear(const glm::vec3& srgb) {
     return sg::srgbToLinear(srgb);
 }
 
-BoundingSphere meshBounds(Scene& scene) {
-    Box world;
-    forEachLive(scene, scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
-        const glm::mat4 m = node.localToWorldMatrix();
-        const Box local = mesh.asset != nullptr ? assetBounds(*mesh.asset) : localBounds(mesh.mesh);
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 p((corner & 1) ? local.hi.x : local.lo.x,
-                              (corner & 2) ? local.hi.y : local.lo.y,
-                              (corner & 4) ? local.hi.z : local.lo.z);
-            world.add(glm::vec3(m * glm::vec4(p, 1.0f)));
-        }
+namespace {
+
+// A sphere through the corners of the world-space box around the meshes on the nodes that
+// `keep` accepts, or the unit sphere at `fallback` when there are none (or none finite).
+template <typename Keep>
+BoundingSphere sphereAroundMeshes(Scene& scene, Keep&& keep, const glm::vec3& fallback) {
+    Bounds world;
+    scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
+        if (keep(node))
+            world.add(localBounds(mesh), node.localToWorldMatrix());
     });
-    if (world.empty() || !isFinite(world.lo) || !isFinite(world.hi))
-        return {};
-    const glm::vec3 center = 0.5f * (world.lo + world.hi);
+    if (world.empty() || !world.isFinite())
+        return {fallback, 1.0f};
+    const glm::vec3 center = 0.5f * (world.min + world.max);
     // A point (a mesh scaled to zero) still needs a sphere the camera can stand back from.
-    const float radius = std::max(glm::length(world.hi - center), 1e-3f);
+    const float radius = std::max(glm::length(world.max - center), 1e-3f);
     return {center, radius};
+}
+
+}  // namespace
+
+BoundingSphere meshBounds(Scene& scene) {
+    return sphereAroundMeshes(
+        scene, [](const Transform&) { return true; }, glm::vec3(0.0f));
+}
+
+BoundingSphere meshBounds(Scene& scene, const Transform& subtree) {
+    return sphereAroundMeshes(
+        scene, [&](const Transform& node) { return node.isChildOf(subtree); }, subtree.position());
 }
 
 CameraPose framingCamera(const BoundingSphere& bounds, float aspect) {
@@ -371,7 +328,7 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out) {
     out.items.reserve(scene.meshes().size());
     out.meshItems.clear();
     reserveAssetStorage(scene, out);
-    forEachLive(scene, scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
+    scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
         if (mesh.asset != nullptr) {
             addAssetItems(scene, node, mesh, out);
             return;

@@ -11,6 +11,18 @@
 #include "sg/core/error.hpp"
 
 namespace sg {
+
+Bounds localBounds(const MeshComponent& mesh) {
+    if (!mesh.asset)
+        return builtinMeshBounds(mesh.mesh);
+    Bounds box;
+    for (const MeshPrimitive& primitive : mesh.asset->primitives) {
+        for (const glm::vec3& p : primitive.geometry.positions)
+            box.add(p);
+    }
+    return box;
+}
+
 namespace {
 
 // "Mover::update() on 'Cube' at time 6.1": where a behaviour's call went wrong.

@@ -17,6 +17,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "sg/geometry/bounds.hpp"
 #include "sg/geometry/mesh_data.hpp"
 
 namespace sg {
@@ -44,10 +45,6 @@ MeshData makeBuiltinMesh(BuiltinMesh mesh);
 // -0.5..0.5 on each axis, the plane's has zero height). Taken from the generated vertices, so it
 // always matches what is drawn; computed once for all six shapes, on the first call. For
 // picking, framing and culling. InvalidArgument for a value outside the enum.
-struct MeshBounds {
-    glm::vec3 min{0.0f};
-    glm::vec3 max{0.0f};
-};
-const MeshBounds& builtinMeshBounds(BuiltinMesh mesh);
+const Bounds& builtinMeshBounds(BuiltinMesh mesh);
 
 }  // namespace sg

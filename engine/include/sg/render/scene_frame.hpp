@@ -79,13 +79,17 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out);
 SceneFrame flattenScene(Scene& scene, const SceneView& view);
 
 // A sphere around everything the scene's meshes cover: the world-space box of each mesh's
-// local bounds, joined, and a sphere through that box's corners. Not the smallest sphere, but
-// never cutting anything off. A scene without meshes gives the unit sphere at the origin.
+// local bounds (sg::localBounds), joined, and a sphere through that box's corners. Not the
+// smallest sphere, but never cutting anything off. A scene without meshes gives the unit sphere
+// at the origin; so do meshes whose world matrices are not finite.
+// The second form bounds the meshes of `subtree` (its root included), for framing a selection;
+// without any it gives the unit sphere at the root's world position.
 struct BoundingSphere {
     glm::vec3 center{0.0f};
     float radius = 1.0f;
 };
 BoundingSphere meshBounds(Scene& scene);
+BoundingSphere meshBounds(Scene& scene, const Transform& subtree);
 
 // The camera of a scene without one: 60 degrees vertical field of view, on the side of +Z and
 // 30 degrees above the sphere's centre (as a person stands in front of a table), looking at the

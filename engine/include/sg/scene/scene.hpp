@@ -21,6 +21,7 @@
 
 #include "sg/behaviours/behaviour.hpp"
 #include "sg/behaviours/input.hpp"
+#include "sg/geometry/bounds.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/scene/component_store.hpp"
@@ -42,6 +43,11 @@ struct MeshComponent {
     // This node's morph weights (glTF node.weights, animated); empty means asset->defaultWeights.
     std::vector<float> morphWeights;
 };
+
+// The box around what the component draws, in its node's frame: the built-in shape's, or the
+// union of its asset's primitives in the bind pose (no morph target or skin applied; empty for an
+// asset without vertices). Linear in an asset's vertices: for picking and framing, not per frame.
+Bounds localBounds(const MeshComponent& mesh);
 
 // A camera looking down its node's local -Z, +Y up (OpenGL, glTF). Unity's defaults.
 // Perspective uses verticalFov; orthographic shows orthoHalfHeight above and below the axis
@@ -103,6 +109,18 @@ class Scene {
     const ComponentStore<PunctualLightComponent>& punctualLights() const { return punctualLights_; }
     ComponentStore<SkinComponent>& skins() { return skins_; }
     const ComponentStore<SkinComponent>& skins() const { return skins_; }
+    // visit(node, component) for each component in `store` (one of the above) whose node is
+    // alive, in the store's order (not the hierarchy's). The walk every reader of the stores needs:
+    // transforms().destroy() leaves components behind (the pitfall above).
+    template <typename T, typename Visit>
+    void forEachLive(const ComponentStore<T>& store, Visit&& visit) {
+        const auto handles = store.handles();
+        const auto values = store.values();
+        for (std::size_t i = 0; i < handles.size(); ++i) {
+            if (tree_->contains(handles[i]))
+                visit(Transform(*tree_, handles[i]), values[i]);
+        }
+    }
     // Unity's Camera.main: the first camera in hierarchy order; null when there is none. O(1) for
     // one camera; with several, a walk of the hierarchy up to the first of them.
     Transform mainCamera();
