@@ -64,6 +64,8 @@ target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(render_tests PRIVATE sg::platform_osmesa)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(render_tests PRIVATE SG_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+# tests/render/scenes_in_code_test.cpp runs docs/scenes-in-code.md with the example's Pulse.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/examples)
 
 add_subdirectory(sg)
 add_subdirectory(gltf)

@@ -1,37 +1,17 @@
-// Example: a behaviour written in C++ (Pulse: the node's scale breathes on a sine), registered by
-// name next to the built-in ones and used from a scene file, custom_behaviour_scene.json.
+// Example: a behaviour written in C++ (Pulse, pulse.hpp: the node's scale breathes on a sine),
+// registered by name next to the built-in ones and used from a scene file,
+// custom_behaviour_scene.json.
 // Usage: custom_behaviour <path to custom_behaviour_scene.json>
 #include <cmath>
 #include <cstdio>
 
+#include "pulse.hpp"
 #include "sg/behaviours/behaviour_registry.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/scene_file.hpp"
 #include "sg/scene/simulation.hpp"
 
-namespace {
-
-class Pulse : public sg::Behaviour {
-  public:
-    float amplitude = 0.25f;  // fraction of the start scale
-    float frequency = 1.0f;   // pulses per second
-
-    std::string_view typeName() const override { return "Pulse"; }
-    std::vector<sg::Parameter> parameters() override {
-        return {{"amplitude", &amplitude, "fraction of the start scale"},
-                {"frequency", &frequency, "pulses per second"}};
-    }
-    void start(sg::BehaviourContext& context) override { base_ = context.transform.localScale(); }
-    void update(sg::BehaviourContext& context) override {
-        const double phase = 2.0 * 3.14159265358979323846 * frequency * context.frame.time;
-        context.transform.setLocalScale(base_ * float(1.0 + amplitude * std::sin(phase)));
-    }
-
-  private:
-    glm::vec3 base_{1.0f};
-};
-
-}  // namespace
+using sg::examples::Pulse;
 
 int main(int argc, char** argv) {
     if (argc != 2) {

@@ -11,3 +11,7 @@ add_test(NAME install.readme_example
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example_test.cmake)
 set_tests_properties(install.readme_example PROPERTIES LABELS unit)
+add_test(NAME install.doc_excerpts.scenes_in_code
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DDOC=docs/scenes-in-code.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_excerpts_test.cmake)
+set_tests_properties(install.doc_excerpts.scenes_in_code PROPERTIES LABELS unit)

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "pulse.hpp"
 #include "sg/behaviours/behaviour_registry.hpp"
 #include "sg/behaviours/orbit.hpp"
 #include "sg/behaviours/spinner.hpp"
@@ -26,25 +27,7 @@
 
 namespace {
 
-class Pulse : public sg::Behaviour {
-  public:
-    float amplitude = 0.25f;  // fraction of the start scale
-    float frequency = 1.0f;   // pulses per second
-
-    std::string_view typeName() const override { return "Pulse"; }
-    std::vector<sg::Parameter> parameters() override {
-        return {{"amplitude", &amplitude, "fraction of the start scale"},
-                {"frequency", &frequency, "pulses per second"}};
-    }
-    void start(sg::BehaviourContext& context) override { base_ = context.transform.localScale(); }
-    void update(sg::BehaviourContext& context) override {
-        const double phase = 2.0 * std::numbers::pi * frequency * context.frame.time;
-        context.transform.setLocalScale(base_ * float(1.0 + amplitude * std::sin(phase)));
-    }
-
-  private:
-    glm::vec3 base_{1.0f};
-};
+using sg::examples::Pulse;  // the page shows its class (apps/examples/pulse.hpp)
 
 void expectNear(const glm::vec3& actual, const glm::vec3& expected, float eps) {
     for (int axis = 0; axis < 3; ++axis)
