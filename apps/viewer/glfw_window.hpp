@@ -57,7 +57,7 @@ class GlfwWindow {
 
     // GLFW key codes and actions (GLFW_PRESS, GLFW_RELEASE, GLFW_REPEAT).
     std::function<void(int key, int action)> onKey;
-    std::function<void(std::vector<std::string> paths)> onDrop;
+    std::function<void(const std::vector<std::string>& paths)> onDrop;
 
   private:
     GLFWwindow* window_ = nullptr;

@@ -87,7 +87,7 @@ class App {
         settings.vsync = !options_.scripted();
         GlfwWindow window(settings);
         window.onKey = [this](int key, int action) { onKey(key, action); };
-        window.onDrop = [this](std::vector<std::string> paths) { onDrop(paths); };
+        window.onDrop = [this](const std::vector<std::string>& paths) { onDrop(paths); };
         const gl::Functions gl(&GlfwWindow::getProcAddress);
         glm::ivec2 size = window.framebufferSize();
         render::Renderer renderer(&GlfwWindow::getProcAddress, std::max(size.x, 1),

@@ -60,7 +60,7 @@ using tool::parseWhole;
 }
 
 std::string nonEmpty(ArgumentReader& in, std::string_view what) {
-    const std::string value(in.value());
+    std::string value(in.value());  // not const: returned by move
     if (value.empty())
         usage(std::string(in.name()) + " needs " + std::string(what) + ", not ''");
     return value;

@@ -40,7 +40,7 @@ std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOp
     if (!options.modelFolder)
         fail("a scene file read from memory cannot load models (load it from its file)");
     const std::filesystem::path folder = *options.modelFolder;
-    const std::filesystem::path file = folder / path;
+    std::filesystem::path file = folder / path;  // not const: returned by move
     if (const std::string problem = io::fileInsideProblem(folder, file, "the scene file's folder");
         !problem.empty())
         fail(problem);
