@@ -107,4 +107,28 @@ auto parseOrReport(std::string_view command, Arguments args, Parse&& parse)
     }
 }
 
+// The exit statuses the subcommands share (diff and validate give 0 and 1 their own names).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitUsage = 2;
+
+// A subcommand's frame: --help prints `help` and gives 0; a usage error is reported as
+// parseOrReport() does and gives 2; otherwise run(options) gives the status, and an sg::Error it
+// throws is printed as "sg <command>: <message>" and gives `failed`.
+template <typename Parse, typename Run>
+int runSubcommand(std::string_view command, Arguments args, std::string_view help, Parse&& parse,
+                  Run&& run, int failed = kExitFailed) {
+    if (printHelpIfAsked(args, help))
+        return kExitOk;
+    const auto parsed = parseOrReport(command, args, parse);
+    if (!parsed)
+        return kExitUsage;
+    try {
+        return run(*parsed);
+    } catch (const Error& e) {
+        reportError(command, e.what());
+        return failed;
+    }
+}
+
 }  // namespace sg::tool

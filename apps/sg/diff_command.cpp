@@ -96,31 +96,26 @@ Options parseArguments(Arguments args) {
 }  // namespace
 
 int runDiff(Arguments args) {
-    if (printHelpIfAsked(args, kHelp))
-        return kMatch;
-    const std::optional<Options> parsed = parseOrReport("diff", args, parseArguments);
-    if (!parsed)
-        return kError;
-    const Options& options = *parsed;
-    try {
-        const Image expected = readPng(options.expected);
-        const Image actual = readPng(options.actual);
-        const ImageDiffResult result = compareImages(expected, actual, options.diff);
-        std::printf("sg diff: %s: %s\n", result.matches ? "images match" : "images differ",
-                    describe(result, options.diff).c_str());
-        if (options.output) {
-            if (result.sizeMismatch) {
-                std::printf("sg diff: no diff image written: the sizes differ\n");
-            } else {
-                writePng(*options.output, makeDiffImage(expected, actual, options.diff.tolerance));
-                std::printf("sg diff: wrote %s\n", options.output->c_str());
+    return runSubcommand(
+        "diff", args, kHelp, parseArguments,
+        [](const Options& options) {
+            const Image expected = readPng(options.expected);
+            const Image actual = readPng(options.actual);
+            const ImageDiffResult result = compareImages(expected, actual, options.diff);
+            std::printf("sg diff: %s: %s\n", result.matches ? "images match" : "images differ",
+                        describe(result, options.diff).c_str());
+            if (options.output) {
+                if (result.sizeMismatch) {
+                    std::printf("sg diff: no diff image written: the sizes differ\n");
+                } else {
+                    writePng(*options.output,
+                             makeDiffImage(expected, actual, options.diff.tolerance));
+                    std::printf("sg diff: wrote %s\n", options.output->c_str());
+                }
             }
-        }
-        return result.matches ? kMatch : kDiffer;
-    } catch (const Error& e) {
-        reportError("diff", e.what());
-        return kError;
-    }
+            return result.matches ? kMatch : kDiffer;
+        },
+        kError);
 }
 
 }  // namespace sg::tool

@@ -19,10 +19,6 @@
 namespace sg::tool {
 namespace {
 
-constexpr int kOk = 0;
-constexpr int kFailed = 1;
-constexpr int kUsage = 2;
-
 constexpr std::string_view kHelp =
     R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt] [--scene S]
        sg dump MODEL.gltf|MODEL.glb [same options]
@@ -93,23 +89,14 @@ Options parseArguments(Arguments args) {
 }  // namespace
 
 int runDump(Arguments args) {
-    if (printHelpIfAsked(args, kHelp))
-        return kOk;
-    const std::optional<Options> parsed = parseOrReport("dump", args, parseArguments);
-    if (!parsed)
-        return kUsage;
-    const Options& options = *parsed;
-    try {
+    return runSubcommand("dump", args, kHelp, parseArguments, [](const Options& options) {
         Scene scene = loadCommandScene("dump", options.scene, options.gltfScene);
         const std::optional<InputScript> script = loadInputScript(options.input);
         simulate(scene, options.time, options.dt, script ? &*script : nullptr);
         const std::string out = dumpSceneJson(scene);
         std::fwrite(out.data(), 1, out.size(), stdout);
-        return kOk;
-    } catch (const Error& e) {
-        reportError("dump", e.what());
-        return kFailed;
-    }
+        return kExitOk;
+    });
 }
 
 }  // namespace sg::tool

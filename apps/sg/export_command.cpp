@@ -21,9 +21,6 @@
 namespace sg::tool {
 namespace {
 
-constexpr int kOk = 0;
-constexpr int kFailed = 1;
-constexpr int kUsage = 2;
 static_assert(kMaxBakeKeys == 1000000 && kMaxBakeSamples == 10000000 && kMaxSimulationSteps == 1e7,
               "kHelp states these caps");
 
@@ -155,13 +152,7 @@ std::size_t channelCount(const BakedAnimation& animation) {
 }  // namespace
 
 int runExport(Arguments args) {
-    if (printHelpIfAsked(args, kHelp))
-        return kOk;
-    const std::optional<Options> parsed = parseOrReport("export", args, parseArguments);
-    if (!parsed)
-        return kUsage;
-    const Options& options = *parsed;
-    try {
+    return runSubcommand("export", args, kHelp, parseArguments, [](const Options& options) {
         Scene scene = loadCommandScene("export", options.scene, options.sceneChoice);
         std::optional<BakedAnimation> animation;
         if (options.bake) {
@@ -187,11 +178,8 @@ int runExport(Arguments args) {
                         channelCount(*animation));
         }
         std::printf(", %llu bytes)\n", ec ? 0ull : static_cast<unsigned long long>(bytes));
-        return kOk;
-    } catch (const Error& e) {
-        reportError("export", e.what());
-        return kFailed;
-    }
+        return kExitOk;
+    });
 }
 
 }  // namespace sg::tool

@@ -27,9 +27,6 @@
 namespace sg::tool {
 namespace {
 
-constexpr int kOk = 0;
-constexpr int kFailed = 1;
-constexpr int kUsage = 2;
 // A million frames is over nine hours at 30 fps; more is a typo, and would fill the disk.
 constexpr long long kMaxFrames = 1'000'000;
 constexpr double kDefaultFps = 30.0;
@@ -290,19 +287,10 @@ extern "C" const char* __lsan_default_suppressions() {
 namespace sg::tool {
 
 int runRender(Arguments args) {
-    if (printHelpIfAsked(args, kHelp))
-        return kOk;
-    const std::optional<Options> parsed = parseOrReport("render", args, parseArguments);
-    if (!parsed)
-        return kUsage;
-    const Options& options = *parsed;
-    try {
+    return runSubcommand("render", args, kHelp, parseArguments, [](const Options& options) {
         render(options);
-        return kOk;
-    } catch (const Error& e) {
-        reportError("render", e.what());
-        return kFailed;
-    }
+        return kExitOk;
+    });
 }
 
 }  // namespace sg::tool

@@ -19,7 +19,6 @@ namespace {
 
 constexpr int kLoads = 0;
 constexpr int kFails = 1;
-constexpr int kUsage = 2;
 
 constexpr std::string_view kHelp =
     R"(usage: sg validate FILE [--scene S]
@@ -105,35 +104,35 @@ int validateGltfFile(const Options& options) {
 }  // namespace
 
 int runValidate(Arguments args) {
-    if (printHelpIfAsked(args, kHelp))
-        return kLoads;
-    const std::optional<Options> parsed = parseOrReport("validate", args, parseArguments);
-    if (!parsed)
-        return kUsage;
-    if (isGltfPath(parsed->file))
-        return validateGltfFile(*parsed);
-    std::vector<std::string> warnings;
-    SceneLoadOptions load;
-    load.scene = parseGltfSceneChoice(parsed->scene);
-    load.warnings = &warnings;
-    int status = kLoads;
-    std::string error;
-    try {
-        loadScene(parsed->file, BehaviourRegistry::withBuiltins(), load);
-    } catch (const Error& e) {
-        error = e.what();
-        status = kFails;
-    } catch (const std::exception& e) {  // std::bad_alloc and the like: still an answer
-        error = std::string("validate: ") + e.what();
-        status = kFails;
-    }
-    for (const std::string& warning : warnings)
-        std::printf("warning: %s\n", printable(warning).c_str());
-    if (status == kLoads)
-        std::printf("ok\n");
-    else
-        std::printf("error: %s\n", printable(error).c_str());
-    return status;
+    return runSubcommand(
+        "validate", args, kHelp, parseArguments,
+        [](const Options& options) {
+            if (isGltfPath(options.file))
+                return validateGltfFile(options);
+            std::vector<std::string> warnings;
+            SceneLoadOptions load;
+            load.scene = parseGltfSceneChoice(options.scene);
+            load.warnings = &warnings;
+            int status = kLoads;
+            std::string error;
+            try {
+                loadScene(options.file, BehaviourRegistry::withBuiltins(), load);
+            } catch (const Error& e) {
+                error = e.what();
+                status = kFails;
+            } catch (const std::exception& e) {  // std::bad_alloc and the like: still an answer
+                error = std::string("validate: ") + e.what();
+                status = kFails;
+            }
+            for (const std::string& warning : warnings)
+                std::printf("warning: %s\n", printable(warning).c_str());
+            if (status == kLoads)
+                std::printf("ok\n");
+            else
+                std::printf("error: %s\n", printable(error).c_str());
+            return status;
+        },
+        kFails);
 }
 
 }  // namespace sg::tool
