@@ -29,7 +29,8 @@ lists every key; docs/viewer.md describes it all.
   --no-ui          the view only, without menu, panels or status bar (for clean pictures;
                    H still shows the help)
   --stats          print the viewer's CPU time per frame (scene update, flattening and UI:
-                   everything but rasterization) and the frame time, mean and max, at exit
+                   everything but rasterization) and the frame time at exit: mean, median, 95th
+                   percentile and max
 
 Scripted runs, for tests and batch pictures (no interaction; the window is not shown):
   --frames N       run N frames, each a fixed step of scene time, then exit (1..1000000)

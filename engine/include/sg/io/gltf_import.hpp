@@ -13,8 +13,9 @@
 //   - glTF is right-handed, +Y up, like us: nothing is converted. Cameras look down -Z.
 //   - Animations run as one GltfAnimation behaviour (sg/behaviours/gltf_animation.hpp) on the
 //     import's root node: every clip at once, looping, driven by scene time.
-//   - Names are glTF's; an unnamed node becomes "node<i>", and a '/' in a name becomes '_' so
-//     that every node has a path (two siblings may still share a name: find() takes the first).
+//   - Names are glTF's; an unnamed node becomes "node<i>", a '/' in a name becomes '_', and
+//     siblings of one name become A, A_1, A_2 (with a warning), so that every node has a path of
+//     its own.
 #pragma once
 
 #include <cstddef>

@@ -2,8 +2,8 @@
 //
 // The format is documented in docs/scene-format.md. Loading checks everything before it hands a
 // scene back: an error is a ParseError whose message names the file, the JSON pointer and what is
-// wrong ("simple_solar.json: /nodes/0/children/1/behaviours/0/target: no node at path
-// 'SimpleSolar/Sunn'"; the whole document's pointer prints as "(root)"). The scene is built into
+// wrong ("simple_solar.json: /nodes/0/children/1/behaviours/0/objectToOrbit: no node at
+// path 'SimpleSolar/Sunn'"; the whole document's pointer prints as "(root)"). The scene is built into
 // a fresh Scene that is returned only on success, so a failed load leaves nothing half-built.
 //
 // A node may place a glTF model ("model": "models/robot.gltf", relative to the scene file's
