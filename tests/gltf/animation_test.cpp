@@ -70,6 +70,16 @@ TEST(GltfAnimationSampling, CubicSplineIsTheHermiteCurve) {
     EXPECT_EQ(sample(s, 5.0)[0], 1.0f);
 }
 
+// Keys near float's limits: b - a overflows float, the interpolated value never does.
+TEST(GltfAnimationSampling, LinearKeysAtFloatsLimitsInterpolate) {
+    const AnimationSampler s = scalar(AnimationInterpolation::Linear, {0, 1}, {3e38f, -3e38f});
+    EXPECT_EQ(sample(s, 0.5)[0], 0.0f);
+    EXPECT_EQ(sample(s, 0.25)[0], 1.5e38f);
+    EXPECT_EQ(sample(s, 0.75)[0], -1.5e38f);
+    const AnimationSampler same = scalar(AnimationInterpolation::Linear, {0, 1}, {0.1f, 0.1f});
+    EXPECT_EQ(sample(same, 0.3)[0], 0.1f);  // equal keys hold exactly
+}
+
 TEST(GltfAnimationSampling, CubicSplineRotationsAreNormalized) {
     AnimationSampler s{
         AnimationInterpolation::CubicSpline, {0, 1}, std::vector<float>(24, 0.0f), 4};
@@ -147,6 +157,21 @@ TEST(GltfAnimationBehaviour, WithoutLoopTheLastValuesHold) {
     Transform box = scene.find("test/Box");
     EXPECT_NEAR(box.localPosition().x, 4.0f, 1e-6f);
     EXPECT_NEAR(box.localRotation().y, std::sqrt(0.5f), 1e-6f);
+}
+
+// Finite keys and tangents whose curve leaves float's range: at t = 0.5 the Hermite sum of
+// 3e38 keys, tangents 3e38 and -3e38 and keys 2 s apart is 4.5e38, above float's 3.4e38.
+TEST(GltfAnimationBehaviour, ASplineThatOverflowsIsAnErrorNamingItsChannel) {
+    Scene scene = load(animated());
+    Transform root = scene.find("test");
+    auto* animation = dynamic_cast<GltfAnimation*>(scene.behavioursOf(root).at(0));
+    ASSERT_NE(animation, nullptr);
+    AnimationSampler& moves = animation->clips.at(0).samplers.at(0);
+    moves.interpolation = AnimationInterpolation::CubicSpline;
+    moves.values = {0, 0, 0, 3e38f, 0, 0, 3e38f, 0, 0, -3e38f, 0, 0, 3e38f, 0, 0, 0, 0, 0};
+    EXPECT_TRUE(throwsError([&] { animation->apply(scene, 1.0); }, ErrorCode::NonFinite,
+                            "GltfAnimation: clip 0 'Move', channel 0 (translation of 'test/Box'): "
+                            "the sampled value (inf, 0, 0) is not finite (the curve overflows)"));
 }
 
 TEST(GltfAnimationBehaviour, MorphWeightsAreAnimated) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/quaternion.hpp"
 #include "sg/scene/scene.hpp"
@@ -20,6 +21,33 @@ void storeQuat(const glm::quat& q, std::span<float> out) {
     out[1] = q.y;
     out[2] = q.z;
     out[3] = q.w;
+}
+
+const char* pathName(AnimationPath path) {
+    switch (path) {
+        case AnimationPath::Translation:
+            return "translation";
+        case AnimationPath::Rotation:
+            return "rotation";
+        case AnimationPath::Scale:
+            return "scale";
+        case AnimationPath::Weights:
+            return "weights";
+    }
+    return "?";
+}
+
+Error overflowed(const AnimationClip& clip, std::size_t clipIndex, std::size_t channelIndex,
+                 std::span<const float> value) {
+    const AnimationChannel& channel = clip.channels[channelIndex];
+    std::string values;
+    for (float v : value)
+        values += (values.empty() ? "" : ", ") + detail::numberText(v);
+    return Error(ErrorCode::NonFinite,
+                 "GltfAnimation: clip " + std::to_string(clipIndex) + " '" + clip.name +
+                     "', channel " + std::to_string(channelIndex) + " (" + pathName(channel.path) +
+                     " of '" + channel.node.path() + "'): the sampled value (" + values +
+                     ") is not finite (the curve overflows)");
 }
 
 }  // namespace
@@ -59,7 +87,7 @@ void sampleAnimation(const AnimationSampler& sampler, bool rotation, double time
     const double t0 = sampler.times[k];
     const double t1 = sampler.times[k + 1];
     const double interval = t1 - t0;
-    const float u = float((time - t0) / interval);
+    const double u = (time - t0) / interval;
     switch (sampler.interpolation) {
         case AnimationInterpolation::Step:
             copyKey(k);
@@ -67,24 +95,30 @@ void sampleAnimation(const AnimationSampler& sampler, bool rotation, double time
         case AnimationInterpolation::Linear:
             if (rotation) {
                 storeQuat(sg::slerp(sg::normalize(quatAt(value(k))),
-                                    sg::normalize(quatAt(value(k + 1))), u),
+                                    sg::normalize(quatAt(value(k + 1))), float(u)),
                           out);
             } else {
-                for (std::size_t c = 0; c < width; ++c)
-                    out[c] = value(k)[c] + (value(k + 1)[c] - value(k)[c]) * u;
+                // In double: b - a overflows float for keys near its limits (3e38 to -3e38),
+                // and the result, between the keys, always fits.
+                for (std::size_t c = 0; c < width; ++c) {
+                    const double a = value(k)[c];
+                    out[c] = float(a + (double(value(k + 1)[c]) - a) * u);
+                }
             }
             return;
         case AnimationInterpolation::CubicSpline: {
-            const float u2 = u * u;
-            const float u3 = u2 * u;
-            const float d = float(interval);
+            // In double, as above; a curve that leaves float's range gives infinities here,
+            // which GltfAnimation::apply() reports.
+            const double u2 = u * u;
+            const double u3 = u2 * u;
             const float* p0 = value(k);
             const float* b0 = p0 + width;  // out-tangent of key k
             const float* p1 = value(k + 1);
             const float* a1 = p1 - width;  // in-tangent of key k + 1
             for (std::size_t c = 0; c < width; ++c) {
-                out[c] = (2 * u3 - 3 * u2 + 1) * p0[c] + (u3 - 2 * u2 + u) * d * b0[c] +
-                         (-2 * u3 + 3 * u2) * p1[c] + (u3 - u2) * d * a1[c];
+                out[c] =
+                    float((2 * u3 - 3 * u2 + 1) * p0[c] + (u3 - 2 * u2 + u) * interval * b0[c] +
+                          (-2 * u3 + 3 * u2) * p1[c] + (u3 - u2) * interval * a1[c]);
             }
             if (rotation)
                 storeQuat(sg::normalize(quatAt(out.data())), out);
@@ -107,7 +141,8 @@ void GltfAnimation::update(BehaviourContext& context) {
 void GltfAnimation::apply(Scene& scene, double time) const {
     const double scaled = time * double(speed);
     std::vector<float> value;
-    for (const AnimationClip& clip : clips) {
+    for (std::size_t clipIndex = 0; clipIndex < clips.size(); ++clipIndex) {
+        const AnimationClip& clip = clips[clipIndex];
         double local = scaled;
         // Looping, each period is (0, duration]: a time on the end of one (t = duration, 2
         // duration, ...) shows the last key, as the file's key times promise; only t = 0 itself
@@ -119,16 +154,17 @@ void GltfAnimation::apply(Scene& scene, double time) const {
             if (local == 0.0 && scaled > 0.0)
                 local = clip.duration;
         }
-        for (const AnimationChannel& channel : clip.channels) {
+        for (std::size_t channelIndex = 0; channelIndex < clip.channels.size(); ++channelIndex) {
+            const AnimationChannel& channel = clip.channels[channelIndex];
             if (!channel.node.alive() || channel.sampler >= clip.samplers.size())
                 continue;
             const AnimationSampler& sampler = clip.samplers[channel.sampler];
             value.resize(sampler.width);
             const bool rotation = channel.path == AnimationPath::Rotation;
             sampleAnimation(sampler, rotation, local, value);
-            // Finite keys can still overflow in a cubic spline; keep the last good pose then.
+            // Finite keys and tangents can still make a cubic spline overflow.
             if (!std::all_of(value.begin(), value.end(), [](float v) { return std::isfinite(v); }))
-                continue;
+                throw overflowed(clip, clipIndex, channelIndex, value);
             Transform node = channel.node;
             switch (channel.path) {
                 case AnimationPath::Translation:
