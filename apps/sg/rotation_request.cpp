@@ -40,7 +40,7 @@ struct RequestError {
 enum class Unit { Degrees, Radians };
 
 double toRadians(double angle, Unit unit) {
-    return unit == Unit::Degrees ? radians(angle) : angle;
+    return unit == Unit::Degrees ? reducedRadians(angle) : angle;
 }
 double fromRadians(double angle, Unit unit) {
     return unit == Unit::Degrees ? degrees(angle) : angle;

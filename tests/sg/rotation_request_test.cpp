@@ -75,6 +75,18 @@ TEST(RotationRequest, DefaultsAreExtrinsicZxyDegrees) {
     expectVec3(r["euler"], {10, 20, 30}, 1e-10);
 }
 
+// Degrees are reduced modulo 720 before they become radians, exactly: 7.2e17 is a whole number
+// of turns and 1e20 is 640 degrees past one (10**20 % 720 == 640), as axis/angle too.
+TEST(RotationRequest, HugeAnglesInDegreesKeepTheirExactRotation) {
+    expectQuat(answer(R"({"from": "euler", "value": [7.2e17, 0, 0], "to": ["quat"]})")["quat"],
+               glm::dquat(1, 0, 0, 0));
+    expectVec3(answer(R"({"from": "euler", "value": [1e20, 0, 0], "to": ["euler"]})")["euler"],
+               {280, 0, 0}, 1e-10);
+    expectQuat(answer(R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1e20},
+        "to": ["quat"]})")["quat"],
+               about(640, Z));
+}
+
 TEST(RotationRequest, IntrinsicTurnsAboutMovingAxes) {
     // The lecture's gimbal lock: 30 about X, then 90 about the turned Y. The turned Z lies on X0,
     // and extraction at the lock puts the whole turn in the first angle.

@@ -143,8 +143,9 @@ std::optional<EulerFrame> parseEulerFrame(std::string_view name) {
 
 template <typename T>
 EulerAngles<T> unityEuler(const glm::vec<3, T>& xyzDegrees) {
-    return EulerAngles<T>{{radians(xyzDegrees.z), radians(xyzDegrees.x), radians(xyzDegrees.y)},
-                          kUnityEuler};
+    return EulerAngles<T>{
+        {reducedRadians(xyzDegrees.z), reducedRadians(xyzDegrees.x), reducedRadians(xyzDegrees.y)},
+        kUnityEuler};
 }
 
 template <typename T>

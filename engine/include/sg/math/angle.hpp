@@ -17,6 +17,17 @@ constexpr T radians(T degrees) {
     return degrees * (pi<T> / T(180));
 }
 
+// Degrees to radians for an angle of rotation, reduced modulo 720 degrees first. The reduction
+// is exact in floating point, so a huge angle keeps its rotation (7.2e17 degrees, a whole number
+// of turns, gives 0), where radians() would scale its rounding by pi / 180 and turn it into noise.
+// Modulo 720 and not 360, so that the half-angle quaternion keeps its sign (360 degrees is
+// q = -1). Non-finite in, non-finite out. The edges that read degrees (scene files, `sg rotation`,
+// unityEuler) use this.
+template <typename T>
+T reducedRadians(T degrees) {
+    return radians(std::fabs(degrees) < T(720) ? degrees : std::fmod(degrees, T(720)));
+}
+
 template <typename T>
 constexpr T degrees(T radians) {
     return radians * (T(180) / pi<T>);

@@ -70,7 +70,8 @@ struct EulerAngles {
 };
 
 // Unity's Quaternion.Euler(x, y, z) with x, y, z in degrees, as our extrinsic ZXY (z, x, y)
-// radians.
+// radians, each reduced modulo 720 degrees (reducedRadians in angle.hpp), so huge angles keep
+// their exact rotation.
 template <typename T>
 EulerAngles<T> unityEuler(const glm::vec<3, T>& xyzDegrees);
 // Unity's Quaternion.eulerAngles: (x, y, z) degrees, each wrapped to [0, 360). At x = +-90 degrees

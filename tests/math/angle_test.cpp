@@ -1,0 +1,54 @@
+// Tests of sg/math/angle.hpp's reducedRadians: degrees of rotation to radians, reduced exactly.
+#include "sg/math/angle.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct ReducedCase {
+    const char* name;
+    double degrees;
+    double expectedDegrees;  // the reduced angle, converted by radians()
+};
+
+// Each huge case is a whole number of degrees, exact in double, whose remainder modulo 720 was
+// worked out in integers (Python: 10**20 % 720 == 640).
+const ReducedCase kReducedCases[] = {
+    {"zero", 0, 0},
+    {"in range", 90, 90},
+    {"just below 720", 719.5, 719.5},
+    {"negative in range", -719.5, -719.5},
+    {"720 is a whole double turn", 720, 0},
+    {"a turn and a half", 900, 180},
+    {"negative keeps its sign", -900, -180},
+    {"7.2e17, a multiple of 720", 7.2e17, 0},
+    {"1e20", 1e20, 640},
+    {"1e16", 1e16, 640},
+};
+
+TEST(ReducedRadians, ReducesModulo720DegreesExactlyBeforeConverting) {
+    for (const ReducedCase& c : kReducedCases) {
+        SCOPED_TRACE(c.name);
+        EXPECT_EQ(sg::reducedRadians(c.degrees), sg::radians(c.expectedDegrees));
+    }
+    EXPECT_EQ(sg::reducedRadians(7.2e17f), sg::radians(std::fmod(7.2e17f, 720.0f)));
+}
+
+TEST(ReducedRadians, HugeAnglesKeepTheirRotationWhereRadiansLosesIt) {
+    // 7.2e17 degrees is a whole number of turns: sin is 0. Converted first, the product's
+    // rounding (an ulp of 1.26e16 radians is 2) leaves nothing of the angle.
+    EXPECT_EQ(std::sin(sg::reducedRadians(7.2e17)), 0.0);
+    EXPECT_GT(std::abs(std::sin(sg::radians(7.2e17))), 0.1);
+}
+
+TEST(ReducedRadians, NonFiniteStaysNonFinite) {
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(std::isnan(sg::reducedRadians(inf)));
+    EXPECT_TRUE(std::isnan(sg::reducedRadians(-inf)));
+    EXPECT_TRUE(std::isnan(sg::reducedRadians(std::numeric_limits<double>::quiet_NaN())));
+}
+
+}  // namespace
