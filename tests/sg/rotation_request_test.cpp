@@ -81,7 +81,7 @@ TEST(RotationRequest, HugeAnglesInDegreesKeepTheirExactRotation) {
     expectQuat(answer(R"({"from": "euler", "value": [7.2e17, 0, 0], "to": ["quat"]})")["quat"],
                glm::dquat(1, 0, 0, 0));
     expectVec3(answer(R"({"from": "euler", "value": [1e20, 0, 0], "to": ["euler"]})")["euler"],
-               {280, 0, 0}, 1e-10);
+               {-80, 0, 0}, 1e-10);  // 640 = 720 - 80
     expectQuat(answer(R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1e20},
         "to": ["quat"]})")["quat"],
                about(640, Z));
