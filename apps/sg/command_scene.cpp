@@ -6,6 +6,7 @@
 
 #include "sg/behaviours/behaviour_registry.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/regular_file.hpp"
 #include "sg/io/scene_loader.hpp"
 #include "tool_output.hpp"
 
@@ -17,6 +18,7 @@ Scene loadCommandScene(std::string_view command, const std::string& path,
     SceneLoadOptions load;
     load.scene = parseGltfSceneChoice(gltfScene);
     load.warnings = &warnings;
+    requireRegularFile(path, "");
     Scene scene = loadScene(path, BehaviourRegistry::withBuiltins(), load);
     for (const std::string& warning : warnings) {
         reportError(command, "warning: " + warning);
@@ -33,6 +35,7 @@ std::optional<InputScript> loadInputScript(const std::optional<std::string>& pat
         throw Error(ErrorCode::IoError,
                     "--input '" + *path + "' is a directory, not a key script file");
     }
+    requireRegularFile(*path, "--input");
     return InputScript::load(*path);
 }
 

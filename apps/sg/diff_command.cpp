@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/image_diff.hpp"
+#include "sg/io/regular_file.hpp"
 #include "tool_output.hpp"
 
 namespace sg::tool {
@@ -99,6 +100,9 @@ int runDiff(Arguments args) {
     return runSubcommand(
         "diff", args, kHelp, parseArguments,
         [](const Options& options) {
+            // Before either is opened: a named pipe would block readPng() until a writer came.
+            requireRegularFile(options.expected, "");
+            requireRegularFile(options.actual, "");
             const Image expected = readPng(options.expected);
             const Image actual = readPng(options.actual);
             const ImageDiffResult result = compareImages(expected, actual, options.diff);

@@ -6,23 +6,6 @@
 
 namespace sg::tool {
 
-std::string printable(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte >= 0x20 && byte != 0x7f) {
-            out += c;
-            continue;
-        }
-        constexpr char kHex[] = "0123456789abcdef";
-        out += "\\x";
-        out += kHex[byte >> 4];
-        out += kHex[byte & 0xf];
-    }
-    return out;
-}
-
 void reportError(std::string_view command, std::string_view message) {
     const std::string shown = printable(message);
     std::fprintf(stderr, "sg %.*s: %s\n", int(command.size()), command.data(), shown.c_str());

@@ -1,7 +1,8 @@
 // apps/sg/tool_output.hpp: what every sg subcommand prints, and the check that it got out.
 //
 // Messages go to stderr as "sg <command>: <message>", with control characters (ESC, NUL, ...)
-// shown as \xHH, so that bytes from a user's file can neither garble nor drive the terminal.
+// and bytes that are not UTF-8 shown as \xHH, so that bytes from a user's file can neither garble
+// nor drive the terminal.
 // Standard output is flushed and checked at the end of every command (main.cpp), and along the
 // way by commands that stream: a full disk or a closed pipe is an error, not a silent success.
 #pragma once
@@ -9,11 +10,14 @@
 #include <string>
 #include <string_view>
 
+#include "sg/core/error.hpp"
+
 namespace sg::tool {
 
-// `text` with the bytes 0x00..0x1f and 0x7f written as \xHH (a tab too); the rest, UTF-8
-// included, as it is.
-std::string printable(std::string_view text);
+// `text` with control characters (a tab too) and bytes that are not UTF-8 written as \xHH; the
+// rest, UTF-8 included, as it is. The engine's, which quotes user text in its messages the same
+// way: what it escaped passes through unchanged.
+using sg::printable;
 
 // Prints "sg <command>: <message>\n" to stderr, the message through printable().
 void reportError(std::string_view command, std::string_view message);

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
+#include "sg/io/regular_file.hpp"
 #include "sg/io/scene_loader.hpp"
 #include "tool_output.hpp"
 
@@ -40,7 +41,9 @@ A scene file stops at its first error (with the warnings of the models loaded be
   --scene S     glTF only (a usage error for a .json scene file): also check that scene S
                 (an index or a name) can be chosen
 
-Control characters in messages are shown as \xHH.
+What the file says is quoted in messages with control characters (a NUL too) and bytes that
+are not UTF-8 shown as \xHH. FILE must be a regular file: a named pipe or a folder is refused
+before it is opened.
 
 Exit status: 0 the file loads (warnings allowed), 1 it does not or stdout could not be
 written, 2 usage error.
@@ -107,6 +110,13 @@ int runValidate(Arguments args) {
     return runSubcommand(
         "validate", args, kHelp, parseArguments,
         [](const Options& options) {
+            try {
+                // Before either loader opens it: a named pipe would block until a writer came.
+                requireRegularFile(options.file, "");
+            } catch (const Error& e) {
+                std::printf("error: %s\n", printable(e.what()).c_str());
+                return kFails;
+            }
             if (isGltfPath(options.file))
                 return validateGltfFile(options);
             std::vector<std::string> warnings;

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "behaviour_support.hpp"
@@ -56,7 +57,7 @@ TEST(InputScript, EmptyTextHasNoEvents) {
 }
 
 struct BadLine {
-    const char* text;
+    std::string text;  // a std::string, so that it may hold a NUL
     const char* message;
 };
 
@@ -90,7 +91,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "keys.txt:3: expected '<seconds> <down|up|tap> <key>', got '1.5 down'"},
         BadLine{"2 down W\n1 up W",
                 "keys.txt:2: time '1' is before '2' on line 1 (times must "
-                "not decrease)"}),
+                "not decrease)"},
+        // Words are quoted with what could cut or garble the message as \xHH: a raw NUL ended
+        // it ("bad time '0"), an ESC would drive the terminal, a stray byte is no UTF-8.
+        BadLine{std::string("0\0 down W", 9),
+                "keys.txt:1: bad time '0\\x00' (expected seconds, e.g. 1.5)"},
+        BadLine{"0 down W\x1b[2J", "keys.txt:1: unknown key 'W\\x1b[2J'"},
+        BadLine{"0 down \xff\xfe", "keys.txt:1: unknown key '\\xff\\xfe'"},
+        BadLine{"0 d\xc3\xa9j\xc3 W",
+                "keys.txt:1: unknown action 'd\xc3\xa9j\\xc3' (expected down, up or tap)"}),
     [](const auto& info) { return "Line" + std::to_string(info.index); });
 
 TEST(InputScript, DefaultSourceName) {
@@ -111,6 +120,23 @@ TEST(InputScript, LoadsAFileAndNamesItInErrors) {
               bad.string() + ":2: unknown key 'Wheel'");
     std::filesystem::remove(good);
     std::filesystem::remove(bad);
+}
+
+// Refused before it is opened: opening a named pipe waits for a writer, which may never come.
+// (alarm: should the check go, the test fails instead of hanging.)
+TEST(InputScript, LoadsOnlyRegularFiles) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path();
+    const std::filesystem::path pipe =
+        dir / ("sg_input_script_pipe_" + std::to_string(::getpid()) + ".txt");
+    std::filesystem::remove(pipe);
+    ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+    ::alarm(30);
+    EXPECT_EQ(errorMessage([&] { InputScript::load(pipe); }, ErrorCode::IoError),
+              "InputScript::load(): '" + pipe.string() + "': not a regular file (a named pipe)");
+    EXPECT_EQ(errorMessage([&] { InputScript::load(dir); }, ErrorCode::IoError),
+              "InputScript::load(): '" + dir.string() + "': not a regular file (a directory)");
+    ::alarm(0);
+    std::filesystem::remove(pipe);
 }
 
 TEST(InputScript, MissingFileIsAnIoError) {

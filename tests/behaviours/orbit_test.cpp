@@ -152,7 +152,8 @@ TEST(Orbit, NeedsATarget) {
     scene.addBehaviour<Orbit>(earth);
     Input input;
     EXPECT_EQ(errorMessage([&] { scene.step(0.1, input); }, ErrorCode::InvalidArgument),
-              "Orbit::start(): 'SimpleSolar/Earth' has no objectToOrbit");
+              "Orbit::start() on 'SimpleSolar/Earth' at time 0.1: 'SimpleSolar/Earth' has no "
+              "objectToOrbit");
 }
 
 TEST(Orbit, ADestroyedTargetIsAnError) {
@@ -165,7 +166,22 @@ TEST(Orbit, ADestroyedTargetIsAnError) {
     scene.step(0.1, input);
     scene.destroy(sun);
     EXPECT_EQ(errorMessage([&] { scene.step(0.1, input); }, ErrorCode::StaleHandle),
-              "Orbit::update(): the objectToOrbit of 'Earth' was destroyed");
+              "Orbit::update() on 'Earth' at time 0.2: the objectToOrbit of 'Earth' was destroyed");
+}
+
+// An error of the Transform call, whatever its code, names the behaviour, its node and the time
+// as NonFinite ones do: under a zero scale a world position has no local one.
+TEST(Orbit, UnderAZeroScaleIsAnErrorNamingTheBehaviour) {
+    Scene scene;
+    Transform sun = scene.create("Sun");
+    Transform flat = scene.create("Flat");
+    flat.setLocalScale(glm::vec3(0.0f));
+    Transform earth = scene.create("Earth", flat);
+    addOrbit(scene, earth, sun, 40.0f);
+    Input input;
+    EXPECT_EQ(errorMessage([&] { scene.step(0.25, input); }, ErrorCode::InvalidArgument),
+              "Orbit::update() on 'Flat/Earth' at time 0.25: Transform::setPosition(): the world "
+              "matrix of 'Flat' is singular (a zero scale at or above it)");
 }
 
 }  // namespace

@@ -71,8 +71,8 @@ const std::vector<OverflowCase> kCases = {
          s.addBehaviour<Orbit>(a).objectToOrbit.node = b;
      },
      "", 1.0, 0.5,
-     "OutOfRange: Orbit::start(): 'a' is too far from 'b' for a radius in the range of 32-bit "
-     "floats"},
+     "OutOfRange: Orbit::start() on 'a' at time 0.5: 'a' is too far from 'b' for a radius in the "
+     "range of 32-bit floats"},
     // 3e38 degrees a second for 100 s steps: the angle itself would be infinite as a float.
     {"SpinnerHugeSpeedAndStep",
      [](Scene& s, Transform& a) { s.addBehaviour<Spinner>(a).speed = 3e38f; }, "",

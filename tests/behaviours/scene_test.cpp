@@ -167,8 +167,10 @@ TEST_F(SceneLoop, StepRejectsBadTimesAndReentry) {
               "Scene::stepTo(): time 0.5 is before the scene's time 1");
     Recorder& r = add(scene.create("A"), "A");
     r.action = [&](BehaviourContext& c) { c.scene.step(0.1, input); };
+    // Named as every error of a behaviour's update is: which one called, on which node, when.
     EXPECT_EQ(errorMessage([&] { scene.step(0.1, input); }, ErrorCode::InvalidArgument),
-              "Scene::stepTo(): called from a behaviour during a frame");
+              "Recorder::update() on 'A' at time 1.1: Scene::stepTo(): called from a behaviour "
+              "during a frame");
     r.action = nullptr;
     scene.step(0.1, input);  // the failed frame left the scene usable
     EXPECT_EQ(r.frames.size(), 2u);

@@ -371,6 +371,18 @@ TEST(SceneFileRotation, AxisAngle) {
                              glm::rotate(glm::dmat4(1), glm::pi<double>(), {1, 0, 1})));
 }
 
+// Degrees are reduced exactly before they become radians: 791648371998720 = 720 * 2^40, a float
+// exactly, is a whole number of turns (converted first, its rounding was some 1e6 radians).
+TEST(SceneFileRotation, HugeAnglesInDegreesKeepTheirExactRotation) {
+    EXPECT_TRUE(sameRotation(rotationOf(R"({"euler": [791648371998720, 0, 0]})"), glm::dmat4(1)));
+    EXPECT_TRUE(sameRotation(rotationOf(R"({"euler": [-791648371998720, 90, 0]})"), ry(90)));
+    EXPECT_TRUE(sameRotation(
+        rotationOf(R"({"euler": [0, 791648371998720, 0], "order": "XYZ", "frame": "intrinsic"})"),
+        glm::dmat4(1)));
+    EXPECT_TRUE(sameRotation(rotationOf(R"({"axis": [0, 0, 1], "angle": 791648371998720})"),
+                             glm::dmat4(1)));
+}
+
 ::testing::AssertionResult nearMatrix(const glm::mat4& actual, const glm::dmat4& expected) {
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) {

@@ -118,6 +118,15 @@ target_compile_definitions(sg_stream_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg
 target_include_directories(sg_stream_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(sg_stream_cli_tests sg)
 sg_gtest(sg_stream_cli_tests LABEL cli)
+# sg on files that are no regular files (named pipes, folders) and on bytes that could cut or
+# garble its messages (NUL, ESC, ill-formed UTF-8), end to end.
+add_executable(sg_files_cli_tests files_cli_test.cpp)
+target_link_libraries(sg_files_cli_tests PRIVATE GTest::gtest GTest::gtest_main sg_build_flags)
+target_compile_definitions(sg_files_cli_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>"
+                           SG_SCENES_DIR="${SG_SCENES}" SG_DIFF_DIR="${SG_DIFF_DATA}")
+target_include_directories(sg_files_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(sg_files_cli_tests sg)
+sg_gtest(sg_files_cli_tests LABEL cli)
 
 function(sg_dump_test name status pattern)
     sg_scene_data_test(dump ${name} ${status} "${pattern}" ${ARGN})

@@ -13,7 +13,7 @@ namespace {
 using sg::ErrorCode;
 using sg::test::throwsError;
 
-TEST(Printable, EscapesControlCharactersOnly) {
+TEST(Printable, EscapesControlCharactersAndBytesThatAreNotUtf8) {
     struct Case {
         std::string in, out;
     };
@@ -22,7 +22,20 @@ TEST(Printable, EscapesControlCharactersOnly) {
         {"\x1b[31mred", "\\x1b[31mred"},
         {std::string("nul\0here", 8), "nul\\x00here"},
         {"tab\tnewline\ndel\x7f", "tab\\x09newline\\x0adel\\x7f"},
-        {"caf\xc3\xa9 \xff", "caf\xc3\xa9 \xff"},  // bytes >= 0x80 as they are
+        // Well-formed UTF-8 as it is, up to 4 bytes (U+1F600).
+        {"caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80", "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"},
+        // Bytes that start no sequence, one by one, and what follows them as it is.
+        {"\xff\xfe", "\\xff\\xfe"},
+        {"\xc3(", "\\xc3("},                           // a lead byte without its continuation
+        {"\xe2\x82", "\\xe2\\x82"},                    // cut short at the end
+        {"\xc0\xaf", "\\xc0\\xaf"},                    // overlong '/'
+        {"\xed\xa0\x80", "\\xed\\xa0\\x80"},           // a UTF-16 surrogate
+        {"\xf4\x90\x80\x80", "\\xf4\\x90\\x80\\x80"},  // past U+10FFFF
+        // The C1 controls (U+009B is a CSI to some terminals), as their two bytes.
+        {"\xc2\x9b"
+         "2J \xc2\xa0",
+         "\\xc2\\x9b"
+         "2J \xc2\xa0"},
     };
     for (const Case& c : cases)
         EXPECT_EQ(sg::tool::printable(c.in), c.out);

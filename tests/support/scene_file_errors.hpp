@@ -2,6 +2,7 @@
 // that loading it gives.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "sg/core/error.hpp"
@@ -18,6 +19,11 @@ struct SceneFileErrorCase {
     std::string json;
     std::string message;  // without the leading "test.json: "
 };
+
+// What gtest prints for a failed row: its name, rather than the struct's bytes.
+inline void PrintTo(const SceneFileErrorCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 // The message of the ParseError that load() throws, or what happened instead.
 template <typename Load>

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/look_rotation.hpp"
@@ -24,8 +25,9 @@ std::vector<Parameter> Orbit::parameters() {
 
 void Orbit::start(BehaviourContext& context) {
     if (!objectToOrbit.node) {
-        throw Error(ErrorCode::InvalidArgument,
-                    "Orbit::start(): '" + context.transform.path() + "' has no objectToOrbit");
+        throw Error(
+            ErrorCode::InvalidArgument,
+            "Orbit::start(): " + inQuotes(context.transform.path()) + " has no objectToOrbit");
     }
     // In double: the offset and its length may overflow a float even where both positions fit.
     const glm::dvec3 offset =
@@ -33,17 +35,19 @@ void Orbit::start(BehaviourContext& context) {
     direction_ = glm::vec3(offset);
     radius_ = float(glm::length(offset));
     if (!std::isfinite(radius_)) {
-        throw Error(ErrorCode::OutOfRange, "Orbit::start(): '" + context.transform.path() +
-                                               "' is too far from '" + objectToOrbit.node.path() +
-                                               "' for a radius in the range of 32-bit floats");
+        throw Error(ErrorCode::OutOfRange, "Orbit::start(): " + inQuotes(context.transform.path()) +
+                                               " is too far from " +
+                                               inQuotes(objectToOrbit.node.path()) +
+                                               " for a radius in the range of 32-bit floats");
     }
     angle_ = 0.0;
 }
 
 void Orbit::update(BehaviourContext& context) {
     if (!objectToOrbit.node.alive()) {
-        throw Error(ErrorCode::StaleHandle, "Orbit::update(): the objectToOrbit of '" +
-                                                context.transform.path() + "' was destroyed");
+        throw Error(ErrorCode::StaleHandle, "Orbit::update(): the objectToOrbit of " +
+                                                inQuotes(context.transform.path()) +
+                                                " was destroyed");
     }
     angle_ = std::fmod(angle_ + double(speed) * context.frame.deltaTime, 360.0);
     if (angle_ < 0.0)

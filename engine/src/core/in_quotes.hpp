@@ -1,8 +1,11 @@
-// Private: a name in single quotes, as error messages quote what the user wrote ('Sunn').
+// Private: a name in single quotes, as error messages quote what the user wrote ('Sunn'), with
+// the bytes that could cut or garble the message written as \xHH (sg::printable()).
 #pragma once
 
 #include <string>
 #include <string_view>
+
+#include "sg/core/error.hpp"
 
 namespace sg {
 
@@ -12,7 +15,7 @@ inline std::string inQuotes(std::string_view text) {
     std::string out;
     out.reserve(text.size() + 2);
     out += '\'';
-    out += text;
+    out += printable(text);
     out += '\'';
     return out;
 }

@@ -12,6 +12,7 @@
 
 #include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/regular_file.hpp"
 
 namespace sg {
 namespace {
@@ -124,6 +125,7 @@ InputScript InputScript::parse(std::string_view text, std::string_view sourceNam
 }
 
 InputScript InputScript::load(const std::filesystem::path& path) {
+    requireRegularFile(path, "InputScript::load()");
     errno = 0;
     std::ifstream file(path, std::ios::binary);
     if (!file) {

@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg::json {
@@ -20,11 +21,45 @@ constexpr std::string_view kComment = "comment";
 }
 
 // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 7: syntax error
-// ..." without the exception's id, which means nothing to a scene author.
+// ..." without the exception's id, which means nothing to a scene author. Its "last read: '...'"
+// shows control characters as <U+001B> but other bytes raw (the ill-formed UTF-8 it refuses).
 std::string syntaxError(const std::string& what) {
     constexpr std::string_view kPrefix = "parse error ";
     const std::size_t at = what.find(kPrefix);
-    return "invalid JSON " + (at == std::string::npos ? what : what.substr(at + kPrefix.size()));
+    return "invalid JSON " +
+           printable(at == std::string::npos ? what : what.substr(at + kPrefix.size()));
+}
+
+// nlohmann's lexer takes a NUL byte outside a string for the end of the text, as in a C string:
+// a document followed by a NUL and then anything at all would load, and one cut by a NUL would
+// be "unexpected end of input". Returns the first such NUL, which is where its lexer stops (a
+// NUL inside a string it refuses itself, naming it).
+std::optional<std::size_t> firstNulOutsideStrings(std::string_view text) {
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;  // the escaped character, a '"' included
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '\0') {
+            return i;
+        }
+    }
+    return std::nullopt;
+}
+
+// Line and column as nlohmann counts them (from 1; a column counts the bytes of its line).
+std::string nulError(std::string_view text, std::size_t at) {
+    const std::string_view before = text.substr(0, at);
+    const std::size_t lineStart = before.rfind('\n') + 1;  // npos + 1 is 0
+    const auto line = std::count(before.begin(), before.end(), '\n') + 1;
+    return "invalid JSON at line " + std::to_string(line) + ", column " +
+           std::to_string(at - lineStart + 1) +
+           ": NUL byte, which JSON does not allow (in a string, write \\u0000)";
 }
 
 // nlohmann reports "number overflow parsing '1e999'"; keep the number as written.
@@ -43,10 +78,16 @@ std::string overflowError(const std::string& what) {
 // its objects find each key by a linear search; here each value is appended once.
 class DocumentBuilder {
   public:
-    DocumentBuilder(const std::string& source, std::size_t maxDepth)
-        : source_(source), maxDepth_(maxDepth) {}
+    DocumentBuilder(std::string_view text, const std::string& source, std::size_t maxDepth)
+        : text_(text), source_(source), maxDepth_(maxDepth), nul_(firstNulOutsideStrings(text)) {}
 
-    Json take() { return std::move(root_); }
+    // The document, once sax_parse() has returned: a NUL after it is an error too (the parser
+    // stopped there as if the text ended).
+    Json take() {
+        if (nul_)
+            fail(source_, containerPointer(), nulError(text_, *nul_));
+        return std::move(root_);
+    }
 
     // The SAX interface (nlohmann::json_sax).
     bool null() { return add(Json(nullptr)); }
@@ -67,12 +108,16 @@ class DocumentBuilder {
         top.key = key;
         if (!top.keys.insert(top.key).second) {
             fail(source_, top.pointer + "/" + escapePointerToken(top.key),
-                 "duplicate key '" + top.key + "'");
+                 "duplicate key " + inQuotes(top.key));
         }
         return true;
     }
-    [[noreturn]] bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
+    [[noreturn]] bool parse_error(std::size_t position, const std::string& /*token*/,
                                   const Json::exception& e) {
+        // `position` counts the bytes read, the one in error included: one past the NUL means
+        // the lexer took the NUL for the end of the text.
+        if (nul_ && position > *nul_)
+            fail(source_, containerPointer(), nulError(text_, *nul_));
         if (dynamic_cast<const Json::out_of_range*>(&e) != nullptr)
             fail(source_, elementPointer(), overflowError(e.what()));
         fail(source_, containerPointer(), syntaxError(e.what()));
@@ -142,8 +187,10 @@ class DocumentBuilder {
         return true;
     }
 
+    std::string_view text_;
     const std::string& source_;
     std::size_t maxDepth_;
+    std::optional<std::size_t> nul_;  // the first NUL outside a string, where the parse stops
     Json root_;
     std::vector<Container> stack_;
 };
@@ -166,7 +213,7 @@ std::string escapePointerToken(std::string_view token) {
 }
 
 std::string displayPointer(const std::string& pointer) {
-    return pointer.empty() ? "(root)" : pointer;
+    return pointer.empty() ? "(root)" : printable(pointer);
 }
 
 Json parseJsonDocument(std::string_view text, const std::string& source,
@@ -176,7 +223,7 @@ Json parseJsonDocument(std::string_view text, const std::string& source,
              "the text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
                  std::to_string(limits.maxBytes));
     }
-    DocumentBuilder builder(source, limits.maxDepth);
+    DocumentBuilder builder(text, source, limits.maxDepth);
     Json::sax_parse(text.begin(), text.end(), &builder);  // every error throws from the builder
     return builder.take();
 }
@@ -344,7 +391,8 @@ std::string JsonObject::knownKeys() const {
 
 void JsonObject::finish() const {
     if (const std::optional<Member> unknown = firstUnknown()) {
-        unknown->value.fail("unknown key '" + unknown->key + "' (expected: " + knownKeys() + ")");
+        unknown->value.fail("unknown key " + inQuotes(unknown->key) + " (expected: " + knownKeys() +
+                            ")");
     }
 }
 

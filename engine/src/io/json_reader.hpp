@@ -29,12 +29,14 @@ struct DocumentLimits {
 
 // RFC 6901: '~' becomes "~0" and '/' becomes "~1".
 std::string escapePointerToken(std::string_view token);
-// The whole document's pointer is the empty string, which messages print as "(root)".
+// The whole document's pointer is the empty string, which messages print as "(root)"; others
+// are printed through sg::printable().
 std::string displayPointer(const std::string& pointer);
 
 // Throws ParseError "<source>: <pointer>: <what>" for text over the size limit, invalid JSON
-// (with line and column), nesting deeper than the limit, a duplicate key, or a number too large
-// for a double.
+// (with line and column; a NUL byte anywhere included), nesting deeper than the limit, a
+// duplicate key, or a number too large for a double. Keys and words from the text are quoted
+// through sg::printable(), pointers too (a key may hold any character, escaped as \u0000).
 Json parseJsonDocument(std::string_view text, const std::string& source,
                        const DocumentLimits& limits);
 

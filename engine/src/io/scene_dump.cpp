@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/in_quotes.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg {
@@ -59,8 +60,8 @@ void checkFinite(const Transform& node, const glm::vec3& p, const glm::quat& r, 
     appendNumber(at, time);
     const bool world = std::string_view(what) == "world matrix";  // finite factors overflowed
     throw Error(ErrorCode::NonFinite,
-                "dumpSceneJson(): at time " + at + " the " + what + " of '" + node.path() +
-                    "' is not finite" +
+                "dumpSceneJson(): at time " + at + " the " + what + " of " + inQuotes(node.path()) +
+                    " is not finite" +
                     (world ? ": its position and scale, with those of its ancestors, go beyond "
                              "the range of 32-bit floats"
                            : ""));

@@ -22,11 +22,13 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "core/in_quotes.hpp"
 #include "io/json_reader.hpp"
 #include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
+#include "sg/io/regular_file.hpp"
 #include "sg/math/angle.hpp"
 
 namespace sg {
@@ -130,15 +132,17 @@ class SceneBuilder {
             const std::string name = readName(nameValue);
             const auto [it, inserted] = seen.emplace(name, item.pointer());
             if (!inserted && it->second == kFromModel) {
-                nameValue.fail("the model of '" + parent.path() + "' has a node named '" + name +
-                               "' there already; sibling names must differ so that paths are "
+                nameValue.fail("the model of " + inQuotes(parent.path()) + " has a node named " +
+                               inQuotes(name) +
+                               " there already; sibling names must differ so that paths are "
                                "unique (to change a node of a model, use \"attach\")");
             }
             if (!inserted) {
                 const std::string where =
-                    parent ? "child of '" + parent.path() + "'" : "node at the top level";
-                nameValue.fail("another " + where + " (" + it->second + ") is named '" + name +
-                               "' too; sibling names must differ so that paths are unique");
+                    parent ? "child of " + inQuotes(parent.path()) : "node at the top level";
+                nameValue.fail("another " + where + " (" + it->second + ") is named " +
+                               inQuotes(name) +
+                               " too; sibling names must differ so that paths are unique");
             }
             readNode(node, name, parent);
         }
@@ -149,7 +153,8 @@ class SceneBuilder {
         if (name.empty())
             value.fail("empty name");
         if (name.find('/') != std::string::npos) {
-            value.fail("name '" + name + "' contains '/', which separates the names in a path");
+            value.fail("name " + inQuotes(name) +
+                       " contains '/', which separates the names in a path");
         }
         return name;
     }
@@ -198,8 +203,8 @@ class SceneBuilder {
                 at.clear();
             throw Error(ErrorCode::ParseError,
                         source + ": " + json::displayPointer(it->second + at) +
-                            ": the world matrix of '" + node.path() +
-                            "' is not finite: its position and scale, with those of its "
+                            ": the world matrix of " + inQuotes(node.path()) +
+                            " is not finite: its position and scale, with those of its "
                             "ancestors, go beyond the range of 32-bit floats");
         }
     }
@@ -242,10 +247,10 @@ class SceneBuilder {
         const std::string path = pathValue.string();
         Transform target = scene_.find(path);
         if (!target)
-            pathValue.fail("no node at path '" + path + "'");
+            pathValue.fail("no node at path " + inQuotes(path));
         for (const Attached& earlier : attached_) {
             if (earlier.node == target) {
-                pathValue.fail("node '" + target.path() + "' has an entry already (" +
+                pathValue.fail("node " + inQuotes(target.path()) + " has an entry already (" +
                                earlier.pointer + "); give everything for it there");
             }
         }
@@ -281,7 +286,8 @@ class SceneBuilder {
         const std::string shapeName = shape.string();
         const std::optional<BuiltinMesh> builtin = builtinMeshFromName(shapeName);
         if (!builtin) {
-            shape.fail("unknown shape '" + shapeName + "' (expected one of " + meshNames() + ")");
+            shape.fail("unknown shape " + inQuotes(shapeName) + " (expected one of " + meshNames() +
+                       ")");
         }
         mesh.mesh = *builtin;
         if (const auto color = object.get("color"))
@@ -354,7 +360,7 @@ class SceneBuilder {
         const std::string type = typeValue.string();
         if (!registry_.contains(type)) {
             std::vector<std::string> names = registry_.names();
-            typeValue.fail("unknown behaviour type '" + type + "' (registered: " +
+            typeValue.fail("unknown behaviour type " + inQuotes(type) + " (registered: " +
                            (names.empty() ? std::string("none") : joinSorted(std::move(names))) +
                            ")");
         }
@@ -372,7 +378,7 @@ class SceneBuilder {
             }
         }
         if (const auto unknown = object.firstUnknown()) {
-            unknown->value.fail(type + " has no parameter '" + unknown->key + "' (" +
+            unknown->value.fail(type + " has no parameter " + inQuotes(unknown->key) + " (" +
                                 (parameterNames.empty()
                                      ? type + " has none"
                                      : "its parameters: " + joinSorted(parameterNames)) +
@@ -407,7 +413,7 @@ class SceneBuilder {
             const std::string path = pending.value.string();
             const Transform target = scene_.find(path);
             if (!target)
-                pending.value.fail("no node at path '" + path + "'");
+                pending.value.fail("no node at path " + inQuotes(path));
             pending.reference->node = target;
         }
     }
@@ -436,6 +442,7 @@ Scene parseSceneFile(std::string_view json, std::string_view sourceName,
 Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
                     std::vector<std::string>* warnings) {
     const std::string name = path.string();
+    requireRegularFile(path, "loadSceneFile()");
     std::ifstream file(path, std::ios::binary);
     if (!file) {
         throw Error(ErrorCode::IoError,

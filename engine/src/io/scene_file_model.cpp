@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/in_quotes.hpp"
 #include "io/relative_path.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
@@ -25,7 +26,7 @@ std::string lowerExtension(const std::filesystem::path& path) {
 // followed) inside the folder to a regular file.
 std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOptions& options) {
     const std::string path = model.string();
-    const auto fail = [&](const std::string& what) { model.fail("'" + path + "': " + what); };
+    const auto fail = [&](const std::string& what) { model.fail(inQuotes(path) + ": " + what); };
     if (path.empty())
         model.fail("empty path: give a .gltf or .glb file relative to the scene file's folder");
     if (path.find("://") != std::string::npos)

@@ -8,6 +8,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "core/in_quotes.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
@@ -36,17 +37,28 @@ constexpr std::array kNamedColors = {
 
 constexpr std::array<std::string_view, 3> kRotationForms = {"euler", "quat", "axis"};
 
-// Radians per unit of the object's "unit" (degrees when absent).
-float angleUnit(JsonObject& rotation) {
+enum class AngleUnit { Degrees, Radians };
+
+// The object's "unit" (degrees when absent).
+AngleUnit angleUnit(JsonObject& rotation) {
     const std::optional<JsonValue> unit = rotation.get("unit");
     if (!unit)
-        return radians(1.0f);
+        return AngleUnit::Degrees;
     const std::string name = unit->string();
     if (name == "deg")
-        return radians(1.0f);
+        return AngleUnit::Degrees;
     if (name == "rad")
-        return 1.0f;
-    unit->fail("unknown unit '" + name + "' (expected deg or rad)");
+        return AngleUnit::Radians;
+    unit->fail("unknown unit " + inQuotes(name) + " (expected deg or rad)");
+}
+
+// Degrees are reduced exactly before they become radians (reducedRadians), so that a huge angle
+// that is a whole number of turns is no turn at all.
+float toRadians(float angle, AngleUnit unit) {
+    return unit == AngleUnit::Degrees ? reducedRadians(angle) : angle;
+}
+glm::vec3 toRadians(const glm::vec3& angles, AngleUnit unit) {
+    return {toRadians(angles.x, unit), toRadians(angles.y, unit), toRadians(angles.z, unit)};
 }
 
 std::string orderNames() {
@@ -59,7 +71,7 @@ std::string orderNames() {
 
 glm::quat readEuler(JsonObject& rotation) {
     const glm::vec3 angles = rotation.require("euler").vec3();
-    const float unit = angleUnit(rotation);
+    const AngleUnit unit = angleUnit(rotation);
     const std::optional<JsonValue> orderValue = rotation.get("order");
     const std::optional<JsonValue> frameValue = rotation.get("frame");
     if (!orderValue) {
@@ -68,13 +80,13 @@ glm::quat readEuler(JsonObject& rotation) {
                 "needs an \"order\" too; without one the angles are Unity's (x, y, z)");
         }
         // Unity's Quaternion.Euler(x, y, z) is extrinsic ZXY (z, x, y), as unityEuler() builds.
-        const glm::vec3 r = angles * unit;
+        const glm::vec3 r = toRadians(angles, unit);
         return toQuat(EulerAngles<float>{{r.z, r.x, r.y}, kUnityEuler});
     }
     const std::string orderName = orderValue->string();
     const std::optional<EulerOrder> order = parseEulerOrder(orderName);
     if (!order) {
-        orderValue->fail("unknown Euler order '" + orderName + "' (expected one of " +
+        orderValue->fail("unknown Euler order " + inQuotes(orderName) + " (expected one of " +
                          orderNames() + ")");
     }
     if (!frameValue) {
@@ -84,9 +96,10 @@ glm::quat readEuler(JsonObject& rotation) {
     const std::string frameName = frameValue->string();
     const std::optional<EulerFrame> frame = parseEulerFrame(frameName);
     if (!frame) {
-        frameValue->fail("unknown frame '" + frameName + "' (expected extrinsic or intrinsic)");
+        frameValue->fail("unknown frame " + inQuotes(frameName) +
+                         " (expected extrinsic or intrinsic)");
     }
-    return toQuat(EulerAngles<float>{angles * unit, {*order, *frame}});
+    return toQuat(EulerAngles<float>{toRadians(angles, unit), {*order, *frame}});
 }
 
 // A huge (3e38) or tiny (1e-40) but finite quaternion is divided by its largest magnitude, so
@@ -118,9 +131,9 @@ glm::quat readAxisAngle(JsonObject& rotation) {
     const JsonValue axis = rotation.require("axis");
     const glm::vec3 direction = axis.vec3();  // toQuat() takes any finite non-zero length
     const float angle = rotation.require("angle").number();
-    const float unit = angleUnit(rotation);
+    const AngleUnit unit = angleUnit(rotation);
     bool degenerate = false;
-    const glm::quat q = toQuat(AxisAngle<float>{direction, angle * unit}, &degenerate);
+    const glm::quat q = toQuat(AxisAngle<float>{direction, toRadians(angle, unit)}, &degenerate);
     if (degenerate)
         axis.fail("zero axis: it has no direction");
     return q;
@@ -157,7 +170,8 @@ glm::vec3 readColor(const JsonValue& value) {
                 return c.value;
             names += (names.empty() ? "" : ", ") + std::string(c.name);
         }
-        value.fail("unknown colour '" + name + "' (expected [r, g, b] or one of " + names + ")");
+        value.fail("unknown colour " + inQuotes(name) + " (expected [r, g, b] or one of " + names +
+                   ")");
     }
     if (!value.json().is_array()) {
         value.fail("expected a colour ([r, g, b] or a name), got " +

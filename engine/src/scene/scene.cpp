@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <utility>
 
+#include "core/in_quotes.hpp"
 #include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 
@@ -28,26 +30,30 @@ namespace {
 // "Mover::update() on 'Cube' at time 6.1": where a behaviour's call went wrong.
 std::string behaviourCall(const Behaviour& behaviour, const char* call, const Transform& node,
                           double time) {
-    const std::string where = node.alive() ? "'" + node.path() + "'" : "a destroyed node";
+    const std::string where = node.alive() ? inQuotes(node.path()) : "a destroyed node";
     return std::string(behaviour.typeName()) + "::" + call + "() on " + where + " at time " +
            detail::numberText(time);
 }
 
-// Runs start() or update() (`call`). The Transform calls refuse values that are not finite,
-// those that overflow included (a speed or distance so large that the motion leaves the range of
-// 32-bit floats), with NonFinite; the error gets the behaviour, its node and the time in front,
-// so that it says which behaviour made the motion, not only which node it moved.
+// Runs start() or update() (`call`). Whatever sg::Error it throws gets the behaviour, its node
+// and the time in front, its code kept: the Transform calls refuse values that are not finite
+// (a speed or distance so large that the motion leaves the range of 32-bit floats) and world
+// setters refuse a singular parent, and either names only the node it moved, not which
+// behaviour moved it or when. A message that starts with the same "Orbit::update(): " loses
+// that start, which the prefix repeats.
 template <typename Call>
 void runNamed(const Behaviour& behaviour, const char* call, const BehaviourContext& context,
               Call&& run) {
     try {
         run();
     } catch (const Error& e) {
-        if (e.code() != ErrorCode::NonFinite)
-            throw;
-        throw Error(ErrorCode::NonFinite,
+        std::string_view what = e.what();
+        const std::string own = std::string(behaviour.typeName()) + "::" + call + "(): ";
+        if (what.starts_with(own))
+            what.remove_prefix(own.size());
+        throw Error(e.code(),
                     behaviourCall(behaviour, call, context.transform, context.frame.time) + ": " +
-                        e.what());
+                        std::string(what));
     }
 }
 
@@ -146,7 +152,7 @@ Behaviour& Scene::addBehaviour(const Transform& node, std::unique_ptr<Behaviour>
     checkOwnNode(node, where);
     if (!behaviour) {
         throw Error(ErrorCode::InvalidArgument,
-                    std::string(where) + ": null behaviour for '" + node.path() + "'");
+                    std::string(where) + ": null behaviour for " + inQuotes(node.path()));
     }
     const TransformHandle handle = node.handle();
     if (mayHaveBehaviours_.size() <= handle.index)

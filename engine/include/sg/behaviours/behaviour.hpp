@@ -73,8 +73,11 @@ struct Parameter {
 //   - A disabled behaviour is neither updated nor started; start() runs before the first update
 //     after it is enabled.
 //   - The Transform calls refuse non-finite results (a motion that overflows a float) with
-//     NonFinite; the Scene puts "<Type>::update() on '<path>' at time <t>: " in front. Wrap
-//     angles in double (wrapSigned) so that a huge speed turns instead of overflowing.
+//     NonFinite. Wrap angles in double (wrapSigned) so that a huge speed turns instead of
+//     overflowing.
+//   - The Scene puts "<Type>::update() on '<path>' at time <t>: " (or start()) in front of every
+//     sg::Error that start() or update() throws, keeping its code, so the message need not say
+//     which behaviour, node or time; a leading "<Type>::update(): " of its own is dropped.
 class Behaviour {
   public:
     virtual ~Behaviour() = default;

@@ -2,7 +2,8 @@
 //
 // Every failure the engine reports is an sg::Error: a code from the table below and a message that
 // names what went wrong and where, in the form "Class::method(): what went wrong". Tests assert on
-// the exact message, so keep messages stable and specific.
+// the exact message, so keep messages stable and specific. What a user wrote (a name, a key, a
+// word of a script) goes into a message through printable(), usually quoted ('Sunn').
 #pragma once
 
 #include <stdexcept>
@@ -35,6 +36,13 @@ enum class ErrorCode : int {
 std::string_view errorCodeName(ErrorCode code);
 // "invalid argument", ...: the code's one-line meaning.
 std::string_view errorCodeDescription(ErrorCode code);
+
+// `text` with every byte that could cut or garble a message written as \xHH: the control
+// characters (0x00..0x1f, 0x7f, and the C1 controls U+0080..U+009F as their two UTF-8 bytes) and
+// bytes that are not part of well-formed UTF-8; the rest as it is. A raw NUL would end the
+// message wherever what() is read as a C string, an ESC would drive the terminal it is shown on,
+// and a stray byte >= 0x80 turns into mojibake or breaks JSON that carries the message.
+std::string printable(std::string_view text);
 
 class Error : public std::runtime_error {
   public:

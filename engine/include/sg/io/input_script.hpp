@@ -7,7 +7,8 @@
 // actions are lower case. Times must not decrease (equal times keep their order).
 //
 // A malformed line is a ParseError naming the source and line number, compiler-style, and what
-// is wrong, quoting the words as written:
+// is wrong, quoting the words as written (control characters, a NUL among them, and bytes that
+// are not UTF-8 as \xHH: keys.txt:1: bad time '0\x00'):
 //   keys.txt:3: unknown key 'Q1'
 //   keys.txt:3: bad time '1.5s' (expected seconds, e.g. 1.5)
 //   keys.txt:3: time 'nan' is not finite          keys.txt:3: time '-1' is negative
@@ -40,7 +41,8 @@ struct InputEvent {
 class InputScript {
   public:
     static InputScript parse(std::string_view text, std::string_view sourceName = "<input>");
-    // The file's path, as given, is the source name in messages. IoError when unreadable.
+    // The file's path, as given, is the source name in messages. IoError when unreadable or no
+    // regular file (a folder, a named pipe: sg/io/regular_file.hpp).
     static InputScript load(const std::filesystem::path& path);
 
     // Applies, in order, the events with from <= time < to (a tap presses now and releases

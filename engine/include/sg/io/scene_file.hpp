@@ -3,8 +3,8 @@
 // The format is documented in docs/scene-format.md. Loading checks everything before it hands a
 // scene back: an error is a ParseError whose message names the file, the JSON pointer and what is
 // wrong ("simple_solar.json: /nodes/0/children/1/behaviours/0/objectToOrbit: no node at
-// path 'SimpleSolar/Sunn'"; the whole document's pointer prints as "(root)"). The scene is built into
-// a fresh Scene that is returned only on success, so a failed load leaves nothing half-built.
+// path 'SimpleSolar/Sunn'"; the whole document's pointer prints as "(root)"). The scene is built
+// into a fresh Scene that is returned only on success, so a failed load leaves nothing half-built.
 //
 // A node may place a glTF model ("model": "models/robot.gltf", relative to the scene file's
 // folder and inside it), and the document's "attach" list adds behaviours to nodes inside models
@@ -43,7 +43,8 @@ struct SceneFileOptions {
 Scene parseSceneFile(std::string_view json, std::string_view sourceName,
                      const BehaviourRegistry& registry, const SceneFileOptions& options = {});
 // Messages name the file as `path` spells it; models are resolved in the file's folder.
-// IoError when the file cannot be read.
+// IoError when the file cannot be read, or is no regular file (sg/io/regular_file.hpp: a named
+// pipe is refused before it is opened, which would wait for a writer).
 Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
                     std::vector<std::string>* warnings = nullptr);
 

@@ -39,7 +39,8 @@ struct SceneLoadOptions {
 };
 
 // ParseError (with the file and JSON pointer) for a malformed file, IoError for one that cannot
-// be read, Unsupported for an extension loadScene() does not know. A failed load returns nothing.
+// be read or is no regular file (refused before it is opened: sg/io/regular_file.hpp), Unsupported
+// for an extension loadScene() does not know. A failed load returns nothing.
 Scene loadScene(const std::filesystem::path& path, const BehaviourRegistry& registry,
                 const SceneLoadOptions& options = {});
 

@@ -148,7 +148,8 @@ class Scene {
     // step() advances by deltaTime (finite, >= 0); stepTo() to exactly `time` (finite, not before
     // time()), which is what simulate() uses so that step ends never accumulate rounding.
     // InvalidArgument for other values and for a call from inside a behaviour. If a behaviour
-    // throws, the exception leaves step() with the frame half done (matrices and input not ended).
+    // throws, the exception leaves step() with the frame half done (matrices and input not ended);
+    // an sg::Error does so with its code and "<Type>::update() on '<path>' at time <t>: " in front.
     void step(double deltaTime, Input& input);
     void stepTo(double time, Input& input);
     double time() const { return time_; }
