@@ -7,6 +7,7 @@
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "arguments.hpp"
 #include "command_scene.hpp"
@@ -163,7 +164,11 @@ int runExport(Arguments args) {
             bake.fps = options.fps.value_or(bake.fps);
             bake.dt = options.dt.value_or(bake.dt);
             bake.input = script ? &*script : nullptr;
+            std::vector<std::string> warnings;
+            bake.warnings = &warnings;
             animation = bakeAnimation(scene, bake);
+            for (const std::string& warning : warnings)
+                reportError("export", "warning: " + warning);
         }
         GltfExportOptions exportOptions;
         exportOptions.animation = animation ? &*animation : nullptr;

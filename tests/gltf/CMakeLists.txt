@@ -5,7 +5,8 @@ target_include_directories(sg_gltf_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(sg_gltf_test_support PUBLIC nlohmann_json::nlohmann_json PRIVATE sg_build_flags)
 
 sg_add_test_suite(gltf_tests import_test.cpp validation_test.cpp report_test.cpp
-                  property_types_test.cpp limits_test.cpp animation_test.cpp gltf_cli_test.cpp)
+                  property_types_test.cpp limits_test.cpp animation_test.cpp gltf_cli_test.cpp
+                  overflow_test.cpp container_test.cpp)
 target_link_libraries(gltf_tests PRIVATE sg_gltf_test_support)
 target_include_directories(gltf_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
 target_compile_definitions(gltf_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>")

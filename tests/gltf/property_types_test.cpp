@@ -175,6 +175,57 @@ const Case kTypeCases[] = {
          b.doc["images"][0] = {{"uri", std::string("a\0.png", 6)}};
      },
      "/images/0/uri: a file name with a NUL character in it is not allowed"},
+    // The extensions the importer reads: tinygltf drops one that is not an object (the light, the
+    // texture transform, unlit), and a "lights" that is not an array (no lights at all).
+    {"LightsExtensionNotAnObject",
+     [](GltfBuilder& b) { b.doc["extensions"]["KHR_lights_punctual"] = 5; },
+     "/extensions/KHR_lights_punctual: expected an object, got 5"},
+    {"LightsNotAnArray",
+     [](GltfBuilder& b) { b.doc["extensions"]["KHR_lights_punctual"]["lights"] = light(b); },
+     "/extensions/KHR_lights_punctual/lights: expected an array, got an object"},
+    {"NodeLightNotAnObject",
+     [](GltfBuilder& b) { node(b, 1)["extensions"]["KHR_lights_punctual"] = 5; },
+     "/nodes/1/extensions/KHR_lights_punctual: expected an object, got 5"},
+    {"NodeLightMissing",
+     [](GltfBuilder& b) { node(b, 1)["extensions"]["KHR_lights_punctual"] = json::object(); },
+     "/nodes/1/extensions/KHR_lights_punctual/light: missing (required)"},
+    {"NodeLightString",
+     [](GltfBuilder& b) { node(b, 1)["extensions"]["KHR_lights_punctual"]["light"] = "0"; },
+     "/nodes/1/extensions/KHR_lights_punctual/light: expected an index (a whole number), got a "
+     "string"},
+    {"NodeExtensionsNotAnObject", [](GltfBuilder& b) { node(b, 1)["extensions"] = {1}; },
+     "/nodes/1/extensions: expected an object, got an array"},
+    {"UnlitNotAnObject",
+     [](GltfBuilder& b) { material(b)["extensions"]["KHR_materials_unlit"] = true; },
+     "/materials/0/extensions/KHR_materials_unlit: expected an object, got true"},
+    {"TextureTransformNotAnObject",
+     [](GltfBuilder& b) {
+         material(b)["normalTexture"] = {{"index", 0},
+                                         {"extensions", {{"KHR_texture_transform", "x"}}}};
+     },
+     "/materials/0/normalTexture/extensions/KHR_texture_transform: expected an object, got a "
+     "string"},
+    {"TextureTransformTexCoordNegative",
+     [](GltfBuilder& b) {
+         material(b)["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+             {"KHR_texture_transform", {{"texCoord", -1}}}};
+     },
+     "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/"
+     "texCoord: expected an index (a whole number >= 0), got -1"},
+    {"TextureTransformOffsetLength",
+     [](GltfBuilder& b) {
+         material(b)["emissiveTexture"] = {
+             {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {1}}}}}}};
+     },
+     "/materials/0/emissiveTexture/extensions/KHR_texture_transform/offset: expected 2 numbers, "
+     "got 1"},
+    {"TextureTransformRotationString",
+     [](GltfBuilder& b) {
+         material(b)["occlusionTexture"] = {
+             {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"rotation", "1"}}}}}};
+     },
+     "/materials/0/occlusionTexture/extensions/KHR_texture_transform/rotation: expected a "
+     "number, got a string"},
 };
 
 // The tests themselves are GltfRule's, in validation_test.cpp.
@@ -191,6 +242,35 @@ TEST(GltfPropertyTypes, MalformedBufferDataUri) {
     EXPECT_EQ(report.errors.front(), "test.gltf: /buffers/0/uri: malformed base64 data URI");
     for (const std::string& error : report.errors)
         EXPECT_EQ(error.find("byteLength"), std::string::npos) << error;
+}
+
+// KHR_texture_transform's texCoord replaces the texture's, and gets the same warning when it
+// names a set that is not read (the texture is then left out), at its own pointer; one that
+// names TEXCOORD_0 or 1 makes a texture with an unsupported texCoord usable.
+TEST(GltfPropertyTypes, TextureTransformTexCoordIsCheckedAsTheTexturesIs) {
+    const std::string at = "test.gltf: /materials/0/pbrMetallicRoughness/baseColorTexture/";
+    const auto warningsWith = [](const json& texture) {
+        GltfBuilder b = base();
+        material(b)["pbrMetallicRoughness"]["baseColorTexture"] = texture;
+        std::vector<std::string> warnings;
+        Scene scene = load(b, &warnings);
+        const Material& m =
+            *scene.meshes().find(scene.find("test/Root").handle())->asset->primitives[0].material;
+        EXPECT_EQ(bool(m.baseColorTexture), warnings.empty()) << texture.dump();
+        return warnings;
+    };
+    EXPECT_EQ(warningsWith({{"index", 0}, {"texCoord", 5}}),
+              std::vector<std::string>{at + "texCoord: TEXCOORD_5 is not supported; the texture "
+                                            "is not used"});
+    EXPECT_EQ(
+        warningsWith(
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"texCoord", 7}}}}}}),
+        std::vector<std::string>{at + "extensions/KHR_texture_transform/texCoord: TEXCOORD_7 is "
+                                      "not supported; the texture is not used"});
+    EXPECT_EQ(warningsWith({{"index", 0},
+                            {"texCoord", 5},
+                            {"extensions", {{"KHR_texture_transform", {{"texCoord", 1}}}}}}),
+              std::vector<std::string>{});
 }
 
 TEST(GltfPropertyTypes, WellTypedOptionalPropertiesLoad) {

@@ -244,6 +244,19 @@ const Case kCases[] = {
                      0,    13,  'I', 'H', 'D',  'R',  0,    0,    0x4E, 0x20});
      },
      "/images/0: image of 20000x1 pixels exceeds the cap (16384 a side, 67108864 pixels)"},
+    // Past stb_image's own limits, which it reports as "unknown image type": read from the IHDR.
+    {"ImageHeaderPastStbLimits",
+     [](GltfBuilder& b) {
+         poke(b, 5, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0,    13,
+                     'I',  'H', 'D', 'R', 0,    0,    0x4E, 0x20, 0, 0, 0x4E, 0x20});
+     },
+     "/images/0: image of 20000x20000 pixels exceeds the cap (16384 a side, 67108864 pixels)"},
+    {"ImageWidth2To31",
+     [](GltfBuilder& b) {
+         poke(b, 5, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13,
+                     'I',  'H', 'D', 'R', 0x80, 0,    0,    0,    0, 0, 0, 1});
+     },
+     "/images/0: image of 2147483648x1 pixels exceeds the cap (16384 a side, 67108864 pixels)"},
     // Files.
     {"AbsoluteUri",
      [](GltfBuilder& b) {

@@ -46,6 +46,10 @@ sg_export_test(glb 0 "^wrote solar.glb \\(9 nodes, [0-9]+ bytes\\)"
 sg_export_test(gltf_baked 0
                "^wrote baked/solar.gltf \\(9 nodes, 31 keys from 0 s to 1 s, 5 animated channels, [0-9]+ bytes\\)"
                ${SG_EXPORT_SCENES}/simple_solar.json --bake 0:1 --fps=30 -o baked/solar.gltf)
+# A morph-weights channel cannot be baked: the export says which one it leaves out.
+sg_export_test(weights_not_baked 0
+               "warning: bakeAnimation\\(\\): GltfAnimation on 'skinned_animated', clip 'animation0', channel 2: the morph weights of 'skinned_animated/Skinned' are not baked"
+               ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/skinned_animated.gltf --bake 0:1 -o skinned.glb)
 sg_export_test(no_scene 2 "sg export: give a scene file \\(see sg export --help\\)" -o x.glb)
 sg_export_test(two_scenes 2 "too many arguments \\('b.json'\\): give one scene file"
                a.json b.json -o x.glb)

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf_export/gltf_file.hpp"
+#include "sg/behaviours/gltf_animation.hpp"
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/scene_file.hpp"
 #include "support/expect_error.hpp"
@@ -172,6 +174,42 @@ TEST(GltfBake, AStillSceneGetsNoAnimation) {
     const test::GltfFile file =
         test::parseGltfBytes(encodeGltf(scene, GltfContainer::Binary, options));
     EXPECT_FALSE(file.json.contains("animations"));
+}
+
+// An imported file's morph weights animation is not sampled (only translation, rotation and
+// scale are): the bake says so, naming each such channel, and still bakes the TRS channels.
+TEST(GltfBake, MorphWeightChannelsAreNamedInAWarning) {
+    Scene scene;
+    const Transform model = scene.create("model");
+    const Transform blob = scene.create("Blob", model);
+    scene.meshes().set(blob.handle(), MeshComponent{});
+    auto animation = std::make_unique<GltfAnimation>();
+    AnimationClip& clip = animation->clips.emplace_back();
+    clip.name = "Wobble";
+    clip.samplers.push_back({AnimationInterpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0}, 3});
+    clip.samplers.push_back({AnimationInterpolation::Linear, {0, 1}, {0, 1}, 1});
+    clip.channels = {{blob, AnimationPath::Translation, 0}, {blob, AnimationPath::Weights, 1}};
+    clip.duration = 1.0;
+    scene.addBehaviour(model, std::move(animation));
+    // A disabled one moves nothing and is not named.
+    auto off = std::make_unique<GltfAnimation>();
+    off->clips.push_back(clip);
+    off->enabled = false;
+    scene.addBehaviour(model, std::move(off));
+
+    std::vector<std::string> warnings;
+    const BakedAnimation a =
+        bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 4, .warnings = &warnings});
+    EXPECT_EQ(warnings, std::vector<std::string>{
+                            "bakeAnimation(): GltfAnimation on 'model', clip 'Wobble', channel 1: "
+                            "the morph weights of 'model/Blob' are not baked (only translation, "
+                            "rotation and scale are); the export leaves this channel out"});
+    const BakedTrack* track = trackOf(a, scene, "model/Blob");
+    ASSERT_NE(track, nullptr);
+    EXPECT_EQ(track->translations.size(), 5u);
+    // Without a sink the bake is the same, silently.
+    Scene still = load();
+    EXPECT_NO_THROW(bakeAnimation(still, {.start = 0.0, .end = 1.0, .fps = 4}));
 }
 
 TEST(GltfBake, RefusesBadRanges) {

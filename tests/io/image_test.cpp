@@ -1,10 +1,12 @@
 // Images in memory and as PNG files: round trips, and every way a PNG can be bad.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <unistd.h>
 
@@ -114,18 +116,28 @@ TEST(Png, RoundTripsInMemory) {
 }
 
 // Only the header's size changed (its CRC no longer matches, which stb does not check): the
-// message names the size and the cap, not "unknown image type" as stb's own limit said.
+// message names the size as the header gives it (all 32 bits of it) and the cap, not "unknown
+// image type" as stb's own limit said.
 TEST(Png, AnImageTooLargeIsCalledThatFromItsHeader) {
-    std::vector<std::uint8_t> png = sg::encodePng(gradient(2, 2));
-    for (const std::size_t at : {16u, 20u}) {  // width, height: 30000 big-endian
-        png[at] = 0;
-        png[at + 1] = 0;
-        png[at + 2] = 30000 >> 8;
-        png[at + 3] = 30000 & 0xff;
+    struct Size {
+        std::uint32_t width, height;
+        const char* message;  // after "decodePng(): 'big.png': image size "
+    };
+    for (const Size& size :
+         {Size{30000, 30000, "30000x30000 is outside 1..16384 per side"},
+          Size{0x80000000u, 1, "2147483648x1 is outside 1..16384 per side"},
+          Size{0xFFFFFFFFu, 1, "4294967295x1 is outside 1..16384 per side"},
+          Size{1, 0xFFFFFFFFu, "1x4294967295 is outside 1..16384 per side"},
+          Size{16384, 16384, "16384x16384 exceeds the cap of 67108864 pixels"}}) {
+        std::vector<std::uint8_t> png = sg::encodePng(gradient(2, 2));
+        for (const auto& [at, value] : {std::pair{16u, size.width}, std::pair{20u, size.height}}) {
+            for (unsigned i = 0; i < 4; ++i)  // big-endian
+                png[at + i] = std::uint8_t(value >> (24 - 8 * i));
+        }
+        EXPECT_TRUE(throwsError([&] { sg::decodePng(png, "big.png"); }, ErrorCode::ParseError,
+                                std::string("decodePng(): 'big.png': image size ") + size.message))
+            << size.message;
     }
-    EXPECT_TRUE(throwsError([&] { sg::decodePng(png, "big.png"); }, ErrorCode::ParseError,
-                            "decodePng(): 'big.png': image size 30000x30000 is outside 1..16384 "
-                            "per side"));
 }
 
 TEST_F(ImageFileTest, RoundTripsThroughAFile) {

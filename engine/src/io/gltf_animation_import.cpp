@@ -1,5 +1,5 @@
 // glTF animations and skins' inverse bind matrices, read and checked: times finite, >= 0 and
-// strictly increasing, values and matrices finite.
+// strictly increasing, values and matrices finite, rotation keys not zero quaternions.
 #include <cmath>
 #include <cstring>
 
@@ -14,8 +14,28 @@ bool finiteFloat(float v) {
     return std::isfinite(v);
 }
 
+// Each key of a rotation sampler not a zero quaternion, as a node's rotation must not be: it has no
+// orientation, and sampling would have to make one up. (CUBICSPLINE tangents may be zero: only
+// the middle element of each key's three is a value.) Reported at the output accessor's element.
+void checkRotationKeys(const tinygltf::AnimationSampler& source, const AnimationSampler& sampler,
+                       std::size_t a, std::size_t s, const Context& context) {
+    const bool cubic = sampler.interpolation == AnimationInterpolation::CubicSpline;
+    const std::size_t step = cubic ? 3 : 1;
+    const std::size_t elements = sampler.values.size() / 4;
+    for (std::size_t e = cubic ? 1 : 0; e < elements; e += step) {
+        double length = 0.0;  // in double, as the node check (validateNode) measures it
+        for (std::size_t c = 0; c < 4; ++c)
+            length += double(sampler.values[4 * e + c]) * double(sampler.values[4 * e + c]);
+        if (!(length > 1e-12)) {
+            context.fail(ptr("accessors", source.output),
+                         "element " + str(e) + " (key " + str(e / step) + " of rotation sampler " +
+                             ptr("animations", a, "samplers", s) + ") is a zero quaternion");
+        }
+    }
+}
+
 AnimationSampler prepareSampler(const ParsedGltf& parsed, std::size_t a, std::size_t s,
-                                std::size_t width, const Context& context) {
+                                std::size_t width, bool rotation, const Context& context) {
     const tinygltf::AnimationSampler& source = parsed.model.animations[a].samplers[s];
     const std::string at = ptr("animations", a, "samplers", s);
     AnimationSampler sampler;
@@ -42,6 +62,8 @@ AnimationSampler prepareSampler(const ParsedGltf& parsed, std::size_t a, std::si
         if (!finiteFloat(sampler.values[v]))
             context.fail(at + "/output", "value " + str(v) + " is NaN or infinite");
     }
+    if (rotation)
+        checkRotationKeys(source, sampler, a, s, context);
     return sampler;
 }
 
@@ -56,6 +78,7 @@ std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Cont
         clip.name = animation.name.empty() ? "animation" + std::to_string(a) : animation.name;
         // A sampler's width comes from the channel that uses it (validated to agree in type).
         std::vector<std::size_t> width(animation.samplers.size(), 0);
+        std::vector<char> rotation(animation.samplers.size(), 0);
         for (const tinygltf::AnimationChannel& channel : animation.channels) {
             context.check([&] {
                 PreparedChannel& prepared = clip.channels.emplace_back();
@@ -78,6 +101,8 @@ std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Cont
                                      " is shared by channels that need values of different sizes");
                 }
                 width[prepared.sampler] = w;
+                rotation[prepared.sampler] =
+                    rotation[prepared.sampler] || prepared.path == AnimationPath::Rotation;
             });
         }
         for (std::size_t s = 0; s < animation.samplers.size(); ++s) {
@@ -89,7 +114,7 @@ std::vector<PreparedClip> prepareAnimations(const ParsedGltf& parsed, const Cont
                           model.accessors[std::size_t(animation.samplers[s].output)].type);
             // Collecting, a sampler that fails is left out (nothing is built then).
             context.check([&] {
-                clip.samplers.push_back(prepareSampler(parsed, a, s, w, context));
+                clip.samplers.push_back(prepareSampler(parsed, a, s, w, rotation[s], context));
                 clip.duration = std::max(clip.duration, double(clip.samplers.back().times.back()));
             });
         }

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/geometric.hpp>
-#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "io/gltf_node_trs.hpp"
 #include "io/gltf_validate.hpp"
-#include "sg/math/quaternion.hpp"
-#include "sg/math/rotation_matrix.hpp"
 #include "sg/math/trs.hpp"
 
 namespace sg::gltf {
@@ -99,97 +96,44 @@ void checkSkins(const tinygltf::Model& model, const std::vector<int>& nodes,
     }
 }
 
-// The TRS nearest to a matrix that is none (shear, projection, a zero axis): translation, axis
-// lengths as the scale (the first negated for a mirror), and the rotation of the Gram-Schmidt
-// orthonormalized axes.
-TRS<float> closestTrs(const glm::mat4& m) {
-    TRS<float> trs;
-    trs.translation = glm::vec3(m[3]);
-    glm::vec3 axes[3] = {glm::vec3(m[0]), glm::vec3(m[1]), glm::vec3(m[2])};
-    for (int i = 0; i < 3; ++i)
-        trs.scale[i] = glm::length(axes[i]);
-    if (glm::dot(glm::cross(axes[0], axes[1]), axes[2]) < 0.0f) {
-        trs.scale.x = -trs.scale.x;
-        axes[0] = -axes[0];
-    }
-    const auto unit = [](glm::vec3 v, glm::vec3 fallback) {
-        const float length = glm::length(v);
-        return length > 1e-20f && std::isfinite(length) ? v / length : fallback;
-    };
-    const glm::vec3 x = unit(axes[0], {1, 0, 0});
-    glm::vec3 y = unit(axes[1] - glm::dot(axes[1], x) * x, glm::vec3(0.0f));
-    if (y == glm::vec3(0.0f))
-        y = unit(glm::cross(std::abs(x.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), x),
-                 {0, 1, 0});
-    const glm::vec3 z = glm::cross(x, y);
-    trs.rotation = toQuat(glm::mat3(x, y, z));
-    return trs;
-}
-
 void setTrs(Transform node, const TRS<float>& trs) {
     node.setLocalPosition(trs.translation);
     node.setLocalRotation(trs.rotation);
     node.setLocalScale(trs.scale);
 }
 
-bool isAnimated(const tinygltf::Model& model, int index) {
-    for (const tinygltf::Animation& animation : model.animations) {
-        for (const tinygltf::AnimationChannel& channel : animation.channels) {
-            if (channel.target_node == index)
-                return true;
-        }
-    }
-    return false;
-}
-
 // The Transforms of glTF node `index` under `parent`: returns {the topmost, the node itself}.
 // A matrix that is not a TRS is kept as given by two Transforms (splitAffine()): a parent
 // "<name> (matrix)" with the outer TRS and the node below it with the inner rotation, so that the
 // node's world matrix is the file's. On a node an animation moves (glTF forbids the matrix there)
-// or with a projection, it becomes the closest TRS instead. Both cases are reported.
+// or with a projection, it becomes the closest TRS instead. Both cases are reported. The values
+// are nodeTrs()'s, which the validator has checked are finite (checkNodeTrs()).
 std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent,
-                                           const tinygltf::Model& model, int index,
+                                           const tinygltf::Model& model, int index, bool animated,
                                            const std::string& name, const Context& context) {
-    const tinygltf::Node& n = model.nodes[std::size_t(index)];
-    if (!n.matrix.empty()) {
-        glm::mat4 m;
-        for (int c = 0; c < 16; ++c)
-            glm::value_ptr(m)[c] = float(n.matrix[std::size_t(c)]);
-        const TrsDecomposition<float> decomposed = decompose(m);
-        Transform node = scene.create(decomposed ? name : name + " (matrix)", parent);
-        if (decomposed) {
-            setTrs(node, decomposed.trs);
-            return {node, node};
-        }
-        const std::string what = "not a translation-rotation-scale (" +
-                                 std::string(trsStatusMessage(decomposed.status)) + "); ";
-        const TrsSplit<float> split = splitAffine(m);
-        if (!split || isAnimated(model, index)) {
-            node.setName(name);
-            setTrs(node, closestTrs(m));
-            context.warn(
-                ptr("nodes", index, "matrix"),
-                what + (split ? "the node is animated, so " : "") + "replaced by the closest one");
-            return {node, node};
-        }
-        setTrs(node, split.outer);
-        Transform inner = scene.create(name, node);
-        inner.setLocalRotation(split.inner);
-        context.warn(ptr("nodes", index, "matrix"),
-                     what + "kept as given, by an extra parent node '" + name + " (matrix)'");
-        return {node, inner};
+    const NodeTrs trs = nodeTrs(model, std::size_t(index), animated);
+    if (trs.form == NodeTrs::Form::Trs) {
+        Transform node = scene.create(name, parent);
+        setTrs(node, trs.outer);
+        return {node, node};
     }
-    Transform node = scene.create(name, parent);
-    if (n.translation.size() == 3)
-        node.setLocalPosition(
-            {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])});
-    if (n.rotation.size() == 4)
-        // sg::normalize: glm::normalize overflows on huge (finite) components.
-        node.setLocalRotation(sg::normalize(quatXYZW(float(n.rotation[0]), float(n.rotation[1]),
-                                                     float(n.rotation[2]), float(n.rotation[3]))));
-    if (n.scale.size() == 3)
-        node.setLocalScale({float(n.scale[0]), float(n.scale[1]), float(n.scale[2])});
-    return {node, node};
+    const std::string what =
+        "not a translation-rotation-scale (" + std::string(trsStatusMessage(trs.status)) + "); ";
+    if (trs.form == NodeTrs::Form::Closest) {
+        Transform node = scene.create(name, parent);
+        setTrs(node, trs.outer);
+        context.warn(
+            ptr("nodes", index, "matrix"),
+            what + (animated ? "the node is animated, so " : "") + "replaced by the closest one");
+        return {node, node};
+    }
+    Transform node = scene.create(name + " (matrix)", parent);
+    setTrs(node, trs.outer);
+    Transform inner = scene.create(name, node);
+    inner.setLocalRotation(trs.inner);
+    context.warn(ptr("nodes", index, "matrix"),
+                 what + "kept as given, by an extra parent node '" + name + " (matrix)'");
+    return {node, inner};
 }
 
 float toSrgb(double linear) {
@@ -283,6 +227,7 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
     const int chosen = chooseScene(model, choice, context);
     const std::vector<int> order = sceneNodes(model, chosen);
     checkSkins(model, order, prepared, context);
+    const std::vector<char> animated = animatedNodes(model);
 
     std::vector<Transform> made(model.nodes.size());
     std::vector<int> parents(model.nodes.size(), -1);
@@ -305,8 +250,9 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
                 context.warn(ptr("nodes", index), "another node under the same parent is named '" +
                                                       wanted + "'; imported as '" + name + "'");
             }
-            const auto [top, node] = createNode(scene, up >= 0 ? made[std::size_t(up)] : parent,
-                                                model, index, name, context);
+            const auto [top, node] =
+                createNode(scene, up >= 0 ? made[std::size_t(up)] : parent, model, index,
+                           animated[std::size_t(index)] != 0, name, context);
             if (top != node)
                 names.taken.insert(top.name());  // "<name> (matrix)"
             if (up < 0)

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/gltf_export_document.hpp"
+#include "sg/behaviours/gltf_animation.hpp"
 #include "sg/behaviours/input.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/trs.hpp"
@@ -58,6 +59,31 @@ void checkOptions(const Scene& scene, const GltfBakeOptions& o) {
         invalid("fps must be > 0");
     if (o.dt <= 0.0)
         invalid("dt must be > 0");
+}
+
+// The bake samples local translation, rotation and scale only, so a GltfAnimation channel of
+// morph weights (an imported file's) does not reach the export: each is named, so that the loss
+// is not silent. Disabled behaviours and channels of destroyed nodes move nothing.
+void warnAboutUnbakedChannels(Scene& scene, std::vector<std::string>& warnings) {
+    for (Transform node : scene.transforms().hierarchyOrder()) {
+        for (Behaviour* behaviour : scene.behavioursOf(node)) {
+            const auto* animation = dynamic_cast<const GltfAnimation*>(behaviour);
+            if (animation == nullptr || !animation->enabled)
+                continue;
+            for (const AnimationClip& clip : animation->clips) {
+                for (std::size_t c = 0; c < clip.channels.size(); ++c) {
+                    const AnimationChannel& channel = clip.channels[c];
+                    if (channel.path != AnimationPath::Weights || !channel.node.alive())
+                        continue;
+                    warnings.push_back(std::string(kWhere) + ": GltfAnimation on '" + node.path() +
+                                       "', clip '" + clip.name + "', channel " + std::to_string(c) +
+                                       ": the morph weights of '" + channel.node.path() +
+                                       "' are not baked (only translation, rotation and scale "
+                                       "are); the export leaves this channel out");
+                }
+            }
+        }
+    }
 }
 
 }  // namespace
@@ -132,6 +158,8 @@ BakedAnimation bakeAnimation(Scene& scene, const GltfBakeOptions& options) {
         }
         out.tracks.push_back(std::move(track));
     }
+    if (options.warnings != nullptr)  // only for a bake that succeeds, as the importer's
+        warnAboutUnbakedChannels(scene, *options.warnings);
     return out;
 }
 

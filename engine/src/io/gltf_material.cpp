@@ -1,17 +1,20 @@
 // glTF materials, textures, samplers and images to sg::Material. Images are checked by their
 // bytes (PNG or JPEG signature, dimensions within sg's image caps, read from the header before
 // anything is allocated) and decoded to RGBA8 once, shared by every texture that uses them.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <stb_image.h>
 
 #include "io/gltf_prepare.hpp"
 #include "io/gltf_validate.hpp"
+#include "io/png_chunks.hpp"
 #include "sg/io/gltf_import.hpp"
 #include "sg/io/image.hpp"
 
@@ -43,17 +46,26 @@ std::size_t checkImageHeader(std::span<const std::uint8_t> bytes, const std::str
         context.fail(at, "image is neither PNG nor JPEG (by its first bytes)");
     if (bytes.size() > std::size_t(INT32_MAX))
         context.fail(at, "image is larger than 2 GiB");
+    const auto checkCap = [&](std::uint64_t width, std::uint64_t height) {
+        if (width < 1 || height < 1 || width > std::uint64_t(kMaxImageDimension) ||
+            height > std::uint64_t(kMaxImageDimension) || width * height > kMaxImagePixels) {
+            context.fail(at, "image of " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " pixels exceeds the cap (" + std::to_string(kMaxImageDimension) +
+                                 " a side, " + str(kMaxImagePixels) + " pixels)");
+        }
+    };
+    // A PNG's size from its IHDR chunk first: stb_image refuses one past its own limits (about
+    // 2^30 bytes of pixels) as "unknown image type", which would hide that it is too large. A
+    // zero side is left to stb, which calls the header corrupt.
+    if (const std::optional<PngSize> size = pngHeaderSize(bytes);
+        size && size->width > 0 && size->height > 0)
+        checkCap(size->width, size->height);
     int width = 0;
     int height = 0;
     int channels = 0;
     if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels))
         context.fail(at, std::string("corrupt image header (") + stbi_failure_reason() + ")");
-    if (width < 1 || height < 1 || width > kMaxImageDimension || height > kMaxImageDimension ||
-        std::size_t(width) * std::size_t(height) > kMaxImagePixels) {
-        context.fail(at, "image of " + std::to_string(width) + "x" + std::to_string(height) +
-                             " pixels exceeds the cap (" + std::to_string(kMaxImageDimension) +
-                             " a side, " + str(kMaxImagePixels) + " pixels)");
-    }
+    checkCap(std::uint64_t(std::max(width, 0)), std::uint64_t(std::max(height, 0)));
     return std::size_t(width) * std::size_t(height);
 }
 

@@ -1,13 +1,17 @@
 #include "io/gltf_parse.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <string_view>
 #include <system_error>
 
+#include "core/in_quotes.hpp"
 #include "io/relative_path.hpp"
 #include "sg/io/gltf_import.hpp"
+#include "sg/io/regular_file.hpp"
 
 namespace sg::gltf {
 namespace {
@@ -31,11 +35,41 @@ void appendU32(std::vector<std::uint8_t>& out, std::uint32_t value) {
         out.push_back(std::uint8_t(value >> shift));
 }
 
+// The first four bytes, quoted for a message ('gLTF'; inQuotes() escapes unprintable bytes).
+std::string magicText(std::span<const std::uint8_t> bytes) {
+    return inQuotes(std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                     std::min<std::size_t>(bytes.size(), 4)));
+}
+
+bool hasGlbExtension(std::string_view name) {
+    if (name.size() < 4)
+        return false;
+    std::string tail(name.substr(name.size() - 4));
+    for (char& c : tail)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return tail == ".glb";
+}
+
+// Whether the bytes may be JSON text: what a JSON value can start with, after white space or a
+// UTF-8 byte order mark (which the JSON parser skips). Anything else is no glTF text, and most
+// likely a GLB with a damaged magic.
+bool mayBeJson(std::span<const std::uint8_t> bytes) {
+    std::size_t at = 0;
+    if (bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF)
+        at = 3;
+    if (at == bytes.size())
+        return true;  // empty: the JSON parser says "unexpected end of input"
+    return std::string_view(" \t\r\n{[\"-0123456789tfn").find(char(bytes[at])) !=
+           std::string_view::npos;
+}
+
 // The GLB container, checked on the raw bytes: header, then chunks that each fit.
 GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) {
     const auto failGlb = [&](const std::string& what) { context.fail("", "GLB: " + what); };
     if (bytes.size() < 12)
         failGlb("file of " + str(bytes.size()) + " bytes is shorter than the 12-byte header");
+    if (readU32(bytes, 0) != kGlbMagic)
+        failGlb("magic " + magicText(bytes) + " is not 'glTF'");
     const std::uint32_t version = readU32(bytes, 4);
     if (version != 2)
         failGlb("version " + str(version) + " is not 2");
@@ -265,6 +299,7 @@ bool isBase64(std::string_view digits) {
 }
 
 std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function) {
+    requireRegularFile(path, std::string(function) + "()");  // before open(): a FIFO would block
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw Error(ErrorCode::IoError, std::string(function) + "(): cannot open '" +
@@ -292,7 +327,14 @@ std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const
 ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context) {
     if (bytes.size() > kMaxGltfFileBytes)
         context.fail("", "file is larger than " + str(kMaxGltfFileBytes) + " bytes");
-    const bool binary = bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic;
+    // A .glb must be a GLB; other names are told apart by the magic. Bytes that are neither a
+    // GLB nor JSON text get the GLB's message, not the JSON parser's "invalid literal" at 'g'.
+    const bool binary =
+        (bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic) || hasGlbExtension(context.source);
+    if (!binary && !mayBeJson(bytes)) {
+        context.fail("", "GLB: magic " + magicText(bytes) +
+                             " is not 'glTF' (nor is the file JSON text, which starts with '{')");
+    }
     const GlbChunks chunks = binary ? checkGlb(bytes, context) : GlbChunks{};
     const std::string_view text =
         binary ? chunks.json

@@ -48,6 +48,7 @@ class Precheck {
                 (o.contains("translation") || o.contains("rotation") || o.contains("scale")))
                 fail(at + "/matrix", "matrix excludes translation, rotation and scale");
             indices(o, "children", at);
+            nodeLight(o, at);
         });
         each("scenes", [&](const Json& o, const std::string& at) { indices(o, "nodes", at); });
         each("materials", [&](const Json& o, const std::string& at) { material(o, at); });
@@ -378,6 +379,16 @@ class Precheck {
             perspective && aspect != nullptr && aspect->is_number() &&
             !(aspect->get<double>() > 0.0))
             fail(where + "/aspectRatio", "aspectRatio " + aspect->dump() + " is not > 0");
+    }
+
+    // A node's KHR_lights_punctual names its light (the types: checkPropertyTypes()).
+    void nodeLight(const Json& o, const std::string& at) const {
+        const Json* extensions = optional(o, "extensions");
+        if (extensions == nullptr || !extensions->is_object())
+            return;
+        const Json* light = optional(*extensions, "KHR_lights_punctual");
+        if (light != nullptr && light->is_object())
+            required(*light, "light", at + "/extensions/KHR_lights_punctual");
     }
 
     void lights() const {

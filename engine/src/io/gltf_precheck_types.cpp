@@ -25,6 +25,7 @@ enum class Type {
     String,
     Numbers,  // an array of numbers; `size` of them when size > 0
     Strings,  // an array of strings
+    Array,    // an array (its items are checked elsewhere)
     Object,   // checked by `nested` when set
 };
 
@@ -36,16 +37,27 @@ struct Property {
 };
 using Schema = std::span<const Property>;
 
-constexpr Property kTextureInfo[] = {
-    {"index", Type::Index}, {"texCoord", Type::Index}, {"extensions", Type::Object}};
+// The extensions the importer reads: tinygltf drops one whose value is not an object, and the
+// properties inside it are read as tinygltf::Values, which the importer cannot point into.
+constexpr Property kTextureTransform[] = {{"offset", Type::Numbers, 2},
+                                          {"rotation", Type::Number},
+                                          {"scale", Type::Numbers, 2},
+                                          {"texCoord", Type::Index}};
+constexpr Property kTextureInfoExtensions[] = {
+    {"KHR_texture_transform", Type::Object, 0, kTextureTransform}};
+constexpr Property kTextureInfo[] = {{"index", Type::Index},
+                                     {"texCoord", Type::Index},
+                                     {"extensions", Type::Object, 0, kTextureInfoExtensions}};
 constexpr Property kNormalTextureInfo[] = {{"index", Type::Index},
                                            {"texCoord", Type::Index},
                                            {"scale", Type::Number},
-                                           {"extensions", Type::Object}};
-constexpr Property kOcclusionTextureInfo[] = {{"index", Type::Index},
-                                              {"texCoord", Type::Index},
-                                              {"strength", Type::Number},
-                                              {"extensions", Type::Object}};
+                                           {"extensions", Type::Object, 0, kTextureInfoExtensions}};
+constexpr Property kOcclusionTextureInfo[] = {
+    {"index", Type::Index},
+    {"texCoord", Type::Index},
+    {"strength", Type::Number},
+    {"extensions", Type::Object, 0, kTextureInfoExtensions}};
+constexpr Property kMaterialExtensions[] = {{"KHR_materials_unlit", Type::Object}};
 constexpr Property kPbr[] = {{"baseColorFactor", Type::Numbers, 4},
                              {"baseColorTexture", Type::Object, 0, kTextureInfo},
                              {"metallicFactor", Type::Number},
@@ -60,13 +72,20 @@ constexpr Property kMaterial[] = {{"name", Type::String},
                                   {"alphaMode", Type::String},
                                   {"alphaCutoff", Type::Number},
                                   {"doubleSided", Type::Boolean},
-                                  {"extensions", Type::Object}};
+                                  {"extensions", Type::Object, 0, kMaterialExtensions}};
 
-constexpr Property kNode[] = {
-    {"name", Type::String},      {"camera", Type::Index},           {"skin", Type::Index},
-    {"mesh", Type::Index},       {"translation", Type::Numbers, 3}, {"rotation", Type::Numbers, 4},
-    {"scale", Type::Numbers, 3}, {"matrix", Type::Numbers, 16},     {"weights", Type::Numbers},
-    {"extensions", Type::Object}};
+constexpr Property kNodeLight[] = {{"light", Type::Index}};
+constexpr Property kNodeExtensions[] = {{"KHR_lights_punctual", Type::Object, 0, kNodeLight}};
+constexpr Property kNode[] = {{"name", Type::String},
+                              {"camera", Type::Index},
+                              {"skin", Type::Index},
+                              {"mesh", Type::Index},
+                              {"translation", Type::Numbers, 3},
+                              {"rotation", Type::Numbers, 4},
+                              {"scale", Type::Numbers, 3},
+                              {"matrix", Type::Numbers, 16},
+                              {"weights", Type::Numbers},
+                              {"extensions", Type::Object, 0, kNodeExtensions}};
 
 constexpr Property kSparsePart[] = {{"bufferView", Type::Index}, {"byteOffset", Type::Offset}};
 constexpr Property kSparse[] = {{"indices", Type::Object, 0, kSparsePart},
@@ -130,10 +149,12 @@ constexpr Property kAsset[] = {{"version", Type::String},
                                {"minVersion", Type::String},
                                {"generator", Type::String},
                                {"copyright", Type::String}};
+constexpr Property kLights[] = {{"lights", Type::Array}};
+constexpr Property kRootExtensions[] = {{"KHR_lights_punctual", Type::Object, 0, kLights}};
 constexpr Property kRoot[] = {{"scene", Type::Index},
                               {"extensionsUsed", Type::Strings},
                               {"extensionsRequired", Type::Strings},
-                              {"extensions", Type::Object}};
+                              {"extensions", Type::Object, 0, kRootExtensions}};
 
 struct Kind {
     std::string_view name;
@@ -224,6 +245,10 @@ void checkValue(const Json& value, const Property& property, const std::string& 
             }
             return;
         }
+        case Type::Array:
+            if (!value.is_array())
+                expected("an array");
+            return;
         case Type::Object:
             if (!value.is_object())
                 expected("an object");

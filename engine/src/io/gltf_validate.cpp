@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/in_quotes.hpp"
+#include "io/gltf_node_trs.hpp"
 #include "sg/io/gltf_import.hpp"
 
 namespace sg::gltf {
@@ -60,7 +61,8 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
     });
 }
 
-void validateNode(const tinygltf::Model& model, std::size_t i, const Context& context) {
+void validateNode(const tinygltf::Model& model, std::size_t i, bool animated,
+                  const Context& context) {
     const tinygltf::Node& node = model.nodes[i];
     checkNumbers(node.translation, 3, ptr("nodes", i, "translation"), context);
     checkNumbers(node.rotation, 4, ptr("nodes", i, "rotation"), context);
@@ -73,6 +75,7 @@ void validateNode(const tinygltf::Model& model, std::size_t i, const Context& co
         if (!(length > 1e-12))
             context.fail(ptr("nodes", i, "rotation"), "rotation is a zero quaternion");
     }
+    checkNodeTrs(model, i, animated, context);
     checkIndex(node.mesh, model.meshes.size(), ptr("nodes", i, "mesh"), "mesh", context);
     checkIndex(node.camera, model.cameras.size(), ptr("nodes", i, "camera"), "camera", context);
     checkIndex(node.skin, model.skins.size(), ptr("nodes", i, "skin"), "skin", context);
@@ -131,7 +134,8 @@ void checkDepth(const std::vector<int>& parent, const std::vector<std::size_t>& 
 }
 
 // Children links in range, no node with two parents, no cycles, scene roots that are roots.
-void validateGraph(const tinygltf::Model& model, const Context& context) {
+// Returns each node's parent (-1 for none) by the links that passed.
+std::vector<int> validateGraph(const tinygltf::Model& model, const Context& context) {
     const std::size_t n = model.nodes.size();
     std::vector<int> parent(n, -1);
     std::vector<std::size_t> link(n, 0);  // the position in the parent's children list
@@ -202,6 +206,7 @@ void validateGraph(const tinygltf::Model& model, const Context& context) {
             });
         }
     }
+    return parent;
 }
 
 // The element types each attribute may have (any component type except 32-bit ints, as
@@ -557,9 +562,12 @@ void validateModel(const ParsedGltf& parsed, const Context& context) {
     validateCamerasAndLights(model, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
         context.check([&] { validateMesh(model, m, context); });
+    const std::vector<char> animated = animatedNodes(model);
+    std::vector<char> nodeOk(model.nodes.size(), 0);
     for (std::size_t i = 0; i < model.nodes.size(); ++i)
-        context.check([&] { validateNode(model, i, context); });
-    validateGraph(model, context);
+        nodeOk[i] = context.check([&] { validateNode(model, i, animated[i] != 0, context); });
+    const std::vector<int> parent = validateGraph(model, context);
+    checkWorldMatrices(model, parent, nodeOk, animated, context);
     for (std::size_t s = 0; s < model.skins.size(); ++s)
         context.check([&] { validateSkin(model, s, context); });
     for (std::size_t a = 0; a < model.animations.size(); ++a)

@@ -1,7 +1,8 @@
 // Private: the glTF validator's structural pass, run on the whole tinygltf::Model before anything
 // is read or built: every object index in range, every accessor and bufferView span inside what
 // it points into (overflow-checked), byteStride, the node graph (cycles, two parents, scene roots
-// that are children), finite numbers in transforms, cameras, lights and materials, extensions.
+// that are children), finite numbers in transforms (and in the TRS and world matrices the engine
+// makes of them, gltf_node_trs.hpp), cameras, lights and materials, extensions.
 //
 // What depends on the data bytes (index values, sparse indices, animation times and values,
 // images) is checked where the data is first read (gltf_accessor.cpp, gltf_prepare.cpp), which

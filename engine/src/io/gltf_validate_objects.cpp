@@ -134,14 +134,24 @@ void validateAccessor(const tinygltf::Model& model, std::size_t i, const Context
         validateSparse(model, i, context);
 }
 
+// KHR_texture_transform's texCoord, when it has one, replaces the texture's (as the importer
+// reads it, gltf_material.cpp), so that is the one checked, at its own pointer.
 void checkTextureInfo(const tinygltf::Model& model, int index, int texCoord,
-                      const std::string& pointer, const Context& context) {
+                      const tinygltf::ExtensionMap& extensions, const std::string& pointer,
+                      const Context& context) {
     checkIndex(index, model.textures.size(), pointer + "/index", "texture", context);
+    std::string at = pointer + "/texCoord";
+    if (const auto transform = extensions.find("KHR_texture_transform");
+        transform != extensions.end() && transform->second.Has("texCoord") &&
+        transform->second.Get("texCoord").IsInt()) {
+        texCoord = transform->second.Get("texCoord").Get<int>();
+        at = pointer + "/extensions/KHR_texture_transform/texCoord";
+    }
     if (index >= 0 && texCoord < 0)
-        context.fail(pointer + "/texCoord", "texCoord is negative");
+        context.fail(at, "texCoord is negative");
     if (index >= 0 && texCoord > 1)
-        context.warn(pointer + "/texCoord", "TEXCOORD_" + std::to_string(texCoord) +
-                                                " is not supported; the texture is not used");
+        context.warn(at, "TEXCOORD_" + std::to_string(texCoord) +
+                             " is not supported; the texture is not used");
 }
 
 void validateMaterial(const tinygltf::Model& model, std::size_t i, const Context& context) {
@@ -159,21 +169,24 @@ void validateMaterial(const tinygltf::Model& model, std::size_t i, const Context
         checkRange(m.emissiveFactor[c], 0.0, 1.0, ptr("materials", i, "emissiveFactor", c),
                    context);
     checkTextureInfo(model, m.pbrMetallicRoughness.baseColorTexture.index,
-                     m.pbrMetallicRoughness.baseColorTexture.texCoord, pbr + "/baseColorTexture",
+                     m.pbrMetallicRoughness.baseColorTexture.texCoord,
+                     m.pbrMetallicRoughness.baseColorTexture.extensions, pbr + "/baseColorTexture",
                      context);
     checkTextureInfo(model, m.pbrMetallicRoughness.metallicRoughnessTexture.index,
                      m.pbrMetallicRoughness.metallicRoughnessTexture.texCoord,
+                     m.pbrMetallicRoughness.metallicRoughnessTexture.extensions,
                      pbr + "/metallicRoughnessTexture", context);
     checkTextureInfo(model, m.normalTexture.index, m.normalTexture.texCoord,
-                     ptr("materials", i, "normalTexture"), context);
+                     m.normalTexture.extensions, ptr("materials", i, "normalTexture"), context);
     checkRange(m.normalTexture.scale, -1e30, 1e30, ptr("materials", i, "normalTexture", "scale"),
                context);
     checkTextureInfo(model, m.occlusionTexture.index, m.occlusionTexture.texCoord,
-                     ptr("materials", i, "occlusionTexture"), context);
+                     m.occlusionTexture.extensions, ptr("materials", i, "occlusionTexture"),
+                     context);
     checkRange(m.occlusionTexture.strength, 0.0, 1.0,
                ptr("materials", i, "occlusionTexture", "strength"), context);
     checkTextureInfo(model, m.emissiveTexture.index, m.emissiveTexture.texCoord,
-                     ptr("materials", i, "emissiveTexture"), context);
+                     m.emissiveTexture.extensions, ptr("materials", i, "emissiveTexture"), context);
     if (m.alphaMode != "OPAQUE" && m.alphaMode != "MASK" && m.alphaMode != "BLEND") {
         context.fail(ptr("materials", i, "alphaMode"),
                      "alphaMode '" + m.alphaMode + "' is not OPAQUE, MASK or BLEND");

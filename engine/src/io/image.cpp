@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "core/in_quotes.hpp"
 #include "io/png_chunks.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/regular_file.hpp"
 
 namespace sg {
 
@@ -67,7 +69,11 @@ void Image::setPixel(int x, int y, const Rgba8& value) {
     std::memcpy(&pixels[o], value.data(), 4);
 }
 
-void checkImageSize(int width, int height, std::string_view where) {
+namespace {
+
+// Wide enough for any size a PNG header can state (2^32 - 1 a side), so that the message gives
+// the size the file has.
+void checkSize(std::int64_t width, std::int64_t height, std::string_view where) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width < 1 || height < 1 || width > kMaxImageDimension || height > kMaxImageDimension) {
         throw Error(ErrorCode::InvalidArgument,
@@ -79,6 +85,12 @@ void checkImageSize(int width, int height, std::string_view where) {
                                                     " exceeds the cap of " +
                                                     std::to_string(kMaxImagePixels) + " pixels");
     }
+}
+
+}  // namespace
+
+void checkImageSize(int width, int height, std::string_view where) {
+    checkSize(width, height, where);
 }
 
 void checkImage(const Image& image, std::string_view where) {
@@ -160,14 +172,9 @@ Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
     }
     // The size from the IHDR chunk first (bytes 16-23, big-endian), so that an image too large
     // is called that: stb refuses one beyond its own limits as "unknown image type".
-    if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
-        const auto word = [&](std::size_t at) {
-            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
-                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
-        };
-        const auto side = [](std::uint32_t v) { return int(std::min<std::uint32_t>(v, INT_MAX)); };
+    if (const std::optional<PngSize> size = pngHeaderSize(bytes)) {
         try {
-            checkImageSize(side(word(16)), side(word(20)), where);
+            checkSize(size->width, size->height, where);
         } catch (const Error& e) {
             throw Error(ErrorCode::ParseError, e.what());
         }
@@ -201,6 +208,7 @@ Image decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
 }
 
 Image readPng(const std::filesystem::path& path) {
+    requireRegularFile(path, "readPng()");  // before fopen(): a FIFO would block
     File file(std::fopen(path.c_str(), "rb"));
     if (!file) {
         throw Error(ErrorCode::IoError,

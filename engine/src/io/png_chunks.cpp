@@ -1,5 +1,6 @@
 #include "io/png_chunks.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string_view>
@@ -52,6 +53,15 @@ std::string typeName(const std::uint8_t* p) {
 }
 
 }  // namespace
+
+std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
+    static constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() < 24 ||
+        !std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin()) ||
+        std::string_view(reinterpret_cast<const char*>(bytes.data()) + 12, 4) != "IHDR")
+        return std::nullopt;
+    return PngSize{bigEndian(bytes.data() + 16), bigEndian(bytes.data() + 20)};
+}
 
 std::uint32_t pngCrc32(std::span<const std::uint8_t> bytes) {
     std::uint32_t c = 0xffffffffu;

@@ -29,6 +29,16 @@ struct PaddedPalette {
 };
 std::optional<PaddedPalette> padPalette(std::span<const std::uint8_t> bytes, std::uint8_t fill);
 
+// The width and height a PNG's IHDR chunk gives (bytes 16-23, big-endian), as they are written
+// (up to 2^32 - 1 each), or nothing when the bytes do not start with the signature and an IHDR
+// chunk. For messages about the size before anything else is read: stb_image refuses a header
+// beyond its own limits as "unknown image type" and would report no size at all.
+struct PngSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes);
+
 // The CRC-32 that PNG puts after each chunk (ISO 3309, as zlib's), of `bytes`: the chunk's type
 // and data.
 std::uint32_t pngCrc32(std::span<const std::uint8_t> bytes);

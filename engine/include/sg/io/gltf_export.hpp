@@ -41,6 +41,9 @@ struct GltfBakeOptions {
     double fps = 30.0;                   // keys per second, > 0
     double dt = kDefaultTimeStep;        // simulation step between keys, as sg dump's --dt
     const InputScript* input = nullptr;  // key presses to replay (sg dump's --input); may be null
+    // Appended to, one line each, "bakeAnimation(): ...": motion the bake leaves out (a
+    // GltfAnimation channel of morph weights; only translation, rotation and scale are sampled).
+    std::vector<std::string>* warnings = nullptr;
 };
 
 // One node's sampled motion, one value per BakedAnimation::times entry; a path whose value never
