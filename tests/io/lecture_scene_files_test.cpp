@@ -112,8 +112,8 @@ TEST(LectureSceneFiles, SimpleTransform) {
     EXPECT_TRUE(worldIs(scene, "CubeTransform/White", glm::dmat4(1)));
     const glm::dmat4 trs = T(1, 2, -3) * Rz(45) * S(0.2);
     const glm::dmat4 srt = S(0.2) * Rz(45) * T(1, 2, -3);
-    // The slides' arrows give the order in which the steps apply (S -> R -> T is the matrix TRS,
-    // as Green's Rz -> Rx -> Ry is ry * rx * rz): Red's T -> R -> S is SRT, Blue's S -> R -> T is TRS.
+    // The slides' arrows give the order in which the steps apply, as Green's Rz -> Rx -> Ry is
+    // ry * rx * rz: Red's T -> R -> S is the matrix SRT, Blue's S -> R -> T the matrix TRS.
     EXPECT_TRUE(worldIs(scene, "CubeTransform/Red", srt, 1e-6));
     EXPECT_TRUE(worldIs(scene, "CubeTransform/Blue", trs));
     EXPECT_FALSE(near(glm::mat4(trs), srt));  // TRS != SRT
