@@ -116,7 +116,7 @@ TEST(SceneFileBytes, OnlyRegularFilesLoad) {
         "loadSceneFile(): '" + json.string() + "': not a regular file (a named pipe)"));
     EXPECT_TRUE(test::throwsError(
         [&] { loadScene(gltf, registry); }, ErrorCode::IoError,
-        "loadScene(): '" + gltf.string() + "': not a regular file (a named pipe)"));
+        "importGltf(): '" + gltf.string() + "': not a regular file (a named pipe)"));
     const std::filesystem::path folder = dir / ("sg_scene_folder_" + tag + ".json");
     std::filesystem::create_directory(folder);
     EXPECT_TRUE(test::throwsError(

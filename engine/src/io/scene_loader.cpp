@@ -8,7 +8,6 @@
 
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
-#include "sg/io/regular_file.hpp"
 #include "sg/io/scene_file.hpp"
 
 namespace sg {
@@ -54,9 +53,6 @@ Scene loadScene(const std::filesystem::path& path, const BehaviourRegistry& regi
         return loadSceneFile(path, registry, options.warnings);
     }
     if (isGltf(extension)) {
-        // loadSceneFile() checks its own; importGltf() opens the file first, which for a named
-        // pipe waits for a writer.
-        requireRegularFile(path, "loadScene()");
         GltfImportOptions gltf;
         gltf.scene = options.scene;
         gltf.warnings = options.warnings;
