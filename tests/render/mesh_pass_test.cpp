@@ -17,6 +17,7 @@ struct Pass {
     sg::OsMesaContext context;  // first: outlives the GL objects
     sg::gl::Functions gl{&sg::OsMesaContext::getProcAddress};
     MeshPass pass{gl};
+    sg::render::QueueThrottle throttle{gl};
 };
 
 TEST(MeshPass, UploadsEachPrimitiveAndImageUseOnce) {
@@ -60,7 +61,7 @@ TEST(MeshPass, ScenesWithoutMeshItemsCompileNothing) {
     Pass p;
     const sg::render::Frame frame = sg::test::orthoFrame({});
     p.pass.prepare(frame);
-    const MeshPass::Counts counts = p.pass.draw(frame, glm::mat4(1), glm::mat4(1));
+    const MeshPass::Counts counts = p.pass.draw(frame, glm::mat4(1), glm::mat4(1), p.throttle);
     EXPECT_EQ(counts.drawCalls, 0);
     EXPECT_EQ(p.gl.GetError(), GLenum(GL_NO_ERROR));
 }

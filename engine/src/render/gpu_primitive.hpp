@@ -57,6 +57,10 @@ class GpuPrimitive {
     int vertexCount() const { return vertexCount_; }
     // Triangles one draw() rasterizes (0 for points and lines), for the renderer's stats.
     long long triangleCount() const { return mode_ == GL_TRIANGLES ? count_ / 3 : 0; }
+    // Points, lines or triangles one draw() sets up: what the queue throttle counts.
+    long long primitiveCount() const {
+        return mode_ == GL_TRIANGLES ? count_ / 3 : mode_ == GL_LINES ? count_ / 2 : count_;
+    }
     GLuint morphTexture() const { return morphTexture_; }  // 0 without targets
     // The centre of the bind-pose bounding box, for sorting blended items by depth.
     const glm::vec3& center() const { return center_; }

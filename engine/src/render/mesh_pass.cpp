@@ -186,7 +186,7 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
 }
 
 MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProjection,
-                                const glm::mat4& cameraWorld) {
+                                const glm::mat4& cameraWorld, QueueThrottle& throttle) {
     Counts counts;
     if (draws_.empty())
         return counts;
@@ -240,6 +240,7 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
                            .vertexCount = draw.gpu->vertexCount(),
                            .itemBase = draw.itemBase});
         draw.gpu->draw();
+        throttle.drew(draw.gpu->primitiveCount());
         counts.drawCalls += 1;
         counts.triangles += draw.gpu->triangleCount();
     }

@@ -26,6 +26,7 @@
 #include "render/gpu_primitive.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/pbr_program.hpp"
+#include "render/queue_throttle.hpp"
 #include "sg/render/frame.hpp"
 
 namespace sg::render {
@@ -42,12 +43,14 @@ class MeshPass {
     // image, and Unsupported from the GL; then nothing of this frame is drawn.
     void prepare(const Frame& frame);
     // Draws what prepare() set up, with the framebuffer, depth test and sRGB state render() set,
-    // and says how much (for Renderer::lastStats()).
+    // and says how much (for Renderer::lastStats()). Each draw counts towards `throttle`'s
+    // chunks (a glTF primitive is never split).
     struct Counts {
         int drawCalls = 0;
         long long triangles = 0;
     };
-    Counts draw(const Frame& frame, const glm::mat4& viewProjection, const glm::mat4& cameraWorld);
+    Counts draw(const Frame& frame, const glm::mat4& viewProjection, const glm::mat4& cameraWorld,
+                QueueThrottle& throttle);
 
     // GPU copies held now, for tests of the cache.
     std::size_t cachedPrimitives() const { return primitives_.size(); }

@@ -14,6 +14,7 @@
 #include "render/instance_batches.hpp"
 #include "render/mesh_pass.hpp"
 #include "render/offscreen_target.hpp"
+#include "render/queue_throttle.hpp"
 #include "render/shader_program.hpp"
 #include "render/shader_sources.hpp"
 #include "sg/core/error.hpp"
@@ -87,6 +88,7 @@ struct Renderer::Impl {
     GLuint instanceBuffer = 0;
     // glTF primitives (MeshDrawItems), with their cached GPU meshes and textures.
     std::unique_ptr<MeshPass> meshPass;
+    QueueThrottle throttle;  // splits a frame's drawing into chunks on software rasterizers
 
     explicit Impl(gl::ProcAddressFn getProcAddress);
     ~Impl();
@@ -97,7 +99,7 @@ struct Renderer::Impl {
 };
 
 Renderer::Impl::Impl(gl::ProcAddressFn getProcAddress)
-    : gl(std::make_unique<gl::Functions>(getProcAddress)) {
+    : gl(std::make_unique<gl::Functions>(getProcAddress)), throttle(*gl) {
     const auto* versionText = reinterpret_cast<const char*>(gl->GetString(GL_VERSION));
     const auto* rendererText = reinterpret_cast<const char*>(gl->GetString(GL_RENDERER));
     if (versionText == nullptr || rendererText == nullptr) {
@@ -120,6 +122,7 @@ Renderer::Impl::Impl(gl::ProcAddressFn getProcAddress)
     gl->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
     gl->GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
     samples = std::clamp(maxSamples, 0, kSamples);
+    throttle.setChunkTriangles(isSoftwareRasterizer(renderer) ? kSoftwareDrawChunkTriangles : 0);
     maxSize = std::min({maxRenderbuffer, maxViewport[0], maxViewport[1]});
 
     program =
@@ -247,10 +250,11 @@ void Renderer::render(const Frame& frame) {
         gl.BindBuffer(GL_ARRAY_BUFFER, 0);
     }
     impl_->stats = {};
+    QueueThrottle& throttle = impl_->throttle;
+    throttle.beginFrame();
     for (const InstanceBatch& batch : batches.batches()) {
-        impl_->stats.drawCalls += 1;
-        impl_->stats.triangles +=
-            impl_->meshTriangles[std::size_t(batch.mesh)] * static_cast<long long>(batch.count);
+        const long long trianglesEach = impl_->meshTriangles[std::size_t(batch.mesh)];
+        impl_->stats.triangles += trianglesEach * static_cast<long long>(batch.count);
         if (batch.doubleSided) {
             gl.Disable(GL_CULL_FACE);
         } else {
@@ -260,10 +264,18 @@ void Renderer::render(const Frame& frame) {
         // the outside is what winds clockwise. gl_FrontFacing follows this setting too, which
         // keeps the double-sided normal flip right for mirrored items.
         gl.FrontFace(batch.mirrored ? GL_CW : GL_CCW);
-        impl_->meshes[std::size_t(batch.mesh)]->drawInstances(impl_->instanceBuffer, batch.first,
-                                                              GLsizei(batch.count));
+        const GpuMesh& mesh = *impl_->meshes[std::size_t(batch.mesh)];
+        for (std::size_t done = 0; done < batch.count;) {
+            const std::size_t count = throttle.instancesToDraw(trianglesEach, batch.count - done);
+            mesh.drawInstances(impl_->instanceBuffer, batch.first + done, GLsizei(count));
+            throttle.drew(trianglesEach * static_cast<long long>(count));
+            impl_->stats.drawCalls += 1;
+            done += count;
+        }
     }
-    const MeshPass::Counts meshCounts = impl_->meshPass->draw(frame, viewProjection, cameraWorld);
+    const MeshPass::Counts meshCounts =
+        impl_->meshPass->draw(frame, viewProjection, cameraWorld, throttle);
+    impl_->stats.queueWaits = throttle.waitsThisFrame();
     impl_->stats.drawCalls += meshCounts.drawCalls;
     impl_->stats.triangles += meshCounts.triangles;
     gl.BindVertexArray(0);
@@ -295,6 +307,18 @@ void Renderer::blitTo(unsigned framebuffer, int width, int height) {
     }
     impl_->target->blitTo(GLuint(framebuffer), width, height);
     impl_->checkErrors("Renderer::blitTo()");
+}
+
+void Renderer::setDrawChunkTriangles(long long triangles) {
+    if (triangles < 0) {
+        throw Error(ErrorCode::InvalidArgument, "Renderer::setDrawChunkTriangles(): " +
+                                                    std::to_string(triangles) + " is negative");
+    }
+    impl_->throttle.setChunkTriangles(triangles);
+}
+
+long long Renderer::drawChunkTriangles() const {
+    return impl_->throttle.chunkTriangles();
 }
 
 const Renderer::Stats& Renderer::lastStats() const {

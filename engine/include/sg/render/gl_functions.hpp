@@ -36,6 +36,7 @@ using PFNGLCLEARCOLORPROC = void(APIENTRY*)(GLfloat red, GLfloat green, GLfloat 
 using PFNGLCLEARDEPTHPROC = void(APIENTRY*)(GLdouble depth);
 using PFNGLCLEARPROC = void(APIENTRY*)(GLbitfield mask);
 using PFNGLFINISHPROC = void(APIENTRY*)();
+using PFNGLFLUSHPROC = void(APIENTRY*)();
 using PFNGLPIXELSTOREIPROC = void(APIENTRY*)(GLenum pname, GLint param);
 using PFNGLREADBUFFERPROC = void(APIENTRY*)(GLenum src);
 using PFNGLREADPIXELSPROC = void(APIENTRY*)(GLint x, GLint y, GLsizei width, GLsizei height,
@@ -70,6 +71,10 @@ using PFNGLDRAWARRAYSPROC = void(APIENTRY*)(GLenum mode, GLint first, GLsizei co
     X(PFNGLCLEARDEPTHPROC, ClearDepth)                                         \
     X(PFNGLCLEARPROC, Clear)                                                   \
     X(PFNGLFINISHPROC, Finish)                                                 \
+    X(PFNGLFLUSHPROC, Flush)                                                   \
+    X(PFNGLFENCESYNCPROC, FenceSync)                                           \
+    X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                                 \
+    X(PFNGLDELETESYNCPROC, DeleteSync)                                         \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \
     X(PFNGLREADBUFFERPROC, ReadBuffer)                                         \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                         \

@@ -67,11 +67,25 @@ class Renderer {
     // InvalidArgument for a size below 1; Unsupported if OpenGL reports an error.
     void blitTo(unsigned framebuffer, int width, int height);
 
-    // What the last render() drew: one draw call per instanced batch (see instance_batches.hpp)
-    // and the triangles of all of them, for a viewer's statistics.
+    // Software rasterizers (Mesa's llvmpipe and softpipe, which OSMesa runs) keep every triangle
+    // queued in a frame until they rasterize it: 100,000 built-in spheres held 1.1 to 2.2 GB.
+    // So with one of those, render() sets a fence after every `triangles` it submits (splitting
+    // instanced batches to do so; points and lines count one each) and waits for the fence two
+    // chunks back, which keeps about three chunks queued. The default is
+    // kSoftwareDrawChunkTriangles there (that scene then took 256 MB and no longer) and 0, no
+    // waiting, on hardware drivers, where a wait in mid-frame would only stall the CPU.
+    // InvalidArgument for a negative count.
+    static constexpr long long kSoftwareDrawChunkTriangles = 131072;
+    void setDrawChunkTriangles(long long triangles);
+    long long drawChunkTriangles() const;
+
+    // What the last render() drew, for a viewer's statistics: its draw calls (one per instanced
+    // batch, see instance_batches.hpp, more where draw chunks split one; one per glTF item),
+    // the triangles of all of them and how often it waited for the driver (draw chunks above).
     struct Stats {
         int drawCalls = 0;
         long long triangles = 0;
+        int queueWaits = 0;
     };
     const Stats& lastStats() const;
 
