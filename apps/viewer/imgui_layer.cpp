@@ -1,5 +1,6 @@
 #include "imgui_layer.hpp"
 
+#include <algorithm>
 #include <cfloat>
 
 #include <backends/imgui_impl_glfw.h>
@@ -9,6 +10,11 @@
 #include "sg/core/error.hpp"
 
 namespace sg::viewer {
+
+namespace {
+constexpr double kMinUiStep = 1e-6;    // seconds
+constexpr double kMaxUiStep = 3600.0;  // seconds
+}  // namespace
 
 ImGuiLayer::ImGuiLayer(GLFWwindow* window, float uiScale) : uiScale_(uiScale) {
     IMGUI_CHECKVERSION();
@@ -40,8 +46,10 @@ void ImGuiLayer::begin(std::optional<double> fixedDeltaTime, bool ignoreMouse) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
+    // The UI's clock only (blinking, double clicks, the demo's animation): ImGui asserts on a
+    // step of 0, which a --dt under float's range becomes, and on an infinite one.
     if (fixedDeltaTime)
-        io.DeltaTime = float(*fixedDeltaTime);
+        io.DeltaTime = float(std::clamp(*fixedDeltaTime, kMinUiStep, kMaxUiStep));
     if (ignoreMouse) {
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         for (bool& down : io.MouseDown)

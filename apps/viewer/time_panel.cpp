@@ -31,11 +31,14 @@ void drawTimePanel(PanelContext& context) {
     ImGui::Text("speed %gx%s", time.speed(), time.paused() ? ", paused" : "");
     if (session.hasScene()) {
         const double now = session.scene().time();
-        // The slider reaches a bit beyond now, in whole 10 s, so it has room to scrub ahead.
-        const float range = float(std::max(10.0, std::ceil((now + 1.0) / 10.0) * 10.0));
-        float t = float(now);
+        // The slider reaches a bit beyond now, in whole 10 s, so it has room to scrub ahead. Its
+        // floats stop at 1e38 s: ImGui asserts on a range past FLT_MAX / 2 (a huge --dt).
+        constexpr double kMaxRange = 1e38;
+        const double range =
+            std::min(std::max(10.0, std::ceil((now + 1.0) / 10.0) * 10.0), kMaxRange);
+        float t = float(std::min(now, range));
         ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::SliderFloat("##time", &t, 0.0f, range, "t = %.3f s"))
+        if (ImGui::SliderFloat("##time", &t, 0.0f, float(range), "t = %.3f s"))
             session.scrubTo(double(t));
     }
     ImGui::End();

@@ -156,6 +156,8 @@ class App {
             ui.draw();
             if (session_.takeScreenshotRequest())
                 takeScreenshot(gl, size, std::nullopt);
+            if (options_.scripted())
+                reportNewError(n);
             if (frames >= 0 && n == frames - 1)
                 finishScriptedRun(gl, size);
             window.swapBuffers();
@@ -166,7 +168,7 @@ class App {
         }
         if (options_.stats)
             printStats(size, renderer);
-        return kOk;
+        return scriptedRunFailed_ ? kFailed : kOk;
     }
 
   private:
@@ -261,11 +263,26 @@ class App {
             std::printf("sgview: wrote %s (t = %g s)\n", options_.dump->c_str(),
                         session_.scene().time());
         }
-        if (session_.message().kind == MessageKind::Error)
-            std::fprintf(stderr, "sgview: note: %s\n", session_.message().text.c_str());
+    }
+
+    // A scripted run has no one to read the status bar: an error it meets goes to stderr, once,
+    // and makes the run exit 1 (its screenshot and dump are still written).
+    void reportNewError(long long frame) {
+        const ViewerMessage& message = session_.message();
+        if (message.kind != MessageKind::Error || message.serial == reportedErrorSerial_)
+            return;
+        reportedErrorSerial_ = message.serial;
+        scriptedRunFailed_ = true;
+        std::fprintf(stderr, "sgview: frame %lld (t = %g s): %s\n", frame,
+                     session_.hasScene() ? session_.scene().time() : 0.0, message.text.c_str());
     }
 
     void printStats(const glm::ivec2& size, const render::Renderer& renderer) const {
+        if (timings_.cpuMs.count() == 0) {
+            std::printf("sgview: no frames measured (the first %lld are left out)\n",
+                        kWarmupFrames);
+            return;
+        }
         std::printf(
             "sgview: %llu frames at %dx%d (%s)\n"
             "  update + UI (CPU): mean %.3f ms, median %.3f, 95%% %.3f, max %.3f\n"
@@ -285,6 +302,8 @@ class App {
     glm::mat4 lastView_{1.0f};
     glm::mat4 lastProjection_{1.0f};
     FrameTimings timings_;
+    std::uint64_t reportedErrorSerial_ = 0;
+    bool scriptedRunFailed_ = false;
 };
 
 }  // namespace

@@ -22,7 +22,8 @@ lists every key; docs/viewer.md describes it all.
   SCENE            a scene file (.json) or a glTF file (.gltf, .glb); default: the lecture's
                    simple_solar.json. Keys 1-4 open the four lecture scenes, and files dropped
                    on the window open too.
-  --size WxH       the drawable size in pixels (default 1280x720)
+  --size WxH       the drawable size in pixels, 1..16384 per side and at most 67108864
+                   pixels in all (8192x8192) (default 1280x720)
   --camera NAME    look through this scene camera (a node path or name), or "orbit" for the
                    orbit camera; default: the scene's main camera, if it has one
   --select PATH    select this node (a path such as SimpleSolar/Earth) at the start

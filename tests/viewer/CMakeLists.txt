@@ -72,6 +72,22 @@ sg_viewer_test(bad_script CHECKS --expect-exit 1 --expect-output "bad_key.txt:[0
                ARGS ${SG_SCENES}/simple_solar.json --frames 1
                     --script ${PROJECT_SOURCE_DIR}/tests/data/scenes/bad_key.txt)
 
+# An error met on the way is printed with its frame and time, and fails the run (the scene file
+# drives a Mover until its position overflows; the status bar is no use to a script).
+sg_viewer_test(scene_fails_midway DISPLAY CHECKS --expect-exit 1
+               --expect-output "sgview: frame [0-9]+ \\(t = [0-9.]+ s\\): Paused: the simulation failed: Mover::update\\(\\) on 'a'"
+               ARGS ${PROJECT_SOURCE_DIR}/tests/data/scenes/mover_overflow.json --frames 300
+                    --script ${PROJECT_SOURCE_DIR}/tests/data/scenes/hold_w.txt)
+sg_viewer_test(unknown_camera DISPLAY CHECKS --expect-exit 1
+               --expect-output "sgview: frame 0 .*Camera 'Nope': flattenScene\\(\\): no camera 'Nope'"
+               ARGS ${SG_SCENES}/simple_solar.json --camera Nope --frames 1)
+# Steps beyond float's range, either way, reach the UI's clock and the time slider (ImGui
+# asserts on a zero step and on a slider range past FLT_MAX / 2).
+sg_viewer_test(tiny_step DISPLAY
+               ARGS ${SG_SCENES}/simple_solar.json --frames 3 --dt 1e-46)
+sg_viewer_test(huge_step DISPLAY
+               ARGS ${SG_SCENES}/simple_solar.json --frames 3 --dt 1e38)
+
 # --- Keys change the scene. Steps of 1/64 s are exact in binary, so times and distances are
 # exact and sgview's dump can be compared with sg dump's byte for byte.
 set(SG_STEP --dt 0.015625)
