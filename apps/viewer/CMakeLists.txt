@@ -15,6 +15,7 @@ add_library(sg_viewer_core STATIC
     frame_stats.cpp
     interpolation_demo.cpp
     key_bindings.cpp
+    key_relay.cpp
     load_viewer_scene.cpp
     orbit_camera.cpp
     overlay_geometry.cpp

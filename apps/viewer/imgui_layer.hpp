@@ -9,9 +9,16 @@
 // (ImGui animates nothing then by wall-clock) and ignore the real mouse (the pointer of an Xvfb
 // display sits wherever the server put it, and would hover whatever panel lies there).
 // No imgui.ini is read or written, for the same reason: the layout is the code's.
+//
+// Keys reach ImGui through a KeyRelay (key_relay.hpp), so that a key tapped between two frames
+// is not lost to it; the window's own key callback (GlfwWindow::onKey) still gets every event
+// at once. One ImGuiLayer at a time: ImGui has one context, and GLFW's callbacks find the layer
+// through a static.
 #pragma once
 
 #include <optional>
+
+#include "key_relay.hpp"
 
 struct GLFWwindow;
 
@@ -32,7 +39,13 @@ class ImGuiLayer {
     float uiScale() const { return uiScale_; }
 
   private:
+    using KeyCallback = void (*)(GLFWwindow*, int key, int scancode, int action, int mods);
+    static void relayKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+
+    GLFWwindow* window_;
     float uiScale_;
+    KeyCallback windowKeyCallback_ = nullptr;  // the one the window had installed
+    KeyRelay keys_;
 };
 
 }  // namespace sg::viewer

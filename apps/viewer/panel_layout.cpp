@@ -1,14 +1,24 @@
 // Where the panels open: a column on the left (hierarchy, time, stats), the inspector on the
 // right, the interpolation demo and the status bar along the bottom, leaving the middle to the
 // scene. Widths are in proportion to the display up to a comfortable size, so small windows
-// (and the test's screenshots) still show every panel.
+// (and the test's screenshots) still show every panel. When the window's size changes the
+// panels go back to these places for the new size (a panel the user moved or resized included):
+// kept where they were, they would hang off a smaller window or float in a larger one.
 #include <algorithm>
+#include <array>
 
 #include <imgui.h>
 
 #include "panels.hpp"
 
 namespace sg::viewer {
+
+namespace {
+
+// The display size each panel was last laid out for (ImGui keeps the rest of a panel's state).
+std::array<ImVec2, std::size_t(PanelSlot::Status) + 1> laidOutFor{};  // Status: the last slot
+
+}  // namespace
 
 void placeNextPanel(PanelSlot slot, const PanelContext& context) {
     const float s = context.uiScale;
@@ -50,8 +60,11 @@ void placeNextPanel(PanelSlot slot, const PanelContext& context) {
             ImGui::SetNextWindowSize({width, status}, ImGuiCond_Always);
             return;
     }
-    ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
+    ImVec2& last = laidOutFor[std::size_t(slot)];
+    const bool resized = last.x != width || last.y != height;
+    last = {width, height};
+    ImGui::SetNextWindowPos(pos, resized ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(size, resized ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
 }
 
 }  // namespace sg::viewer

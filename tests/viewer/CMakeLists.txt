@@ -8,6 +8,7 @@ add_executable(viewer_tests
     frame_stats_test.cpp
     interpolation_demo_test.cpp
     key_bindings_test.cpp
+    key_relay_test.cpp
     orbit_camera_test.cpp
     overlay_geometry_test.cpp
     picking_test.cpp
