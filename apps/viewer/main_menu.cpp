@@ -70,7 +70,8 @@ void cameraMenu(ViewerSession& session) {
         Scene& scene = session.scene();
         TransformTree& tree = scene.transforms();
         const bool mainCamera = !session.usingOrbitCamera() && session.sceneCamera().empty();
-        if (ImGui::MenuItem("Main camera", nullptr, mainCamera))
+        // Not "Main camera": scenes made from Unity's have a node of that name (listed below).
+        if (ImGui::MenuItem("Default (the scene's first camera)", nullptr, mainCamera))
             session.useSceneCamera("");
         for (const TransformHandle handle : scene.cameras().handles()) {
             if (!tree.contains(handle))
