@@ -29,11 +29,25 @@ bool ArgumentReader::next() {
 }
 
 std::string_view ArgumentReader::value() {
-    if (inlineValue_)
-        return *inlineValue_;
-    if (index_ >= args_.size())
+    std::string_view text;
+    if (inlineValue_) {
+        text = *inlineValue_;
+    } else if (index_ < args_.size()) {
+        text = args_[index_++];
+    } else {
         throw Error(ErrorCode::InvalidArgument, std::string(name_) + " needs a value");
-    return args_[index_++];
+    }
+    // One value per option: with two, one of them is a mistake, and which one wins is a guess.
+    const std::string_view option = name_ == "-o" ? std::string_view("--output") : name_;
+    for (const auto& [given, first] : values_) {
+        if (given == option) {
+            throw Error(ErrorCode::InvalidArgument, std::string(option) + " given twice ('" +
+                                                        std::string(first) + "', then '" +
+                                                        std::string(text) + "')");
+        }
+    }
+    values_.emplace_back(option, text);
+    return text;
 }
 
 void ArgumentReader::rejectOption() const {

@@ -18,6 +18,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "sg/core/error.hpp"
 
@@ -37,7 +39,8 @@ class ArgumentReader {
     bool is(std::string_view option) const { return name_ == option; }
     bool isOption() const { return name_.size() > 1 && name_.starts_with('-'); }
     // The option's value: the text after '=', else the next argument (consumed). Throws
-    // "--time needs a value" when there is none.
+    // "--time needs a value" when there is none, and "--time given twice ('1', then '2')" for
+    // a second value of one option (-o and --output are one).
     std::string_view value();
     // Throws "unknown option '--fast'".
     [[noreturn]] void rejectOption() const;
@@ -51,6 +54,7 @@ class ArgumentReader {
     std::size_t index_ = 0;  // of the next argument
     std::string_view name_;
     std::optional<std::string_view> inlineValue_;
+    std::vector<std::pair<std::string_view, std::string_view>> values_;  // option, value
 };
 
 // A decimal number, finite and >= 0 (or > 0 without zeroAllowed), of `unit`. Throws

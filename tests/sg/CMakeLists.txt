@@ -254,6 +254,10 @@ sg_exit_test(render time_and_frames 2 "--time and --frames exclude each other"
 sg_exit_test(render fps_needs_frames 2 "--fps only applies to --frames" a.json --fps 24 -o x.png)
 sg_exit_test(render missing_value 2 "--camera needs a value" a.json -o x.png --camera)
 sg_exit_test(render unknown_option 2 "unknown option '--fast'" a.json --fast -o x.png)
+sg_exit_test(render option_twice 2 "--time given twice \\('1', then '2'\\)"
+             a.json --time 1 -o x.png --time=2)
+sg_exit_test(render output_twice 2 "--output given twice \\('x.png', then 'y.png'\\)"
+             a.json -o x.png --output y.png)
 sg_exit_test(render missing_file 1 "sg render: loadSceneFile\\(\\): cannot open 'nope.json'"
              nope.json -o x.png)
 sg_exit_test(render unknown_camera 1

@@ -67,6 +67,8 @@ TEST(ViewerOptions, UsageErrors) {
               "too many arguments ('b.json'): give one scene file");
     EXPECT_EQ(usageError({"--fast"}), "unknown option '--fast'");
     EXPECT_EQ(usageError({"--frames"}), "--frames needs a value");
+    EXPECT_EQ(usageError({"--frames", "1", "--frames", "3"}),
+              "--frames given twice ('1', then '3')");
     EXPECT_EQ(usageError({"--camera", ""}),
               "--camera needs a camera's path or name, or 'orbit', not ''");
 }
