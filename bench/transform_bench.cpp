@@ -66,6 +66,7 @@ struct Scene {
         glm::quat rotation;
     };
     std::vector<Edit> frames[kFrames];
+    std::vector<sg::TransformTree::LocalPose> poses[kFrames];  // the same edits, for a batch
 
     Scene(Shape shape_, int size_) : shape(shape_), size(size_) {
         std::mt19937 random(12345u + unsigned(size));
@@ -101,6 +102,10 @@ struct Scene {
                                  {offset(random), offset(random), offset(random)},
                                  randomRotation(random)});
             }
+        }
+        for (int f = 0; f < kFrames; ++f) {
+            for (const Edit& edit : frames[f])
+                poses[f].push_back({edit.node.handle(), edit.position, edit.rotation});
         }
     }
 };
@@ -170,6 +175,19 @@ void moves(benchmark::State& state, Shape shape, int size) {
     state.SetItemsProcessed(std::int64_t(state.iterations()) * (size / 100));
 }
 
+void batchMoves(benchmark::State& state, Shape shape, int size) {
+    Scene& s = scene(shape, size);
+    int frame = 0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        s.tree.setLocalPoses(s.poses[frame]);
+        state.SetIterationTime(secondsSince(start));
+        s.tree.update();
+        frame = (frame + 1) % Scene::kFrames;
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * (size / 100));
+}
+
 const bool registered = [] {
     for (Shape shape : {Shape::Balanced, Shape::Chains, Shape::Flat}) {
         for (int size : {1000, 100000, 1000000}) {
@@ -184,6 +202,12 @@ const bool registered = [] {
             benchmark::RegisterBenchmark(
                 (std::string("move/") + shapeName(shape) + "/" + std::to_string(size)).c_str(),
                 moves, shape, size)
+                ->Unit(benchmark::kMicrosecond)
+                ->UseManualTime();
+            benchmark::RegisterBenchmark(
+                (std::string("move_batch/") + shapeName(shape) + "/" + std::to_string(size))
+                    .c_str(),
+                batchMoves, shape, size)
                 ->Unit(benchmark::kMicrosecond)
                 ->UseManualTime();
         }

@@ -7,6 +7,7 @@
 
 #include "scene/scene_reference.hpp"
 #include "sg/math/angle.hpp"
+#include "sg/math/quaternion.hpp"
 #include "sg/scene/transform_tree.hpp"
 
 namespace sg {
@@ -106,6 +107,21 @@ TEST(DocExamples, HandlesAndStaleness) {
                   ErrorCode::StaleHandle),
               "Transform::setLocalPosition(): stale handle (slot 1, generation 1): the node was "
               "destroyed and its slot reused by 'Fresh'");
+}
+
+TEST(DocExamples, ManyEditsAtOnce) {
+    sg::TransformTree tree;
+    sg::Transform arm = tree.create("Arm");
+    sg::Transform hand = tree.create("Hand", arm);
+    const std::vector<sg::TransformTree::LocalPose> poses = {
+        {arm.handle(),
+         {1, 0, 0},
+         sg::quatXYZW(0.0f, 0.70710678f, 0.0f, 0.70710678f)},  // 90 deg about +Y
+        {hand.handle(), {0, 0, 2}, sg::quatXYZW(0.0f, 0.0f, 0.0f, 1.0f)},
+    };
+    tree.setLocalPoses(poses);
+    tree.update();
+    EXPECT_TRUE(near(hand.position(), glm::dvec3(3, 0, 0)));
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -85,6 +86,21 @@ class TransformTree {
     bool contains(TransformHandle handle) const;
     std::size_t size() const { return liveCount_; }
     void reserve(std::size_t nodes);
+
+    // --- Many edits at once. setLocalPoses() sets the local position and rotation of each
+    // pose's node, as Transform::setLocalPositionAndRotation() does one at a time, and is faster
+    // for many scattered nodes of a large tree: it asks for each node's data a few poses ahead,
+    // so the cache misses overlap (docs/performance.md). Each pose is checked as the setter
+    // checks it (a live handle, a finite position, a finite rotation that can be normalized);
+    // a bad one throws, naming its index and node, with the poses before it applied and the
+    // rest not, as a loop of setter calls would leave them. A node given twice takes its last
+    // pose.
+    struct LocalPose {
+        TransformHandle node;
+        glm::vec3 position{0.0f};
+        glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // (w, x, y, z): GLM's constructor order
+    };
+    void setLocalPoses(std::span<const LocalPose> poses);
 
     // --- Roots and lookup. find() takes "Root/Child/Grandchild" from the roots (a leading '/'
     // is allowed), first match in sibling order, null when nothing matches.
