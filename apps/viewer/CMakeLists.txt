@@ -13,6 +13,7 @@ add_library(sg_viewer_core STATIC
     asset_locator.cpp
     euler_editor.cpp
     frame_stats.cpp
+    hierarchy_rows.cpp
     interpolation_demo.cpp
     key_bindings.cpp
     key_relay.cpp

@@ -1,9 +1,12 @@
 // The hierarchy panel: the scene's nodes as a tree, in sibling order, with the selection. A node
-// picked in the view opens the tree down to it and scrolls it into sight.
+// picked in the view opens the tree down to it and scrolls it into sight. Only the rows in sight
+// are drawn (hierarchy_rows.hpp), so large scenes cost the UI little.
 #include <string>
+#include <unordered_set>
 
 #include <imgui.h>
 
+#include "hierarchy_rows.hpp"
 #include "panels.hpp"
 
 namespace sg::viewer {
@@ -25,42 +28,40 @@ std::string badges(Scene& scene, const Transform& node) {
     return text;
 }
 
-struct TreeWalk {
-    ViewerSession& session;
-    Scene& scene;
-    Transform selected;
-    bool revealSelection;  // open the ancestors of the selection this frame
-
-    void node(const Transform& n) {
-        ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow |
-                                   ImGuiTreeNodeFlags_OpenOnDoubleClick |
-                                   ImGuiTreeNodeFlags_SpanAvailWidth;
-        if (n.childCount() == 0)
-            flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
-        if (n == selected)
-            flags |= ImGuiTreeNodeFlags_Selected;
-        if (revealSelection && selected && selected != n && selected.isChildOf(n))
-            ImGui::SetNextItemOpen(true);
-        else
-            ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // everything open at first
-        const TransformHandle h = n.handle();
-        ImGui::PushID(int(h.index));
-        ImGui::PushID(int(h.generation));
-        const std::string label = n.name() + badges(scene, n);
-        const bool open = ImGui::TreeNodeEx("node", flags, "%s", label.c_str());
-        if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen())
-            session.select(n);
-        if (revealSelection && n == selected)
-            ImGui::SetScrollHereY();
-        ImGui::PopID();
-        ImGui::PopID();
-        if (open && n.childCount() > 0) {
-            for (Transform child : n.children())
-                node(child);
-            ImGui::TreePop();
-        }
+// One row: the node's tree item at its depth, its click and its arrow.
+void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, bool selected,
+             bool reveal, std::unordered_set<TransformHandle>& collapsed) {
+    const Transform& n = row.node;
+    // The rows indent themselves (no TreePush), so each can be drawn alone, as clipping needs.
+    ImGuiTreeNodeFlags flags =
+        ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
+        ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+    if (!row.hasChildren)
+        flags |= ImGuiTreeNodeFlags_Leaf;
+    if (selected)
+        flags |= ImGuiTreeNodeFlags_Selected;
+    const TransformHandle h = n.handle();
+    const float indent = float(row.depth) * ImGui::GetStyle().IndentSpacing;
+    if (indent > 0.0f)
+        ImGui::Indent(indent);
+    ImGui::PushID(int(h.index));
+    ImGui::PushID(int(h.generation));
+    ImGui::SetNextItemOpen(!collapsed.contains(h), ImGuiCond_Always);
+    const std::string label = n.name() + badges(scene, n);
+    ImGui::TreeNodeEx("node", flags, "%s", label.c_str());
+    if (ImGui::IsItemToggledOpen()) {
+        if (!collapsed.erase(h))
+            collapsed.insert(h);
+    } else if (ImGui::IsItemClicked()) {
+        session.select(n);
     }
-};
+    if (reveal && selected)
+        ImGui::SetScrollHereY();
+    ImGui::PopID();
+    ImGui::PopID();
+    if (indent > 0.0f)
+        ImGui::Unindent(indent);
+}
 
 }  // namespace
 
@@ -79,10 +80,30 @@ void drawHierarchyPanel(PanelContext& context, PanelState& state) {
     Scene& scene = session.scene();
     ImGui::TextDisabled("%s", session.scenePath().filename().string().c_str());
     const Transform selected = session.selected();
-    TreeWalk walk{session, scene, selected, selected != state.lastSelected};
+    const bool reveal = selected != state.lastSelected;  // a new selection: open down to it
     state.lastSelected = selected;
-    for (Transform root : scene.transforms().roots())
-        walk.node(root);
+    if (reveal && selected) {
+        for (Transform a = selected.parent(); a; a = a.parent())
+            state.collapsed.erase(a.handle());
+    }
+    buildHierarchyRows(scene.transforms(), state.collapsed, state.rows);
+    ImGuiListClipper clipper;
+    clipper.Begin(int(state.rows.size()));
+    int selectedRow = -1;
+    if (reveal && selected) {
+        for (std::size_t i = 0; i < state.rows.size() && selectedRow < 0; ++i) {
+            if (state.rows[i].node == selected)
+                selectedRow = int(i);
+        }
+        if (selectedRow >= 0)
+            clipper.ForceDisplayRangeByIndices(selectedRow, selectedRow + 1);
+    }
+    while (clipper.Step()) {
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            const HierarchyRow& row = state.rows[std::size_t(i)];
+            drawRow(session, scene, row, row.node == selected, reveal, state.collapsed);
+        }
+    }
     // A click on empty space below the tree clears the selection.
     if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(0) && !ImGui::IsAnyItemHovered())
         session.select(Transform());

@@ -9,11 +9,14 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_set>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "euler_editor.hpp"
 #include "frame_stats.hpp"
+#include "hierarchy_rows.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/render/frame.hpp"
 #include "sg/render/renderer.hpp"
@@ -52,6 +55,8 @@ struct PanelState {
     bool interpolation = true;
     bool quit = false;       // File > Quit
     Transform lastSelected;  // to open the hierarchy down to a node picked in the view
+    std::unordered_set<TransformHandle> collapsed;  // hierarchy nodes closed by the user
+    std::vector<HierarchyRow> rows;                 // the hierarchy's rows, rebuilt each frame
     InspectorState inspectorState;
     InterpolationState interpolationState;
 };

@@ -6,6 +6,7 @@ add_executable(viewer_tests
     asset_locator_test.cpp
     euler_editor_test.cpp
     frame_stats_test.cpp
+    hierarchy_rows_test.cpp
     interpolation_demo_test.cpp
     key_bindings_test.cpp
     key_relay_test.cpp

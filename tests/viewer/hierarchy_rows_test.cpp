@@ -1,0 +1,66 @@
+// The hierarchy panel's rows (apps/viewer/hierarchy_rows.hpp): preorder, depths, and the
+// subtrees of collapsed nodes left out.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "hierarchy_rows.hpp"
+
+namespace {
+
+using sg::Transform;
+using sg::TransformHandle;
+using sg::viewer::HierarchyRow;
+
+// "name:depth" per row, and a '+' after the nodes with children.
+std::vector<std::string> rowText(sg::TransformTree& tree,
+                                 const std::unordered_set<TransformHandle>& collapsed) {
+    std::vector<HierarchyRow> rows;
+    sg::viewer::buildHierarchyRows(tree, collapsed, rows);
+    std::vector<std::string> text;
+    for (const HierarchyRow& row : rows)
+        text.push_back(row.node.name() + ":" + std::to_string(row.depth) +
+                       (row.hasChildren ? "+" : ""));
+    return text;
+}
+
+TEST(HierarchyRows, LeaveOutWhatCollapsedNodesHold) {
+    // A (B (C), D), E
+    sg::TransformTree tree;
+    Transform a = tree.create("A");
+    Transform b = tree.create("B", a);
+    Transform c = tree.create("C", b);
+    tree.create("D", a);
+    Transform e = tree.create("E");
+    using Rows = std::vector<std::string>;
+    struct Row {
+        const char* name;
+        std::unordered_set<TransformHandle> collapsed;
+        Rows expected;
+    };
+    const Row rows[] = {
+        {"all open", {}, Rows{"A:0+", "B:1+", "C:2", "D:1", "E:0"}},
+        {"B closed", {b.handle()}, Rows{"A:0+", "B:1+", "D:1", "E:0"}},
+        {"A closed", {a.handle()}, Rows{"A:0+", "E:0"}},
+        {"A and B closed", {a.handle(), b.handle()}, Rows{"A:0+", "E:0"}},
+        {"a leaf closed", {c.handle(), e.handle()}, Rows{"A:0+", "B:1+", "C:2", "D:1", "E:0"}},
+    };
+    for (const Row& row : rows)
+        EXPECT_EQ(rowText(tree, row.collapsed), row.expected) << row.name;
+}
+
+TEST(HierarchyRows, AChainTooDeepForRecursion) {
+    sg::TransformTree tree;
+    Transform node;
+    for (int i = 0; i < 100000; ++i)
+        node = tree.create("n", node);
+    std::vector<HierarchyRow> rows;
+    sg::viewer::buildHierarchyRows(tree, {}, rows);
+    ASSERT_EQ(rows.size(), 100000u);
+    EXPECT_EQ(rows.back().depth, 99999);
+    EXPECT_EQ(rows.back().node, node);
+}
+
+}  // namespace
