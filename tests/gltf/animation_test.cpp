@@ -12,9 +12,10 @@
 namespace sg::test {
 namespace {
 
-std::vector<float> sample(const AnimationSampler& s, double t, bool rotation = false) {
+std::vector<float> sample(const AnimationSampler& s, double t,
+                          AnimationPath path = AnimationPath::Translation) {
     std::vector<float> out(s.width);
-    sampleAnimation(s, rotation, t, out);
+    sampleAnimation(s, path, t, out);
     return out;
 }
 
@@ -48,7 +49,7 @@ TEST(GltfAnimationSampling, LinearRotationsSlerpTheShortWay) {
     const float h = 0.5f * float(M_PI) * 170.0f / 180.0f;
     AnimationSampler s{
         AnimationInterpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, -std::sin(h), -std::cos(h)}, 4};
-    const std::vector<float> q = sample(s, 0.5, true);
+    const std::vector<float> q = sample(s, 0.5, AnimationPath::Rotation);
     const float angle = 2.0f * std::atan2(std::abs(q[2]), std::abs(q[3]));
     EXPECT_NEAR(angle * 180.0f / float(M_PI), 85.0f, 1e-3f);
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0f, 1e-6f);
@@ -85,7 +86,7 @@ TEST(GltfAnimationSampling, CubicSplineRotationsAreNormalized) {
         AnimationInterpolation::CubicSpline, {0, 1}, std::vector<float>(24, 0.0f), 4};
     s.values[4 + 3] = 1.0f;       // key 0 value: identity
     s.values[12 + 4 + 2] = 1.0f;  // key 1 value: half turn about Z
-    const std::vector<float> q = sample(s, 0.5, true);
+    const std::vector<float> q = sample(s, 0.5, AnimationPath::Rotation);
     EXPECT_NEAR(std::hypot(std::hypot(q[0], q[1]), std::hypot(q[2], q[3])), 1.0f, 1e-6f);
 }
 

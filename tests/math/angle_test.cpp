@@ -51,4 +51,17 @@ TEST(ReducedRadians, NonFiniteStaysNonFinite) {
     EXPECT_TRUE(std::isnan(sg::reducedRadians(std::numeric_limits<double>::quiet_NaN())));
 }
 
+// An int angle would be converted with pi<int> = 3 (sg::radians(90) == 0): refused at compile
+// time instead.
+template <typename T>
+concept ConvertsAngles = requires(T angle) {
+    sg::radians(angle);
+    sg::degrees(angle);
+    sg::reducedRadians(angle);
+    sg::wrapSigned(angle);
+    sg::wrapPositive(angle);
+};
+static_assert(ConvertsAngles<float> && ConvertsAngles<double> && ConvertsAngles<long double>);
+static_assert(!ConvertsAngles<int> && !ConvertsAngles<long long> && !ConvertsAngles<unsigned>);
+
 }  // namespace

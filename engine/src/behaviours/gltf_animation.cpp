@@ -52,8 +52,9 @@ Error overflowed(const AnimationClip& clip, std::size_t clipIndex, std::size_t c
 
 }  // namespace
 
-void sampleAnimation(const AnimationSampler& sampler, bool rotation, double time,
+void sampleAnimation(const AnimationSampler& sampler, AnimationPath path, double time,
                      std::span<float> out) {
+    const bool rotation = path == AnimationPath::Rotation;
     const std::size_t keys = sampler.times.size();
     const std::size_t width = sampler.width;
     const bool cubic = sampler.interpolation == AnimationInterpolation::CubicSpline;
@@ -160,8 +161,7 @@ void GltfAnimation::apply(Scene& scene, double time) const {
                 continue;
             const AnimationSampler& sampler = clip.samplers[channel.sampler];
             value.resize(sampler.width);
-            const bool rotation = channel.path == AnimationPath::Rotation;
-            sampleAnimation(sampler, rotation, local, value);
+            sampleAnimation(sampler, channel.path, local, value);
             // Finite keys and tangents can still make a cubic spline overflow.
             if (!std::all_of(value.begin(), value.end(), [](float v) { return std::isfinite(v); }))
                 throw overflowed(clip, clipIndex, channelIndex, value);

@@ -41,10 +41,11 @@ struct AnimationSampler {
     std::size_t width = 3;
 };
 
-// The sampler's value at `time` into out (width floats). Rotations (`rotation` true) are
-// interpolated on the unit sphere and come out unit length. InvalidArgument when out has the
-// wrong size or the sampler is inconsistent (no keys, values not width per key).
-void sampleAnimation(const AnimationSampler& sampler, bool rotation, double time,
+// The sampler's value at `time` into out (width floats), for a channel of `path`: rotations are
+// interpolated on the unit sphere and come out unit length, the other paths component by
+// component. InvalidArgument when out has the wrong size or the sampler is inconsistent (no
+// keys, values not width per key, a rotation not 4 wide).
+void sampleAnimation(const AnimationSampler& sampler, AnimationPath path, double time,
                      std::span<float> out);
 
 struct AnimationChannel {

@@ -4,7 +4,8 @@
 // Held keys act every frame, one per frame, first in this order (the lecture's else-if chain):
 //   W / S  translate forward / back along the node's own +Z at `speed` units per second
 //   A / D  turn left / right about the node's own up axis at `turnSpeed` degrees per second
-//          (D turns forward toward the node's right, +X)
+//          (D turns forward toward +X: the right of a camera facing the node's front, the
+//          node's own left as it looks along forward on these right-handed axes)
 //   L      look at the main camera (Scene::mainCamera(); none: nothing)
 // and, independently of those, a press of R toggles isRotating: while it is on, the node circles
 // the main camera about the world up axis (rotateAround) at turnSpeed degrees per second.

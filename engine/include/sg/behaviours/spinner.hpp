@@ -1,10 +1,12 @@
 // sg/behaviours/spinner.hpp: the lecture's Spinner, which turns its node about one of its own
 // axes at a constant speed (the SimpleCar's wheels, the SimpleSolar's planets).
 //
-// Each frame: rotate(axis, speed * dt, Space::Self), so the axis is in the node's local frame and
-// turns with it. Deviation from the lecture, whose Update rotates unconditionally and flips an
-// unused isRotating (false by default) on every frame Space is held: here isRotating starts true,
-// so spinners spin as in the lecture's scenes, and a Space press (not a hold) toggles it.
+// Each frame: rotate(axis, radians(speed) * dt, Space::Self), so the axis is in the node's local
+// frame and turns with it. speed is in degrees per second, as in the lecture and scene files (not
+// 90_deg, which is radians). Deviation from the lecture, whose Update rotates unconditionally and
+// flips an unused isRotating (false by default) on every frame Space is held: here isRotating
+// starts true, so spinners spin as in the lecture's scenes, and a Space press (not a hold) toggles
+// it.
 #pragma once
 
 #include <string_view>

@@ -2,17 +2,22 @@
 //
 // The C++ API takes and returns radians everywhere. Degrees appear only at the edges: scene files,
 // `sg rotation` with "unit": "deg", and Unity-style helpers whose names say "Degrees".
-// `using namespace sg::literals;` gives 90_deg, which is a float number of radians.
+// `using namespace sg::literals;` gives 90_deg, which is a float number of radians (4.4e-8 off
+// pi / 2 in double: write sg::radians(90.0) where double precision matters).
+//
+// Pitfall: the functions below take floating-point angles only. sg::radians(90), with an int,
+// does not compile, where it would give 90 * (3 / 180) = 0 in integer arithmetic.
 #pragma once
 
 #include <cmath>
+#include <concepts>
 
 namespace sg {
 
 template <typename T>
 inline constexpr T pi = T(3.141592653589793238462643383279502884L);
 
-template <typename T>
+template <std::floating_point T>
 constexpr T radians(T degrees) {
     return degrees * (pi<T> / T(180));
 }
@@ -23,18 +28,18 @@ constexpr T radians(T degrees) {
 // Modulo 720 and not 360, so that the half-angle quaternion keeps its sign (360 degrees is
 // q = -1). Non-finite in, non-finite out. The edges that read degrees (scene files, `sg rotation`,
 // unityEuler) use this.
-template <typename T>
+template <std::floating_point T>
 T reducedRadians(T degrees) {
     return radians(std::fabs(degrees) < T(720) ? degrees : std::fmod(degrees, T(720)));
 }
 
-template <typename T>
+template <std::floating_point T>
 constexpr T degrees(T radians) {
     return radians * (T(180) / pi<T>);
 }
 
 // Wraps to (-pi, pi]. Exact for inputs already in range.
-template <typename T>
+template <std::floating_point T>
 T wrapSigned(T angle) {
     if (angle > -pi<T> && angle <= pi<T>)
         return angle;
@@ -43,7 +48,7 @@ T wrapSigned(T angle) {
 }
 
 // Wraps to [0, 2 pi). Exact for inputs already in range. Unity's eulerAngles use this range.
-template <typename T>
+template <std::floating_point T>
 T wrapPositive(T angle) {
     if (angle >= T(0) && angle < T(2) * pi<T>)
         return angle;

@@ -64,8 +64,9 @@ TrsDecomposition<T> decompose(const glm::mat<4, 4, T>& m,
 // shear and zero axes included. This is how a matrix that decompose() refuses can still be kept
 // as given in a tree of TRS nodes: a parent with `outer`, a child with rotation `inner`. From the
 // singular value decomposition of the 3x3 part A = U * S * V^T: outer = (translation, U, S) and
-// inner = V^T, both proper rotations; a mirror gives a negative scale.z, a zero axis a zero
-// scale. A NaN or infinite entry or a projection cannot be split (status; the TRS are identity).
+// inner = V^T, both proper rotations; a mirror gives a negative scale.z (not scale.x, as in
+// decompose: the sign goes on the SVD's last singular value), a zero axis a zero scale. A NaN or
+// infinite entry or a projection cannot be split (status; the TRS are identity).
 template <typename T>
 struct TrsSplit {
     TRS<T> outer;

@@ -55,6 +55,9 @@ struct SceneView {
 
 // A Frame together with the items it points at. Not copyable (a copy's frame would point at the
 // original's items); moving keeps the items where they are, so the frame stays valid.
+// Pitfall: the frame member alone can still be copied out, and then dangles with its SceneFrame:
+// `Frame f = flattenScene(scene, view).frame;` compiles, and f's spans view freed vectors. Keep
+// the SceneFrame (`const SceneFrame sf = flattenScene(...)`) for as long as its frame is used.
 struct SceneFrame {
     Frame frame;                          // frame.items views `items`, and so on
     std::vector<DrawItem> items;          // in the scene's mesh store order

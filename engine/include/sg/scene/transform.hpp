@@ -120,6 +120,9 @@ class Transform {
     glm::mat4 worldToLocalMatrix() const;  // InvalidArgument when singular
 
     // Unit world directions of the local axes (rotation() applied; scale and mirroring ignored).
+    // Pitfall: these are Unity's names on right-handed axes. right() is +X, which is on the
+    // node's left as it looks along forward() (and on the right of a camera facing its front).
+    // Cameras and lights look down -Z: their view or light direction is -forward().
     glm::vec3 right() const;    // local +X
     glm::vec3 up() const;       // local +Y
     glm::vec3 forward() const;  // local +Z
@@ -133,12 +136,16 @@ class Transform {
     // Space::World applies it about world axes through the node's position.
     void rotate(const glm::quat& rotation, Space space = Space::Self);
     void rotate(const EulerAngles<float>& angles, Space space = Space::Self);
-    void rotate(const glm::vec3& axis, float angle, Space space = Space::Self);  // axis != 0
-    // Turns the node by `angle` about the world axis through `point`: position and rotation.
+    // angle in radians (Unity's Rotate takes degrees); axis != 0.
+    void rotate(const glm::vec3& axis, float angle, Space space = Space::Self);
+    // Turns the node by `angle` (radians) about the world axis through `point`: position and
+    // rotation.
     void rotateAround(const glm::vec3& point, const glm::vec3& axis, float angle);
     // Turns forward (+Z) at the target, up as close to worldUp as possible. A target at the
     // node's own position changes nothing. A direction parallel to worldUp (or a zero worldUp)
     // uses sg::lookRotation's fallback: the smallest turn from +Z onto the direction.
+    // Pitfall: a camera or light looks down -Z, so this turns it away from the target; aim one
+    // with setRotation(sg::cameraLookRotation(target - position(), up)) instead.
     void lookAt(const glm::vec3& worldPoint, const glm::vec3& worldUp = {0.0f, 1.0f, 0.0f});
     void lookAt(const Transform& target, const glm::vec3& worldUp = {0.0f, 1.0f, 0.0f});
 
