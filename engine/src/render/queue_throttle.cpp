@@ -33,7 +33,8 @@ void QueueThrottle::drew(long long triangles) {
         return;
     queued_ = 0;
     if (fences_[0] != nullptr) {
-        // A second per try, so that a lost context shows as a failure and not as a hang here.
+        // As long as the driver takes, as glFinish would wait, in tries of a second; a failure
+        // (a lost context) ends the wait with an error.
         constexpr std::uint64_t kNanoseconds = 1'000'000'000;
         GLenum result = GL_TIMEOUT_EXPIRED;
         while (result == GL_TIMEOUT_EXPIRED)

@@ -72,7 +72,7 @@ class Renderer {
     // So with one of those, render() sets a fence after every `triangles` it submits (splitting
     // instanced batches to do so; points and lines count one each) and waits for the fence two
     // chunks back, which keeps about three chunks queued. The default is
-    // kSoftwareDrawChunkTriangles there (that scene then took 256 MB and no longer) and 0, no
+    // kSoftwareDrawChunkTriangles there (that scene then took 256 MB, in no more time) and 0, no
     // waiting, on hardware drivers, where a wait in mid-frame would only stall the CPU.
     // InvalidArgument for a negative count.
     static constexpr long long kSoftwareDrawChunkTriangles = 131072;
