@@ -4,8 +4,8 @@
 #   run_viewer_test.sh [checks] -- SGVIEW [sgview arguments]
 #
 # Checks (each optional, any order):
-#   --display              sgview opens a window: run it under xvfb-run (a private X server with
-#                          Mesa's llvmpipe). Without Xvfb installed the test is skipped: exit 77,
+#   --display              sgview opens a window: run it on a private Xvfb server (Mesa's
+#                          llvmpipe draws). Without Xvfb installed the test is skipped: exit 77,
 #                          ctest's SKIP_RETURN_CODE for these tests.
 #   --out DIR              where the run's files go (created; default: the current folder)
 #   --sg PATH              the sg tool, for the checks below that compare with it
@@ -61,13 +61,33 @@ command=("$@")
 [ -n "$dump" ] && command+=(--dump "$out/$dump")
 [ -n "$screenshot" ] && command+=(--screenshot "$out/$screenshot")
 [ -n "$preload" ] && command=(env "LD_PRELOAD=$preload" "${command[@]}")
+# Xvfb picks a free display itself and writes its number to -displayfd once it accepts clients.
+# (xvfb-run instead probes for a free number, which races with the tests beside it, and its exit
+# status is its own whenever removing its temporary folder fails.)
+start_private_x_server() {
+    local number_file="$out/xvfb.display" log="$out/xvfb.log"
+    : >"$number_file"
+    # 24-bit colour, larger than any test window.
+    Xvfb -displayfd 3 -screen 0 1920x1200x24 -nolisten tcp 3>"$number_file" >"$log" 2>&1 &
+    xvfb_pid=$!
+    trap 'kill "$xvfb_pid" 2>/dev/null; wait "$xvfb_pid" 2>/dev/null' EXIT
+    local tries=0
+    until grep -Eq '^[0-9]+$' "$number_file"; do
+        kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb stopped before it was ready: $(tail -3 "$log")"
+        tries=$((tries + 1))
+        [ "$tries" -le 200 ] || fail "Xvfb gave no display number in 20 s (see $log)"
+        sleep 0.1
+    done
+    export DISPLAY=":$(cat "$number_file")"
+    echo "+ Xvfb on $DISPLAY"
+}
+
 if [ "$display" = 1 ]; then
-    if ! command -v xvfb-run >/dev/null || ! command -v Xvfb >/dev/null; then
-        echo "SKIP: Xvfb is not installed (apt-get install xvfb xauth)"
+    if ! command -v Xvfb >/dev/null; then
+        echo "SKIP: Xvfb is not installed (apt-get install xvfb)"
         exit 77
     fi
-    # 24-bit colour (xvfb-run's default screen is 8-bit), larger than any test window.
-    command=(xvfb-run -a -s "-screen 0 1920x1200x24 -nolisten tcp" "${command[@]}")
+    start_private_x_server
 fi
 rm -f ${dump:+"$out/$dump"} ${screenshot:+"$out/$screenshot"}
 
