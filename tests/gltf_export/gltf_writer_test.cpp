@@ -446,7 +446,7 @@ TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
     EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "car.GLB.sg-export-tmp"));
 
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, dir / "car.obj"); },
-                                  ErrorCode::InvalidArgument,
+                                  ErrorCode::Unsupported,
                                   "unknown extension '.obj' (expected .gltf or .glb)"));
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, "/proc/no/such/car.gltf"); },
                                   ErrorCode::IoError,

@@ -207,7 +207,7 @@ void exportGltf(const Scene& scene, const std::filesystem::path& out,
     const std::string where = "exportGltf(): '" + out.string() + "'";
     const std::string ext = lowerExtension(out);
     if (ext != ".gltf" && ext != ".glb") {
-        throw Error(ErrorCode::InvalidArgument, where + ": unknown extension '" +
+        throw Error(ErrorCode::Unsupported, where + ": unknown extension '" +
                                                     out.extension().string() +
                                                     "' (expected .gltf or .glb)");
     }

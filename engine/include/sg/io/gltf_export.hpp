@@ -91,8 +91,8 @@ std::vector<std::uint8_t> encodeGltf(const Scene& scene, GltfContainer container
                                      const GltfExportOptions& options = {});
 
 // Writes encodeGltf()'s bytes to `out`, the container chosen by the extension (.gltf or .glb, any
-// case; InvalidArgument for others). The file is written beside `out` and renamed into place, so a
-// failure leaves no half-written file. IoError when it cannot be written.
+// case; Unsupported for others, as in loadScene()). The file is written beside `out` and renamed
+// into place, so a failure leaves no half-written file. IoError when it cannot be written.
 void exportGltf(const Scene& scene, const std::filesystem::path& out,
                 const GltfExportOptions& options = {});
 
