@@ -78,6 +78,19 @@ TEST(TransformDeepChain, MillionDeepChain) {
     middle.setParent(lastOfTop, false);
     tree.update();
     EXPECT_EQ(bottom.root(), top);
+
+    // Children of the bottom node detached: each keeps its world, read from the bottom's once
+    // (not a walk up the million nodes per child).
+    for (int i = 0; i < 1000; ++i)
+        tree.create("Leaf", bottom).setLocalPosition({1, 0, 0});
+    const glm::vec3 leafWorld = bottom.child(999).position();
+    bottom.detachChildren();
+    EXPECT_EQ(tree.rootCount(), 1001u);
+    EXPECT_EQ((*tree.roots().begin()).name(), "Top");
+    EXPECT_EQ(tree.find("Leaf").position(), leafWorld);
+    tree.update();
+    for (Transform leaf = tree.find("Leaf"); leaf; leaf = tree.find("Leaf"))
+        tree.destroy(leaf);
     tree.destroy(top);
     EXPECT_EQ(tree.size(), 0u);
     EXPECT_FALSE(bottom.alive());

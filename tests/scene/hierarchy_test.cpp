@@ -249,6 +249,68 @@ TEST(TransformHierarchy, DetachChildrenMakesRootsThatKeepTheirWorld) {
     EXPECT_TRUE(test::near(test::referenceWorld(w2), world2));
 }
 
+// detachChildren() computes the children's world values from the parent's, once; the result is
+// what setParent({}) gives each child, up to the rounding of a differently grouped rotation
+// product.
+TEST(TransformHierarchy, DetachChildrenEqualsSetParentToRootPerChild) {
+    TransformTree detached, oneByOne;
+    Transform parents[2];
+    for (TransformTree* tree : {&detached, &oneByOne}) {
+        Transform top = tree->create("Top");
+        top.setLocalRotation(glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 3))));
+        top.setLocalScale({1, 2, 3});
+        Transform parent = tree->create("Parent", top);
+        parent.setLocalPosition({4, -5, 6});
+        parent.setLocalRotation(glm::angleAxis(-1.1f, glm::vec3(0, 0, 1)));
+        for (int i = 0; i < 5; ++i) {
+            Transform child = tree->create("C" + std::to_string(i), parent);
+            child.setLocalPosition({float(i), 1, -2});
+            child.setLocalRotation(glm::angleAxis(0.7f * float(i), glm::vec3(0, 1, 0)));
+        }
+        parents[tree == &detached ? 0 : 1] = parent;
+    }
+    parents[0].find("C2").setLocalPosition({9, 9, 9});  // a pending move is read through too
+    parents[1].find("C2").setLocalPosition({9, 9, 9});
+    parents[0].detachChildren();
+    while (parents[1].childCount() > 0)
+        parents[1].child(0).setParent({});
+    EXPECT_EQ(names(detached.roots()), names(oneByOne.roots()));
+    for (int i = 0; i < 5; ++i) {
+        const std::string name = "C" + std::to_string(i);
+        const Transform a = detached.find(name), b = oneByOne.find(name);
+        EXPECT_EQ(a.localPosition(), b.localPosition()) << name;
+        EXPECT_TRUE(test::sameRotation(a.localRotation(), glm::dquat(b.localRotation()), 1e-6))
+            << name;
+        EXPECT_TRUE(test::near(a.localScale(), glm::dvec3(b.localScale()), 1e-6)) << name;
+    }
+}
+
+// A refused call changes nothing: every child is checked before the first one moves.
+TEST(TransformHierarchy, DetachChildrenThatWouldOverflowChangesNothing) {
+    TransformTree tree;
+    Transform huge = tree.create("Huge");
+    huge.setLocalScale({3e38f, 1, 1});
+    Transform fits = tree.create("Fits", huge);
+    Transform overflows = tree.create("Overflows", huge);
+    overflows.setLocalScale({10, 1, 1});
+    EXPECT_EQ(errorMessage([&] { huge.detachChildren(); }, ErrorCode::NonFinite),
+              "Transform::detachChildren(): keeping the world matrix of 'Overflows' as a root "
+              "overflows");
+    EXPECT_EQ(huge.childCount(), 2u);
+    EXPECT_EQ(fits.parent(), huge);
+    EXPECT_EQ(fits.localScale(), glm::vec3(1));
+}
+
+// Two nodes of one name: the cycle message tells them apart by their slots.
+TEST(TransformHierarchy, CycleBetweenNamesakesNamesTheSlots) {
+    TransformTree tree;
+    Transform outer = tree.create("N");
+    Transform inner = tree.create("N", outer);
+    EXPECT_EQ(errorMessage([&] { outer.setParent(inner); }, ErrorCode::HierarchyCycle),
+              "Transform::setParent(): would create a cycle: 'N' (slot 1) is an ancestor of 'N' "
+              "(slot 2)");
+}
+
 TEST(TransformHierarchy, DestroyUnlinksTheSubtree) {
     TransformTree tree;
     Transform a = tree.create("A");

@@ -123,7 +123,8 @@ TEST(TransformHandle, TransformsFromAnotherTreeAreRefused) {
     Transform inA = a.create("InA");
     Transform inB = b.create("InB");
     EXPECT_EQ(errorMessage([&] { a.create("X", inB); }, ErrorCode::InvalidArgument),
-              "TransformTree::create(): the transform belongs to another TransformTree");
+              "TransformTree::create(): the parent: the transform belongs to another "
+              "TransformTree");
     EXPECT_EQ(errorMessage([&] { a.destroy(inB); }, ErrorCode::InvalidArgument),
               "TransformTree::destroy(): the transform belongs to another TransformTree");
     EXPECT_EQ(errorMessage([&] { inA.setParent(inB); }, ErrorCode::InvalidArgument),
@@ -218,12 +219,24 @@ TEST(TransformHandle, EveryCallChecksItsHandle) {
                   std::string("Transform::") + name +
                       "(): stale handle (slot 2, generation 1): the node was destroyed");
     }
-    // Arguments are checked too.
-    EXPECT_EQ(errorMessage([&] { other.setParent(gone); }, ErrorCode::StaleHandle),
-              "Transform::setParent(): stale handle (slot 2, generation 1): the node was "
-              "destroyed");
-    EXPECT_EQ(errorMessage([&] { other.lookAt(gone); }, ErrorCode::StaleHandle),
-              "Transform::lookAt(): stale handle (slot 2, generation 1): the node was destroyed");
+    // Arguments are checked too, and the message says which argument it is.
+    const struct {
+        const char* name;
+        std::function<void()> call;
+        const char* expected;
+    } arguments[] = {
+        {"setParent", [&] { other.setParent(gone); }, "Transform::setParent(): the new parent"},
+        {"lookAt", [&] { other.lookAt(gone); }, "Transform::lookAt(): the target"},
+        {"isChildOf", [&] { (void)other.isChildOf(gone); }, "Transform::isChildOf(): the ancestor"},
+        {"translate", [&] { other.translate(v, gone); }, "Transform::translate(): relativeTo"},
+        {"create", [&] { tree.create("New", gone); }, "TransformTree::create(): the parent"},
+    };
+    for (const auto& argument : arguments) {
+        EXPECT_EQ(errorMessage(argument.call, ErrorCode::StaleHandle),
+                  std::string(argument.expected) +
+                      ": stale handle (slot 2, generation 1): the node was destroyed")
+            << argument.name;
+    }
     EXPECT_EQ(errorMessage([&] { (void)tree.hierarchyOrder(gone); }, ErrorCode::StaleHandle),
               "TransformTree::hierarchyOrder(): stale handle (slot 2, generation 1): the node "
               "was destroyed");

@@ -12,6 +12,7 @@
 
 #include "scene/scene_reference.hpp"
 #include "sg/core/error.hpp"
+#include "sg/math/euler.hpp"
 #include "sg/math/quaternion.hpp"
 #include "sg/scene/transform_tree.hpp"
 
@@ -64,7 +65,11 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
              wheel.setLocalEulerAngles(EulerAngles<float>{bad, kUnityEuler});
          },
          ErrorCode::NonFinite,
-         "Transform::setLocalEulerAngles(): non-finite value (nan, 0, 0)" + node},
+         "Transform::setLocalEulerAngles(): non-finite value (nan, 0, 0) (radians, extrinsic ZXY)" +
+             node},
+        {[&] { wheel.setLocalEulerAngles(unityEuler(glm::vec3(0, inf, 0))); }, ErrorCode::NonFinite,
+         "Transform::setLocalEulerAngles(): non-finite value (0, 0, inf) (radians, extrinsic ZXY)" +
+             node},
         {[&] { wheel.setLocalPositionAndRotation(good, infinite); }, ErrorCode::NonFinite,
          "Transform::setLocalPositionAndRotation(): non-finite value (inf, 0, 0, 1)" + node},
         {[&] { wheel.setLocalPositionAndRotation(bad, unit); }, ErrorCode::NonFinite,
@@ -76,7 +81,9 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
         {[&] {
              wheel.setEulerAngles(EulerAngles<float>{bad, kUnityEuler});
          },
-         ErrorCode::NonFinite, "Transform::setEulerAngles(): non-finite value (nan, 0, 0)" + node},
+         ErrorCode::NonFinite,
+         "Transform::setEulerAngles(): non-finite value (nan, 0, 0) (radians, extrinsic ZXY)" +
+             node},
         {[&] { wheel.setPositionAndRotation(good, glm::quat(0, 0, 0, 0)); }, ErrorCode::ZeroVector,
          "Transform::setPositionAndRotation(): zero quaternion (0, 0, 0, 0)" + node},
         {[&] { wheel.translate(bad); }, ErrorCode::NonFinite,
@@ -88,7 +95,8 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
         {[&] {
              wheel.rotate(EulerAngles<float>{bad, kUnityEuler}, Space::World);
          },
-         ErrorCode::NonFinite, "Transform::rotate(): non-finite value (nan, 0, 0)" + node},
+         ErrorCode::NonFinite,
+         "Transform::rotate(): non-finite value (nan, 0, 0) (radians, extrinsic ZXY)" + node},
         {[&] { wheel.rotate(glm::vec3(0), 1.0f); }, ErrorCode::ZeroVector,
          "Transform::rotate(): zero-length axis (0, 0, 0)" + node},
         {[&] { wheel.rotate(glm::vec3(0, 1, 0), nan); }, ErrorCode::NonFinite,
@@ -127,6 +135,34 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
     }
     tree.update();
     EXPECT_EQ(tree.lastUpdateStats().recomputed, 0u);
+}
+
+// Finite values whose product overflows float: reading gives the infinities, and the calls that
+// would compute from them say so instead of turning them into an identity or a "singular" matrix.
+TEST(TransformValidation, OverflowingChainsAreReported) {
+    TransformTree tree;
+    Transform big = tree.create("Big");
+    big.setLocalScale({3e38f, 1, 1});
+    Transform node = tree.create("N", big);
+    node.setLocalPosition({2, 0, 0});
+    Transform child = tree.create("Child", node);
+    EXPECT_EQ(node.position().x, std::numeric_limits<float>::infinity());
+    EXPECT_EQ(errorMessage(
+                  [&] {
+                      node.lookAt({0, 1, 0});
+                  },
+                  ErrorCode::NonFinite),
+              "Transform::lookAt(): the world position (inf, 0, 0) of 'N' is not finite (its "
+              "chain overflows)");
+    EXPECT_EQ(errorMessage(
+                  [&] {
+                      child.setPosition({0, 0, 0});
+                  },
+                  ErrorCode::NonFinite),
+              "Transform::setPosition(): the world matrix of 'N' is not finite (the chain above it "
+              "overflows)");
+    EXPECT_EQ(node.localRotation(), glm::quat(1, 0, 0, 0));
+    EXPECT_EQ(child.localPosition(), glm::vec3(0));
 }
 
 // Huge and tiny (but not too tiny) values are directions like any other.

@@ -97,6 +97,14 @@ inline glm::mat4 toMat4(const Affine& a) {
                      glm::vec4(column(a, 2), 0.0f), glm::vec4(column(a, 3), 1.0f));
 }
 
+inline bool finite(const Affine& a) {
+    for (const float f : a.m) {
+        if (!std::isfinite(f))
+            return false;
+    }
+    return true;
+}
+
 // The inverse, computed in double. False (and `out` untouched) when the 3x3 part is singular or
 // the result is not finite: a zero scale somewhere up the chain.
 inline bool invert(const Affine& a, Affine& out) {
@@ -113,10 +121,8 @@ inline bool invert(const Affine& a, Affine& out) {
             result.m[4 * i + j] = float(inverse[j][i]);
         result.m[4 * i + 3] = float(t[i]);
     }
-    for (const float f : result.m) {
-        if (!std::isfinite(f))
-            return false;
-    }
+    if (!finite(result))
+        return false;
     out = result;
     return true;
 }

@@ -78,7 +78,8 @@ bool Transform::isChildOf(const Transform& ancestor) const {
     const std::uint32_t self = id(where);
     if (ancestor.tree() != tree_ && ancestor)
         return false;  // another tree: never related
-    return tree_->isAncestorOrSelf(tree_->resolve(ancestor, where), self);
+    return tree_->isAncestorOrSelf(tree_->resolve(ancestor, "Transform::isChildOf(): the ancestor"),
+                                   self);
 }
 
 std::size_t Transform::childCount() const {
@@ -153,16 +154,21 @@ void Transform::setParent(const Transform& parent, bool worldPositionStays) {
                                                     " and its new parent belong to different "
                                                     "TransformTrees");
     }
-    const std::uint32_t newParent = tree.resolveParent(parent, where);
+    const std::uint32_t newParent =
+        tree.resolveParent(parent, "Transform::setParent(): the new parent");
     if (newParent == self) {
         throw Error(ErrorCode::HierarchyCycle,
                     std::string(where) + ": would create a cycle: " + tree.describe(self) +
                         " cannot be its own parent");
     }
     if (newParent != TransformTree::kRootId && tree.isAncestorOrSelf(self, newParent)) {
-        throw Error(ErrorCode::HierarchyCycle,
-                    std::string(where) + ": would create a cycle: " + tree.describe(self) +
-                        " is an ancestor of " + tree.describe(newParent));
+        std::string ancestor = tree.describe(self), descendant = tree.describe(newParent);
+        if (ancestor == descendant) {  // namesakes: the slots tell them apart
+            ancestor += " (slot " + std::to_string(self) + ")";
+            descendant += " (slot " + std::to_string(newParent) + ")";
+        }
+        throw Error(ErrorCode::HierarchyCycle, std::string(where) + ": would create a cycle: " +
+                                                   ancestor + " is an ancestor of " + descendant);
     }
     if (tree.nodes_[self].parent == newParent)
         return;
@@ -171,10 +177,7 @@ void Transform::setParent(const Transform& parent, bool worldPositionStays) {
 
 void Transform::detachChildren() {
     constexpr const char* where = "Transform::detachChildren()";
-    const std::uint32_t self = id(where);
-    while (tree_->nodes_[self].firstChild != TransformTree::kNone) {
-        tree_->reparent(tree_->nodes_[self].firstChild, TransformTree::kRootId, true, where);
-    }
+    tree_->detachChildren(id(where), where);
 }
 
 // --- Change tracking ------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -130,45 +131,104 @@ void TransformTree::moveToSiblingIndex(std::uint32_t id, std::size_t index) {
     layoutStale_ = true;
 }
 
+namespace {
+
+struct KeptPose {
+    glm::vec3 position{0.0f};
+    glm::quat rotation = quatXYZW(0.0f, 0.0f, 0.0f, 1.0f);
+    glm::vec3 scale{1.0f};
+};
+
+// The local pose that keeps a node's world pose under a parent whose inverse world matrix and
+// world rotation are given: local = inverse(parentWorld) * world. Position and rotation are kept
+// exactly (rotation as Unity: the quaternion chain); the scale is local's 3x3 seen in the new
+// local rotation, which is exact unless the old and new chains shear or mirror differently.
+KeptPose keptPose(const affine::Affine& toParent, const glm::quat& parentRotation,
+                  const affine::Affine& world, const glm::quat& worldRotation) {
+    const affine::Affine local = affine::multiply(toParent, world);
+    KeptPose pose;
+    pose.rotation = glm::normalize(glm::inverse(parentRotation) * worldRotation);
+    const glm::mat3 axes = glm::mat3_cast(pose.rotation);
+    pose.position = affine::translation(local);
+    pose.scale = glm::vec3(glm::dot(axes[0], affine::column(local, 0)),
+                           glm::dot(axes[1], affine::column(local, 1)),
+                           glm::dot(axes[2], affine::column(local, 2)));
+    return pose;
+}
+
+bool finite(const KeptPose& pose) {
+    return checks::finite(pose.position) && checks::finite(pose.scale);
+}
+
+}  // namespace
+
+void TransformTree::throwKeptWorldOverflows(std::uint32_t id, std::uint32_t parent,
+                                            const char* where) const {
+    throw Error(ErrorCode::NonFinite,
+                std::string(where) + ": keeping the world matrix of " + describe(id) +
+                    (parent == kRootId ? " as a root" : " under " + describe(parent)) +
+                    " overflows");
+}
+
 // Makes id the last child of parent (checked by the caller: no cycle, a different parent).
 // Everything that can fail is computed before the first link changes.
 void TransformTree::reparent(std::uint32_t id, std::uint32_t parent, bool keepWorld,
                              const char* where) {
-    glm::vec3 position{0.0f}, scale{1.0f};
-    glm::quat rotation = quatXYZW(0.0f, 0.0f, 0.0f, 1.0f);
+    KeptPose pose;
     if (keepWorld) {
-        // local = inverse(parentWorld) * world. Position and rotation are kept exactly (rotation
-        // as Unity: the quaternion chain); the scale is local's 3x3 seen in the new local
-        // rotation, which is exact unless the old and new chains shear or mirror differently.
         affine::Affine toParent = affine::identity();
-        glm::quat parentRotation = rotation;
+        glm::quat parentRotation = pose.rotation;
         if (parent != kRootId) {
             toParent = inverseWorldOf(parent, where);
             parentRotation = worldRotationOf(parent);
         }
-        const affine::Affine local = affine::multiply(toParent, worldOf(id));
-        rotation = glm::normalize(glm::inverse(parentRotation) * worldRotationOf(id));
-        const glm::mat3 axes = glm::mat3_cast(rotation);
-        position = affine::translation(local);
-        scale = glm::vec3(glm::dot(axes[0], affine::column(local, 0)),
-                          glm::dot(axes[1], affine::column(local, 1)),
-                          glm::dot(axes[2], affine::column(local, 2)));
-        if (!checks::finite(position) || !checks::finite(scale)) {
-            throw Error(ErrorCode::NonFinite, std::string(where) +
-                                                  ": keeping the world matrix of " + describe(id) +
-                                                  " under " + describe(parent) + " overflows");
-        }
+        pose = keptPose(toParent, parentRotation, worldOf(id), worldRotationOf(id));
+        if (!finite(pose))
+            throwKeptWorldOverflows(id, parent, where);
     }
     unlink(id);
     linkLast(id, parent);
     layoutStale_ = true;
     if (keepWorld) {
         const std::uint32_t d = nodes_[id].dense;
-        dense_[d].position = position;
-        dense_[d].rotation = rotation;
-        dense_[d].scale = scale;
+        dense_[d].position = pose.position;
+        dense_[d].rotation = pose.rotation;
+        dense_[d].scale = pose.scale;
     }
     markMoved(id);
+}
+
+// Every child of id becomes a root, last and in order, keeping its world pose. The children's
+// world values come from id's, read once (reading each child's walks the whole chain above it),
+// and all are checked before the first link changes.
+void TransformTree::detachChildren(std::uint32_t id, const char* where) {
+    const affine::Affine world = worldOf(id);
+    const glm::quat rotation = worldRotationOf(id);
+    const glm::quat identity = quatXYZW(0.0f, 0.0f, 0.0f, 1.0f);
+    std::vector<KeptPose> poses;
+    poses.reserve(nodes_[id].childCount);
+    for (std::uint32_t child = nodes_[id].firstChild; child != kNone;
+         child = nodes_[child].nextSibling) {
+        const DenseNode& local = dense_[nodes_[child].dense];
+        poses.push_back(keptPose(
+            affine::identity(), identity,
+            affine::multiply(world, affine::compose(local.position, local.rotation, local.scale)),
+            glm::normalize(rotation * local.rotation)));
+        if (!finite(poses.back()))
+            throwKeptWorldOverflows(child, kRootId, where);
+    }
+    for (const KeptPose& pose : poses) {
+        const std::uint32_t child = nodes_[id].firstChild;
+        unlink(child);
+        linkLast(child, kRootId);
+        DenseNode& local = dense_[nodes_[child].dense];
+        local.position = pose.position;
+        local.rotation = pose.rotation;
+        local.scale = pose.scale;
+        markMoved(child);
+    }
+    if (!poses.empty())
+        layoutStale_ = true;
 }
 
 }  // namespace sg

@@ -42,7 +42,7 @@ void Transform::translate(const glm::vec3& translation, const Transform& relativ
     const std::uint32_t self = id(where);
     checks::requireFinite(where, translation, [&] { return tree_->describe(self); });
     // relativeTo may live in another tree: only its axes matter.
-    const std::uint32_t frame = relativeTo.id(where);
+    const std::uint32_t frame = relativeTo.id("Transform::translate(): relativeTo");
     translate(relativeTo.tree_->worldRotationOf(frame) * translation, Space::World);
 }
 
@@ -99,6 +99,11 @@ void Transform::lookAt(const glm::vec3& worldPoint, const glm::vec3& worldUp) {
     checks::requireFinite(where, worldPoint, node);
     checks::requireFinite(where, worldUp, node);
     const glm::vec3 position = affine::translation(tree_->worldOf(self));
+    if (!checks::finite(position)) {
+        throw Error(ErrorCode::NonFinite, std::string(where) + ": the world position " +
+                                              checks::format(position) + " of " + node() +
+                                              " is not finite (its chain overflows)");
+    }
     if (worldPoint == position)
         return;  // looking at its own position: no direction to turn to
     // In double: the float difference of two far-apart points can overflow.
@@ -116,7 +121,8 @@ void Transform::lookAt(const Transform& target, const glm::vec3& worldUp) {
                     std::string(where) + ": null target for " + tree_->describe(self));
     }
     // The target may live in another tree: only its world position matters.
-    lookAt(affine::translation(target.tree_->worldOf(target.id(where))), worldUp);
+    const std::uint32_t targetId = target.id("Transform::lookAt(): the target");
+    lookAt(affine::translation(target.tree_->worldOf(targetId)), worldUp);
 }
 
 }  // namespace sg

@@ -102,7 +102,7 @@ bool TransformTree::contains(TransformHandle handle) const {
 // --- Creation and destruction --------------------------------------------------------------
 
 Transform TransformTree::create(std::string_view name, const Transform& parent) {
-    const std::uint32_t parentId = resolveParent(parent, "TransformTree::create()");
+    const std::uint32_t parentId = resolveParent(parent, "TransformTree::create(): the parent");
     std::uint32_t id = freeHead_;
     if (id != kNone) {
         freeHead_ = nodes_[id].nextSibling;

@@ -77,8 +77,14 @@ glm::quat TransformTree::worldRotationOf(std::uint32_t id) const {
 }
 
 affine::Affine TransformTree::inverseWorldOf(std::uint32_t id, const char* where) const {
+    const affine::Affine world = worldOf(id);
+    if (!affine::finite(world)) {
+        throw Error(ErrorCode::NonFinite, std::string(where) + ": the world matrix of " +
+                                              describe(id) +
+                                              " is not finite (the chain above it overflows)");
+    }
     affine::Affine inverse;
-    if (!affine::invert(worldOf(id), inverse)) {
+    if (!affine::invert(world, inverse)) {
         throw Error(ErrorCode::InvalidArgument, std::string(where) + ": the world matrix of " +
                                                     describe(id) +
                                                     " is singular (a zero scale at or above it)");

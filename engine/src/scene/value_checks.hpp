@@ -63,8 +63,13 @@ void requireFinite(const char* where, const Value& value, Describe&& node) {
 
 template <typename Describe>
 void requireFinite(const char* where, const EulerAngles<float>& angles, Describe&& node) {
-    if (!finite(angles.angles))
-        throwNonFinite(where, format(angles.angles), node());
+    if (!finite(angles.angles)) {
+        throwNonFinite(where,
+                       format(angles.angles) + " (radians, " +
+                           std::string(eulerFrameName(angles.convention.frame)) + " " +
+                           std::string(eulerOrderName(angles.convention.order)) + ")",
+                       node());
+    }
 }
 
 // Unit length, as sg::normalize() makes it (huge quaternions included), or ZeroVector for one

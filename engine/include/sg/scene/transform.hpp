@@ -85,7 +85,9 @@ class Transform {
     // node itself (HierarchyCycle), keeping the world under a parent with a singular world matrix
     // (InvalidArgument). A refused call changes nothing.
     void setParent(const Transform& parent, bool worldPositionStays = true);
-    // Unity's DetachChildren: every child becomes a root (last, in order), keeping its world.
+    // Unity's DetachChildren: every child becomes a root (last, in order), keeping its world as
+    // setParent({}) would. O(depth + children). Refused (NonFinite) when a child's world values
+    // overflow float; then no child moves.
     void detachChildren();
 
     // --- Local TRS, relative to the parent. Setters refuse NaN or infinite values (NonFinite)

@@ -212,6 +212,9 @@ class TransformTree {
     std::size_t siblingIndexOf(std::uint32_t id) const;
     void moveToSiblingIndex(std::uint32_t id, std::size_t index);
     void reparent(std::uint32_t id, std::uint32_t parent, bool keepWorld, const char* where);
+    void detachChildren(std::uint32_t id, const char* where);
+    [[noreturn]] void throwKeptWorldOverflows(std::uint32_t id, std::uint32_t parent,
+                                              const char* where) const;
     void destroySubtree(std::uint32_t id);
 
     // Layout (transform_layout.cpp).
