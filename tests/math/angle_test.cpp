@@ -44,11 +44,41 @@ TEST(ReducedRadians, HugeAnglesKeepTheirRotationWhereRadiansLosesIt) {
     EXPECT_GT(std::abs(std::sin(sg::radians(7.2e17))), 0.1);
 }
 
-TEST(ReducedRadians, NonFiniteStaysNonFinite) {
+// An infinite angle stays infinite (fmod would make it NaN), so messages show what was given.
+TEST(ReducedRadians, NonFiniteStaysAsItIs) {
     const double inf = std::numeric_limits<double>::infinity();
-    EXPECT_TRUE(std::isnan(sg::reducedRadians(inf)));
-    EXPECT_TRUE(std::isnan(sg::reducedRadians(-inf)));
+    EXPECT_EQ(sg::reducedRadians(inf), inf);
+    EXPECT_EQ(sg::reducedRadians(-inf), -inf);
     EXPECT_TRUE(std::isnan(sg::reducedRadians(std::numeric_limits<double>::quiet_NaN())));
+}
+
+struct WrapCase {
+    const char* name;
+    double angle, signedWrap, positiveWrap;
+};
+
+const double kPi = sg::pi<double>;
+const WrapCase kWrapCases[] = {
+    {"zero", 0.0, 0.0, 0.0},
+    {"in both ranges", 1.0, 1.0, 1.0},
+    {"pi is in both", kPi, kPi, kPi},
+    {"-pi wraps to pi", -kPi, kPi, kPi},
+    {"just below 2 pi", 6.0, 6.0 - 2 * kPi, 6.0},
+    {"2 pi is 0", 2 * kPi, 0.0, 0.0},
+    {"-2 pi is +0, not -0", -2 * kPi, 0.0, 0.0},
+    {"-0", -0.0, -0.0, 0.0},
+    {"a tiny negative angle is 0, not 2 pi (2 pi - 1e-20 rounds to 2 pi)", -1e-20, -1e-20, 0.0},
+    {"three turns and a bit", 6 * kPi + 0.5, 0.5, 0.5},
+};
+
+TEST(WrapAngles, Table) {
+    for (const WrapCase& c : kWrapCases) {
+        SCOPED_TRACE(c.name);
+        EXPECT_NEAR(sg::wrapSigned(c.angle), c.signedWrap, 1e-15);
+        // [0, 2 pi) holds no -0 (Unity's eulerAngles print no "-0").
+        EXPECT_NEAR(sg::wrapPositive(c.angle), c.positiveWrap, 1e-15);
+        EXPECT_FALSE(std::signbit(sg::wrapPositive(c.angle)));
+    }
 }
 
 // An int angle would be converted with pi<int> = 3 (sg::radians(90) == 0): refused at compile

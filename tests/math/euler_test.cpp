@@ -208,7 +208,10 @@ TEST(UnityEuler, EulerAnglesDegreesAreWrappedToZeroTo360) {
         EXPECT_TRUE(glm::all(glm::equal(out, expected, 1e-12)))
             << input.x << " " << input.y << " " << input.z << " -> " << out.x << " " << out.y << " "
             << out.z;
+        for (int i = 0; i < 3; ++i)
+            EXPECT_FALSE(std::signbit(out[i])) << "[0, 360) holds no -0";
     }
+    EXPECT_FALSE(std::signbit(unityEulerDegrees(glm::dquat(1.0, -0.0, -0.0, -0.0)).z));
 }
 
 // The lecture: turn 30 about X, then 90 about the turned Y (intrinsic XYZ). The turned Z axis now

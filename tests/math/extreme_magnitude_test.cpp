@@ -102,6 +102,46 @@ TEST(ExtremeMagnitudes, AHugeQuaternionTurnsMatricesVectorsAndLogsAsItsUnitOne) 
                 32 * kEpsilon<double>);
 }
 
+// exp and log where an intermediate overflows: |v|^2 (1e154 squared), e^w times a zero
+// component (inf * 0), atan2 / |v| for a subnormal |v|. Each gave NaN or infinity.
+TEST(ExtremeMagnitudes, ExpAndLogKeepFiniteResultsFinite) {
+    const Quat turned = sg::exp(quatXYZW(1.4e154, 0.0, 0.0, 0.0));
+    EXPECT_NEAR(glm::length(turned), 1.0, 2 * kEpsilon<double>);
+    EXPECT_EQ(turned.x, std::sin(1.4e154));
+    EXPECT_EQ(turned.w, std::cos(1.4e154));
+
+    const Quat large = sg::exp(quatXYZW(0.0, 0.0, 0.0, 710.0));
+    EXPECT_EQ(large.x, 0.0);
+    EXPECT_EQ(large.y, 0.0);
+    EXPECT_EQ(large.z, 0.0);
+    EXPECT_EQ(large.w, std::numeric_limits<double>::infinity()) << "e^710 overflows double";
+    // e^100 overflows float, but e^100 * 1e-30 = 2.69e13 fits.
+    const glm::quat product = sg::exp(quatXYZW(1e-30f, 0.0f, 0.0f, 100.0f));
+    EXPECT_NEAR(product.x / 2.688117e13f, 1.0f, 1e-5f);
+    EXPECT_EQ(product.w, std::numeric_limits<float>::infinity());
+
+    const Quat log = sg::log(quatXYZW(1e-310, 0.0, 0.0, 1e-310));
+    EXPECT_NEAR(log.x, sg::pi<double> / 4, 2 * kEpsilon<double>);
+    EXPECT_EQ(log.y, 0.0);
+    EXPECT_NEAR(log.w, std::log(1e-310 * std::sqrt(2.0)), 1e-12);
+    const Quat power = sg::pow(quatXYZW(1e-310, 0.0, 0.0, 1e-310), 1.0);
+    EXPECT_NEAR(power.x / 1e-310, 1.0, 1e-9) << "subnormal: fewer digits";
+}
+
+// toEuler's sums of two components overflow for components near DBL_MAX; the angles are those
+// of the quaternion scaled down.
+TEST(ExtremeMagnitudes, ToEulerOfAHugeQuaternionIsThatOfItsDirection) {
+    const Quat huge = quatXYZW(-1e308, 1e307, 0.0, 1e308);
+    for (const sg::EulerConvention convention :
+         {sg::kUnityEuler, sg::EulerConvention{sg::EulerOrder::XYZ, sg::EulerFrame::Intrinsic},
+          sg::EulerConvention{sg::EulerOrder::ZXZ, sg::EulerFrame::Extrinsic}}) {
+        const Vec expected = sg::toEuler(quatXYZW(-10.0, 1.0, 0.0, 10.0), convention).angles;
+        const Vec actual = sg::toEuler(huge, convention).angles;
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(actual[i], expected[i], 4 * kEpsilon<double>) << i;
+    }
+}
+
 TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {
     const Quat zero(0.0, 0.0, 0.0, 0.0);
     EXPECT_EQ(sg::toMat3(zero), glm::dmat3(1.0));

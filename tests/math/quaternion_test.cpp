@@ -175,6 +175,18 @@ TEST(AngleBetween, KnownAnglesIncludingTinyOnes) {
                 0.5 * sg::pi<double>, 4 * kEpsilon<double>);
 }
 
+// Half a turn apart, where the dot is rounding noise: never above pi (the sign of the dot picks
+// the short way; a tie-break on the components once picked the long one, 3.1415926535897953).
+TEST(AngleBetween, NeverExceedsPiNearAHalfTurn) {
+    const Quat identity = quatXYZW(0.0, 0.0, 0.0, 1.0);
+    const double h = (sg::pi<double> - 2e-15) / 2;
+    const Quat b = quatXYZW(-std::sin(h), 0.0, 0.0, std::cos(h));
+    const double angle = sg::angleBetween(identity, b);
+    EXPECT_LE(angle, sg::pi<double>);
+    EXPECT_NEAR(angle, sg::pi<double> - 2e-15, 4 * kEpsilon<double>);
+    EXPECT_EQ(sg::angleBetween(b, identity), angle);
+}
+
 TEST(AngleBetween, QAndMinusQAreTheSameOrientation) {
     sg::test::RandomRotations<double> random(3);
     for (int i = 0; i < 100; ++i) {
@@ -387,6 +399,23 @@ TEST(Slerp, StableForNearlyEqualAndOppositeInputs) {
     }
     for (double t : {0.0, 0.3, 1.0})
         EXPECT_LE(maxDifference(sg::slerp(a, -a, t), a), kEpsilon<double>) << "q, -q: stays put";
+}
+
+// Outside [0, 1] slerp extrapolates along the same arc, also from inputs closer than the
+// blend cut-over (where a plain blend leaves the sphere: |s| was 1 + 5e-11 at t = 1000).
+TEST(Slerp, ExtrapolatesOnTheSphereForNearlyEqualInputs) {
+    const Quat a = quatXYZW(0.0, 0.0, 0.0, 1.0);
+    const glm::dvec3 x(1, 0, 0);
+    for (const double t : {-10.0, 10.0, 1000.0, 1e5}) {
+        SCOPED_TRACE(t);
+        const Quat s = sg::slerp(a, axisAngle(x, 2e-8), t);
+        EXPECT_NEAR(glm::length(s), 1.0, 2 * kEpsilon<double>);
+        EXPECT_LE(maxDifference(s, axisAngle(x, 2e-8 * t)), 4 * kEpsilon<double>);
+    }
+    const glm::quat f =
+        sg::slerp(glm::quat(1, 0, 0, 0), glm::angleAxis(1e-4f, glm::vec3(1, 0, 0)), 1000.0f);
+    EXPECT_NEAR(glm::length(f), 1.0f, 2 * kEpsilon<float>);
+    EXPECT_NEAR(f.x, std::sin(0.05f), 1e-6f) << "half of the 0.1 radian turn";
 }
 
 TEST(SlerpLong, KeepsTheLongWay) {

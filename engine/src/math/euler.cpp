@@ -1,8 +1,10 @@
 #include "sg/math/euler.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -156,7 +158,7 @@ glm::vec<3, T> unityEulerDegrees(const glm::qua<T>& rotation) {
         T d = degrees(signedRadians);
         if (d < T(0))
             d += T(360);
-        return d >= T(360) ? T(0) : d;
+        return d >= T(360) ? T(0) : d + T(0);  // + 0 turns -0 into 0
     };
     const glm::vec<3, T> zxy = toEuler(rotation, kUnityEuler).angles;
     return {positiveDegrees(zxy[1]), positiveDegrees(zxy[2]), positiveDegrees(zxy[0])};
@@ -200,8 +202,13 @@ EulerAngles<T> toEuler(const glm::qua<T>& rotation, EulerConvention convention) 
     const int k = proper ? 3 - i - j : axisIndex(axes[2]);
     const T e = (j - i + 3) % 3 == 1 ? T(1) : T(-1);  // +1 for XYZ, YZX, ZXY
 
-    const std::array<T, 3> v = {rotation.x, rotation.y, rotation.z};
-    const T w = rotation.w;
+    // Halved when a sum of two components could overflow (the angles do not depend on the
+    // scale, and halving is exact).
+    const T largest = std::max(
+        {std::abs(rotation.x), std::abs(rotation.y), std::abs(rotation.z), std::abs(rotation.w)});
+    const T scale = largest > std::numeric_limits<T>::max() / T(2) ? T(0.5) : T(1);
+    const std::array<T, 3> v = {scale * rotation.x, scale * rotation.y, scale * rotation.z};
+    const T w = scale * rotation.w;
     const T a = proper ? w : w - v[j];
     const T b = proper ? v[i] : v[i] + e * v[k];
     const T c = proper ? v[j] : v[j] + w;

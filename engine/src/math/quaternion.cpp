@@ -63,6 +63,27 @@ T largestMagnitude(const glm::qua<T>& q) {
     return std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z), std::abs(q.w)});
 }
 
+// sin(x) / x. Below eps^(1/4) the series 1 - x^2 / 6 is exact to rounding (the next term,
+// x^4 / 120, is under eps / 120), with no 0 / 0 at x = 0.
+template <typename T>
+T sinc(T x) {
+    return std::abs(x) < std::sqrt(std::sqrt(std::numeric_limits<T>::epsilon()))
+               ? T(1) - x * x / T(6)
+               : std::sin(x) / x;
+}
+
+// e^w * f, also where e^w alone overflows but the product fits (e^100 * 1e-30 in float), and 0
+// for f = 0 (not inf * 0).
+template <typename T>
+T scaledExp(T w, T f) {
+    if (f == T(0))
+        return f;  // what a finite e^w gives, with f's sign
+    const T magnitude = std::exp(w);
+    if (!std::isinf(magnitude))
+        return magnitude * f;
+    return std::copysign(std::exp(w + std::log(std::abs(f))), f);
+}
+
 }  // namespace
 
 template <typename T>
@@ -103,7 +124,9 @@ T dot(const glm::qua<T>& a, const glm::qua<T>& b) {
 
 template <typename T>
 T angleBetween(const glm::qua<T>& a, const glm::qua<T>& b) {
-    const glm::qua<T> c = nearerSign(b, a);
+    // The sign of the dot alone, even when it is rounding noise: the angle is the same either
+    // way round there, and nearerSign's tie-break could pick the longer way (an angle above pi).
+    const glm::qua<T> c = sg::dot(a, b) < T(0) ? -b : b;
     // For unit a and c at 4D angle phi, |a - c| = 2 sin(phi / 2) and |a + c| = 2 cos(phi / 2),
     // both accurate (a - c is exact where they are close, and its length is taken without
     // squaring it into underflow); the rotation turns by 2 phi.
@@ -115,16 +138,10 @@ T angleBetween(const glm::qua<T>& a, const glm::qua<T>& b) {
 template <typename T>
 glm::qua<T> exp(const glm::qua<T>& q) {
     const glm::vec<3, T> v = vectorPart(q);
-    const T angleSquared = glm::dot(v, v);
-    const T angle = std::sqrt(angleSquared);
-    // sin(angle) / angle. Below eps^(1/4) the series 1 - angle^2 / 6 is exact to rounding (the
-    // next term, angle^4 / 120, is under eps / 120) and has no 0 / 0 at angle = 0 or underflow.
-    const T sinc = angleSquared < std::sqrt(std::numeric_limits<T>::epsilon())
-                       ? T(1) - angleSquared / T(6)
-                       : std::sin(angle) / angle;
-    const T magnitude = std::exp(q.w);
-    const glm::vec<3, T> u = (magnitude * sinc) * v;
-    return quatXYZW(u.x, u.y, u.z, magnitude * std::cos(angle));
+    const T angle = detail::stableLength(v);  // |v| of 1e154 squares to infinity in double
+    const T s = sinc(angle);
+    return quatXYZW(scaledExp(q.w, s * v.x), scaledExp(q.w, s * v.y), scaledExp(q.w, s * v.z),
+                    scaledExp(q.w, std::cos(angle)));
 }
 
 template <typename T>
@@ -141,8 +158,9 @@ glm::qua<T> log(const glm::qua<T>& q) {
         const T halfTurn = q.w < T(0) ? pi<T> : T(0);
         return quatXYZW(halfTurn, T(0), T(0), logLength);
     }
-    // atan2 and the division are both accurate for any |v| > 0, tiny ones included: no series.
-    const glm::vec<3, T> u = (std::atan2(vLength, q.w / m) / vLength) * v;
+    // atan2 and the unit axis are both accurate for any |v| > 0, tiny ones included: no series.
+    // (atan2 / |v| first would overflow for a subnormal |v|.)
+    const glm::vec<3, T> u = std::atan2(vLength, q.w / m) * (v / vLength);
     return quatXYZW(u.x, u.y, u.z, logLength);
 }
 
@@ -177,6 +195,17 @@ glm::qua<T> slerpLong(const glm::qua<T>& a, const glm::qua<T>& b, T t) {
                           : slerpLong(perpendicular, b, T(2) * t - T(1));
     }
     const T angle = T(2) * std::atan2(chord, sum);  // between a and b in 4D, in [0, pi)
+    if (t < T(0) || t > T(1)) {
+        // Extrapolating, the weights below grow like t and cancel (and the blend leaves the
+        // sphere): instead a is turned by t angle towards the unit tangent, computed from b - a
+        // (exact where they are close) and made orthogonal to a.
+        if (angle == T(0))
+            return a;
+        const glm::qua<T> difference = b - a;
+        const glm::qua<T> tangent = difference - a * sg::dot(a, difference);
+        const T length = detail::stableLength(components(tangent));
+        return a * std::cos(t * angle) + tangent * (std::sin(t * angle) / length);
+    }
     // sin(t angle) / sin(angle) is t to within angle^2 / 6, and the chord sags from the sphere by
     // angle^2 / 8: both under rounding below sqrt(epsilon), where the blend needs no sines.
     if (angle < std::sqrt(epsilon))

@@ -26,11 +26,12 @@ constexpr T radians(T degrees) {
 // is exact in floating point, so a huge angle keeps its rotation (7.2e17 degrees, a whole number
 // of turns, gives 0), where radians() would scale its rounding by pi / 180 and turn it into noise.
 // Modulo 720 and not 360, so that the half-angle quaternion keeps its sign (360 degrees is
-// q = -1). Non-finite in, non-finite out. The edges that read degrees (scene files, `sg rotation`,
-// unityEuler) use this.
+// q = -1). Non-finite in, the same out (an infinite angle stays infinite, not NaN). The edges that
+// read degrees (scene files, `sg rotation`, unityEuler) use this.
 template <std::floating_point T>
 T reducedRadians(T degrees) {
-    return radians(std::fabs(degrees) < T(720) ? degrees : std::fmod(degrees, T(720)));
+    const bool reduce = std::fabs(degrees) >= T(720) && std::isfinite(degrees);
+    return radians(reduce ? std::fmod(degrees, T(720)) : degrees);
 }
 
 template <std::floating_point T>
@@ -47,16 +48,17 @@ T wrapSigned(T angle) {
     return wrapped <= -pi<T> ? wrapped + T(2) * pi<T> : wrapped;
 }
 
-// Wraps to [0, 2 pi). Exact for inputs already in range. Unity's eulerAngles use this range.
+// Wraps to [0, 2 pi), -0 to +0. Exact for inputs already in range. Unity's eulerAngles use this
+// range.
 template <std::floating_point T>
 T wrapPositive(T angle) {
     if (angle >= T(0) && angle < T(2) * pi<T>)
-        return angle;
+        return angle + T(0);  // + 0 turns -0 into 0
     T wrapped = std::fmod(angle, T(2) * pi<T>);
     if (wrapped < T(0))
         wrapped += T(2) * pi<T>;
     // fmod of a tiny negative number plus 2 pi rounds to exactly 2 pi.
-    return wrapped >= T(2) * pi<T> ? T(0) : wrapped;
+    return wrapped >= T(2) * pi<T> ? T(0) : wrapped + T(0);
 }
 
 namespace literals {

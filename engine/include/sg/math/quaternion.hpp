@@ -67,7 +67,7 @@ glm::qua<T> lerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
 // back to linear blending where the two agree to rounding) and for opposite ones (q and -q: the
 // same orientation, so the result is a). When b is half a turn from a, both ways round are
 // equally short: the tie is broken by b's orientation, not its sign (see lerp), so b and -b give
-// the same path.
+// the same path. A t outside [0, 1] goes on along the same great circle, at unit length.
 template <typename T>
 glm::qua<T> slerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
 // Like slerp but keeps the path from a to b as given, even the long way (used by squad). For b = -a
