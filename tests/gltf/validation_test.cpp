@@ -32,6 +32,18 @@ void writeBuffer(GltfBuilder& b) {
          {"uri", "data:application/octet-stream;base64," + base64(b.bin.data(), b.bin.size())}}};
 }
 
+// A 2x1 palette PNG whose second pixel's index (2) is past its two-colour palette: stb_image
+// alone would give that pixel whatever its palette array last held.
+const std::vector<std::uint8_t> kGltfPalettePastEndPng = {
+    0x89, 'P',  'N',  'G',  '\r', '\n', 0x1a, '\n',                                // signature
+    0x00, 0x00, 0x00, 0x0d, 'I',  'H',  'D',  'R',  0x00, 0x00, 0x00, 0x02, 0x00,  // IHDR
+    0x00, 0x00, 0x01, 0x08, 0x03, 0x00, 0x00, 0x00, 0xc3, 0xfc, 0x8f, 0xb8,        //
+    0x00, 0x00, 0x00, 0x06, 'P',  'L',  'T',  'E',  0xff, 0x00, 0x00, 0x00, 0x00,  // PLTE
+    0xff, 0x6c, 0xa1, 0xfd, 0x8e,                                                  //
+    0x00, 0x00, 0x00, 0x0b, 'I',  'D',  'A',  'T',  0x78, 0x9c, 0x63, 0x60, 0x60,  // IDAT
+    0x02, 0x00, 0x00, 0x05, 0x00, 0x03, 0x1f, 0xe6, 0x86, 0xf6,                    //
+    0x00, 0x00, 0x00, 0x00, 'I',  'E',  'N',  'D',  0xae, 0x42, 0x60, 0x82};       // IEND
+
 using Case = GltfRuleCase;
 
 const Case kCases[] = {
@@ -244,6 +256,21 @@ const Case kCases[] = {
                      0,    13,  'I', 'H', 'D',  'R',  0,    0,    0x4E, 0x20});
      },
      "/images/0: image of 20000x1 pixels exceeds the cap (16384 a side, 67108864 pixels)"},
+    {"ImagePaletteIndexPastThePalette",
+     [](GltfBuilder& b) {
+         b.doc["images"][0]["bufferView"] =
+             b.addView(kGltfPalettePastEndPng.data(), kGltfPalettePastEndPng.size());
+     },
+     "/images/0: corrupt PNG: pixel (1, 0) has a palette index past the palette's 2 entries"},
+    {"ImageChunkCrc",
+     [](GltfBuilder& b) {
+         poke(b, 5,
+              {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I',
+               'H',  'D', 'R', 0,   0,    0,    1,    0,    0, 0, 1, 16});  // bit depth 16, the CRC
+                                                                            // left as it was
+     },
+     "/images/0: corrupt PNG at byte 8: chunk 'IHDR': CRC 0x1f15c489 does not match its "
+     "contents (0x4f8518ca)"},
     // Past stb_image's own limits, which it reports as "unknown image type": read from the IHDR.
     {"ImageHeaderPastStbLimits",
      [](GltfBuilder& b) {

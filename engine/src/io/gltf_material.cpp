@@ -15,6 +15,7 @@
 #include "io/gltf_prepare.hpp"
 #include "io/gltf_validate.hpp"
 #include "io/png_chunks.hpp"
+#include "io/png_decode.hpp"
 #include "sg/io/gltf_import.hpp"
 #include "sg/io/image.hpp"
 
@@ -95,6 +96,12 @@ std::shared_ptr<const Image> decodeImage(const ParsedGltf& parsed, std::size_t i
                                          const Context& context) {
     const std::string at = ptr("images", i);
     const std::span<const std::uint8_t> bytes = imageBytes(parsed, i);
+    // A PNG gets every check sg's own PNG reading makes: stb alone skips the CRCs and decodes a
+    // palette index past a short palette as whatever its palette array held before.
+    if (startsWith(bytes, kPngSignature)) {
+        return std::make_shared<const Image>(
+            decodePngChecked(bytes, context.source + ": " + json::displayPointer(at)));
+    }
     const int length = int(bytes.size());  // checked by checkImageHeader
     int width = 0;
     int height = 0;

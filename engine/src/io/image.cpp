@@ -16,6 +16,7 @@
 
 #include "core/in_quotes.hpp"
 #include "io/png_chunks.hpp"
+#include "io/png_decode.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/regular_file.hpp"
 
@@ -160,8 +161,11 @@ Image decodeChecked(std::span<const std::uint8_t> bytes, const std::string& wher
     return image;
 }
 
-// `where` is "function(): 'name'", so every message names the caller and the file.
-Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
+}  // namespace
+
+// `where` is "function(): 'name'" (or the glTF importer's "<file>: /images/i"), so every
+// message names the caller and the file.
+Image decodePngChecked(std::span<const std::uint8_t> bytes, const std::string& where) {
     if (bytes.size() < kPngSignature.size() ||
         std::memcmp(bytes.data(), kPngSignature.data(), kPngSignature.size()) != 0) {
         throw Error(ErrorCode::ParseError, where + ": not a PNG file (bad signature)");
@@ -201,10 +205,8 @@ Image decode(std::span<const std::uint8_t> bytes, const std::string& where) {
     return decodeChecked(bytes, where);
 }
 
-}  // namespace
-
 Image decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
-    return decode(bytes, "decodePng(): '" + std::string(name) + "'");
+    return decodePngChecked(bytes, "decodePng(): '" + std::string(name) + "'");
 }
 
 Image readPng(const std::filesystem::path& path) {
@@ -230,7 +232,7 @@ Image readPng(const std::filesystem::path& path) {
         throw Error(ErrorCode::IoError,
                     "readPng(): cannot read " + quoted(path) + ": " + systemReason());
     }
-    return decode(bytes, "readPng(): " + quoted(path));
+    return decodePngChecked(bytes, "readPng(): " + quoted(path));
 }
 
 namespace {
