@@ -169,6 +169,31 @@ TEST(Orbit, ADestroyedTargetIsAnError) {
               "Orbit::update() on 'Earth' at time 0.2: the objectToOrbit of 'Earth' was destroyed");
 }
 
+// A centre below the orbiting node would move with it: the node would drift away without bound.
+// Refused at the start, and when a reparenting puts the centre below it later.
+TEST(Orbit, ItsOwnDescendantCannotBeTheCentre) {
+    Scene scene;
+    Transform earth = scene.create("Earth");
+    Transform moon = scene.create("Moon", earth);
+    moon.setLocalPosition({1, 0, 0});
+    addOrbit(scene, earth, moon, 40.0f);
+    Input input;
+    EXPECT_EQ(errorMessage([&] { scene.step(0.1, input); }, ErrorCode::InvalidArgument),
+              "Orbit::start() on 'Earth' at time 0.1: 'Earth' cannot orbit its own descendant "
+              "'Earth/Moon' (the centre would move with it)");
+
+    Scene later;
+    Transform sun = later.create("Sun");
+    Transform planet = later.create("Planet");
+    planet.setLocalPosition({6, 0, 0});
+    addOrbit(later, planet, sun, 40.0f);
+    later.step(0.1, input);
+    sun.setParent(planet);
+    EXPECT_EQ(errorMessage([&] { later.step(0.1, input); }, ErrorCode::InvalidArgument),
+              "Orbit::update() on 'Planet' at time 0.2: 'Planet' cannot orbit its own descendant "
+              "'Planet/Sun' (the centre would move with it)");
+}
+
 // An error of the Transform call, whatever its code, names the behaviour, its node and the time
 // as NonFinite ones do: under a zero scale a world position has no local one.
 TEST(Orbit, UnderAZeroScaleIsAnErrorNamingTheBehaviour) {

@@ -99,6 +99,11 @@ const Case kCases[] = {
      "fit in bufferView 0 (36 bytes)"},
     {"AccessorMisaligned", [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = 2; },
      "/accessors/0/byteOffset: byteOffset 2 is not aligned to the component size 4"},
+    // The view's own offset is the one to blame (the sum of the two must be aligned).
+    {"ViewMisalignedForItsAccessor",
+     [](GltfBuilder& b) { b.doc["bufferViews"][0]["byteOffset"] = 2; },
+     "/bufferViews/0/byteOffset: byteOffset 2 is not aligned to the 4-byte components of "
+     "accessor 0"},
     {"ViewPastBuffer", [](GltfBuilder& b) { b.doc["bufferViews"][0]["byteLength"] = 100000; },
      "/bufferViews/0/byteLength: bytes 0 + 100000 run past the end of buffer 0 (210 bytes)"},
     {"ViewOffsetOverflow",
@@ -320,6 +325,14 @@ const Case kCases[] = {
     {"MetallicFactor",
      [](GltfBuilder& b) { b.doc["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = 2; },
      "/materials/0/pbrMetallicRoughness/metallicFactor: 2 is not in [0, 1]"},
+    {"OrthographicTinyMagnitude",
+     [](GltfBuilder& b) {
+         b.doc["cameras"][0] = {
+             {"type", "orthographic"},
+             {"orthographic", {{"xmag", 1}, {"ymag", 1e-40}, {"znear", 0}, {"zfar", 10}}}};
+     },
+     "/cameras/0/orthographic/ymag: 1e-40 is closer to 0 than 1e-30 (the projection would "
+     "overflow float)"},
     {"CameraYfov", [](GltfBuilder& b) { b.doc["cameras"][0]["perspective"]["yfov"] = 0; },
      "/cameras/0/perspective/yfov: 0 is not in [1e-06, 3.14159165]"},
     {"CameraType", [](GltfBuilder& b) { b.doc["cameras"][0]["type"] = "fisheye"; },
@@ -488,6 +501,13 @@ INSTANTIATE_TEST_SUITE_P(Rules, GltfRule, ::testing::ValuesIn(kCases), ruleName)
 
 TEST(GltfValidation, TheBaseDocumentLoads) {
     GltfBuilder b = base();
+    EXPECT_EQ(loadError(b.gltf()), "");
+}
+
+// FLT_MAX (written as a double, 3.4028234663852886e38) is a float; "above 3.4e38" once refused it.
+TEST(GltfValidation, TheLargestFloatIsAFloat) {
+    GltfBuilder b = base();
+    b.doc["nodes"][0]["translation"] = {std::numeric_limits<float>::max(), 0, 0};
     EXPECT_EQ(loadError(b.gltf()), "");
 }
 

@@ -432,6 +432,35 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     EXPECT_TRUE(test::throwsError([&] { encodeGltf(endless, GltfContainer::Binary); },
                                   ErrorCode::NonFinite,
                                   "node 'Ortho': camera has a NaN or infinite value"));
+
+    // Numbers beyond glTF's ranges as sg's validator reads them: the file would not load.
+    const struct {
+        const char* name;
+        void (*change)(CameraComponent&, PunctualLightComponent&);
+        const char* message;
+    } outOfRange[] = {
+        {"narrow", [](CameraComponent& c, PunctualLightComponent&) { c.verticalFov = 1e-30f; },
+         "node 'N': camera's field of view (radians) 1e-30 is outside glTF's range (1e-06 "
+         "to 3.14159165)"},
+        {"far", [](CameraComponent& c, PunctualLightComponent&) { c.farPlane = 3e38f; },
+         "node 'N': camera's far plane 3.00000001e+38 is outside glTF's range"},
+        {"near", [](CameraComponent& c, PunctualLightComponent&) { c.nearPlane = 1e-31f; },
+         "node 'N': camera's near plane 9.9999998e-32 is outside glTF's range"},
+        {"intensity", [](CameraComponent&, PunctualLightComponent& l) { l.intensity = 3e38f; },
+         "node 'N': light's intensity 3.00000001e+38 is outside glTF's range (0 to 1e+30)"},
+    };
+    for (const auto& row : outOfRange) {
+        Scene out;
+        const Transform n = out.create("N");
+        CameraComponent camera;
+        PunctualLightComponent light;
+        row.change(camera, light);
+        out.cameras().set(n.handle(), camera);
+        out.punctualLights().set(n.handle(), light);
+        EXPECT_TRUE(test::throwsError([&] { encodeGltf(out, GltfContainer::Binary); },
+                                      ErrorCode::InvalidArgument, row.message))
+            << row.name;
+    }
 }
 
 TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {

@@ -182,6 +182,17 @@ const std::vector<Case> kCases = {
     {"FovStraight", withNodes(R"([{"name": "A", "camera": {"fov": 180}}])"), "/nodes/0/camera/fov: field of view 180 is outside 0..180 degrees (both excluded)"},
     {"NearZero", withNodes(R"([{"name": "A", "camera": {"near": 0}}])"), "/nodes/0/camera/near: near plane 0 is not above 0"},
     {"FarBeforeNear", withNodes(R"([{"name": "A", "camera": {"near": 1, "far": 0.5}}])"), "/nodes/0/camera/far: far plane 0.5 is not beyond the near plane (1)"},
+    // glTF's ranges, so that the scene exports to a file that loads (and its projection fits).
+    {"FovTooNarrowForGltf", withNodes(R"([{"name": "A", "camera": {"fov": 1e-40}}])"),
+     "/nodes/0/camera/fov: field of view 1e-40 is outside glTF's range (1e-06 to 3.1415917 "
+     "radians)"},
+    {"NearTooCloseForGltf", withNodes(R"([{"name": "A", "camera": {"near": 1e-31}}])"),
+     "/nodes/0/camera/near: near plane 1e-31 is outside glTF's range (1e-30 to 1e+30)"},
+    {"FarTooFarForGltf", withNodes(R"([{"name": "A", "camera": {"far": 3e38}}])"),
+     "/nodes/0/camera/far: far plane 3e+38 is outside glTF's range (0.30000031 to 1e+30; "
+     "\"infinity\" for none)"},
+    {"IntensityTooHighForGltf", withNodes(R"([{"name": "A", "light": {"intensity": 3e38}}])"),
+     "/nodes/0/light/intensity: intensity 3e+38 is outside glTF's range (0 to 1e+30)"},
     {"FarWord", withNodes(R"([{"name": "A", "camera": {"far": "forever"}}])"),
      "/nodes/0/camera/far: far plane \"forever\" is neither a number nor \"infinity\""},
     {"NearBeyondDefaultFar", withNodes(R"([{"name": "A", "camera": {"near": 2000}}])"),

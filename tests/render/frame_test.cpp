@@ -109,6 +109,21 @@ TEST(Perspective, AnInfiniteFarPlaneIsGlmsInfinitePerspective) {
     EXPECT_GT(distant.z / distant.w, 0.9999f);
 }
 
+// GLM's float arithmetic overflows for a far plane of 3e38 (2 far near), though the matrix fits:
+// it is computed in double. A field of view of 1e-40 has no float matrix at all.
+TEST(Perspective, ExtremeLensesAreComputedInDoubleOrRefused) {
+    using sg::render::perspective;
+    const glm::mat4 far = perspective(1.0f, 1.0f, 1.0f, 3e38f);
+    EXPECT_EQ(far, glm::mat4(glm::perspective(1.0, 1.0, 1.0, double(3e38f))));
+    EXPECT_TRUE(throwsError([] { perspective(1e-40f, 1, 0.1f, 10); }, ErrorCode::NonFinite,
+                            "perspective(): field of view 1e-40 rad, near 0.1, far 10 give a "
+                            "projection beyond float's range"));
+    EXPECT_TRUE(throwsError([] { sg::render::orthographic(1e-40f, 1, 0.1f, 10); },
+                            ErrorCode::NonFinite,
+                            "orthographic(): half height 1e-40, aspect 1, near 0.1, far 10 give a "
+                            "projection beyond float's range"));
+}
+
 TEST(Perspective, RejectsImpossibleParameters) {
     using sg::render::perspective;
     const float nan = std::numeric_limits<float>::quiet_NaN();

@@ -12,6 +12,20 @@
 #include "sg/math/look_rotation.hpp"
 
 namespace sg {
+namespace {
+
+// A centre below the orbiting node moves with it, so each frame's circle starts from where the
+// last one carried the centre: the node drifts away without bound, faster for smaller steps.
+void requireCentreOutside(const Transform& self, const Transform& centre, const char* where) {
+    if (centre != self && centre.isChildOf(self)) {
+        throw Error(ErrorCode::InvalidArgument, std::string(where) + ": " + inQuotes(self.path()) +
+                                                    " cannot orbit its own descendant " +
+                                                    inQuotes(centre.path()) +
+                                                    " (the centre would move with it)");
+    }
+}
+
+}  // namespace
 
 std::vector<Parameter> Orbit::parameters() {
     return {
@@ -29,6 +43,7 @@ void Orbit::start(BehaviourContext& context) {
             ErrorCode::InvalidArgument,
             "Orbit::start(): " + inQuotes(context.transform.path()) + " has no objectToOrbit");
     }
+    requireCentreOutside(context.transform, objectToOrbit.node, "Orbit::start()");
     // In double: the offset and its length may overflow a float even where both positions fit.
     const glm::dvec3 offset =
         glm::dvec3(context.transform.position()) - glm::dvec3(objectToOrbit.node.position());
@@ -49,6 +64,7 @@ void Orbit::update(BehaviourContext& context) {
                                                 inQuotes(context.transform.path()) +
                                                 " was destroyed");
     }
+    requireCentreOutside(context.transform, objectToOrbit.node, "Orbit::update()");
     angle_ = std::fmod(angle_ + double(speed) * context.frame.deltaTime, 360.0);
     if (angle_ < 0.0)
         angle_ += 360.0;  // negative speeds orbit the other way

@@ -1,6 +1,7 @@
 // The glTF writer's JSON document: nodes, cameras, lights, skins and the scene
 // (io/gltf_export_document.hpp).
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -9,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/gltf_export_document.hpp"
+#include "io/lens_limits.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/srgb.hpp"
 
@@ -102,6 +104,18 @@ class DocumentBuilder {
         throw Error(code, where_ + ": node '" + node.path() + "': " + what);
     }
 
+    // glTF's ranges as sg's validator holds files to (io/lens_limits.hpp): the export never
+    // writes a file that `sg validate` refuses.
+    void requireRange(const Transform& node, const char* what, double value, double low,
+                      double high) const {
+        if (value >= low && value <= high)
+            return;
+        char text[128];
+        std::snprintf(text, sizeof text, "%s %.9g is outside glTF's range (%.9g to %.9g)", what,
+                      value, low, high);
+        fail(ErrorCode::InvalidArgument, node, text);
+    }
+
     Json nodeJson(const Transform& node) {
         glm::vec3 t = node.localPosition();
         glm::quat r = node.localRotation();
@@ -179,6 +193,18 @@ class DocumentBuilder {
             if (c.nearPlane <= 0.0f || c.verticalFov <= 0.0f)
                 fail(ErrorCode::InvalidArgument, node,
                      "perspective camera needs near > 0 and a field of view > 0");
+            requireRange(node, "camera's field of view (radians)", c.verticalFov,
+                         limits::kMinFieldOfView, limits::kMaxFieldOfView);
+            requireRange(node, "camera's near plane", c.nearPlane, limits::kMinPerspectiveNear,
+                         limits::kMaxMagnitude);
+            if (!infiniteFar) {
+                requireRange(node, "camera's far plane", c.farPlane,
+                             double(c.nearPlane) * limits::kMinFarOverNear, limits::kMaxMagnitude);
+            }
+            if (c.aspect > 0.0f) {
+                requireRange(node, "camera's aspect ratio", c.aspect, limits::kMinAspect,
+                             limits::kMaxAspect);
+            }
             Json p = Json::object();
             if (c.aspect > 0.0f)
                 p["aspectRatio"] = jsonNumber(c.aspect);
@@ -194,6 +220,13 @@ class DocumentBuilder {
                      "orthographic camera needs a half height > 0");
             // glTF needs xmag; "the image's aspect" (0) has no number, so it is written as 1.
             const float aspect = c.aspect > 0.0f ? c.aspect : 1.0f;
+            requireRange(node, "camera's half width", double(c.orthoHalfHeight) * aspect,
+                         limits::kMinOrthographicMagnitude, limits::kMaxMagnitude);
+            requireRange(node, "camera's half height", c.orthoHalfHeight,
+                         limits::kMinOrthographicMagnitude, limits::kMaxMagnitude);
+            requireRange(node, "camera's near plane", c.nearPlane, 0.0, limits::kMaxMagnitude);
+            requireRange(node, "camera's far plane", c.farPlane,
+                         limits::minOrthographicFar(c.nearPlane), limits::kMaxMagnitude);
             json["type"] = "orthographic";
             json["orthographic"] = {{"xmag", jsonNumber(c.orthoHalfHeight * aspect)},
                                     {"ymag", jsonNumber(c.orthoHalfHeight)},
@@ -208,6 +241,7 @@ class DocumentBuilder {
         const float values[4] = {light.color.r, light.color.g, light.color.b, light.intensity};
         if (!isFinite(values))
             fail(ErrorCode::NonFinite, node, "light has a NaN or infinite value");
+        requireRange(node, "light's intensity", light.intensity, 0.0, limits::kMaxMagnitude);
         Json json = Json::object();
         if (!node.name().empty())
             json["name"] = node.name();
@@ -224,6 +258,8 @@ class DocumentBuilder {
                                  light.outerConeAngle};
         if (!isFinite(values))
             fail(ErrorCode::NonFinite, node, "light has a NaN or infinite value");
+        requireRange(node, "light's intensity", light.intensity, 0.0, limits::kMaxMagnitude);
+        requireRange(node, "light's range", light.range, 0.0, limits::kMaxMagnitude);
         const bool spot = light.type == PunctualLightComponent::Type::Spot;
         Json json = Json::object();
         if (!node.name().empty())

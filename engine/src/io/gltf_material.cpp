@@ -218,7 +218,7 @@ class MaterialBuilder {
         if (!value.IsNumber())
             context_.fail(at, "expected a number");
         const double v = value.GetNumberAsDouble();
-        if (!std::isfinite(v) || std::abs(v) > 3.4e38)
+        if (!json::fitsFloat(v))
             context_.fail(at, "number is not finite as a float");
         return float(v);
     }

@@ -537,7 +537,7 @@ void checkNumbers(const std::vector<double>& values, std::size_t size, const std
         context.fail(pointer, "expected " + str(size) + " numbers, got " + str(values.size()));
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
-        if (!std::isfinite(values[i]) || std::abs(values[i]) > 3.4e38)
+        if (!json::fitsFloat(values[i]))
             context.fail(pointer + "/" + str(i), "number is not finite as a float");
     }
 }

@@ -2,10 +2,13 @@
 // storage), materials, textures, samplers and images, cameras and lights.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "io/gltf_validate.hpp"
+#include "io/lens_limits.hpp"
 #include "sg/io/gltf_import.hpp"
 
 namespace sg::gltf {
@@ -114,11 +117,15 @@ void validateAccessor(const tinygltf::Model& model, std::size_t i, const Context
                              std::to_string(accessor.bufferView) + " is less than the " +
                              str(element) + "-byte element");
         }
-        if (accessor.byteOffset % size != 0 ||
-            (view.byteOffset + accessor.byteOffset) % size != 0) {
+        if (accessor.byteOffset % size != 0) {
             context.fail(ptr("accessors", i, "byteOffset"),
                          "byteOffset " + str(accessor.byteOffset) +
                              " is not aligned to the component size " + str(size));
+        }
+        if (view.byteOffset % size != 0) {
+            context.fail(ptr("bufferViews", std::size_t(accessor.bufferView), "byteOffset"),
+                         "byteOffset " + str(view.byteOffset) + " is not aligned to the " +
+                             str(size) + "-byte components of accessor " + str(i));
         }
         std::size_t end = 0;
         if (!mulSize(accessor.count - 1, stride, end) || !addSize(end, element, end) ||
@@ -226,21 +233,37 @@ void validateCamera(const tinygltf::Camera& camera, std::size_t i, const Context
     if (camera.type == "perspective") {
         const auto& p = camera.perspective;
         const std::string at = ptr("cameras", i, "perspective");
-        checkRange(p.yfov, 1e-6, std::numbers::pi - 1e-6, at + "/yfov", context);
-        checkRange(p.znear, 1e-30, 1e30, at + "/znear", context);
-        if (p.zfar != 0.0)
-            checkRange(p.zfar, p.znear * (1.0 + 1e-6), 1e30, at + "/zfar", context);
-        if (p.aspectRatio != 0.0)
-            checkRange(p.aspectRatio, 1e-6, 1e6, at + "/aspectRatio", context);
+        checkRange(p.yfov, limits::kMinFieldOfView, limits::kMaxFieldOfView, at + "/yfov", context);
+        checkRange(p.znear, limits::kMinPerspectiveNear, limits::kMaxMagnitude, at + "/znear",
+                   context);
+        if (p.zfar != 0.0) {
+            checkRange(p.zfar, p.znear * limits::kMinFarOverNear, limits::kMaxMagnitude,
+                       at + "/zfar", context);
+        }
+        if (p.aspectRatio != 0.0) {
+            checkRange(p.aspectRatio, limits::kMinAspect, limits::kMaxAspect, at + "/aspectRatio",
+                       context);
+        }
     } else if (camera.type == "orthographic") {
         const auto& o = camera.orthographic;
         const std::string at = ptr("cameras", i, "orthographic");
-        checkRange(o.xmag, -1e30, 1e30, at + "/xmag", context);
-        checkRange(o.ymag, -1e30, 1e30, at + "/ymag", context);
+        checkRange(o.xmag, -limits::kMaxMagnitude, limits::kMaxMagnitude, at + "/xmag", context);
+        checkRange(o.ymag, -limits::kMaxMagnitude, limits::kMaxMagnitude, at + "/ymag", context);
         if (o.xmag == 0.0 || o.ymag == 0.0)
             context.fail(at, "xmag and ymag must not be zero");
-        checkRange(o.znear, 0.0, 1e30, at + "/znear", context);
-        checkRange(o.zfar, o.znear + std::max(1e-30, o.znear * 1e-6), 1e30, at + "/zfar", context);
+        for (const auto& [name, value] : {std::pair{"/xmag", o.xmag}, std::pair{"/ymag", o.ymag}}) {
+            if (std::abs(value) < limits::kMinOrthographicMagnitude) {
+                char text[96];
+                std::snprintf(text, sizeof text,
+                              "%.9g is closer to 0 than 1e-30 (the projection would overflow "
+                              "float)",
+                              value);
+                context.fail(at + name, text);
+            }
+        }
+        checkRange(o.znear, 0.0, limits::kMaxMagnitude, at + "/znear", context);
+        checkRange(o.zfar, limits::minOrthographicFar(o.znear), limits::kMaxMagnitude, at + "/zfar",
+                   context);
     }  // other types were refused on the JSON (parseGltf)
 }
 
@@ -251,8 +274,8 @@ void validateLight(const tinygltf::Light& light, std::size_t i, const Context& c
     checkNumbers(light.color, 3, at + "/color", context);
     for (std::size_t c = 0; c < light.color.size(); ++c)
         checkRange(light.color[c], 0.0, 1.0, at + "/color/" + str(c), context);
-    checkRange(light.intensity, 0.0, 1e30, at + "/intensity", context);
-    checkRange(light.range, 0.0, 1e30, at + "/range", context);
+    checkRange(light.intensity, 0.0, limits::kMaxMagnitude, at + "/intensity", context);
+    checkRange(light.range, 0.0, limits::kMaxMagnitude, at + "/range", context);
     if (light.type == "spot") {
         checkRange(light.spot.outerConeAngle, 1e-6, std::numbers::pi / 2 + 1e-6,
                    at + "/spot/outerConeAngle", context);

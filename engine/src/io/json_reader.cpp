@@ -292,11 +292,8 @@ float JsonValue::number() const {
     if (!json_->is_number())
         failKind("a number");
     const double value = json_->get<double>();
-    // The parser refuses overflowing literals, so only the narrowing to float can overflow here:
-    // from halfway between the largest float and 2^128 up, where rounding gives infinity. Below
-    // that a number rounds to the largest float, as "3.4028235e38", its shortest text, must.
-    constexpr double kFirstOverflow = 0x1.ffffffp+127;
-    if (!std::isfinite(value) || std::abs(value) >= kFirstOverflow) {
+    // The parser refuses overflowing literals, so only the narrowing to float can overflow here.
+    if (!fitsFloat(value)) {
         fail("number " + json_->dump() + " is out of range for a float (infinite)");
     }
     return float(value);

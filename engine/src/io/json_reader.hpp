@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -26,6 +27,13 @@ struct DocumentLimits {
     std::size_t maxBytes = 0;
     std::size_t maxDepth = 0;  // nesting of arrays and objects; the top-level value is depth 1
 };
+
+// True when the double narrows to a finite float: below halfway between the largest float and
+// 2^128, from where rounding gives infinity. 3.4028235e38 (the largest float's shortest text,
+// a little above it as a double) fits.
+inline bool fitsFloat(double value) {
+    return std::abs(value) < 0x1.ffffffp+127;  // false for NaN and infinities too
+}
 
 // RFC 6901: '~' becomes "~0" and '/' becomes "~1".
 std::string escapePointerToken(std::string_view token);

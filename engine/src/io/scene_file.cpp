@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -24,6 +25,7 @@
 
 #include "core/in_quotes.hpp"
 #include "io/json_reader.hpp"
+#include "io/lens_limits.hpp"
 #include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
 #include "sg/core/error.hpp"
@@ -53,6 +55,17 @@ std::string text(float value) {
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
     return std::string(buffer, result.ptr);
+}
+
+// glTF's ranges (io/lens_limits.hpp), so that a scene that loads exports to a file that loads
+// and renders: beyond them a projection overflows float.
+void requireGltfRange(const JsonValue& value, const std::string& what, double number, double low,
+                      double high, const char* unit) {
+    if (number >= low && number <= high)
+        return;
+    char range[64];
+    std::snprintf(range, sizeof range, "%.8g to %.8g%s", low, high, unit);
+    value.fail(what + " " + value.json().dump() + " is outside glTF's range (" + range + ")");
 }
 
 std::string joinSorted(std::vector<std::string> names) {
@@ -308,6 +321,8 @@ class SceneBuilder {
                 fov->fail("field of view " + fov->json().dump() +
                           " is outside 0..180 degrees (both excluded)");
             }
+            requireGltfRange(*fov, "field of view", radians(double(degrees)),
+                             limits::kMinFieldOfView, limits::kMaxFieldOfView, " radians");
             camera.verticalFov = radians(degrees);
         }
         if (const auto nearPlane = object.get("near")) {
@@ -315,6 +330,8 @@ class SceneBuilder {
             if (!(camera.nearPlane > 0.0f)) {
                 nearPlane->fail("near plane " + nearPlane->json().dump() + " is not above 0");
             }
+            requireGltfRange(*nearPlane, "near plane", camera.nearPlane,
+                             limits::kMinPerspectiveNear, limits::kMaxMagnitude, "");
         }
         if (const auto farPlane = object.get("far")) {
             // JSON has no infinity, so "no far plane" is spelt as a word.
@@ -329,6 +346,11 @@ class SceneBuilder {
             if (!(camera.farPlane > camera.nearPlane)) {
                 farPlane->fail("far plane " + farPlane->json().dump() +
                                " is not beyond the near plane (" + text(camera.nearPlane) + ")");
+            }
+            if (!std::isinf(camera.farPlane)) {
+                requireGltfRange(*farPlane, "far plane", camera.farPlane,
+                                 camera.nearPlane * limits::kMinFarOverNear, limits::kMaxMagnitude,
+                                 "; \"infinity\" for none");
             }
         } else if (!(camera.farPlane > camera.nearPlane)) {
             object.fail("near", "near plane " + text(camera.nearPlane) +
@@ -349,6 +371,8 @@ class SceneBuilder {
             if (light.intensity < 0.0f) {
                 intensity->fail("intensity " + intensity->json().dump() + " is negative");
             }
+            requireGltfRange(*intensity, "intensity", light.intensity, 0.0, limits::kMaxMagnitude,
+                             "");
         }
         object.finish();
         scene_.lights().set(node.handle(), light);

@@ -1,5 +1,6 @@
 #include "sg/render/camera.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -11,6 +12,35 @@
 #include "sg/core/error.hpp"
 
 namespace sg::render {
+namespace {
+
+// GLM's float arithmetic can overflow where the matrix does not (2 far near for a far plane of
+// 3e38): such a lens is computed again in double. One whose matrix itself is beyond float's range
+// (a field of view of 1e-40) is refused. make(T{}) builds the matrix in T.
+template <typename Make>
+glm::mat4 finiteProjection(Make make, const char* where, const std::string& lens) {
+    const glm::mat4 fast = make(0.0f);
+    if (isFinite(fast))
+        return fast;
+    const glm::mat4 wide(make(0.0));
+    if (isFinite(wide))
+        return wide;
+    throw Error(ErrorCode::NonFinite,
+                std::string(where) + ": " + lens + " give a projection beyond float's range");
+}
+
+// The shortest text that reads back as the same float.
+std::string numberText(float value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+std::string planes(float zNear, float zFar) {
+    return "near " + numberText(zNear) + ", far " + numberText(zFar);
+}
+
+}  // namespace
 
 glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) {
     if (!(verticalFov > 0.0f && verticalFov < std::numbers::pi_v<float>)) {
@@ -27,9 +57,16 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) 
                     "perspective(): clip planes near " + std::to_string(zNear) + ", far " +
                         std::to_string(zFar) + " do not satisfy 0 < near < far");
     }
-    if (std::isinf(zFar))
-        return glm::infinitePerspective(verticalFov, aspect, zNear);
-    return glm::perspective(verticalFov, aspect, zNear, zFar);
+    const std::string lens =
+        "field of view " + numberText(verticalFov) + " rad, " + planes(zNear, zFar);
+    return finiteProjection(
+        [&](auto zero) {
+            using T = decltype(zero);
+            return std::isinf(zFar)
+                       ? glm::infinitePerspective(T(verticalFov), T(aspect), T(zNear))
+                       : glm::perspective(T(verticalFov), T(aspect), T(zNear), T(zFar));
+        },
+        "perspective()", lens);
 }
 
 glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar) {
@@ -47,8 +84,16 @@ glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar) 
                     "orthographic(): clip planes near " + std::to_string(zNear) + ", far " +
                         std::to_string(zFar) + " do not satisfy 0 <= near < far");
     }
-    const float halfWidth = halfHeight * aspect;
-    return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, zNear, zFar);
+    const std::string lens = "half height " + numberText(halfHeight) + ", aspect " +
+                             numberText(aspect) + ", " + planes(zNear, zFar);
+    return finiteProjection(
+        [&](auto zero) {
+            using T = decltype(zero);
+            const T halfWidth = T(halfHeight) * T(aspect);
+            return glm::ortho(-halfWidth, halfWidth, -T(halfHeight), T(halfHeight), T(zNear),
+                              T(zFar));
+        },
+        "orthographic()", lens);
 }
 
 glm::mat4 viewFromCameraWorld(const glm::mat4& cameraWorld) {

@@ -13,7 +13,8 @@
 // without its drift: after 10 hours at 60 Hz it is within 1e-8 degrees of speed * t.
 // A null target is an InvalidArgument from start(); a destroyed one, StaleHandle from update()
 // (both name the orbiting node); one so far that the radius overflows a float, OutOfRange from
-// start(). Scene files must name the target (the parameter is `required`).
+// start(); a target below the orbiting node (which would move the centre with it), InvalidArgument
+// from either. Scene files must name the target (the parameter is `required`).
 #pragma once
 
 #include <string_view>

@@ -12,14 +12,16 @@ namespace sg::render {
 
 // Perspective projection. verticalFov in radians, in (0, pi); aspect = width / height > 0;
 // 0 < zNear < zFar, all finite except that zFar may be +infinity: no far plane (glTF's
-// perspective camera without zfar; GLM's infinitePerspective). Throws InvalidArgument otherwise.
+// perspective camera without zfar; GLM's infinitePerspective). Throws InvalidArgument otherwise,
+// and NonFinite for a lens whose matrix is beyond float's range (a field of view of 1e-40).
 // Pitfall: depth precision depends on zNear (and on zFar / zNear when finite); keep zNear as
 // large as the scene allows.
 glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar);
 
 // Orthographic projection (glTF's orthographic camera): halfHeight above and below the view
 // axis, halfHeight * aspect either side of it, depth from zNear to zFar. halfHeight > 0,
-// aspect > 0, 0 <= zNear < zFar, all finite; throws InvalidArgument otherwise.
+// aspect > 0, 0 <= zNear < zFar, all finite; throws InvalidArgument otherwise (and NonFinite as
+// perspective() does).
 glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar);
 
 // The view matrix of a camera whose world matrix is `cameraWorld`. Scale in the camera's world
