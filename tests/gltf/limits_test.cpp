@@ -228,7 +228,8 @@ TEST(GltfLimits, SharedWeightsAreCheckedAsWeights) {
 }
 
 // Siblings with one name (glTF allows it) get "_1", "_2", ... in file order, with a warning, so
-// that a path names one node; names under different parents stay as they are.
+// that a path names one node; a suffix that another sibling has as its own name is skipped, so
+// that sibling keeps it; names under different parents stay as they are.
 TEST(GltfLimits, SiblingNamesAreMadeUnique) {
     GltfBuilder b;
     const int leaf = b.addNode({{"name", "A"}});
@@ -238,15 +239,14 @@ TEST(GltfLimits, SiblingNamesAreMadeUnique) {
     std::vector<std::string> warnings;
     Scene scene = load(b, &warnings);
     for (const char* path :
-         {"test/A", "test/A/A", "test/A_1", "test/A_1_1", "test/node4", "test/node4_1"})
+         {"test/A", "test/A/A", "test/A_1", "test/A_2", "test/node4", "test/node4_1"})
         EXPECT_TRUE(scene.find(path)) << path;
-    EXPECT_EQ(scene.find("test/A_1").childCount(), 0u);  // the second A, not the first
+    EXPECT_EQ(scene.find("test/A_2").childCount(), 0u);  // the second A, not the first
+    EXPECT_EQ(scene.find("test").child(2).name(), "A_1") << "the file's own A_1";
     EXPECT_EQ(warnings,
               (std::vector<std::string>{
                   "test.gltf: /nodes/2: another node under the same parent is named 'A'; "
-                  "imported as 'A_1'",
-                  "test.gltf: /nodes/3: another node under the same parent is named 'A_1'; "
-                  "imported as 'A_1_1'",
+                  "imported as 'A_2'",
                   "test.gltf: /nodes/5: another node under the same parent is named 'node4'; "
                   "imported as 'node4_1'"}));
     EXPECT_EQ(validateText(b.gltf()).warnings, warnings);

@@ -201,9 +201,12 @@ std::string nodeName(const tinygltf::Node& node, int index) {
 }
 
 // The names taken among one parent's children: a later sibling with a taken name becomes
-// "<name>_1", "<name>_2", ... (the first free one), so that every node has a path of its own.
+// "<name>_1", "<name>_2", ... (the first free one, and not one that a sibling has in the file:
+// that sibling keeps its own name, so a path written for it reaches it), so that every node has
+// a path of its own.
 struct SiblingNames {
     std::unordered_set<std::string> taken;
+    std::unordered_set<std::string> written;  // the siblings' names as the file has them
     std::unordered_map<std::string, std::size_t> nextSuffix;
 
     std::string claim(const std::string& name) {
@@ -212,7 +215,7 @@ struct SiblingNames {
         std::size_t& suffix = nextSuffix[name];
         for (;;) {
             std::string candidate = name + "_" + std::to_string(++suffix);
-            if (taken.insert(candidate).second)
+            if (!written.count(candidate) && taken.insert(candidate).second)
                 return candidate;
         }
     }
@@ -240,6 +243,10 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
     std::unordered_map<int, SiblingNames> siblings;
     for (const Transform& child : parent.children())
         siblings[-1].taken.insert(child.name());
+    for (int index : order) {
+        siblings[parents[std::size_t(index)]].written.insert(
+            nodeName(model.nodes[std::size_t(index)], index));
+    }
     try {
         for (int index : order) {
             const int up = parents[std::size_t(index)];
