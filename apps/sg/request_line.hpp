@@ -7,8 +7,9 @@
 // document builder that stops at the depth cap, so no line can exhaust the stack, however it
 // nests; and the echo of a capped document recurses at most kMaxRequestDepth deep.
 //
-// The top-level "id" is kept as the JSON text to echo: a number exactly as written (so that
-// 12345678901234567890123 comes back as such, not as a double), anything else as nlohmann
+// The top-level "id" is kept as the JSON text to echo: a number as written (so that
+// 12345678901234567890123 comes back as such, not as a double; only the integer -0 cannot be
+// told from 0, as nlohmann passes integers without their text), anything else as nlohmann
 // prints it. Numbers inside an array or object id are echoed as nlohmann prints them
 // (integers beyond 64 bits as doubles).
 #pragma once

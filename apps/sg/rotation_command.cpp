@@ -51,7 +51,7 @@ Request:
   R = Ry(c) Rx(b) Rz(a). That is Unity's Quaternion.Euler(b, c, a). Intrinsic turns about the
   moving axes: intrinsic ZXY (a, b, c) = Rz(a) Rx(b) Ry(c).
 
-Response: the "id" echoed (null when absent; a number exactly as written, an array or object
+Response: the "id" echoed (null when absent; a number as written, -0 as 0; an array or object
 with integers beyond 64 bits as doubles), then one key per target, spelled as requested:
   "quat" [x, y, z, w] with w >= 0; "matrix" three rows; "axis_angle" {"axis": [..], "angle":
   radians in [0, pi]}; "rotvec" radians; "euler:..." angles in that order, frame and unit:

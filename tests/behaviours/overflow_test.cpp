@@ -63,6 +63,20 @@ const std::vector<OverflowCase> kCases = {
      "", 1.0, 1.0 / 3.0,
      "NonFinite: Bouncer::update() on 'a' at time 0.3333333333333333: "
      "Transform::setPosition(): non-finite value (0, inf, 0) for 'a'"},
+    // The phase time x speed itself overflows a double: sin(inf) would be a NaN position.
+    {"BouncerPhasePastTheDoubleRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Bouncer>(a).speed = 2.0f; }, "", 1e308, 1e308,
+     "OutOfRange: Bouncer::update() on 'a' at time 1e+308: the phase of 'a' (time 1e+308 s x 2 "
+     "radians/s) is beyond the range of a double"},
+    // Likewise the turn speed x dt of one step.
+    {"OrbitTurnPastTheDoubleRange",
+     [](Scene& s, Transform& a) {
+         a.setLocalPosition({1.0f, 0.0f, 0.0f});
+         s.addBehaviour<Orbit>(a).objectToOrbit.node = s.create("b");
+     },
+     "", 1e308, 1e308,
+     "OutOfRange: Orbit::update() on 'a' at time 1e+308: the turn of 'a' in this step (30 "
+     "degrees/s x 1e+308 s) is beyond the range of a double"},
     {"OrbitTooFarFromItsTarget",
      [](Scene& s, Transform& a) {
          Transform b = s.create("b");

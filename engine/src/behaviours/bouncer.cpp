@@ -4,6 +4,10 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/in_quotes.hpp"
+#include "scene/number_text.hpp"
+#include "sg/core/error.hpp"
+
 namespace sg {
 
 std::vector<Parameter> Bouncer::parameters() {
@@ -21,7 +25,14 @@ void Bouncer::start(BehaviourContext& context) {
 void Bouncer::update(BehaviourContext& context) {
     // The phase in double: time * speed grows without bound, and sin of a float phase after an
     // hour would be off by a visible fraction of the amplitude.
-    const double offset = std::sin(context.frame.time * double(speed)) * double(distance);
+    const double phase = context.frame.time * double(speed);
+    if (!std::isfinite(phase)) {  // sin(inf) would be a NaN position
+        throw Error(ErrorCode::OutOfRange,
+                    "Bouncer::update(): the phase of " + inQuotes(context.transform.path()) +
+                        " (time " + detail::numberText(context.frame.time) + " s x " +
+                        detail::numberText(speed) + " radians/s) is beyond the range of a double");
+    }
+    const double offset = std::sin(phase) * double(distance);
     const glm::dvec3 position = glm::dvec3(startPosition_) + offset * glm::dvec3(direction);
     context.transform.setPosition(glm::vec3(position));
 }

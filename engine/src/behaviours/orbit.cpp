@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/in_quotes.hpp"
+#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/look_rotation.hpp"
@@ -65,7 +66,15 @@ void Orbit::update(BehaviourContext& context) {
                                                 " was destroyed");
     }
     requireCentreOutside(context.transform, objectToOrbit.node, "Orbit::update()");
-    angle_ = std::fmod(angle_ + double(speed) * context.frame.deltaTime, 360.0);
+    const double stepDegrees = double(speed) * context.frame.deltaTime;
+    if (!std::isfinite(stepDegrees)) {
+        throw Error(ErrorCode::OutOfRange,
+                    "Orbit::update(): the turn of " + inQuotes(context.transform.path()) +
+                        " in this step (" + detail::numberText(speed) + " degrees/s x " +
+                        detail::numberText(context.frame.deltaTime) +
+                        " s) is beyond the range of a double");
+    }
+    angle_ = std::fmod(angle_ + stepDegrees, 360.0);
     if (angle_ < 0.0)
         angle_ += 360.0;  // negative speeds orbit the other way
     // Unity's Euler(0, angle, 0) is a turn about +Y.
