@@ -84,10 +84,12 @@ TEST(LectureExamples, ElementaryRotationsAreCounterClockwise) {
     EXPECT_LE(sg::angleBetween(euler(0, 0, 45), axisAngleDegrees(Vec(0, 0, 1), 45)), kTolerance);
     EXPECT_LE(sg::angleBetween(euler(30, 0, 0), axisAngleDegrees(Vec(1, 0, 0), 30)), kTolerance);
     EXPECT_LE(sg::angleBetween(euler(0, 60, 0), axisAngleDegrees(Vec(0, 1, 0), 60)), kTolerance);
-    // R^-1(theta) = R(-theta) = R^T(theta).
-    EXPECT_NEAR(
-        maxDifference(Mat4(sg::rotationZ(-theta)), Mat4(glm::transpose(sg::rotationZ(theta)))), 0,
-        kTolerance);
+    // R^-1(theta) = R(-theta) = R^T(theta), about each axis.
+    for (Mat3 (*r)(double) :
+         {&sg::rotationX<double>, &sg::rotationY<double>, &sg::rotationZ<double>}) {
+        EXPECT_NEAR(maxDifference(Mat4(r(-theta)), Mat4(glm::transpose(r(theta)))), 0, kTolerance);
+        EXPECT_NEAR(maxDifference(Mat4(r(-theta)), Mat4(glm::inverse(r(theta)))), 0, kTolerance);
+    }
 }
 
 TEST(LectureExamples, Euler30_60_45IsRyRxRzNotRzRxRy) {
@@ -349,6 +351,20 @@ TEST(LectureExamples, AxisAngleQuaternionsAreUnitAndConvertBack) {
             const Vec axis = Vec(q.x, q.y, q.z) / glm::length(Vec(q.x, q.y, q.z));
             EXPECT_NEAR(glm::distance(axis, Vec(3, -4, 12) / 13.0), 0, kTolerance);
         }
+    }
+}
+
+// The slides' "q = q / |q| = sqrt(q / (x^2 + y^2 + z^2 + w^2))": the first form is the
+// normalization (the second is a misprint, docs/math.md). And the axis/angle read-back's
+// alternative scale sin(acos(w)) is sqrt(x^2 + y^2 + z^2) for a unit q.
+TEST(LectureExamples, NormalizationAndTheAxisScaleSinAcosW) {
+    const Quat q = quatXYZW(1.0, -2.0, 3.0, 4.0);
+    const Quat unit = sg::normalize(q);
+    EXPECT_LE(glm::length(unit - q / std::sqrt(30.0)), kTolerance);
+    EXPECT_NEAR(glm::length(unit), 1.0, 2 * kEpsilon<double>);
+    for (double degrees : {10.0, 90.0, 179.0, 200.0, 350.0}) {
+        const Quat r = axisAngleDegrees(Vec(2, 3, -6), degrees);
+        EXPECT_NEAR(std::sin(std::acos(r.w)), glm::length(Vec(r.x, r.y, r.z)), 1e-15) << degrees;
     }
 }
 

@@ -82,6 +82,9 @@ TEST_F(MotionFixture, RotateInEachSpace) {
         {"quaternion, World", [&] { node.rotate(test::toFloat(turn), Space::World); }, false, turn},
         {"Euler, Self", [&] { node.rotate(unity(0, 90, 0), Space::Self); }, true, turn},
         {"Euler, World", [&] { node.rotate(unity(0, 90, 0), Space::World); }, false, turn},
+        // The lecture: Rotate(0, 90, 0) is Rotate(Vector3.up, 90).
+        {"up by 90 degrees, Self", [&] { node.rotate(glm::vec3(0, 1, 0), glm::radians(90.0f)); },
+         true, turn},
         {"axis-angle, Self", [&] { node.rotate(glm::vec3(2, 2, 0), float(angle)); }, true,
          axisTurn},
         {"axis-angle, World", [&] { node.rotate(glm::vec3(1, 1, 0), float(angle), Space::World); },

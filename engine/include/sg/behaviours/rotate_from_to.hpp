@@ -5,9 +5,10 @@
 // Each frame: localRotation = slerp(localRotation, target, 1 - exp(-smooth * dt)), the target
 // being Euler(toRotation) while `state` is true, Euler(fromRotation) while false (Unity's
 // degrees, extrinsic ZXY). The lecture blends by smooth * dt, which makes the motion depend on
-// the frame rate (and overshoots once smooth * dt > 1); the exponential form is frame-rate
-// independent: the remaining angle shrinks by exp(-smooth * t) whatever the steps, so from q0 the
-// rotation after t seconds is exactly slerp(q0, target, 1 - exp(-smooth * t)).
+// the frame rate (Unity's Slerp clamps the blend, so a step with smooth * dt >= 1 lands on the
+// target at once, whatever is left); the exponential form is frame-rate independent: the
+// remaining angle shrinks by exp(-smooth * t) whatever the steps, so from q0 the rotation after t
+// seconds is exactly slerp(q0, target, 1 - exp(-smooth * t)).
 // A Space press (not a hold) toggles `state`, in the frame of the press. start() does not set the
 // rotation: the node starts where the scene put it. smooth <= 0 holds the rotation still.
 // The rotation is eased in double: near the target a frame's step is smaller than a float's
