@@ -418,6 +418,43 @@ TEST(Slerp, ExtrapolatesOnTheSphereForNearlyEqualInputs) {
     EXPECT_NEAR(f.x, std::sin(0.05f), 1e-6f) << "half of the 0.1 radian turn";
 }
 
+// Near b = -a, rounding in the inputs (eps) moves the great circle through them by eps /
+// sin(4D angle): no result can be closer than that. The weights' 1 / sin(angle) once added a band
+// (4D angles within 2 sqrt(eps) of pi) where the path jumped to a fixed perpendicular: a 6e-4
+// radian gap in float gave a point 0.79 from the true one, 2000 times that bound. Against long
+// double's textbook formula on the normalized inputs (the angle by atan2, accurate near pi).
+template <typename T>
+double worstNearOpposite(T gap) {
+    using Quatl = glm::qua<long double>;
+    const glm::qua<T> a = sg::normalize(quatXYZW(T(0.1), T(-0.7), T(0.2), T(0.6)));
+    const glm::qua<T> b = -(a * glm::angleAxis(gap, glm::normalize(glm::vec<3, T>(3, 1, 2))));
+    const Quatl al = Quatl(a) / glm::length(Quatl(a)), bl = Quatl(b) / glm::length(Quatl(b));
+    const long double angle = 2 * std::atan2(glm::length(al - bl), glm::length(al + bl));
+    double worst = 0;  // in units of eps / sin(angle)
+    for (const T t : {T(0.1), T(0.25), T(0.5), T(0.8)}) {
+        const Quatl expected =
+            (al * std::sin((1 - (long double)t) * angle) + bl * std::sin((long double)t * angle)) /
+            std::sin(angle);
+        const glm::qua<T> s = sg::slerpLong(a, b, t);
+        for (int i = 0; i < 4; ++i) {
+            worst = std::max(worst, double(std::abs((long double)s[i] - expected[i]) *
+                                           std::sin(angle) / kEpsilon<T>));
+        }
+        EXPECT_NEAR(glm::length(s), T(1), 2 * kEpsilon<T>) << gap << " " << t;
+    }
+    return worst;
+}
+
+TEST(SlerpLong, IsAsAccurateAsItsInputsUpToOppositeOnes) {
+    double worst = 0;
+    for (const float gap : {1.0f, 1e-1f, 6e-4f, 1e-5f})
+        worst = std::max(worst, worstNearOpposite(gap));
+    for (const double gap : {1.0, 1e-1, 6e-4, 1e-5, 1e-9})
+        worst = std::max(worst, worstNearOpposite(gap));
+    recordMeasured("worstInEpsOverSinAngle", worst);
+    EXPECT_LE(worst, 1.0);  // measured 0.4
+}
+
 TEST(SlerpLong, KeepsTheLongWay) {
     sg::test::RandomRotations<double> random(9);
     double worst = 0;
@@ -426,7 +463,7 @@ TEST(SlerpLong, KeepsTheLongWay) {
         const double t = random.uniform(0, 1);
         // a (a^-1 b)^t with pow keeping the hemisphere: the path as given, short or long.
         const Quat expected = a * sg::pow(glm::conjugate(a) * b, t);
-        // Away from b = -a, where the weights' 1 / sin(4D angle) magnifies rounding (as above).
+        // Away from b = -a, where both carry the inputs' eps / sin(4D angle) (the test above).
         if (sg::dot(a, b) > -0.85)
             worst = std::max(worst, maxDifference(sg::slerpLong(a, b, t), expected));
         if (sg::dot(a, b) >= 0) {

@@ -187,12 +187,18 @@ glm::qua<T> slerpLong(const glm::qua<T>& a, const glm::qua<T>& b, T t) {
     const T epsilon = std::numeric_limits<T>::epsilon();
     const T chord = glm::length(components(a - b));
     const T sum = glm::length(components(a + b));
-    if (sum < std::sqrt(epsilon) * chord) {
-        // b is -a to rounding: every great circle through a reaches it. Take the one through the
-        // perpendicular (-y, x, -w, z), in two quarter-circle halves that each end exactly.
-        const glm::qua<T> perpendicular = quatXYZW(-a.y, a.x, -a.w, a.z);
-        return t < T(0.5) ? slerpLong(a, perpendicular, T(2) * t)
-                          : slerpLong(perpendicular, b, T(2) * t - T(1));
+    if (sum < chord) {
+        // More than a quarter circle apart in 4D, where the weights below divide by a small
+        // sin(angle) and magnify rounding (towards b = -a without bound). The arc's midpoint,
+        // (a + b) / |a + b|, is accurate there (a + b is exact where b is close to -a): two halves
+        // of under a quarter circle each, which end exactly at a, the midpoint and b. For b = -a
+        // every great circle through a reaches b: the path takes the one through the
+        // perpendicular (-y, x, -w, z).
+        const glm::qua<T> both = a + b;
+        const T bothLength = detail::stableLength(components(both));
+        const glm::qua<T> middle =
+            bothLength > T(0) ? both / bothLength : quatXYZW(-a.y, a.x, -a.w, a.z);
+        return t < T(0.5) ? slerpLong(a, middle, T(2) * t) : slerpLong(middle, b, T(2) * t - T(1));
     }
     const T angle = T(2) * std::atan2(chord, sum);  // between a and b in 4D, in [0, pi)
     if (t < T(0) || t > T(1)) {

@@ -70,9 +70,10 @@ glm::qua<T> lerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
 // the same path. A t outside [0, 1] goes on along the same great circle, at unit length.
 template <typename T>
 glm::qua<T> slerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
-// Like slerp but keeps the path from a to b as given, even the long way (used by squad). For b = -a
-// (to within 2 sqrt(epsilon) radians) there is no unique great circle: the path then goes through
-// the perpendicular quaternion (-a.y, a.x, -a.w, a.z), ending exactly at b.
+// Like slerp but keeps the path from a to b as given, even the long way (used by squad): more than
+// a quarter circle apart in 4D it runs in two halves meeting at the arc's midpoint, which stays
+// accurate up to b = -a. For b = -a exactly there is no unique great circle: the path then goes
+// through the perpendicular quaternion (-a.y, a.x, -a.w, a.z), ending exactly at b.
 template <typename T>
 glm::qua<T> slerpLong(const glm::qua<T>& a, const glm::qua<T>& b, T t);
 
