@@ -208,8 +208,8 @@ void exportGltf(const Scene& scene, const std::filesystem::path& out,
     const std::string ext = lowerExtension(out);
     if (ext != ".gltf" && ext != ".glb") {
         throw Error(ErrorCode::Unsupported, where + ": unknown extension '" +
-                                                    out.extension().string() +
-                                                    "' (expected .gltf or .glb)");
+                                                out.extension().string() +
+                                                "' (expected .gltf or .glb)");
     }
     const GltfContainer container = ext == ".glb" ? GltfContainer::Binary : GltfContainer::Json;
     writeFile(out, encode(scene, container, options, where), where);
