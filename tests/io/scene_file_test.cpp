@@ -242,6 +242,14 @@ TEST(SceneFile, TheLargestFloatLoads) {
     EXPECT_EQ(scene.find("A").localPosition().x, std::numeric_limits<float>::max());
 }
 
+// glTF's limits themselves load: 1e30 is 1.00000002e30 as a float, compared as floats.
+TEST(SceneFile, GltfsLimitsThemselvesLoad) {
+    Scene scene = parse(withNodes(
+        R"([{"name": "A", "camera": {"near": 1e-30, "far": 1e30}, "light": {"intensity": 1e30}}])"));
+    EXPECT_EQ(scene.cameras().find(scene.find("A").handle())->farPlane, 1e30f);
+    EXPECT_EQ(scene.lights().find(scene.find("A").handle())->intensity, 1e30f);
+}
+
 TEST(SceneFile, UnknownBehaviourListsTheBuiltins) {
     try {
         parseSceneFile(withNodes(R"([{"name": "A", "behaviours": [{"type": "Spiner"}]}])"),

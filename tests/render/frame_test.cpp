@@ -61,6 +61,20 @@ TEST(NormalMatrix, FlattenedItemsGetTheNormalsOfTheirWinding) {
     }
 }
 
+// The inverse-transpose of a uniform scale of 1e13 has a determinant of 1e39 on the way (1e-13:
+// 1e-39): computed at a power-of-two scale instead, the normals keep their direction (the
+// lighting of such an item once went flat).
+TEST(NormalMatrix, ExtremeUniformScalesKeepTheNormalsDirections) {
+    const glm::mat4 turn = glm::rotate(glm::mat4(1), 0.7f, glm::normalize(glm::vec3(1, 2, 3)));
+    const glm::vec3 expected = glm::normalize(sg::render::normalMatrix(turn) * glm::vec3(0, 1, 0));
+    for (const float s : {1e13f, 1e-13f, 1e20f, 1e-20f, 3e30f}) {
+        const glm::vec3 n = sg::render::normalMatrix(turn * scale(s, s, s)) * glm::vec3(0, 1, 0);
+        const float length = glm::length(n);
+        ASSERT_TRUE(std::isfinite(length) && length > 1e-18f && length < 1e18f) << s;
+        EXPECT_NEAR(glm::distance(n / length, expected), 0.0f, 1e-6f) << s;
+    }
+}
+
 TEST(NormalMatrix, IsTheInverseTransposeForInvertibleMatrices) {
     const glm::mat4 world = glm::translate(glm::mat4(1), glm::vec3(3, -2, 7)) *
                             glm::rotate(glm::mat4(1), 0.7f, glm::normalize(glm::vec3(1, 2, 3))) *

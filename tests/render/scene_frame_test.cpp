@@ -219,6 +219,27 @@ TEST(MeshBounds, OfASubtreeCoverItsMeshesOnly) {
     EXPECT_EQ(none.radius, 1.0f);
 }
 
+// Without a scene camera the framing one frames scenes of any size: at 1e20 the inverse of a
+// view matrix once overflowed, and below 1e-3 the radius was clamped (the mesh came out
+// sub-pixel).
+TEST(FramingCamera, FramesHugeAndTinyScenes) {
+    for (const float size : {1e20f, 1e-5f, 1.0f}) {
+        Scene scene;
+        Transform cube = scene.create("Cube");
+        cube.setLocalPosition(glm::vec3(3.0f * size));
+        cube.setLocalScale(glm::vec3(size));
+        scene.meshes().set(cube.handle(), builtin(BuiltinMesh::Cube));
+        EXPECT_NEAR(sg::render::meshBounds(scene).radius / size, std::sqrt(0.75f), 1e-5f) << size;
+        sg::render::SceneFrame out;
+        sg::render::flattenScene(scene, {.camera = {}, .width = 64, .height = 64}, out);
+        // The cube's centre projects to the image's centre.
+        const glm::vec4 clip =
+            out.frame.projection * out.frame.view * glm::vec4(glm::vec3(3.0f * size), 1.0f);
+        EXPECT_NEAR(clip.x / clip.w, 0.0f, 1e-4f) << size;
+        EXPECT_NEAR(clip.y / clip.w, 0.0f, 1e-4f) << size;
+    }
+}
+
 // A world matrix that is not finite gives no usable box: the unit sphere, not a NaN sphere.
 TEST(MeshBounds, NonFiniteWorldMatricesGiveTheUnitSphere) {
     Scene scene;

@@ -108,7 +108,7 @@ class DocumentBuilder {
     // writes a file that `sg validate` refuses.
     void requireRange(const Transform& node, const char* what, double value, double low,
                       double high) const {
-        if (value >= low && value <= high)
+        if (limits::withinAsFloats(value, low, high))
             return;
         char text[128];
         std::snprintf(text, sizeof text, "%s %.9g is outside glTF's range (%.9g to %.9g)", what,

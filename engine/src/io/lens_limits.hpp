@@ -18,6 +18,13 @@ inline constexpr double kMinFarOverNear = 1.0 + 1e-6;  // perspective
 inline constexpr double kMinAspect = 1e-6;
 inline constexpr double kMaxAspect = 1e6;
 
+// low <= value <= high for the floats the three round to: a float limit of 1e30 is 1.00000002e30,
+// and a float value's shortest text (as the exporter writes it) reads back within the double one.
+inline bool withinAsFloats(double value, double low, double high) {
+    const float v = float(value);
+    return v >= float(low) && v <= float(high);
+}
+
 // An orthographic camera's far plane must be beyond this.
 inline double minOrthographicFar(double zNear) {
     return zNear + (zNear * 1e-6 > 1e-30 ? zNear * 1e-6 : 1e-30);

@@ -58,10 +58,11 @@ std::string text(float value) {
 }
 
 // glTF's ranges (io/lens_limits.hpp), so that a scene that loads exports to a file that loads
-// and renders: beyond them a projection overflows float.
+// and renders: beyond them a projection overflows float. Compared as the floats the scene holds
+// (1e30 is 1.00000002e30 as a float, and is written back as 1e30).
 void requireGltfRange(const JsonValue& value, const std::string& what, double number, double low,
                       double high, const char* unit) {
-    if (number >= low && number <= high)
+    if (limits::withinAsFloats(number, low, high))
         return;
     char range[64];
     std::snprintf(range, sizeof range, "%.8g to %.8g%s", low, high, unit);

@@ -1,5 +1,6 @@
 #include "sg/render/frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -17,15 +18,46 @@ glm::mat3 cofactor(const glm::mat3& m) {
     return glm::mat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
 }
 
+// The exponent e of m's largest |entry| (in [2^(e-1), 2^e)); 0 for a zero or non-finite m.
+int largestExponent(const glm::mat3& m) {
+    float largest = 0.0f;
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r)
+            largest = std::max(largest, std::abs(m[c][r]));
+    }
+    int exponent = 0;
+    if (largest > 0.0f && std::isfinite(largest))
+        std::frexp(largest, &exponent);
+    return exponent;
+}
+
+// m * 2^exponent, exactly (barring underflow).
+glm::mat3 timesPowerOfTwo(glm::mat3 m, int exponent) {
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r)
+            m[c][r] = std::ldexp(m[c][r], exponent);
+    }
+    return m;
+}
+
 }  // namespace
 
 glm::mat3 normalMatrix(const glm::mat4& world) {
-    const glm::mat3 m(world);
+    // Computed on m scaled by a power of two to a largest entry in [0.5, 1): a uniform scale of
+    // 1e13 has a determinant of 1e39, past float's range (1e-13: 1e-39, below it), and the
+    // lighting went flat. Powers of two scale exactly, so elsewhere the result is the same bits.
+    const int exponent = largestExponent(glm::mat3(world));
+    const glm::mat3 m = timesPowerOfTwo(glm::mat3(world), -exponent);
     const float det = glm::determinant(m);
     if (det != 0.0f) {
         const glm::mat3 inverseTranspose = glm::transpose(glm::inverse(m));
-        if (isFinite(inverseTranspose))
-            return inverseTranspose;
+        if (isFinite(inverseTranspose)) {
+            // That of the world matrix itself is 2^-exponent times this. Kept where the shaders'
+            // length() of a normal neither overflows nor underflows (entries within 2^+-60).
+            const int back = largestExponent(inverseTranspose) - exponent;
+            return back >= -60 && back <= 60 ? timesPowerOfTwo(inverseTranspose, -exponent)
+                                             : inverseTranspose;
+        }
     }
     // Singular or nearly so: the cofactor matrix has the inverse-transpose's direction without
     // the division by det; negated for mirrors so that normals still point outward.

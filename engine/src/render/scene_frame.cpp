@@ -286,8 +286,14 @@ BoundingSphere sphereAroundMeshes(Scene& scene, Keep&& keep, const glm::vec3& fa
     if (world.empty() || !world.isFinite())
         return {fallback, 1.0f};
     const glm::vec3 center = 0.5f * (world.min + world.max);
-    // A point (a mesh scaled to zero) still needs a sphere the camera can stand back from.
-    const float radius = std::max(glm::length(world.max - center), 1e-3f);
+    // A point (a mesh scaled to zero) still needs a sphere the camera can stand back from, and
+    // one large enough that the camera's position differs from the centre's in float.
+    const float centreSize = std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)});
+    // The half diagonal's length, scaled first: its square overflows float for a scene of 1e20.
+    const glm::vec3 half = world.max - center;
+    const float largest = std::max({half.x, half.y, half.z});
+    const float length = largest > 0.0f ? largest * glm::length(half / largest) : 0.0f;
+    const float radius = std::max({length, 1e-6f * centreSize, 1e-30f});
     return {center, radius};
 }
 
@@ -314,7 +320,12 @@ CameraPose framingCamera(const BoundingSphere& bounds, float aspect) {
     const float distance = radius / std::sin(std::min(halfVertical, halfHorizontal));
     const glm::vec3 toCamera(0.0f, std::sin(kElevation), std::cos(kElevation));
     const glm::vec3 eye = bounds.center + toCamera * distance;
-    pose.world = glm::inverse(glm::lookAt(eye, bounds.center, glm::vec3(0.0f, 1.0f, 0.0f)));
+    // The camera's world matrix built directly (its -Z towards the centre, +Y up): inverting a
+    // view matrix overflows float in its intermediate products for scenes of 1e20.
+    const glm::vec3& back = toCamera;  // unit length already
+    const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), back));
+    pose.world = glm::mat4(glm::vec4(right, 0.0f), glm::vec4(glm::cross(back, right), 0.0f),
+                           glm::vec4(back, 0.0f), glm::vec4(eye, 1.0f));
     // Near as far out as the sphere allows, but never so close to zero that depth turns to mush.
     pose.lens.nearPlane = std::max(distance - radius, distance * 0.01f);
     pose.lens.farPlane = distance + radius;
