@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -28,6 +27,7 @@
 #include "io/lens_limits.hpp"
 #include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
+#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/io/regular_file.hpp"
@@ -51,11 +51,7 @@ std::string meshNames() {
 }
 
 // The shortest text that reads back as the same float.
-std::string text(float value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
+using detail::floatText;
 
 // glTF's ranges (io/lens_limits.hpp), so that a scene that loads exports to a file that loads
 // and renders: beyond them a projection overflows float. Compared as the floats the scene holds
@@ -346,7 +342,8 @@ class SceneBuilder {
             }
             if (!(camera.farPlane > camera.nearPlane)) {
                 farPlane->fail("far plane " + farPlane->json().dump() +
-                               " is not beyond the near plane (" + text(camera.nearPlane) + ")");
+                               " is not beyond the near plane (" + floatText(camera.nearPlane) +
+                               ")");
             }
             if (!std::isinf(camera.farPlane)) {
                 requireGltfRange(*farPlane, "far plane", camera.farPlane,
@@ -354,9 +351,9 @@ class SceneBuilder {
                                  "; \"infinity\" for none");
             }
         } else if (!(camera.farPlane > camera.nearPlane)) {
-            object.fail("near", "near plane " + text(camera.nearPlane) +
+            object.fail("near", "near plane " + floatText(camera.nearPlane) +
                                     " is not closer than the default far plane (" +
-                                    text(camera.farPlane) + ")");
+                                    floatText(camera.farPlane) + ")");
         }
         object.finish();
         scene_.cameras().set(node.handle(), camera);

@@ -1,6 +1,5 @@
 #include "sg/render/camera.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "render/finite.hpp"
+#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg::render {
@@ -29,15 +29,10 @@ glm::mat4 finiteProjection(Make make, const char* where, const std::string& lens
                 std::string(where) + ": " + lens + " give a projection beyond float's range");
 }
 
-// The shortest text that reads back as the same float.
-std::string numberText(float value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
+using detail::floatText;
 
 std::string planes(float zNear, float zFar) {
-    return "near " + numberText(zNear) + ", far " + numberText(zFar);
+    return "near " + floatText(zNear) + ", far " + floatText(zFar);
 }
 
 }  // namespace
@@ -58,7 +53,7 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) 
                         std::to_string(zFar) + " do not satisfy 0 < near < far");
     }
     const std::string lens =
-        "field of view " + numberText(verticalFov) + " rad, " + planes(zNear, zFar);
+        "field of view " + floatText(verticalFov) + " rad, " + planes(zNear, zFar);
     return finiteProjection(
         [&](auto zero) {
             using T = decltype(zero);
@@ -84,8 +79,8 @@ glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar) 
                     "orthographic(): clip planes near " + std::to_string(zNear) + ", far " +
                         std::to_string(zFar) + " do not satisfy 0 <= near < far");
     }
-    const std::string lens = "half height " + numberText(halfHeight) + ", aspect " +
-                             numberText(aspect) + ", " + planes(zNear, zFar);
+    const std::string lens = "half height " + floatText(halfHeight) + ", aspect " +
+                             floatText(aspect) + ", " + planes(zNear, zFar);
     return finiteProjection(
         [&](auto zero) {
             using T = decltype(zero);

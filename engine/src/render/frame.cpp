@@ -46,14 +46,20 @@ glm::mat3 normalMatrix(const glm::mat4& world) {
     // Computed on m scaled by a power of two to a largest entry in [0.5, 1): a uniform scale of
     // 1e13 has a determinant of 1e39, past float's range (1e-13: 1e-39, below it), and the
     // lighting went flat. Powers of two scale exactly, so elsewhere the result is the same bits.
-    const int exponent = largestExponent(glm::mat3(world));
-    const glm::mat3 m = timesPowerOfTwo(glm::mat3(world), -exponent);
+    // Entries within 2^+-20 cannot take the determinant out of range by their size alone: there
+    // the scaling (18 ldexp calls an item a frame) is skipped, which changes no bits either.
+    const int found = largestExponent(glm::mat3(world));
+    const int exponent = found >= -20 && found <= 20 ? 0 : found;
+    const glm::mat3 m =
+        exponent == 0 ? glm::mat3(world) : timesPowerOfTwo(glm::mat3(world), -exponent);
     const float det = glm::determinant(m);
     if (det != 0.0f) {
         const glm::mat3 inverseTranspose = glm::transpose(glm::inverse(m));
         if (isFinite(inverseTranspose)) {
             // That of the world matrix itself is 2^-exponent times this. Kept where the shaders'
             // length() of a normal neither overflows nor underflows (entries within 2^+-60).
+            if (exponent == 0)
+                return inverseTranspose;
             const int back = largestExponent(inverseTranspose) - exponent;
             return back >= -60 && back <= 60 ? timesPowerOfTwo(inverseTranspose, -exponent)
                                              : inverseTranspose;

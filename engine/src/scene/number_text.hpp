@@ -13,4 +13,11 @@ inline std::string numberText(double value) {
     return std::string(buffer, result.ptr);
 }
 
+// The shortest text that reads back as the same float ("1e+30", not 1.0000000150474662e+30).
+inline std::string floatText(float value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
+}
+
 }  // namespace sg::detail
