@@ -166,6 +166,32 @@ TEST(Renderer, NearerSurfacesHideFartherOnesInAnyOrder) {
     }
 }
 
+// Depth ties go to the later draw (GL_LEQUAL, as in Unity and three.js). That is what keeps a
+// surface whose depth rounds to the cleared 1.0 visible: with a near plane of 1e-9 every depth
+// past a few centimetres is 1.0 in float, and GL_LESS drew an empty image.
+TEST(Renderer, ATinyNearPlaneStillDrawsTheScene) {
+    Headless h;
+    const std::vector<DrawItem> items = {{BuiltinMesh::Cube, glm::mat4(1), kRed, false}};
+    for (float zNear : {1e-9f, 1e-20f, 1e-30f}) {
+        for (float zFar : {100.0f, std::numeric_limits<float>::infinity()}) {
+            sg::render::Frame frame = standardFrame(items);
+            frame.projection = sg::render::perspective(kPi / 3, 1.0f, zNear, zFar);
+            const Rgba8 centre = h.renderer.renderToImage(frame).pixel(32, 32);
+            EXPECT_GT(centre[0], 200) << "near " << zNear << ", far " << zFar;
+        }
+    }
+}
+
+TEST(Renderer, CoincidentSurfacesShowTheLaterDraw) {
+    Headless h;
+    const glm::vec3 blue(0, 0, 1);
+    const std::vector<DrawItem> items = {{BuiltinMesh::Cube, glm::mat4(1), kRed, false},
+                                         {BuiltinMesh::Cube, glm::mat4(1), blue, false}};
+    const Rgba8 centre = h.renderer.renderToImage(standardFrame(items)).pixel(32, 32);
+    EXPECT_GT(centre[2], 200);
+    EXPECT_LT(centre[0], 100);
+}
+
 TEST(Renderer, RowsComeTopFirst) {
     Headless h;
     const std::vector<DrawItem> items = {

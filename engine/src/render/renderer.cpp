@@ -216,7 +216,7 @@ void Renderer::render(const Frame& frame) {
     gl.Enable(GL_FRAMEBUFFER_SRGB);
     gl.Enable(GL_MULTISAMPLE);
     gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
+    gl.DepthFunc(GL_LEQUAL);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
     gl.Disable(GL_SCISSOR_TEST);
