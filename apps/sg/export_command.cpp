@@ -127,8 +127,17 @@ Options parseArguments(Arguments args) {
     if (!isGltfPath(options.output))
         usage("-o '" + options.output + "' must end in .glb or .gltf");
     checkSceneChoice(options.sceneChoice, options.scene);
-    if (options.bake)
+    if (options.bake) {
         checkStepCount(options.bake->end, options.dt.value_or(kDefaultTimeStep));
+        // The key cap depends on the options alone, so it is a usage error, as render's
+        // --frames cap is; the sample cap (keys x nodes) needs the scene, so bakeAnimation()
+        // checks that one.
+        const double fps = options.fps.value_or(GltfBakeOptions{}.fps);
+        if (!((options.bake->end - options.bake->start) * fps + 1.0 <= double(kMaxBakeKeys))) {
+            usage("--bake at that --fps gives more than the cap of " +
+                  std::to_string(kMaxBakeKeys) + " keys ((T1 - T0) x fps + 1); lower --fps");
+        }
+    }
     if (!options.bake) {
         for (const auto& [given, name] : {std::pair{options.fps.has_value(), "--fps"},
                                           std::pair{options.dt.has_value(), "--dt"},
