@@ -22,6 +22,7 @@ using sg::MeshData;
 using sg::Rgba8;
 using sg::Sampler;
 using sg::TextureFilter;
+using sg::TextureTransform;
 using sg::TextureWrap;
 using sg::render::MeshDrawItem;
 using sg::render::PunctualLight;
@@ -129,26 +130,47 @@ TEST(PbrRenderer, WrapModesAndTextureTransformScale) {
     }
 }
 
-TEST(PbrRenderer, TextureTransformRotatesAndOffsetsAsTheExtensionSays) {
-    // Texels: top-left red, top-right green, bottom-left blue, bottom-right white. Rotation
-    // 90 degrees and offset (1, 0): uv' = T R uv = (1 - v, u) (the extension's matrix, columns
-    // (cos, sin) and (-sin, cos)). So the picture's top-left quarter (u, v = 0.25) reads
-    // (0.75, 0.25), green; top-right (0.75, 0.25) -> (0.75, 0.75) white; bottom-left
-    // (0.25, 0.75) -> (0.25, 0.25) red; bottom-right -> (0.25, 0.75) blue.
+// KHR_texture_transform rotates the UVs counter-clockwise in UV space, whose v points down: u' =
+// cos u + sin v, v' = -sin u + cos v. (The extension's GLSL listing has the transpose; Khronos'
+// glTF issue 1563 and its sample model, three.js and Blender follow the prose and the example.)
+// Texels: top-left red, top-right green, bottom-left blue, bottom-right white.
+Material cornersMaterial(const TextureTransform& transform,
+                         const Sampler& sampler = sg::test::kNearestClamp) {
     const Rgba8 red{255, 0, 0, 255}, green{0, 255, 0, 255}, blue{0, 0, 255, 255},
         white{255, 255, 255, 255};
     const std::vector<Rgba8> texels = {red, green, blue, white};
     Material material = sg::test::unlit(glm::vec4(1));
-    material.baseColorTexture =
-        sg::test::slotOf(sg::test::imageOf(2, 2, texels), sg::test::kNearestClamp);
-    material.baseColorTexture.transform.rotation = kPi / 2;
-    material.baseColorTexture.transform.offset = glm::vec2(1.0f, 0.0f);
+    material.baseColorTexture = sg::test::slotOf(sg::test::imageOf(2, 2, texels), sampler);
+    material.baseColorTexture.transform = transform;
+    return material;
+}
+
+TEST(PbrRenderer, TextureTransformRotatesTheUvsCounterClockwise) {
+    // Rotation 90 degrees, offset (0, 1): uv' = (v, 1 - u), the image turned clockwise. The
+    // picture's top-left quarter (u, v = 0.25) reads (0.25, 0.75), blue; top-right (0.75, 0.25)
+    // -> (0.25, 0.25) red; bottom-left (0.25, 0.75) -> (0.75, 0.75) white; bottom-right green.
     Headless h;
+    const Material material = cornersMaterial({.offset = {0.0f, 1.0f}, .rotation = kPi / 2});
     const sg::Image out = renderItems(h, {itemOf(meshOf(quad(), material))});
-    expectPixel(out, 16, 16, green, 0, "top-left");
-    expectPixel(out, 48, 16, white, 0, "top-right");
-    expectPixel(out, 16, 48, red, 0, "bottom-left");
-    expectPixel(out, 48, 48, blue, 0, "bottom-right");
+    expectPixel(out, 16, 16, {0, 0, 255, 255}, 0, "top-left");
+    expectPixel(out, 48, 16, {255, 0, 0, 255}, 0, "top-right");
+    expectPixel(out, 16, 48, {255, 255, 255, 255}, 0, "bottom-left");
+    expectPixel(out, 48, 48, {0, 255, 0, 255}, 0, "bottom-right");
+}
+
+TEST(PbrRenderer, TextureTransformShowsTheExtensionsExampleQuadrant) {
+    // The extension's own example: offset (0, 1), rotation pi/2, scale 0.5 "uses only the lower
+    // left quadrant of the source image": u' in [0, 0.5], v' in [0.5, 1], all blue. (Repeating,
+    // so that the transposed rotation, which lands on u' in [-0.5, 0], v' in [1, 1.5], shows
+    // the green quadrant instead of clamping to blue.)
+    Headless h;
+    const Sampler repeat{TextureFilter::Nearest, TextureFilter::Nearest, TextureWrap::Repeat,
+                         TextureWrap::Repeat};
+    const Material material = cornersMaterial(
+        {.offset = {0.0f, 1.0f}, .rotation = kPi / 2, .scale = {0.5f, 0.5f}}, repeat);
+    const sg::Image out = renderItems(h, {itemOf(meshOf(quad(), material))});
+    for (auto [x, y] : {std::pair{16, 16}, {48, 16}, {16, 48}, {48, 48}})
+        expectPixel(out, x, y, {0, 0, 255, 255}, 0, "lower-left quadrant");
 }
 
 TEST(PbrRenderer, VertexColoursMultiplyTheBaseColour) {

@@ -14,7 +14,10 @@ namespace sg::render {
 glm::mat3 uvTransformMatrix(const TextureTransform& t) {
     const float c = std::cos(t.rotation), s = std::sin(t.rotation);
     const glm::mat3 translation(1, 0, 0, 0, 1, 0, t.offset.x, t.offset.y, 1);
-    const glm::mat3 rotation(c, s, 0, -s, c, 0, 0, 0, 1);  // columns, as the extension writes it
+    // Counter-clockwise in UV space, where v points down: u' = c u + s v, v' = -s u + c v. The
+    // extension's GLSL listing has the transpose; its prose, its example, Khronos' sample model
+    // (glTF issue 1563) and the other viewers use this one.
+    const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);  // columns
     const glm::mat3 scale(t.scale.x, 0, 0, 0, t.scale.y, 0, 0, 0, 1);
     return translation * rotation * scale;
 }

@@ -25,7 +25,8 @@ inline constexpr GLint kItemDataUnit = 5;
 inline constexpr GLint kMorphUnit = 6;
 inline constexpr int kMaxShaderLights = int(kMaxPunctualLights) + 1;  // pbr.frag's kMaxLights
 
-// KHR_texture_transform as the 3x3 matrix the extension's GLSL builds: T * R * S.
+// KHR_texture_transform as a 3x3 matrix, T * R * S (the rotation as the extension's prose and
+// example define it; see the .cpp).
 glm::mat3 uvTransformMatrix(const TextureTransform& transform);
 
 // The material's texture slots in texture-unit order.
