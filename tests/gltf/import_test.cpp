@@ -78,6 +78,27 @@ TEST(GltfImport, MatrixNodesAreDecomposedAndShearIsKeptAndWarned) {
     EXPECT_NEAR(at.z, 0.0f, 1e-6f);
 }
 
+// The extra parent is a sibling of the file's nodes: it takes no name one of them has, before or
+// after it in the file, so every node still has a path of its own.
+TEST(GltfImport, AMatrixsExtraParentTakesNoSiblingsName) {
+    for (bool extraFirst : {false, true}) {
+        GltfBuilder b;
+        const nlohmann::json named = {{"name", "X (matrix)"}, {"translation", {1, 0, 0}}};
+        const nlohmann::json sheared = {
+            {"name", "X"}, {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
+        b.addRoot(b.addNode(extraFirst ? sheared : named));
+        b.addRoot(b.addNode(extraFirst ? named : sheared));
+        std::vector<std::string> warnings;
+        Scene scene = load(b, &warnings);
+        SCOPED_TRACE(extraFirst ? "the sheared node first" : "the sheared node second");
+        EXPECT_EQ(scene.find("test/X (matrix)").localPosition(), glm::vec3(1, 0, 0));
+        EXPECT_TRUE(scene.find("test/X (matrix)_1/X"));
+        ASSERT_EQ(warnings.size(), 1u);
+        EXPECT_NE(warnings[0].find("by an extra parent node 'X (matrix)_1'"), std::string::npos)
+            << warnings[0];
+    }
+}
+
 // Where the two-node form cannot be used, the closest TRS stands in, with its reason.
 TEST(GltfImport, AnimatedOrProjectiveMatrixBecomesTheClosestTrs) {
     GltfBuilder b;
@@ -148,7 +169,10 @@ TEST(GltfImport, PrimitivesSharingVerticesKeepOnlyThoseTheyUse) {
     }
     all.insert(all.end(), {0, 1});  // 18: whole triangles
     const int positions = b.addAccessor(xyz, "VEC3");
-    const int normals = b.addAccessor(std::vector<float>(48, 0.5f), "VEC3");
+    std::vector<float> up;
+    for (int v = 0; v < 16; ++v)
+        up.insert(up.end(), {0, 1, 0});
+    const int normals = b.addAccessor(up, "VEC3");
     const int texcoords = b.addAccessor(uv, "VEC2");
     const int target = b.addAccessor(offsets, "VEC3");
     const int few = b.addAccessor(std::vector<std::uint16_t>{5, 1, 4}, "SCALAR");
@@ -181,7 +205,7 @@ TEST(GltfImport, PrimitivesSharingVerticesKeepOnlyThoseTheyUse) {
     EXPECT_EQ(whole.indices, std::vector<std::uint32_t>(all.begin(), all.end()));
     const MeshData& part = geometry(scene, "test/M", 1);  // vertices 1, 4 and 5
     EXPECT_EQ(part.positions, x({1, 4, 5}));
-    EXPECT_EQ(part.normals, std::vector<glm::vec3>(3, glm::vec3(0.5f)));
+    EXPECT_EQ(part.normals, std::vector<glm::vec3>(3, glm::vec3(0, 1, 0)));
     EXPECT_EQ(part.texcoords0, (std::vector<glm::vec2>{{0, 1}, {0, 4}, {0, 5}}));
     ASSERT_EQ(part.morphTargets.size(), 1u);
     EXPECT_EQ(part.morphTargets[0].positions,
@@ -224,6 +248,9 @@ TEST(GltfImport, EveryAttributeAndComponentType) {
     const int color = b.addAccessor(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1}, "VEC3");
     const int tangent =
         b.addAccessor(std::vector<float>{1, 0, 0, 1, 1, 0, 0, -1, 1, 0, 0, 1}, "VEC4");
+    // Normals as normalized bytes (KHR_mesh_quantization): tangents count only with normals.
+    const int normal = b.addAccessor(std::vector<std::int8_t>{0, 0, -127, 0, 0, -127, 0, 0, -127},
+                                     "VEC3", true, 4);
     const int joints =
         b.addAccessor(std::vector<std::uint16_t>{0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0}, "VEC4");
     const int weights = b.addAccessor(
@@ -233,6 +260,7 @@ TEST(GltfImport, EveryAttributeAndComponentType) {
                                 {"TEXCOORD_1", uv1},
                                 {"COLOR_0", color},
                                 {"TANGENT", tangent},
+                                {"NORMAL", normal},
                                 {"JOINTS_0", joints},
                                 {"WEIGHTS_0", weights}});
     b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
@@ -247,9 +275,53 @@ TEST(GltfImport, EveryAttributeAndComponentType) {
     EXPECT_EQ(m.tangents[1], glm::vec4(1, 0, 0, -1));
     EXPECT_EQ(m.joints[0], glm::u16vec4(0, 1, 0, 0));
     EXPECT_NEAR(m.weights[1].x, 128.0f / 255.0f, 1e-6f);
-    // No NORMAL: flat normals of the triangle (0,0,0), (1,0,0), (0,-1,0), which faces -Z.
+    EXPECT_EQ(m.normals[2], glm::vec3(0, 0, -1));
+}
+
+TEST(GltfImport, WithoutNormalsTheNormalsAreFlatAndTheTangentsIgnored) {
+    // glTF: "When normals are not specified, client implementations MUST calculate flat normals
+    // and the provided tangents (if present) MUST be ignored."
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, -1, 0}, "VEC3");
+    const int tangent =
+        b.addAccessor(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, "VEC4");
+    const int mesh = b.addMesh({{"POSITION", positions}, {"TANGENT", tangent}});
+    b.addRoot(b.addNode({{"name", "M"}, {"mesh", mesh}}));
+    std::vector<std::string> warnings;
+    Scene scene = load(b, &warnings);
+    const MeshData& m = geometry(scene, "test/M");
+    EXPECT_TRUE(m.tangents.empty());
+    // The flat normals of the triangle (0,0,0), (1,0,0), (0,-1,0), which faces -Z.
     ASSERT_EQ(m.normals.size(), 3u);
     EXPECT_EQ(m.normals[0], glm::vec3(0, 0, -1));
+    EXPECT_EQ(warnings, std::vector<std::string>{
+                            "test.gltf: /meshes/0/primitives/0/attributes/TANGENT: ignored: "
+                            "without NORMAL the normals are flat, and glTF says the tangents "
+                            "given are then ignored"});
+}
+
+TEST(GltfImport, NormalsAreMadeUnitAndColoursClamped) {
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    // Within the Khronos validator's 5e-4 of unit length: kept; 2 and 0: made unit (0: +Z).
+    const int normals = b.addAccessor(std::vector<float>{0, 0, 1.0004f, 0, 2, 0, 0, 0, 0}, "VEC3");
+    const int colours =
+        b.addAccessor(std::vector<float>{1, 0, 0, 1, 1.5f, 0, -0.5f, 1, 0, 0, 1, 2}, "VEC4");
+    b.addRoot(b.addNode(
+        {{"name", "M"},
+         {"mesh",
+          b.addMesh({{"POSITION", positions}, {"NORMAL", normals}, {"COLOR_0", colours}})}}));
+    std::vector<std::string> warnings;
+    Scene scene = load(b, &warnings);
+    const MeshData& m = geometry(scene, "test/M");
+    EXPECT_EQ(m.normals, (std::vector<glm::vec3>{{0, 0, 1.0004f}, {0, 1, 0}, {0, 0, 1}}));
+    EXPECT_EQ(m.colors, (std::vector<glm::vec4>{{1, 0, 0, 1}, {1, 0, 0, 1}, {0, 0, 1, 1}}));
+    EXPECT_EQ(warnings,
+              (std::vector<std::string>{
+                  "test.gltf: /meshes/0/primitives/0/attributes/NORMAL: 2 of 3 vectors are not "
+                  "unit length (the first, number 1, has length 2); normalized (zero ones: +Z)",
+                  "test.gltf: /meshes/0/primitives/0/attributes/COLOR_0: 2 of 3 colours have "
+                  "components outside [0, 1]; clamped"}));
 }
 
 TEST(GltfImport, SparseAccessorsOverrideTheBase) {

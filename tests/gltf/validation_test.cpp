@@ -248,6 +248,13 @@ const Case kCases[] = {
      "/meshes/0/primitives/0/indices: 2 indices do not make whole primitives of mode 4"},
     {"Mode", [](GltfBuilder& b) { b.doc["meshes"][0]["primitives"][0]["mode"] = 7; },
      "/meshes/0/primitives/0/mode: mode 7 is not 0..6"},
+    {"IndicesWithAStride",  // glTF: only vertex attributes' bufferViews may have a byteStride
+     [](GltfBuilder& b) {
+         b.doc["meshes"][0]["primitives"][0]["indices"] =
+             b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR", false, 4);
+     },
+     "/meshes/0/primitives/0/indices: accessor 5's bufferView 6 has a byteStride (indices must "
+     "be tightly packed)"},
     // Images.
     {"ImageNotPngOrJpeg",
      [](GltfBuilder& b) {
@@ -352,6 +359,9 @@ const Case kCases[] = {
     {"RequiredExtension",
      [](GltfBuilder& b) { b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"}; },
      "/extensionsRequired/0: required extension 'KHR_draco_mesh_compression' is not supported"},
+    {"RequiredNotUsed",
+     [](GltfBuilder& b) { b.doc["extensionsRequired"] = {"KHR_materials_unlit"}; },
+     "/extensionsRequired/0: required extension 'KHR_materials_unlit' is not in extensionsUsed"},
     // Required properties and JSON types, checked before tinygltf (which names no place).
     {"AssetMissing", [](GltfBuilder& b) { b.doc.erase("asset"); }, "/asset: missing (required)"},
     {"AssetVersionMissing", [](GltfBuilder& b) { b.doc["asset"].erase("version"); },
@@ -555,6 +565,18 @@ TEST(GltfValidation, GlbHeaderAndChunks) {
     bytes.resize(bytes.size() - 4);
     setU32(bytes, 8, std::uint32_t(bytes.size()));
     EXPECT_NE(glbError(bytes).find("test.glb: (root): GLB: chunk 1 at byte"), std::string::npos);
+
+    // One more space in the JSON chunk: valid JSON still, but the chunks are no longer aligned.
+    const std::uint32_t jsonLength = std::uint32_t(good[12]) | std::uint32_t(good[13]) << 8 |
+                                     std::uint32_t(good[14]) << 16 | std::uint32_t(good[15]) << 24;
+    bytes = good;
+    bytes.insert(bytes.begin() + 20 + jsonLength, std::uint8_t(' '));
+    setU32(bytes, 8, std::uint32_t(bytes.size()));
+    setU32(bytes, 12, jsonLength + 1);
+    EXPECT_EQ(glbError(bytes), "test.glb: (root): GLB: chunk 0 at byte 12: length " +
+                                   std::to_string(jsonLength + 1) +
+                                   " is not a multiple of 4 (every chunk starts and ends 4-byte "
+                                   "aligned; JSON is padded with spaces)");
 }
 
 // Buffer 0 of a GLB is its BIN chunk, read in place: the rules tinygltf would otherwise apply

@@ -102,6 +102,34 @@ void setTrs(Transform node, const TRS<float>& trs) {
     node.setLocalScale(trs.scale);
 }
 
+// The names taken among one parent's children: a later sibling with a taken name becomes
+// "<name>_1", "<name>_2", ... (the first free one, and not one that a sibling has in the file:
+// that sibling keeps its own name, so a path written for it reaches it), so that every node has
+// a path of its own.
+class SiblingNames {
+  public:
+    std::unordered_set<std::string> taken;
+    std::unordered_set<std::string> written;  // the siblings' names as the file has them
+    std::unordered_map<std::string, std::size_t> nextSuffix;
+
+    std::string claim(const std::string& name) { return claimFrom(name, false); }
+    // For a node the file does not have (a matrix's extra parent): not even its first choice may
+    // be a name a sibling has in the file.
+    std::string claimUnwritten(const std::string& name) { return claimFrom(name, true); }
+
+  private:
+    std::string claimFrom(const std::string& name, bool avoidWritten) {
+        if (!(avoidWritten && written.count(name)) && taken.insert(name).second)
+            return name;
+        std::size_t& suffix = nextSuffix[name];
+        for (;;) {
+            std::string candidate = name + "_" + std::to_string(++suffix);
+            if (!written.count(candidate) && taken.insert(candidate).second)
+                return candidate;
+        }
+    }
+};
+
 // The Transforms of glTF node `index` under `parent`: returns {the topmost, the node itself}.
 // A matrix that is not a TRS is kept as given by two Transforms (splitAffine()): a parent
 // "<name> (matrix)" with the outer TRS and the node below it with the inner rotation, so that the
@@ -110,7 +138,8 @@ void setTrs(Transform node, const TRS<float>& trs) {
 // are nodeTrs()'s, which the validator has checked are finite (checkNodeTrs()).
 std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent,
                                            const tinygltf::Model& model, int index, bool animated,
-                                           const std::string& name, const Context& context) {
+                                           const std::string& name, SiblingNames& siblings,
+                                           const Context& context) {
     const NodeTrs trs = nodeTrs(model, std::size_t(index), animated);
     if (trs.form == NodeTrs::Form::Trs) {
         Transform node = scene.create(name, parent);
@@ -127,12 +156,13 @@ std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent
             what + (animated ? "the node is animated, so " : "") + "replaced by the closest one");
         return {node, node};
     }
-    Transform node = scene.create(name + " (matrix)", parent);
+    const std::string extraName = siblings.claimUnwritten(name + " (matrix)");
+    Transform node = scene.create(extraName, parent);
     setTrs(node, trs.outer);
     Transform inner = scene.create(name, node);
     inner.setLocalRotation(trs.inner);
     context.warn(ptr("nodes", index, "matrix"),
-                 what + "kept as given, by an extra parent node '" + name + " (matrix)'");
+                 what + "kept as given, by an extra parent node '" + extraName + "'");
     return {node, inner};
 }
 
@@ -200,27 +230,6 @@ std::string nodeName(const tinygltf::Node& node, int index) {
     return name;
 }
 
-// The names taken among one parent's children: a later sibling with a taken name becomes
-// "<name>_1", "<name>_2", ... (the first free one, and not one that a sibling has in the file:
-// that sibling keeps its own name, so a path written for it reaches it), so that every node has
-// a path of its own.
-struct SiblingNames {
-    std::unordered_set<std::string> taken;
-    std::unordered_set<std::string> written;  // the siblings' names as the file has them
-    std::unordered_map<std::string, std::size_t> nextSuffix;
-
-    std::string claim(const std::string& name) {
-        if (taken.insert(name).second)
-            return name;
-        std::size_t& suffix = nextSuffix[name];
-        for (;;) {
-            std::string candidate = name + "_" + std::to_string(++suffix);
-            if (!written.count(candidate) && taken.insert(candidate).second)
-                return candidate;
-        }
-    }
-};
-
 }  // namespace
 
 void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
@@ -259,9 +268,7 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
             }
             const auto [top, node] =
                 createNode(scene, up >= 0 ? made[std::size_t(up)] : parent, model, index,
-                           animated[std::size_t(index)] != 0, name, context);
-            if (top != node)
-                names.taken.insert(top.name());  // "<name> (matrix)"
+                           animated[std::size_t(index)] != 0, name, names, context);
             if (up < 0)
                 roots.push_back(top);
             made[std::size_t(index)] = node;

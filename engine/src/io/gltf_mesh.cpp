@@ -13,6 +13,7 @@
 #include "io/gltf_prepare.hpp"
 #include "io/gltf_validate.hpp"
 #include "io/gltf_vertex_accessors.hpp"
+#include "scene/number_text.hpp"
 
 namespace sg::gltf {
 namespace {
@@ -131,6 +132,49 @@ void generateFlatNormals(MeshData& mesh) {
     }
 }
 
+// glTF requires unit normals (and tangents' xyz) and colours within [0, 1]; the Khronos
+// validator allows 5e-4 of length error. Values outside are made so, with one warning per
+// attribute, so that the renderer shades what the file means and what sg exports is valid glTF.
+constexpr float kUnitLengthTolerance = 5e-4f;
+
+template <typename V>
+void makeUnitLength(std::vector<V>& vectors, const std::string& at, const Context& context) {
+    std::size_t count = 0, first = 0;
+    float firstLength = 0.0f;
+    for (std::size_t i = 0; i < vectors.size(); ++i) {
+        glm::vec3 v(vectors[i]);
+        const float length = glm::length(v);
+        if (std::abs(length - 1.0f) <= kUnitLengthTolerance)
+            continue;
+        if (count++ == 0) {
+            first = i;
+            firstLength = length;
+        }
+        v = length > 0.0f && std::isfinite(length) ? v / length : glm::vec3(0.0f, 0.0f, 1.0f);
+        for (int c = 0; c < 3; ++c)
+            vectors[i][c] = v[c];
+    }
+    if (count > 0) {
+        context.warn(at, str(count) + " of " + str(vectors.size()) +
+                             " vectors are not unit length (the first, number " + str(first) +
+                             ", has length " + detail::floatText(firstLength) +
+                             "); normalized (zero ones: +Z)");
+    }
+}
+
+void clampColours(std::vector<glm::vec4>& colours, const std::string& at, const Context& context) {
+    std::size_t count = 0;
+    for (glm::vec4& c : colours) {
+        const glm::vec4 clamped = glm::clamp(c, glm::vec4(0.0f), glm::vec4(1.0f));
+        count += clamped != c;
+        c = clamped;
+    }
+    if (count > 0) {
+        context.warn(at, str(count) + " of " + str(colours.size()) +
+                             " colours have components outside [0, 1]; clamped");
+    }
+}
+
 MeshData preparePrimitive(const ParsedGltf& parsed, VertexAccessors& accessors, std::size_t m,
                           std::size_t p, const Context& context) {
     const tinygltf::Primitive& primitive = parsed.model.meshes[m].primitives[p];
@@ -175,6 +219,9 @@ MeshData preparePrimitive(const ParsedGltf& parsed, VertexAccessors& accessors, 
     read("COLOR_0", mesh.colors);
     read("WEIGHTS_0", mesh.weights);
     read("JOINTS_0", mesh.joints);
+    makeUnitLength(mesh.normals, at + "/attributes/NORMAL", context);
+    makeUnitLength(mesh.tangents, at + "/attributes/TANGENT", context);
+    clampColours(mesh.colors, at + "/attributes/COLOR_0", context);
     for (const auto& target : primitive.targets) {
         MorphTarget& morph = mesh.morphTargets.emplace_back();
         for (const auto& [semantic, index] : target) {
@@ -187,8 +234,14 @@ MeshData preparePrimitive(const ParsedGltf& parsed, VertexAccessors& accessors, 
         }
     }
     mesh.indices = toLists(primitive.mode, std::move(indices), mesh.mode);
-    if (mesh.normals.empty())
+    if (mesh.normals.empty()) {
+        // glTF: without normals, "the provided tangents (if present) MUST be ignored" (the
+        // validator warns); they belong to the smooth normals the file did not give.
+        mesh.tangents.clear();
+        for (MorphTarget& target : mesh.morphTargets)
+            target.tangents.clear();
         generateFlatNormals(mesh);
+    }
     // The rest of describeMeshDataProblem() holds by construction: the validator checked every
     // attribute's count against POSITION and the index count against the mode, the indices were
     // checked above, and toLists() makes whole primitives. Only this pair is not validated.

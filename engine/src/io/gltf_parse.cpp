@@ -97,6 +97,11 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
         if (index == 1 && (chunkLength < 4 || chunkLength % 4 != 0))
             failGlb(which + ": BIN chunk length " + str(chunkLength) +
                     " is not a positive multiple of 4");
+        if (chunkLength % 4 != 0) {
+            failGlb(which + ": length " + str(chunkLength) +
+                    " is not a multiple of 4 (every chunk starts and ends 4-byte aligned; JSON is "
+                    "padded with spaces)");
+        }
         if (index == 0)
             chunks.json = {reinterpret_cast<const char*>(bytes.data() + at + 8), chunkLength};
         if (index == 1)

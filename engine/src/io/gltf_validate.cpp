@@ -30,6 +30,13 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
                                  " is not supported",
                              ErrorCode::Unsupported);
             }
+            // glTF: "All values in extensionsRequired MUST also exist in extensionsUsed."
+            const auto& used = model.extensionsUsed;
+            if (std::find(used.begin(), used.end(), model.extensionsRequired[i]) == used.end()) {
+                context.fail(ptr("extensionsRequired", i),
+                             "required extension " + inQuotes(model.extensionsRequired[i]) +
+                                 " is not in extensionsUsed");
+            }
         });
     }
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
@@ -286,10 +293,23 @@ void validatePrimitive(const tinygltf::Model& model, std::size_t m, std::size_t 
                                     str(vertices) + " vertices (POSITION)");
         }
     }
+    if (primitive.attributes.contains("TANGENT") && !primitive.attributes.contains("NORMAL")) {
+        context.warn(at + "/attributes/TANGENT",
+                     "ignored: without NORMAL the normals are flat, and glTF says the tangents "
+                     "given are then ignored");
+    }
     std::size_t count = vertices;
     if (primitive.indices >= 0) {
         checkIndex(primitive.indices, model.accessors.size(), at + "/indices", "accessor", context);
         const tinygltf::Accessor& indices = model.accessors[std::size_t(primitive.indices)];
+        // (A bufferView index out of range is the accessor's error, reported with it.)
+        if (indices.bufferView >= 0 && std::size_t(indices.bufferView) < model.bufferViews.size() &&
+            model.bufferViews[std::size_t(indices.bufferView)].byteStride != 0) {
+            context.fail(at + "/indices", "accessor " + std::to_string(primitive.indices) +
+                                              "'s bufferView " +
+                                              std::to_string(indices.bufferView) +
+                                              " has a byteStride (indices must be tightly packed)");
+        }
         if (indices.type != TINYGLTF_TYPE_SCALAR || indices.normalized ||
             (indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
              indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
