@@ -324,6 +324,19 @@ TEST(GltfImport, NormalsAreMadeUnitAndColoursClamped) {
                   "components outside [0, 1]; clamped"}));
 }
 
+TEST(GltfImport, SceneExtrasThatAreNotColoursAreIgnoredWithAWarning) {
+    GltfBuilder b;
+    b.addRoot(b.addNode({{"name", "N"}}));
+    b.doc["scenes"][0]["extras"] = {{"sg", {{"ambient", {0.5, 2, 0}}, {"background", {0, 0, 1}}}}};
+    std::vector<std::string> warnings;
+    const Scene scene = load(b, &warnings);
+    EXPECT_EQ(scene.ambient, Scene().ambient);
+    EXPECT_EQ(scene.background, glm::vec3(0, 0, 1));
+    EXPECT_EQ(warnings, std::vector<std::string>{
+                            "test.gltf: /scenes/0/extras/sg/ambient: not an sRGB colour of three "
+                            "numbers in 0..1; ignored"});
+}
+
 TEST(GltfImport, SparseAccessorsOverrideTheBase) {
     GltfBuilder b;
     const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");

@@ -94,8 +94,24 @@ TEST(GltfRoundTrip, EveryLectureSceneKeepsItsWorldMatrices) {
             EXPECT_EQ(imported.meshes().size(), original.meshes().size()) << out;
             EXPECT_EQ(imported.cameras().size(), original.cameras().size()) << out;
             EXPECT_EQ(imported.lights().size(), original.lights().size()) << out;
+            EXPECT_EQ(imported.ambient, original.ambient) << out;
+            EXPECT_EQ(imported.background, original.background) << out;
         }
     }
+}
+
+// glTF has no place for them; the writer keeps them in scenes[0].extras.sg, and the importer
+// reads them back when the file is a scene of its own.
+TEST(GltfRoundTrip, AmbientAndBackgroundComeBack) {
+    Scene original;
+    original.create("Empty");
+    original.ambient = {0.8f, 0.1f, 0.3f};
+    original.background = {1.0f, 0.0f, 0.123456789f};
+    const fs::path out = outputDir() / "settings.gltf";
+    exportGltf(original, out);
+    const Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
+    EXPECT_EQ(imported.ambient, original.ambient);
+    EXPECT_EQ(imported.background, original.background);
 }
 
 TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {

@@ -232,8 +232,8 @@ std::string nodeName(const tinygltf::Node& node, int index) {
 
 }  // namespace
 
-void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
-                    const GltfSceneChoice& choice, const Context& context) {
+int buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
+                   const GltfSceneChoice& choice, const Context& context) {
     const tinygltf::Model& model = loaded.parsed.model;
     const PreparedGltf& prepared = loaded.prepared;
     const int chosen = chooseScene(model, choice, context);
@@ -306,6 +306,36 @@ void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loa
         throw;
     }
     scene.transforms().update();
+    return chosen;
+}
+
+void readSceneExtras(Scene& scene, const tinygltf::Model& model, int chosen,
+                     const Context& context) {
+    if (chosen < 0)
+        return;
+    const tinygltf::Value& sg = model.scenes[std::size_t(chosen)].extras.Get("sg");
+    if (!sg.IsObject())
+        return;  // none, or someone else's: extras are free-form
+    for (auto [key, out] :
+         {std::pair{"ambient", &scene.ambient}, {"background", &scene.background}}) {
+        if (!sg.Has(key))
+            continue;
+        const tinygltf::Value& value = sg.Get(key);
+        glm::vec3 colour;
+        bool ok = value.IsArray() && value.ArrayLen() == 3;
+        for (int i = 0; ok && i < 3; ++i) {
+            const tinygltf::Value& channel = value.Get(i);
+            ok = channel.IsNumber() && channel.GetNumberAsDouble() >= 0.0 &&
+                 channel.GetNumberAsDouble() <= 1.0;
+            colour[i] = ok ? float(channel.GetNumberAsDouble()) : 0.0f;
+        }
+        if (ok) {
+            *out = colour;
+        } else {
+            context.warn(ptr("scenes", std::size_t(chosen)) + "/extras/sg/" + key,
+                         "not an sRGB colour of three numbers in 0..1; ignored");
+        }
+    }
 }
 
 }  // namespace sg::gltf

@@ -25,7 +25,14 @@ struct LoadedGltf {
 };
 LoadedGltf loadGltf(std::span<const std::uint8_t> bytes, const Context& context);
 
-void buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
-                    const GltfSceneChoice& choice, const Context& context);
+// Builds the chosen scene's nodes under `parent`; returns that scene's index (-1: the file has
+// none).
+int buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
+                   const GltfSceneChoice& choice, const Context& context);
+
+// What sg's exporter keeps in scenes[chosen].extras.sg (ambient and background, sRGB), read back
+// into `scene`; for a file imported as a scene of its own, not into another one.
+void readSceneExtras(Scene& scene, const tinygltf::Model& model, int chosen,
+                     const Context& context);
 
 }  // namespace sg::gltf

@@ -50,12 +50,17 @@ std::string rootName(std::string_view sourceName) {
 }
 
 // Warnings are kept aside until the import succeeds, so a failed one adds none.
+// A file imported as a scene of its own also restores the scene settings sg's exporter kept.
+enum class Into : std::uint8_t { OwnScene, AnotherScene };
+
 void importInto(Scene& scene, const Transform& parent, std::span<const std::uint8_t> bytes,
-                gltf::Context context, const GltfImportOptions& options) {
+                gltf::Context context, const GltfImportOptions& options, Into into) {
     std::vector<std::string> warnings;
     context.warnings = options.warnings != nullptr ? &warnings : nullptr;
     const gltf::LoadedGltf loaded = gltf::loadGltf(bytes, context);
-    gltf::buildGltfScene(scene, parent, loaded, options.scene, context);
+    const int chosen = gltf::buildGltfScene(scene, parent, loaded, options.scene, context);
+    if (into == Into::OwnScene)
+        gltf::readSceneExtras(scene, loaded.parsed.model, chosen, context);
     if (options.warnings != nullptr)
         options.warnings->insert(options.warnings->end(), warnings.begin(), warnings.end());
 }
@@ -68,7 +73,7 @@ Scene importGltfFromMemory(std::span<const std::uint8_t> bytes, std::string_view
     Scene scene;
     const Transform root = scene.create(rootName(sourceName));
     importInto(scene, root, bytes, makeContext(std::string(sourceName), baseDirectory, options),
-               options);
+               options, Into::OwnScene);
     return scene;
 }
 
@@ -76,7 +81,8 @@ Scene importGltf(const std::filesystem::path& path, const GltfImportOptions& opt
     const std::vector<std::uint8_t> bytes = gltf::readWholeFile(path, "importGltf");
     Scene scene;
     const Transform root = scene.create(rootName(path.string()));
-    importInto(scene, root, bytes, makeContext(path.string(), folderOf(path), options), options);
+    importInto(scene, root, bytes, makeContext(path.string(), folderOf(path), options), options,
+               Into::OwnScene);
     return scene;
 }
 
@@ -105,7 +111,8 @@ GltfReport collect(std::span<const std::uint8_t> bytes, const std::string& sourc
         const gltf::LoadedGltf loaded = gltf::loadGltf(bytes, context);
         Scene scene;
         const Transform root = scene.create(rootName(source));
-        gltf::buildGltfScene(scene, root, loaded, options.scene, context);
+        const int chosen = gltf::buildGltfScene(scene, root, loaded, options.scene, context);
+        gltf::readSceneExtras(scene, loaded.parsed.model, chosen, context);
     } catch (const gltf::Stopped&) {
     } catch (const Error& e) {
         context.record(e.what());
@@ -138,7 +145,8 @@ void importGltfInto(Scene& scene, const Transform& parent, const std::filesystem
                     "importGltfInto(): the parent is not a live node of the scene");
     }
     const std::vector<std::uint8_t> bytes = gltf::readWholeFile(path, "importGltfInto");
-    importInto(scene, parent, bytes, makeContext(path.string(), folderOf(path), options), options);
+    importInto(scene, parent, bytes, makeContext(path.string(), folderOf(path), options), options,
+               Into::AnotherScene);
 }
 
 }  // namespace sg
