@@ -619,6 +619,34 @@ TEST(GltfImport, ExternalFilesInsideTheFolder) {
               "cannot be loaded from memory");
 }
 
+// glTF URIs are RFC 3986: "a%20b.bin" names "a b.bin", and "a+b.bin" names "a+b.bin" (tinygltf
+// alone would read that as "a b.bin", and look in the current folder too).
+TEST(GltfImport, PercentEncodedUrisNameTheDecodedFile) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_encoded";
+    std::filesystem::create_directories(dir);
+    GltfBuilder b;
+    b.addRoot(b.addNode({{"name", "T"}, {"mesh", b.addTriangleMesh()}}));
+    const auto write = [&](const std::string& name, std::vector<std::uint8_t> bytes) {
+        std::ofstream out(dir / name, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    };
+    std::vector<std::uint8_t> decoy = b.bin;
+    decoy[4] = 0x7F;  // another x for vertex 0: read the wrong file and the test sees it
+    write("with space.bin", b.bin);
+    write("a+b.bin", b.bin);
+    write("a b.bin", decoy);
+    for (const std::string uri : {"with%20space.bin", "a+b.bin", "a%2Bb.bin"}) {
+        b.doc["buffers"] = {{{"byteLength", b.bin.size()}, {"uri", uri}}};
+        { std::ofstream(dir / "enc.gltf") << b.gltf(); }
+        Scene scene = importGltf(dir / "enc.gltf");
+        EXPECT_EQ(geometry(scene, "enc/T").positions[0], glm::vec3(0, 0, 0)) << uri;
+    }
+    b.doc["buffers"] = {{{"byteLength", b.bin.size()}, {"uri", "a%20b.bin"}}};
+    { std::ofstream(dir / "enc.gltf") << b.gltf(); }
+    Scene scene = importGltf(dir / "enc.gltf");
+    EXPECT_NE(geometry(scene, "enc/T").positions[0], glm::vec3(0, 0, 0)) << "the decoy";
+}
+
 // tinygltf hands over a data URI's decoded bytes without keeping the uri: the image must still
 // count as given, and its pixels arrive.
 TEST(GltfImport, ImageFromDataUri) {

@@ -308,6 +308,23 @@ const Case kCases[] = {
      },
      "/images/0/uri: 'textures/../../secret.png': '..' is not allowed: files must stay inside the "
      "model's folder"},
+    {"EncodedDotDotUri",  // the checks are of the decoded name
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "%2E%2E/secret.png"}};
+     },
+     "/images/0/uri: '%2E%2E/secret.png': '..' is not allowed: files must stay inside the "
+     "model's folder"},
+    {"EncodedAbsoluteUri",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "%2Fetc/passwd"}};
+     },
+     "/images/0/uri: '%2Fetc/passwd': absolute paths are not allowed"},
+    {"MalformedPercentEncoding",
+     [](GltfBuilder& b) {
+         b.doc["images"][0] = {{"uri", "a%2.png"}};
+     },
+     "/images/0/uri: 'a%2.png': malformed percent-encoding (a '%' must be followed by two hex "
+     "digits)"},
     {"RemoteUri",
      [](GltfBuilder& b) {
          b.doc["images"][0] = {{"uri", "http://example.com/a.png"}};

@@ -5,11 +5,14 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string_view>
 #include <system_error>
+#include <unordered_map>
 
 #include "core/in_quotes.hpp"
 #include "io/relative_path.hpp"
+#include "io/uri_decode.hpp"
 #include "sg/io/gltf_import.hpp"
 #include "sg/io/regular_file.hpp"
 
@@ -29,6 +32,18 @@ struct GlbChunks {
     std::string_view json;
     std::span<const std::uint8_t> bin;  // empty when the file has no BIN chunk
 };
+
+// The external files the URIs name, each checked, by the path tinygltf will ask its callbacks
+// for (its own decoding of the URI, joined to the folder as it joins them). The callbacks read
+// only these: tinygltf also looks in the current folder, and decodes '+' as a space.
+struct ExternalFiles {
+    std::unordered_map<std::string, std::filesystem::path> byRequest;
+};
+
+std::string tinygltfRequest(const std::string& folder, const std::string& uri) {
+    const std::string name = io::tinygltfDecoded(uri);
+    return folder.empty() ? name : folder.back() == '/' ? folder + name : folder + "/" + name;
+}
 
 void appendU32(std::vector<std::uint8_t>& out, std::uint32_t value) {
     for (int shift = 0; shift < 32; shift += 8)
@@ -118,7 +133,7 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
 // folder (symbolic links included), no larger than the cap. A buffer's file must be `byteLength`
 // bytes (when that is a number; tinygltf wants exactly that many).
 void checkOneUri(const std::string& uri, const std::string& object, const json::Json* byteLength,
-                 const Context& context) {
+                 ExternalFiles& files, const Context& context) {
     const std::string pointer = object + "/uri";
     if (uri.starts_with("data:")) {
         if (!tinygltf::IsDataURI(uri)) {
@@ -132,8 +147,6 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
             context.fail(pointer, "malformed base64 data URI");
         return;
     }
-    if (uri.find('\0') != std::string::npos)
-        context.fail(pointer, "a file name with a NUL character in it is not allowed");
     const auto fail = [&](const std::string& what) {
         context.fail(pointer, "'" + uri + "': " + what);
     };
@@ -141,15 +154,19 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
         fail("empty URI");
     if (uri.find("://") != std::string::npos)
         fail("only data: URIs and relative file paths are allowed");
-    if (io::isAbsolutePath(uri))
+    const std::optional<std::string> decoded = io::percentDecoded(uri);
+    if (!decoded)
+        fail("malformed percent-encoding (a '%' must be followed by two hex digits)");
+    const std::string& name = *decoded;  // every check below is of the name the file has
+    if (name.find('\0') != std::string::npos)
+        context.fail(pointer, "a file name with a NUL character in it is not allowed");
+    if (io::isAbsolutePath(name))
         fail("absolute paths are not allowed");
-    if (uri.find('%') != std::string::npos)
-        fail("percent-encoded file names are not supported");
-    if (io::hasParentSegment(uri))
+    if (io::hasParentSegment(name))
         fail("'..' is not allowed: files must stay inside the model's folder");
     if (context.baseDirectory.empty())
         fail("external files cannot be loaded from memory");
-    const std::filesystem::path file = context.baseDirectory / uri;
+    const std::filesystem::path file = context.baseDirectory / name;
     if (const std::string problem =
             io::fileInsideProblem(context.baseDirectory, file, "the model's folder");
         !problem.empty())
@@ -164,10 +181,18 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
                                                  " is not the " + str(size) + " bytes of '" + uri +
                                                  "'");
     }
+    const std::string request = tinygltfRequest(context.baseDirectory.string(), uri);
+    if (const auto [at, added] = files.byRequest.emplace(request, file);
+        !added && at->second != file) {
+        // Two URIs that tinygltf reads as one name ("a+b.bin" and "a b.bin"), for two files.
+        fail("tinygltf would read it as '" + io::tinygltfDecoded(uri) +
+             "', the name another URI of the file has; rename one of the two files");
+    }
 }
 
 // Every URI of one array ("buffers", "images"), each on its own.
-void checkUri(const json::Json& document, std::string_view array, const Context& context) {
+void checkUri(const json::Json& document, std::string_view array, ExternalFiles& files,
+              const Context& context) {
     const auto found = document.find(array);
     if (found == document.end() || !found->is_array())
         return;
@@ -179,7 +204,7 @@ void checkUri(const json::Json& document, std::string_view array, const Context&
         const json::Json* byteLength =
             array == "buffers" && length != item.end() ? &*length : nullptr;
         context.check([&] {
-            checkOneUri(item["uri"].get<std::string>(), ptr(array, i), byteLength, context);
+            checkOneUri(item["uri"].get<std::string>(), ptr(array, i), byteLength, files, context);
         });
     }
 }
@@ -242,17 +267,23 @@ std::vector<std::uint8_t> glbWithStubBinChunk(json::Json& document) {
     return glb;
 }
 
-// tinygltf's file callbacks: the URIs were checked above; these only read, with the cap again.
-bool fileExists(const std::string& path, void*) {
-    std::error_code error;
-    return std::filesystem::is_regular_file(path, error);
+// tinygltf's file callbacks: only the files the URIs were checked to name, with the cap again.
+bool fileExists(const std::string& path, void* files) {
+    return static_cast<const ExternalFiles*>(files)->byRequest.contains(path);
 }
 std::string expandFilePath(const std::string& path, void*) {
     return path;
 }
-bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+              void* files) {
+    const auto& byRequest = static_cast<const ExternalFiles*>(files)->byRequest;
+    const auto found = byRequest.find(path);
+    if (found == byRequest.end()) {
+        *err += "'" + path + "' is not a file the URIs were checked to name";
+        return false;
+    }
     try {
-        *out = readWholeFile(path, "parseGltf");
+        *out = readWholeFile(found->second, "parseGltf");
         return true;
     } catch (const Error& e) {
         *err += e.what();
@@ -350,8 +381,9 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
         json::parseJsonDocument(text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth});
     if (!document.is_object())
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
-    checkUri(document, "buffers", context);
-    checkUri(document, "images", context);
+    ExternalFiles files;
+    checkUri(document, "buffers", files, context);
+    checkUri(document, "images", files, context);
     checkBeforeTinygltf(document, binary, context);
 
     ParsedGltf parsed;
@@ -368,7 +400,7 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     // collecting, it runs only when they all passed.
     context.stopIfFailed();
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks({&fileExists, &expandFilePath, &readFile, &refuseWrite, nullptr});
+    loader.SetFsCallbacks({&fileExists, &expandFilePath, &readFile, &refuseWrite, &files});
     loader.SetImageLoader(&keepImageBytes, &parsed.imageBytes);
     std::string err;
     std::string warn;
