@@ -11,6 +11,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(sg_viewer_core STATIC
     asset_locator.cpp
+    edit_checks.cpp
     euler_editor.cpp
     frame_stats.cpp
     hierarchy_rows.cpp
@@ -36,6 +37,12 @@ target_link_libraries(sg_viewer_core PUBLIC sg::render PRIVATE sg_build_flags)
 target_compile_definitions(sg_viewer_core PRIVATE
     SG_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+# The Dear ImGui helpers the panels share (ui_fields.hpp), apart so that tests/viewer can drive
+# them through ImGui without a window.
+add_library(sg_viewer_ui STATIC ui_fields.cpp)
+target_include_directories(sg_viewer_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sg_viewer_ui PUBLIC PkgConfig::IMGUI PRIVATE sg_build_flags)
+
 add_executable(sgview
     behaviour_panel.cpp
     glfw_window.cpp
@@ -58,6 +65,6 @@ add_executable(sgview
 # libimgui.a holds every back end; only the GLFW and OpenGL 3 ones are pulled in. Its OpenGL 3
 # loader dlopen()s libGL, its font code uses stb_truetype from libstb (the pkg-config file's
 # Requires), and the GLFW back end needs libglfw, which therefore comes after it.
-target_link_libraries(sgview PRIVATE sg_viewer_core PkgConfig::IMGUI PkgConfig::GLFW3
+target_link_libraries(sgview PRIVATE sg_viewer_core sg_viewer_ui PkgConfig::IMGUI PkgConfig::GLFW3
                       ${CMAKE_DL_LIBS} sg_build_flags)
 install(TARGETS sgview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

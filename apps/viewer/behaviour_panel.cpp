@@ -1,12 +1,14 @@
 // The inspector's behaviour section: each behaviour on the node with its enabled switch and its
 // parameters, as the behaviour lists them (Behaviour::parameters(), sg/behaviours/behaviour.hpp):
-// the same names and units as scene files, edited in place while the scene runs.
+// the same names and units as scene files, edited in place while the scene runs (a typed number
+// when it is committed, ui_fields.hpp).
 #include <string>
 #include <variant>
 
 #include <imgui.h>
 
 #include "panels.hpp"
+#include "ui_fields.hpp"
 
 namespace sg::viewer {
 
@@ -36,18 +38,21 @@ void referenceField(ViewerSession& session, const std::string& label, NodeRefere
 void parameterField(ViewerSession& session, const Parameter& parameter) {
     const std::string label(parameter.name);
     if (float* const* value = std::get_if<float*>(&parameter.value)) {
-        ImGui::DragFloat(label.c_str(), *value, 0.1f, 0.0f, 0.0f, "%.3f");
+        float edited = **value;
+        if (dragFloats(label.c_str(), &edited, 1, 0.1f, 0.0f, 0.0f, "%.3f"))
+            **value = edited;
     } else if (bool* const* flag = std::get_if<bool*>(&parameter.value)) {
         ImGui::Checkbox(label.c_str(), *flag);
     } else if (glm::vec3* const* vector = std::get_if<glm::vec3*>(&parameter.value)) {
-        const glm::vec3 before = **vector;
-        ImGui::DragFloat3(label.c_str(), &(*vector)->x, parameter.eulerDegrees ? 0.5f : 0.01f, 0.0f,
-                          0.0f, parameter.eulerDegrees ? "%.1f deg" : "%.3f");
-        // A direction dragged or typed to zero has none: keep the last one rather than let the
-        // behaviour fail (and pause the scene) on its next step.
-        if (parameter.direction && **vector == glm::vec3(0.0f) && before != glm::vec3(0.0f)) {
-            **vector = before;
-            session.fail(label + " is a direction and cannot be (0, 0, 0)");
+        glm::vec3 edited = **vector;
+        if (dragFloats(label.c_str(), &edited.x, 3, parameter.eulerDegrees ? 0.5f : 0.01f, 0.0f,
+                       0.0f, parameter.eulerDegrees ? "%.1f deg" : "%.3f")) {
+            // A direction dragged or typed to zero has none: keep the last one rather than let
+            // the behaviour fail (and pause the scene) on its next step.
+            if (parameter.direction && edited == glm::vec3(0.0f) && **vector != glm::vec3(0.0f))
+                session.fail(label + " is a direction and cannot be (0, 0, 0)");
+            else
+                **vector = edited;
         }
     } else if (NodeReference* const* reference = std::get_if<NodeReference*>(&parameter.value)) {
         referenceField(session, label, **reference);

@@ -3,7 +3,16 @@
 #include <string>
 #include <string_view>
 
-#ifdef __SANITIZE_ADDRESS__
+// AddressSanitizer is on: GCC defines __SANITIZE_ADDRESS__, clang answers __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define SG_VIEWER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SG_VIEWER_ASAN 1
+#endif
+#endif
+
+#ifdef SG_VIEWER_ASAN
 #include <dlfcn.h>
 #include <link.h>
 #endif
@@ -34,7 +43,7 @@ void recordError(int code, const char* description) {
                 "GlfwWindow::GlfwWindow(): " + what + (reason.empty() ? "" : ": " + reason));
 }
 
-#ifdef __SANITIZE_ADDRESS__
+#ifdef SG_VIEWER_ASAN
 // Under AddressSanitizer: pins the OpenGL driver Mesa loaded for this context (swrast_dri.so
 // under Xvfb) so that it stays loaded to the end of the process. Mesa unloads it when GLFW closes
 // the X display, before LeakSanitizer looks, and the driver's process-lifetime allocations then
@@ -94,7 +103,7 @@ GlfwWindow::GlfwWindow(const WindowSettings& settings) {
     }
     glfwSetWindowUserPointer(window_, this);
     glfwMakeContextCurrent(window_);
-#ifdef __SANITIZE_ADDRESS__
+#ifdef SG_VIEWER_ASAN
     pinGlDriver();
 #endif
     glfwSwapInterval(settings.vsync ? 1 : 0);

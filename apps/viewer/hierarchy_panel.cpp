@@ -8,6 +8,7 @@
 
 #include "hierarchy_rows.hpp"
 #include "panels.hpp"
+#include "ui_fields.hpp"
 
 namespace sg::viewer {
 
@@ -104,8 +105,9 @@ void drawHierarchyPanel(PanelContext& context, PanelState& state) {
             drawRow(session, scene, row, row.node == selected, reveal, state.collapsed);
         }
     }
-    // A click on empty space below the tree clears the selection.
-    if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(0) && !ImGui::IsAnyItemHovered())
+    // A click on empty space below the tree clears the selection; one on the title bar (to move
+    // the panel) or an edge (to resize it) does not.
+    if (clickedOnEmptyContent())
         session.select(Transform());
     ImGui::End();
 }

@@ -1,18 +1,22 @@
 // The inspector: the selected node's Transform (local and world position, rotation as Euler
 // angles in any of the 12 orders and both frames, as a quaternion and as axis/angle, scale), what
-// hangs on it, and its behaviours' parameters. Every field edits the node live.
+// hangs on it, and its behaviours' parameters. Every field edits the node live as it is dragged;
+// a typed number applies when it is committed (ui_fields.hpp).
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <imgui.h>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "edit_checks.hpp"
 #include "panels.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/axis_angle.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/math/quaternion.hpp"
+#include "ui_fields.hpp"
 
 namespace sg::viewer {
 
@@ -21,13 +25,26 @@ namespace {
 const ImVec4 kWarning{1.0f, 0.8f, 0.2f, 1.0f};
 const ImVec4 kLocked{1.0f, 0.35f, 0.3f, 1.0f};
 
-// Runs an edit, turning an engine refusal (a NaN, a zero quaternion) into the status message.
-template <typename F>
-void tryEdit(ViewerSession& session, F&& edit) {
+// Runs an edit, turning a refusal (the engine's: a NaN, a zero quaternion; or edit_checks.hpp's:
+// a field of view of 0) into the status message, with nothing changed. An edit that is taken but
+// leaves a scene that can no longer be drawn (a scale whose product with a child's overflows its
+// world matrix, a zero scale on the camera in use) is taken back with `undo` and refused too, so
+// the view never goes blank over one number.
+template <typename Apply, typename Undo>
+void tryEdit(ViewerSession& session, Apply&& apply, Undo&& undo) {
     try {
-        edit();
+        apply();
     } catch (const Error& e) {
         session.fail(e.what());
+        return;
+    }
+    if (const std::optional<std::string> problem = session.drawProblem()) {
+        try {
+            undo();  // the value it had, which drew
+        } catch (const Error&) {
+            // Cannot happen: a value the node held is taken back. The message says enough.
+        }
+        session.fail("Refused, the scene could not be drawn with it: " + *problem);
     }
 }
 
@@ -93,49 +110,67 @@ void rotationSection(ViewerSession& session, InspectorState& state, Transform& n
         tidy(state.euler.displayedDegrees(node.handle(), rotation, state.convention));
     const std::string label = std::string("Euler ") + axisName(axes[0]) + ", " + axisName(axes[1]) +
                               ", " + axisName(axes[2]) + " (deg)";
-    if (ImGui::DragFloat3(label.c_str(), &degrees.x, 0.5f, 0.0f, 0.0f, "%.2f")) {
-        tryEdit(session, [&] {
-            node.setLocalRotation(state.euler.edit(node.handle(), degrees, state.convention));
-        });
+    if (dragFloats(label.c_str(), &degrees.x, 3, 0.5f, 0.0f, 0.0f, "%.2f")) {
+        tryEdit(
+            session,
+            [&] {
+                node.setLocalRotation(state.euler.edit(node.handle(), degrees, state.convention));
+            },
+            [&] { node.setLocalRotation(rotation); });
     }
     gimbalWarning(EulerAngles<float>{glm::radians(degrees), state.convention});
 
     glm::quat q = node.localRotation();
     float xyzw[4] = {q.x, q.y, q.z, q.w};
-    if (ImGui::DragFloat4("quat x, y, z, w", xyzw, 0.005f, -1.0f, 1.0f, "%.4f")) {
+    if (dragFloats("quat x, y, z, w", xyzw, 4, 0.005f, -1.0f, 1.0f, "%.4f")) {
         bool degenerate = false;
         const glm::quat edited =
             sg::normalize(quatXYZW(xyzw[0], xyzw[1], xyzw[2], xyzw[3]), &degenerate);
-        if (!degenerate)
-            tryEdit(session, [&] { node.setLocalRotation(edited); });
+        if (!degenerate) {
+            tryEdit(
+                session, [&] { node.setLocalRotation(edited); }, [&] { node.setLocalRotation(q); });
+        }
     }
 
     AxisAngle<float> axisAngle = toAxisAngle(node.localRotation());
     float angleDegrees = glm::degrees(axisAngle.angle);
-    bool changed = ImGui::DragFloat3("axis", &axisAngle.axis.x, 0.01f, -1.0f, 1.0f, "%.3f");
-    changed |= ImGui::DragFloat("angle (deg)", &angleDegrees, 0.5f, -360.0f, 360.0f, "%.2f");
+    bool changed = dragFloats("axis", &axisAngle.axis.x, 3, 0.01f, -1.0f, 1.0f, "%.3f");
+    changed |= dragFloats("angle (deg)", &angleDegrees, 1, 0.5f, -360.0f, 360.0f, "%.2f");
     if (changed) {
         bool degenerate = false;
+        const glm::quat before = node.localRotation();
         const glm::quat edited =
             toQuat(AxisAngle<float>{axisAngle.axis, glm::radians(angleDegrees)}, &degenerate);
-        if (!degenerate)
-            tryEdit(session, [&] { node.setLocalRotation(edited); });
+        if (!degenerate) {
+            tryEdit(
+                session, [&] { node.setLocalRotation(edited); },
+                [&] { node.setLocalRotation(before); });
+        }
     }
 }
 
 void transformSection(ViewerSession& session, InspectorState& state, Transform& node) {
-    glm::vec3 local = node.localPosition();
-    if (ImGui::DragFloat3("position", &local.x, 0.05f, 0.0f, 0.0f, "%.3f"))
-        tryEdit(session, [&] { node.setLocalPosition(local); });
+    const glm::vec3 before = node.localPosition();
+    glm::vec3 local = before;
+    if (dragFloats("position", &local.x, 3, 0.05f, 0.0f, 0.0f, "%.3f")) {
+        tryEdit(
+            session, [&] { node.setLocalPosition(local); }, [&] { node.setLocalPosition(before); });
+    }
     glm::vec3 world = node.position();
-    if (ImGui::DragFloat3("world pos", &world.x, 0.05f, 0.0f, 0.0f, "%.3f"))
-        tryEdit(session, [&] { node.setPosition(world); });
+    if (dragFloats("world pos", &world.x, 3, 0.05f, 0.0f, 0.0f, "%.3f")) {
+        const glm::vec3 localBefore = node.localPosition();
+        tryEdit(
+            session, [&] { node.setPosition(world); }, [&] { node.setLocalPosition(localBefore); });
+    }
     ImGui::Separator();
     rotationSection(session, state, node);
     ImGui::Separator();
-    glm::vec3 scale = node.localScale();
-    if (ImGui::DragFloat3("scale", &scale.x, 0.01f, 0.0f, 0.0f, "%.3f"))
-        tryEdit(session, [&] { node.setLocalScale(scale); });
+    const glm::vec3 scaleBefore = node.localScale();
+    glm::vec3 scale = scaleBefore;
+    if (dragFloats("scale", &scale.x, 3, 0.01f, 0.0f, 0.0f, "%.3f")) {
+        tryEdit(
+            session, [&] { node.setLocalScale(scale); }, [&] { node.setLocalScale(scaleBefore); });
+    }
     const glm::vec3 unity = tidy(unityEulerDegrees(node.rotation()));
     const glm::quat w = node.rotation();
     ImGui::TextDisabled("world rotation: quat (%.3f, %.3f, %.3f, %.3f)", w.x, w.y, w.z, w.w);
@@ -156,15 +191,25 @@ void componentsSection(ViewerSession& session, Transform& node) {
         }
     }
     if (CameraComponent* camera = scene.cameras().find(h)) {
-        float fov = glm::degrees(camera->verticalFov);
-        if (ImGui::DragFloat("camera fov (deg)", &fov, 0.5f, 1.0f, 179.0f, "%.1f"))
-            camera->verticalFov = glm::radians(fov);
+        const float fovBefore = camera->verticalFov;
+        float fov = glm::degrees(fovBefore);
+        if (dragFloats("camera fov (deg)", &fov, 1, 0.5f, 1.0f, 179.0f, "%.1f")) {
+            tryEdit(
+                session, [&] { camera->verticalFov = cameraFovFromDegrees(fov); },
+                [&] { camera->verticalFov = fovBefore; });
+        }
         if (ImGui::Button("Look through this camera"))
             session.useSceneCamera(node.path());
     }
     if (DirectionalLightComponent* light = scene.lights().find(h)) {
         ImGui::ColorEdit3("light colour", &light->color.x);
-        ImGui::DragFloat("intensity", &light->intensity, 0.01f, 0.0f, 100.0f, "%.2f");
+        const float intensityBefore = light->intensity;
+        float intensity = intensityBefore;
+        if (dragFloats("intensity", &intensity, 1, 0.01f, 0.0f, 100.0f, "%.2f")) {
+            tryEdit(
+                session, [&] { light->intensity = checkedLightIntensity(intensity); },
+                [&] { light->intensity = intensityBefore; });
+        }
     }
 }
 

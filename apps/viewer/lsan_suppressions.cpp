@@ -5,7 +5,10 @@
 // strings, screen and visual lists, LLVM's compiled shader state) until the process ends, and
 // libX11 and GLFW's X11 code keep theirs. Each pattern names a library, so a stack through our
 // own code alone is still reported. Clang's runtime can match them only while the driver is
-// still loaded when it reports, so the viewer tests preload it (tests/viewer/CMakeLists.txt).
+// still loaded when it reports: glfw_window.cpp's pinGlDriver() keeps it loaded under either
+// compiler's AddressSanitizer (GCC's __SANITIZE_ADDRESS__, clang's
+// __has_feature(address_sanitizer)), so that a sanitizer build's sgview run by hand is quiet too;
+// the viewer tests preload the driver as well (tests/viewer/CMakeLists.txt).
 extern "C" const char* __lsan_default_suppressions();
 
 extern "C" const char* __lsan_default_suppressions() {

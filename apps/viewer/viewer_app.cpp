@@ -1,8 +1,9 @@
 #include "viewer_app.hpp"
 
 #include <chrono>
-#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -57,10 +58,19 @@ void writeTextFile(const fs::path& path, const std::string& text) {
         throw Error(ErrorCode::IoError, "writeTextFile(): cannot write '" + path.string() + "'");
 }
 
-// The vertical field of view a perspective projection matrix was made with.
-float verticalFovOf(const glm::mat4& projection) {
-    return projection[1][1] > 0.0f ? 2.0f * std::atan(1.0f / projection[1][1])
-                                   : glm::radians(60.0f);
+// SIGINT (Ctrl+C in the terminal) or SIGTERM asks an interactive run to close its window, as
+// File > Quit does, so that it ends with its exit status and --stats. A second one ends it at
+// once (the handler puts the default back).
+volatile std::sig_atomic_t closeSignalled = 0;
+
+void onCloseSignal(int number) {
+    closeSignalled = 1;
+    std::signal(number, SIG_DFL);
+}
+
+void closeOnSignals() {
+    std::signal(SIGINT, onCloseSignal);
+    std::signal(SIGTERM, onCloseSignal);
 }
 
 class App {
@@ -72,6 +82,8 @@ class App {
                                               : std::nullopt) {}
 
     int run() {
+        if (!options_.scripted())
+            closeOnSignals();
         if (options_.script)
             script_ = InputScript::load(*options_.script);
         const fs::path scene = options_.scene.empty() ? fs::path() : fs::path(options_.scene);
@@ -79,6 +91,13 @@ class App {
                                           : session_.open(scene);
         if (!opened && options_.scripted())
             throw Error(ErrorCode::IoError, session_.message().text);
+        if (!opened) {
+            // The window still opens, with the error in its status bar (and keys 1-4 or a
+            // dropped file to go on with), but the terminal hears of it too, and the exit
+            // status says it at the end.
+            std::fprintf(stderr, "sgview: %s\n", session_.message().text.c_str());
+            startFailed_ = true;
+        }
 
         WindowSettings settings;
         settings.width = options_.size.width;
@@ -100,7 +119,7 @@ class App {
         Clock::time_point last = Clock::now();
         for (long long n = 0; frames < 0 || n < frames; ++n) {
             GlfwWindow::pollEvents();
-            if (window.shouldClose() || panels_.quit)
+            if (window.shouldClose() || panels_.quit || closeSignalled != 0)
                 break;
             const Clock::time_point start = Clock::now();
             const double seconds = std::chrono::duration<double>(start - last).count();
@@ -144,8 +163,7 @@ class App {
 
             if (renderer.width() != size.x || renderer.height() != size.y)
                 renderer.resize(size.x, size.y);
-            if (haveFrame) {
-                renderer.render(sceneFrame_.frame);
+            if (haveFrame && drawFrame(renderer)) {
                 renderer.blitTo(0, size.x, size.y);
             } else {
                 gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -168,7 +186,7 @@ class App {
         }
         if (options_.stats)
             printStats(size, renderer);
-        return scriptedRunFailed_ ? kFailed : kOk;
+        return scriptedRunFailed_ || startFailed_ ? kFailed : kOk;
     }
 
   private:
@@ -205,36 +223,33 @@ class App {
             !session_.selectPath(options_.select) && options_.scripted()) {
             throw Error(ErrorCode::NotFound, session_.message().text);
         }
-        if (options_.camera == "orbit")
-            session_.frameSelection();
-        else if (!options_.camera.empty())
-            session_.useSceneCamera(options_.camera);
+        session_.applyCameraOption(options_.camera, window.framebufferSize());
     }
 
-    // The scene as the camera in use sees it; false when there is nothing to draw.
+    // The scene as the camera in use sees it; false when there is nothing to draw (no scene, or
+    // one that cannot be drawn: the session says why and sceneFrame_ keeps the last frame).
     bool flatten(const glm::ivec2& size) {
-        if (!session_.hasScene())
+        if (!session_.flatten(size, sceneFrame_))
             return false;
-        Scene& scene = session_.scene();
-        const std::string camera = session_.usingOrbitCamera() ? "" : session_.sceneCamera();
-        try {
-            render::flattenScene(scene, {camera, size.x, size.y}, sceneFrame_);
-        } catch (const Error& e) {
-            // A camera that is gone (or never was): back to the main one, and say so.
-            session_.fail(std::string("Camera '") + camera + "': " + e.what());
-            session_.useSceneCamera("");
-            render::flattenScene(scene, {"", size.x, size.y}, sceneFrame_);
-        }
-        const float aspect = float(size.x) / float(size.y);
-        if (session_.usingOrbitCamera()) {
-            sceneFrame_.frame.view = session_.orbit().view();
-            sceneFrame_.frame.projection = session_.orbit().projection(aspect);
-        }
-        sceneFrame_.frame.wireframe = session_.flags().wireframe;
         lastView_ = sceneFrame_.frame.view;
         lastProjection_ = sceneFrame_.frame.projection;
-        session_.setCurrentView(lastView_, verticalFovOf(lastProjection_), aspect);
         return true;
+    }
+
+    // False when the renderer refused the frame (it checks before it draws), with the error in
+    // the status bar once.
+    bool drawFrame(render::Renderer& renderer) {
+        try {
+            renderer.render(sceneFrame_.frame);
+            renderFailure_.clear();
+            return true;
+        } catch (const std::exception& e) {
+            if (renderFailure_ != e.what()) {
+                renderFailure_ = e.what();
+                session_.fail(std::string("Cannot draw the scene: ") + e.what());
+            }
+            return false;
+        }
     }
 
     void takeScreenshot(const gl::Functions& gl, const glm::ivec2& size,
@@ -302,8 +317,10 @@ class App {
     glm::mat4 lastView_{1.0f};
     glm::mat4 lastProjection_{1.0f};
     FrameTimings timings_;
+    std::string renderFailure_;  // what the renderer last refused, said once
     std::uint64_t reportedErrorSerial_ = 0;
     bool scriptedRunFailed_ = false;
+    bool startFailed_ = false;  // the scene to open at the start did not open
 };
 
 }  // namespace

@@ -45,7 +45,10 @@ Scripted runs, for tests and batch pictures (no interaction; the window is not s
   --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints
 
 Exit status: 0 done (interactive: the window was closed), 1 the scene, script or window
-failed, 2 usage error.
+failed, 2 usage error. Interactively, a SCENE that does not open is printed on stderr and the
+window opens all the same, with the error in its status bar (keys 1-4 or a dropped file go on
+from there); the exit status at the end is then 1. SIGINT (Ctrl+C) or SIGTERM closes the window
+as File > Quit does; a second one ends sgview at once.
 
 Examples:
   sgview assets/scenes/simple_transform.json

@@ -1,8 +1,11 @@
 #include "viewer_session.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <exception>
 #include <utility>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -16,6 +19,16 @@
 namespace sg::viewer {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The vertical field of view a perspective projection matrix was made with.
+float verticalFovOf(const glm::mat4& projection) {
+    return projection[1][1] > 0.0f ? 2.0f * std::atan(1.0f / projection[1][1])
+                                   : 1.0471976f;  // 60 degrees
+}
+
+}  // namespace
 
 ViewerSession::ViewerSession(fs::path assetsDir, std::optional<double> fixedStep)
     : assetsDir_(std::move(assetsDir)), time_(fixedStep) {}
@@ -57,6 +70,8 @@ bool ViewerSession::load(const fs::path& path, bool keepView) {
     ++generation_;
     input_ = Input();
     time_.restart(scene_->time());
+    drawing_ = false;  // a new scene: its own draw failures are new
+    drawFailure_.clear();
     selected_ = selectedPath.empty() ? Transform() : scene_->find(selectedPath);
     if (!keepView) {
         sceneCamera_.clear();
@@ -232,6 +247,75 @@ void ViewerSession::frameSelection() {
     } else {
         frameAll();
     }
+}
+
+void ViewerSession::applyCameraOption(const std::string& camera, glm::ivec2 size) {
+    if (camera != "orbit") {
+        if (!camera.empty())
+            useSceneCamera(camera);
+        return;
+    }
+    if (scene_ && !orbiting_) {
+        render::SceneFrame frame;
+        flatten(size, frame);  // the scene camera's view, which the orbit camera continues from
+    }
+    frameSelection();
+}
+
+void ViewerSession::flattenCurrent(glm::ivec2 size) {
+    const std::string camera = orbiting_ ? std::string() : sceneCamera_;
+    render::flattenScene(*scene_, {camera, size.x, size.y}, scratch_);
+    if (orbiting_) {
+        scratch_.frame.view = orbit_.view();
+        scratch_.frame.projection = orbit_.projection(float(size.x) / float(size.y));
+    }
+    scratch_.frame.wireframe = flags_.wireframe;
+}
+
+bool ViewerSession::flatten(glm::ivec2 size, render::SceneFrame& out) {
+    if (!scene_)
+        return false;
+    size = glm::max(size, glm::ivec2(1));
+    drawSize_ = size;
+    const auto cannotDraw = [this](const char* what) {
+        drawing_ = false;
+        if (drawFailure_ != what) {  // said once, not every frame
+            drawFailure_ = what;
+            time_.setPaused(true);
+            fail(std::string("Paused: the scene cannot be drawn: ") + what);
+        }
+        return false;
+    };
+    try {
+        flattenCurrent(size);
+    } catch (const std::exception& e) {
+        if (orbiting_ || sceneCamera_.empty())
+            return cannotDraw(e.what());
+        // A camera that is gone, never was, or cannot be drawn with: back to the main one.
+        fail("Camera '" + std::exchange(sceneCamera_, std::string()) + "': " + e.what());
+        try {
+            flattenCurrent(size);
+        } catch (const std::exception& again) {
+            return cannotDraw(again.what());
+        }
+    }
+    std::swap(out, scratch_);
+    drawing_ = true;
+    drawFailure_.clear();
+    setCurrentView(out.frame.view, verticalFovOf(out.frame.projection),
+                   float(size.x) / float(size.y));
+    return true;
+}
+
+std::optional<std::string> ViewerSession::drawProblem() {
+    if (!scene_ || !drawing_)
+        return std::nullopt;
+    try {
+        flattenCurrent(drawSize_);
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    return std::nullopt;
 }
 
 void ViewerSession::frameAll() {

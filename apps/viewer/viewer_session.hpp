@@ -8,7 +8,8 @@
 //
 // Loading never loses the scene: a file that fails to load leaves the current scene as it was
 // and puts the error in message(). Errors thrown by the simulation (a behaviour refusing a value
-// typed into the inspector) pause the clock and show up the same way.
+// typed into the inspector) pause the clock and show up the same way, and so does a scene that
+// cannot be drawn (flatten()); none of them ends the session.
 #pragma once
 
 #include <cstdint>
@@ -19,11 +20,13 @@
 #include <string_view>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 
 #include "key_bindings.hpp"
 #include "orbit_camera.hpp"
 #include "sg/behaviours/input.hpp"
 #include "sg/io/input_script.hpp"
+#include "sg/render/scene_frame.hpp"
 #include "sg/scene/scene.hpp"
 #include "time_control.hpp"
 
@@ -95,6 +98,23 @@ class ViewerSession {
     OrbitCamera& orbit() { return orbit_; }
     void setCurrentView(const glm::mat4& view, float verticalFov, float aspect);
     void frameSelection();  // F: the orbit camera, framing the selection (or everything)
+    // --camera: "" keeps the main camera, "orbit" starts the orbit camera from the scene
+    // camera's pose (as the first drag does) framing the selection, anything else is a scene
+    // camera's path or name. `size`: the drawable's, in pixels.
+    void applyCameraOption(const std::string& camera, glm::ivec2 size);
+
+    // --- Drawing. The scene as the camera in use sees it, for a drawable of `size` pixels, into
+    // `out`, which is left as it was (the last frame that could be drawn) when this one cannot
+    // be: then it returns false and never throws. A scene camera that cannot be used (gone, never
+    // there, or its lens refused) gives way to the main camera with the error in message(); a
+    // scene that cannot be drawn at all (a world matrix that overflows, a light's intensity that
+    // is infinite) pauses the clock and says why, once, until it draws again. It reports the
+    // view it drew with to setCurrentView().
+    bool flatten(glm::ivec2 size, render::SceneFrame& out);
+    // Why the scene cannot be drawn now, when the last flatten() drew it; nothing when it can,
+    // or when it could not before either (so an edit that mends a scene is never refused). The
+    // UI checks an edit with it and takes the edit back when it says something.
+    std::optional<std::string> drawProblem();
 
     ViewFlags& flags() { return flags_; }
     // True once after F12 (or the menu) asked for a screenshot; the app takes it.
@@ -107,6 +127,8 @@ class ViewerSession {
   private:
     bool load(const std::filesystem::path& path, bool keepView);
     void frameAll();
+    // flattenScene() into scratch_ for the camera in use; throws what it throws.
+    void flattenCurrent(glm::ivec2 size);
 
     std::filesystem::path assetsDir_;
     std::unique_ptr<Scene> scene_;
@@ -124,6 +146,10 @@ class ViewerSession {
     ViewFlags flags_;
     bool screenshotRequested_ = false;
     ViewerMessage message_;
+    render::SceneFrame scratch_;  // flatten()'s, swapped into its `out` when it succeeds
+    glm::ivec2 drawSize_{0};      // of the last flatten()
+    bool drawing_ = false;        // the last flatten() succeeded
+    std::string drawFailure_;     // what the last flatten() failed with, reported once
 };
 
 }  // namespace sg::viewer

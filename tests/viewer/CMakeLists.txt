@@ -4,6 +4,7 @@
 # what `sg dump` says. Those are skipped (ctest SKIP) only where Xvfb is not installed.
 add_executable(viewer_tests
     asset_locator_test.cpp
+    edit_checks_test.cpp
     euler_editor_test.cpp
     frame_stats_test.cpp
     hierarchy_rows_test.cpp
@@ -14,10 +15,12 @@ add_executable(viewer_tests
     overlay_geometry_test.cpp
     picking_test.cpp
     time_control_test.cpp
+    ui_fields_test.cpp
     viewer_options_test.cpp
-    viewer_session_test.cpp)
-target_link_libraries(viewer_tests PRIVATE sg_viewer_core GTest::gtest GTest::gtest_main
-                      sg_build_flags)
+    viewer_session_test.cpp
+    viewer_session_draw_test.cpp)
+target_link_libraries(viewer_tests PRIVATE sg_viewer_core sg_viewer_ui GTest::gtest
+                      GTest::gtest_main sg_build_flags)
 target_include_directories(viewer_tests PRIVATE ${GLFW3_INCLUDE_DIRS})  # key codes only
 target_compile_definitions(viewer_tests PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sg_gtest(viewer_tests LABEL unit PREFIX viewer.)
@@ -28,9 +31,11 @@ set(SG_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes)
 
 # Clang's LeakSanitizer names a leak's stack frames at exit, after Mesa's GLX has unloaded its
 # driver, so they show as <unknown module> and the suppressions by library name in
-# apps/viewer/lsan_suppressions.cpp cannot match them. A preloaded library is never unloaded, so
-# windowed runs preload the driver there. (GCC's libasan must come first among the preloaded
-# libraries and names the frames without it.)
+# apps/viewer/lsan_suppressions.cpp cannot match them. sgview pins the driver itself once its
+# context is made (glfw_window.cpp, under either compiler), so that is enough when it is run by
+# hand; a preloaded library is never unloaded either, and windowed runs here still preload the
+# driver, a second guard should the pin ever miss it (another driver's file name). (GCC's libasan
+# must come first among the preloaded libraries and names the frames without it.)
 if(SG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     find_library(SG_MESA_DRIVER NAMES swrast_dri.so PATH_SUFFIXES dri
                  DOC "Mesa's software GL driver, preloaded into sgview under clang's LeakSanitizer")
@@ -83,6 +88,23 @@ sg_viewer_test(scene_fails_midway DISPLAY CHECKS --expect-exit 1
 sg_viewer_test(unknown_camera DISPLAY CHECKS --expect-exit 1
                --expect-output "sgview: frame 0 .*Camera 'Nope': flattenScene\\(\\): no camera 'Nope'"
                ARGS ${SG_SCENES}/simple_solar.json --camera Nope --frames 1)
+# A scene that can no longer be drawn (a Spinner turns a world matrix out of float's range) pauses
+# with the node named, and the run goes on to its last frame and screenshot; it used to end at
+# once, blaming a camera ('Camera '': ...'), with nothing written.
+sg_viewer_test(scene_undrawable_midway DISPLAY
+               CHECKS --expect-exit 1 --screenshot undrawable.png
+                      --expect-output "sgview: frame [0-9]+ \\(t = [0-9.]+ s\\): Paused: the scene cannot be drawn: flattenScene\\(\\): the world matrix of 'Frame/Blade' is NaN or infinite"
+               ARGS ${SG_VIEWER_DATA}/world_overflow_midway.json --frames 64)
+# Interactive runs, closed by SIGTERM as by File > Quit: a scene that does not open is said on
+# stderr too (the window shows it in its status bar) and makes the exit status 1; a good one
+# exits 0.
+sg_viewer_test(interactive_missing_scene DISPLAY
+               CHECKS --terminate-when "Could not open" --expect-exit 1
+                      --expect-output "^sgview: Could not open nope.json: .*cannot open"
+               ARGS nope.json)
+sg_viewer_test(interactive_closes_on_signal DISPLAY
+               CHECKS --terminate-after 3 --expect-output "sgview: ([0-9]+ frames at|no frames measured)"
+               ARGS ${SG_SCENES}/simple_solar.json --stats)
 # Steps beyond float's range, either way, reach the UI's clock and the time slider (ImGui
 # asserts on a zero step and on a slider range past FLT_MAX / 2).
 sg_viewer_test(tiny_step DISPLAY

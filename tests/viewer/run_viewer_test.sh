@@ -22,10 +22,14 @@
 #                          compare the screenshot with `sg render ARGS -o DIR/render.png`
 #   --tolerance N --max-fraction F   for --golden and --same-as-render
 #   --preload LIB          runs sgview (not the X server) with LIB in LD_PRELOAD
+#   --terminate-after S    for an interactive run (no --frames), which runs until closed: send
+#                          it SIGTERM after S seconds, which closes its window as File > Quit does
+#   --terminate-when RE    likewise, once its output matches RE (waiting up to 60 s)
 set -uo pipefail
 
 display=0 out=. sg="" expect_exit=0 expect_output="" dump="" screenshot="" golden=""
 dump_equals="" same_as_render="" tolerance=0 max_fraction=0 preload=""
+terminate_after="" terminate_when=""
 dump_has=() dump_lacks=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case "$1" in
@@ -44,6 +48,8 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
         --tolerance) tolerance=$2; shift ;;
         --max-fraction) max_fraction=$2; shift ;;
         --preload) preload=$2; shift ;;
+        --terminate-after) terminate_after=$2; shift ;;
+        --terminate-when) terminate_when=$2; shift ;;
         *) echo "run_viewer_test.sh: unknown check '$1'" >&2; exit 2 ;;
     esac
     shift
@@ -91,9 +97,34 @@ if [ "$display" = 1 ]; then
 fi
 rm -f ${dump:+"$out/$dump"} ${screenshot:+"$out/$screenshot"}
 
+# An interactive run in the background, ended by SIGTERM once it has run long enough.
+run_until_terminated() {
+    local log="$out/output.txt" tries=0
+    : >"$log"
+    "${command[@]}" >"$log" 2>&1 &
+    local pid=$!
+    if [ -n "$terminate_when" ]; then
+        until grep -Eq -- "$terminate_when" "$log"; do
+            kill -0 "$pid" 2>/dev/null || break
+            tries=$((tries + 1))
+            [ "$tries" -le 600 ] || { kill -KILL "$pid"; fail "no output matched $terminate_when in 60 s"; }
+            sleep 0.1
+        done
+    fi
+    [ -n "$terminate_after" ] && sleep "$terminate_after"
+    kill -TERM "$pid" 2>/dev/null
+    wait "$pid"
+    status=$?
+    output=$(cat "$log")
+}
+
 echo "+ ${command[*]}"
-output=$("${command[@]}" 2>&1)
-status=$?
+if [ -n "$terminate_after$terminate_when" ]; then
+    run_until_terminated
+else
+    output=$("${command[@]}" 2>&1)
+    status=$?
+fi
 echo "$output"
 [ "$status" = "$expect_exit" ] || fail "exit status $status, expected $expect_exit"
 if [ -n "$expect_output" ] && ! grep -Eq -- "$expect_output" <<<"$output"; then

@@ -10,7 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/gltf_export_document.hpp"
-#include "io/lens_limits.hpp"
+#include "sg/io/lens_limits.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/srgb.hpp"
 

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "io/gltf_validate.hpp"
-#include "io/lens_limits.hpp"
+#include "sg/io/lens_limits.hpp"
 #include "sg/io/gltf_import.hpp"
 
 namespace sg::gltf {

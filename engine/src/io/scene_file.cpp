@@ -24,7 +24,7 @@
 
 #include "core/in_quotes.hpp"
 #include "io/json_reader.hpp"
-#include "io/lens_limits.hpp"
+#include "sg/io/lens_limits.hpp"
 #include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
 #include "scene/number_text.hpp"

@@ -1,7 +1,8 @@
-// Private: the ranges sg holds camera and light numbers to wherever they enter or leave a file:
-// the glTF validator, the scene-file loader and the glTF exporter. They are the ones the
-// validator has always taken from glTF files, so a scene file that loads exports to a glTF file
-// that loads, and each range keeps a projection matrix within float's range.
+// sg/io/lens_limits.hpp: the ranges sg holds camera and light numbers to wherever they enter or
+// leave a file (the glTF validator, the scene-file loader, the glTF exporter) or an editor (the
+// viewer's inspector). They are the ones the validator has always taken from glTF files, so a
+// scene file that loads exports to a glTF file that loads, and each range keeps a projection
+// matrix within float's range.
 #pragma once
 
 #include <numbers>

@@ -1,0 +1,18 @@
+// apps/viewer/edit_checks.hpp: the inspector's checks of numbers typed or dragged into a camera
+// or a light, before they reach the scene. Dear ImGui's range on a drag field only limits
+// dragging: a typed 0 or 1e39 gets through, and the scene could no longer be drawn. Each check
+// takes the ranges the scene-file loader takes (sg/io/lens_limits.hpp), so an edited value is one
+// a scene file may hold, and throws InvalidArgument (the inspector's tryEdit puts the message in
+// the status bar and leaves the value as it was).
+#pragma once
+
+namespace sg::viewer {
+
+// The camera's vertical field of view from degrees: strictly between 0 and 180 (and not so
+// close to either that the projection overflows), in radians.
+float cameraFovFromDegrees(float degrees);
+
+// A directional light's intensity: 0 up to 1e30.
+float checkedLightIntensity(float intensity);
+
+}  // namespace sg::viewer

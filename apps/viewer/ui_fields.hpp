@@ -1,0 +1,22 @@
+// apps/viewer/ui_fields.hpp: Dear ImGui helpers the panels share, where ImGui's own widgets do
+// not quite do what the viewer needs.
+#pragma once
+
+namespace sg::viewer {
+
+// DragFloat (count 1) to DragFloat4 (count 4) over `values`, saying when to apply them: while
+// the mouse drags the field, live, every frame it changes; a number typed into it (after a
+// Ctrl+click or double-click) only when the entry is committed (Enter, Tab, or a click
+// elsewhere), with the typed numbers in `values`; Escape drops the entry. ImGui itself writes a
+// typed number on every keystroke, so typing 1e39 would apply 1 and 1000 before the 1e39 that
+// the engine refuses, and the refusal would leave 1000. `min` and `max` limit dragging only, as
+// ImGui's do. Returns true when `values` should be applied now.
+bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
+                const char* format);
+
+// True when the left button went down this frame on empty space inside the current window's
+// content: not on an item, nor the title bar, the scroll bars or the window's edges (which move,
+// collapse and resize the window).
+bool clickedOnEmptyContent();
+
+}  // namespace sg::viewer

@@ -1,0 +1,196 @@
+// ui_fields.hpp through Dear ImGui itself, without a window: a context with the default font,
+// fed mouse and keys frame by frame as the GLFW back end would feed them. A number typed into a
+// drag field applies once, when committed, never keystroke by keystroke; Escape drops it; a drag
+// still applies live. A click on a panel's empty content is told from one on its title bar.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include <imgui.h>
+
+#include "ui_fields.hpp"
+
+namespace sg::viewer {
+namespace {
+
+constexpr int kEnterKey = 300, kEscapeKey = 301;  // the "native" key codes of io.KeysDown
+
+class HeadlessImGui {
+  public:
+    HeadlessImGui() : context_(ImGui::CreateContext()) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(640.0f, 480.0f);
+        io.DeltaTime = 1.0f / 60.0f;
+        io.KeyMap[ImGuiKey_Enter] = kEnterKey;
+        io.KeyMap[ImGuiKey_Escape] = kEscapeKey;
+        unsigned char* pixels = nullptr;
+        int width = 0, height = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+        io.MousePos = ImVec2(630.0f, 470.0f);  // off the window
+    }
+    ~HeadlessImGui() { ImGui::DestroyContext(context_); }
+    HeadlessImGui(const HeadlessImGui&) = delete;
+    HeadlessImGui& operator=(const HeadlessImGui&) = delete;
+
+    // One frame of a 400x300 window at the origin with draw() in it.
+    template <typename F>
+    void frame(F&& draw, int count = 1) {
+        for (int i = 0; i < count; ++i) {
+            ImGui::NewFrame();
+            ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+            ImGui::SetNextWindowSize(ImVec2(400.0f, 300.0f));
+            ImGui::Begin("Panel", nullptr, ImGuiWindowFlags_NoSavedSettings);
+            draw();
+            ImGui::End();
+            ImGui::Render();
+        }
+    }
+
+    ImGuiIO& io() { return ImGui::GetIO(); }
+
+  private:
+    ImGuiContext* context_;
+};
+
+// A field over `value`, as the inspector draws one: what it applies goes to `value` and is
+// recorded.
+struct Field {
+    float value = 0.0f;
+    std::vector<float> applied;
+    ImVec2 centre;
+
+    void draw() {
+        float edited = value;
+        if (dragFloats("x", &edited, 1, 0.1f, 0.0f, 0.0f, "%.3f")) {
+            applied.push_back(edited);
+            value = edited;
+        }
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        centre = ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y));
+    }
+};
+
+// Ctrl+click on the field (text entry), then `text` typed a character a frame.
+void typeInto(HeadlessImGui& ui, Field& field, const char* text) {
+    const auto draw = [&] { field.draw(); };
+    ui.frame(draw);
+    ui.io().MousePos = field.centre;
+    ui.frame(draw, 2);
+    ui.io().KeyCtrl = true;
+    ui.io().MouseDown[0] = true;
+    ui.frame(draw);
+    ui.io().MouseDown[0] = false;
+    ui.io().KeyCtrl = false;
+    ui.frame(draw, 2);
+    for (const char* c = text; *c != '\0'; ++c) {
+        ui.io().AddInputCharacter(static_cast<unsigned>(*c));
+        ui.frame(draw);
+    }
+}
+
+void press(HeadlessImGui& ui, Field& field, int key) {
+    const auto draw = [&] { field.draw(); };
+    ui.io().KeysDown[key] = true;
+    ui.frame(draw);
+    ui.io().KeysDown[key] = false;
+    ui.frame(draw, 2);
+}
+
+TEST(UiFields, ATypedNumberAppliesOnceWhenCommitted) {
+    HeadlessImGui ui;
+    Field field;
+    typeInto(ui, field, "1e39");
+    EXPECT_TRUE(field.applied.empty()) << "applied " << field.applied.front() << " while typing";
+    EXPECT_EQ(field.value, 0.0f);
+    press(ui, field, kEnterKey);
+    ASSERT_EQ(field.applied.size(), 1u);
+    EXPECT_GT(field.applied[0], 1e38f);  // 1e39 is beyond float: the engine refuses it whole
+    field.applied.clear();
+    typeInto(ui, field, "25");
+    press(ui, field, kEnterKey);
+    EXPECT_EQ(field.applied, std::vector<float>{25.0f});
+}
+
+TEST(UiFields, EscapeDropsATypedNumber) {
+    HeadlessImGui ui;
+    Field field;
+    field.value = 3.0f;
+    typeInto(ui, field, "7");
+    press(ui, field, kEscapeKey);
+    EXPECT_TRUE(field.applied.empty());
+    EXPECT_EQ(field.value, 3.0f);
+}
+
+TEST(UiFields, ADragAppliesLive) {
+    HeadlessImGui ui;
+    Field field;
+    const auto draw = [&] { field.draw(); };
+    ui.frame(draw);
+    ui.io().MousePos = field.centre;
+    ui.frame(draw, 2);
+    ui.io().MouseDown[0] = true;
+    ui.frame(draw);
+    for (int i = 0; i < 3; ++i) {
+        ui.io().MousePos.x += 10.0f;
+        ui.frame(draw);
+    }
+    EXPECT_GE(field.applied.size(), 2u) << "while the button is still down";
+    EXPECT_GT(field.value, 0.0f);
+    ui.io().MouseDown[0] = false;
+    const std::size_t applied = field.applied.size();
+    ui.frame(draw, 2);
+    EXPECT_EQ(field.applied.size(), applied) << "nothing more on release";
+}
+
+// Clicks at `where` in a panel with a button and many lines of text, scrolled down.
+bool clickOnPanel(const ImVec2& where) {
+    HeadlessImGui ui;
+    bool cleared = false;
+    const auto draw = [&] {
+        ImGui::Button("button");
+        for (int i = 0; i < 100; ++i)
+            ImGui::Text("line %d", i);
+        if (ImGui::GetFrameCount() < 3)
+            ImGui::SetScrollY(200.0f);
+        cleared = cleared || clickedOnEmptyContent();
+    };
+    ui.frame(draw, 3);
+    ui.io().MousePos = where;
+    ui.frame(draw, 2);
+    ui.io().MouseDown[0] = true;
+    ui.frame(draw);
+    ui.io().MouseDown[0] = false;
+    ui.frame(draw);
+    return cleared;
+}
+
+TEST(UiFields, OnlyAClickOnEmptyContentCounts) {
+    EXPECT_TRUE(clickOnPanel(ImVec2(200.0f, 150.0f)));
+    EXPECT_FALSE(clickOnPanel(ImVec2(200.0f, 6.0f))) << "the title bar";
+    EXPECT_FALSE(clickOnPanel(ImVec2(1.0f, 150.0f))) << "the left edge";
+    EXPECT_FALSE(clickOnPanel(ImVec2(396.0f, 150.0f))) << "the scroll bar";
+    EXPECT_FALSE(clickOnPanel(ImVec2(500.0f, 150.0f))) << "outside";
+}
+
+TEST(UiFields, AClickOnAnItemIsNotOnEmptyContent) {
+    HeadlessImGui ui;
+    bool cleared = false;
+    ImVec2 button;
+    const auto draw = [&] {
+        ImGui::Button("button");
+        button = ImGui::GetItemRectMin();
+        cleared = cleared || clickedOnEmptyContent();
+    };
+    ui.frame(draw);
+    ui.io().MousePos = ImVec2(button.x + 5.0f, button.y + 5.0f);
+    ui.frame(draw, 2);
+    ui.io().MouseDown[0] = true;
+    ui.frame(draw);
+    ui.io().MouseDown[0] = false;
+    ui.frame(draw);
+    EXPECT_FALSE(cleared);
+}
+
+}  // namespace
+}  // namespace sg::viewer

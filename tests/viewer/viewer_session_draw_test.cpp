@@ -1,0 +1,140 @@
+// The session's flatten(): a scene that cannot be drawn (an edit, or a behaviour, took a number
+// out of range) never throws out of it, says why, naming the real cause, once, and pauses; a
+// scene camera that cannot be used gives way to the main one; drawProblem() tells the inspector
+// which edits to take back; --camera orbit starts from the scene camera's pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include <glm/trigonometric.hpp>
+
+#include "orbit_camera.hpp"
+#include "viewer_session.hpp"
+
+namespace sg::viewer {
+namespace {
+
+const std::filesystem::path kDrawAssets = SG_SOURCE_DIR "/assets";
+const glm::ivec2 kDrawSize(1280, 720);
+
+ViewerSession openSolarToDraw() {
+    ViewerSession session(kDrawAssets, 1.0 / 64.0);
+    EXPECT_TRUE(session.openLectureScene(2));
+    return session;
+}
+
+CameraComponent& mainCameraOf(ViewerSession& session) {
+    return *session.scene().cameras().find(session.scene().find("Main Camera").handle());
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+TEST(ViewerSessionDraw, ALensThatCannotDrawPausesAndSaysWhyWithoutThrowing) {
+    ViewerSession session = openSolarToDraw();
+    render::SceneFrame frame;
+    ASSERT_TRUE(session.flatten(kDrawSize, frame));
+    const glm::mat4 drawnView = frame.frame.view;
+    const std::size_t items = frame.items.size();
+    for (const float fov : {0.0f, glm::radians(180.0f)}) {
+        mainCameraOf(session).verticalFov = fov;
+        EXPECT_FALSE(session.flatten(kDrawSize, frame));
+        EXPECT_EQ(session.message().kind, MessageKind::Error);
+        EXPECT_TRUE(contains(session.message().text, "camera 'Main Camera': perspective()"))
+            << session.message().text;
+        EXPECT_FALSE(contains(session.message().text, "Camera ''")) << session.message().text;
+        EXPECT_TRUE(session.time().paused());
+        // The last frame that drew is still there, whole.
+        EXPECT_EQ(frame.frame.view, drawnView);
+        EXPECT_EQ(frame.frame.items.size(), items);
+        EXPECT_EQ(frame.frame.items.data(), frame.items.data());
+    }
+    mainCameraOf(session).verticalFov = glm::radians(60.0f);
+    EXPECT_TRUE(session.flatten(kDrawSize, frame));
+}
+
+TEST(ViewerSessionDraw, AFailureIsSaidOnceNotEveryFrame) {
+    ViewerSession session = openSolarToDraw();
+    render::SceneFrame frame;
+    session.scene().find("SimpleSolar/Sun").setLocalScale(glm::vec3(3e38f));
+    session.scene().find("SimpleSolar/Sun/SunObject").setLocalScale(glm::vec3(2.0f));
+    EXPECT_FALSE(session.flatten(kDrawSize, frame));
+    const ViewerMessage first = session.message();
+    EXPECT_TRUE(contains(first.text, "the world matrix of 'SimpleSolar/Sun/SunObject'"))
+        << first.text;
+    EXPECT_FALSE(session.flatten(kDrawSize, frame));
+    EXPECT_EQ(session.message().serial, first.serial);
+}
+
+TEST(ViewerSessionDraw, ANamedCameraThatCannotBeUsedGivesWayToTheMainOne) {
+    ViewerSession session = openSolarToDraw();
+    render::SceneFrame frame;
+    session.useSceneCamera("Nope");
+    EXPECT_TRUE(session.flatten(kDrawSize, frame));
+    EXPECT_EQ(session.sceneCamera(), "");
+    EXPECT_EQ(frame.cameraPath, "Main Camera");
+    EXPECT_TRUE(contains(session.message().text, "Camera 'Nope': flattenScene(): no camera"))
+        << session.message().text;
+    EXPECT_FALSE(session.time().paused());
+    // When the main camera cannot draw either, that is said, and nothing throws.
+    session.useSceneCamera("Nope");
+    mainCameraOf(session).verticalFov = 0.0f;
+    EXPECT_FALSE(session.flatten(kDrawSize, frame));
+    EXPECT_TRUE(contains(session.message().text, "camera 'Main Camera'")) << session.message().text;
+}
+
+TEST(ViewerSessionDraw, DrawProblemNamesWhatAnEditBrokeAndLetsAFixThrough) {
+    ViewerSession session = openSolarToDraw();
+    render::SceneFrame frame;
+    EXPECT_FALSE(session.drawProblem()) << "nothing drawn yet: nothing to compare with";
+    ASSERT_TRUE(session.flatten(kDrawSize, frame));
+    EXPECT_FALSE(session.drawProblem());
+    Transform camera = session.scene().find("Main Camera");
+    camera.setLocalScale({0.0f, 1.0f, 1.0f});  // a singular view
+    const std::optional<std::string> problem = session.drawProblem();
+    ASSERT_TRUE(problem);
+    EXPECT_TRUE(contains(*problem, "Main Camera")) << *problem;
+    // While the scene does not draw, edits are not held against it: one of them may mend it.
+    EXPECT_FALSE(session.flatten(kDrawSize, frame));
+    EXPECT_FALSE(session.drawProblem());
+    camera.setLocalScale(glm::vec3(1.0f));
+    EXPECT_TRUE(session.flatten(kDrawSize, frame));
+}
+
+TEST(ViewerSessionDraw, AnUndrawableOrbitViewIsAFailureToo) {
+    ViewerSession session = openSolarToDraw();
+    render::SceneFrame frame;
+    session.useOrbitCamera();
+    session.scene().lights().find(session.scene().find("Directional Light").handle())->intensity =
+        std::numeric_limits<float>::infinity();
+    EXPECT_FALSE(session.flatten(kDrawSize, frame));
+    EXPECT_TRUE(contains(session.message().text, "Directional Light")) << session.message().text;
+}
+
+TEST(ViewerSessionDraw, TheOrbitOptionStartsFromTheSceneCamerasPose) {
+    ViewerSession reference = openSolarToDraw();
+    render::SceneFrame frame;
+    ASSERT_TRUE(reference.flatten(kDrawSize, frame));
+    const OrbitCamera expected = OrbitCamera::fromView(frame.frame.view, 1.0f, 1.0f);
+    ASSERT_GT(std::abs(expected.pitch), 0.1f) << "simple_solar's camera looks down";
+
+    ViewerSession session = openSolarToDraw();
+    session.applyCameraOption("orbit", kDrawSize);
+    EXPECT_TRUE(session.usingOrbitCamera());
+    EXPECT_NEAR(session.orbit().yaw, expected.yaw, 1e-5f);
+    EXPECT_NEAR(session.orbit().pitch, expected.pitch, 1e-5f);
+    EXPECT_NEAR(session.orbit().verticalFov, mainCameraOf(session).verticalFov, 1e-5f);
+
+    ViewerSession named = openSolarToDraw();
+    named.applyCameraOption("Main Camera", kDrawSize);
+    EXPECT_FALSE(named.usingOrbitCamera());
+    EXPECT_EQ(named.sceneCamera(), "Main Camera");
+}
+
+}  // namespace
+}  // namespace sg::viewer
