@@ -37,11 +37,12 @@ target_link_libraries(sg_viewer_core PUBLIC sg::render PRIVATE sg_build_flags)
 target_compile_definitions(sg_viewer_core PRIVATE
     SG_SOURCE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-# The Dear ImGui helpers the panels share (ui_fields.hpp), apart so that tests/viewer can drive
-# them through ImGui without a window.
-add_library(sg_viewer_ui STATIC ui_fields.cpp)
+# The Dear ImGui helpers the panels share (ui_fields.hpp) and the panels' layout with the view's
+# rectangle (panel_layout.hpp), apart so that tests/viewer can drive them through ImGui (or
+# compute them) without a window.
+add_library(sg_viewer_ui STATIC panel_layout.cpp ui_fields.cpp)
 target_include_directories(sg_viewer_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sg_viewer_ui PUBLIC PkgConfig::IMGUI PRIVATE sg_build_flags)
+target_link_libraries(sg_viewer_ui PUBLIC sg_viewer_core PkgConfig::IMGUI PRIVATE sg_build_flags)
 
 add_executable(sgview
     behaviour_panel.cpp
@@ -54,13 +55,13 @@ add_executable(sgview
     lsan_suppressions.cpp
     main.cpp
     main_menu.cpp
-    panel_layout.cpp
     scene_overlays.cpp
     screenshot.cpp
     stats_panel.cpp
     status_bar.cpp
     time_panel.cpp
     view_mouse.cpp
+    view_target.cpp
     viewer_app.cpp)
 # libimgui.a holds every back end; only the GLFW and OpenGL 3 ones are pulled in. Its OpenGL 3
 # loader dlopen()s libGL, its font code uses stb_truetype from libstb (the pkg-config file's

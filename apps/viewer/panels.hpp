@@ -17,6 +17,7 @@
 #include "euler_editor.hpp"
 #include "frame_stats.hpp"
 #include "hierarchy_rows.hpp"
+#include "panel_layout.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/render/frame.hpp"
 #include "sg/render/renderer.hpp"
@@ -28,6 +29,7 @@ struct PanelContext {
     ViewerSession& session;
     const render::Frame& frame;  // what is drawn this frame (the overlays need its camera)
     glm::vec2 displaySize;       // UI coordinates (window pixels on most screens)
+    const ViewRect& view;        // where the frame is drawn (panel_layout.hpp)
     const render::Renderer::Stats& renderStats;  // of the last rendered frame
     const FrameTimings& timings;
     const std::string& glRenderer;
@@ -77,7 +79,7 @@ void drawStatusBar(PanelContext& context);
 // Grid and axes, and the selected object's gimbal rings, on the background behind the panels.
 void drawSceneOverlays(PanelContext& context, const InspectorState& inspector);
 
-// Where each panel opens, for a display of this size (panel_layout.cpp).
+// Where each panel opens, for a display of this size (panel_layout.cpp: defaultPanelLayout()).
 enum class PanelSlot : std::uint8_t { Hierarchy, Time, Stats, Inspector, Interpolation, Status };
 void placeNextPanel(PanelSlot slot, const PanelContext& context);
 

@@ -19,23 +19,27 @@ namespace sg::viewer {
 
 namespace {
 
+// Projects into the view's rectangle (`origin`, `size`: UI coordinates of the window), whose
+// frame the matrices drew.
 struct Painter {
     ImDrawList* draw;
     glm::mat4 viewProjection;
+    glm::vec2 origin;
     glm::vec2 size;
 
     void line(const glm::vec3& a, const glm::vec3& b, ImU32 colour, float thickness) const {
         if (const auto s = projectSegment(viewProjection, a, b, size))
-            draw->AddLine({s->a.x, s->a.y}, {s->b.x, s->b.y}, colour, thickness);
+            draw->AddLine(at(s->a), at(s->b), colour, thickness);
     }
     void polyline(const std::vector<glm::vec3>& points, ImU32 colour, float thickness) const {
         for (std::size_t i = 1; i < points.size(); ++i)
             line(points[i - 1], points[i], colour, thickness);
     }
-    void label(const glm::vec3& at, ImU32 colour, const char* text) const {
-        if (const auto s = projectSegment(viewProjection, at, at, size))
-            draw->AddText({s->a.x + 3.0f, s->a.y - 7.0f}, colour, text);
+    void label(const glm::vec3& point, ImU32 colour, const char* text) const {
+        if (const auto s = projectSegment(viewProjection, point, point, size))
+            draw->AddText({origin.x + s->a.x + 3.0f, origin.y + s->a.y - 7.0f}, colour, text);
     }
+    ImVec2 at(const glm::vec2& p) const { return {origin.x + p.x, origin.y + p.y}; }
 };
 
 ImU32 axisColour(Axis axis, float alpha = 1.0f) {
@@ -93,14 +97,18 @@ void drawSceneOverlays(PanelContext& context, const InspectorState& inspector) {
     ViewerSession& session = context.session;
     if (!session.hasScene())
         return;
+    const ViewRect& view = context.view;
     const Painter paint{ImGui::GetBackgroundDrawList(),
-                        context.frame.projection * context.frame.view, context.displaySize};
+                        context.frame.projection * context.frame.view, view.pos, view.size};
+    // Cut at the view's edges: a ring or label that leaves the view stays off the dark margin.
+    paint.draw->PushClipRect({view.pos.x, view.pos.y}, {view.max().x, view.max().y}, true);
     Scene& scene = session.scene();
     if (session.flags().grid)
         gridAndAxes(paint, scene);
     const Transform selected = session.selected();
     if (selected && session.flags().gimbalRings)
         gimbalRingsOverlay(paint, scene, selected, inspector);
+    paint.draw->PopClipRect();
 }
 
 }  // namespace sg::viewer

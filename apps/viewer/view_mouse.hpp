@@ -3,15 +3,17 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
-#include <glm/vec2.hpp>
 
+#include "panel_layout.hpp"
 #include "viewer_session.hpp"
 
 namespace sg::viewer {
 
 // Call after ImGuiLayer::begin(). `view` and `projection` are those of the frame on screen (the
-// last one drawn), which is what the user clicked on; `viewSize` is in UI coordinates.
+// last one drawn), which is what the user clicked on, and `rect` is where that frame is on the
+// window. Only gestures that start inside `rect` count (a drag that started there goes on
+// outside it); the mouse is taken relative to its top left corner.
 void handleViewMouse(ViewerSession& session, const glm::mat4& view, const glm::mat4& projection,
-                     const glm::vec2& viewSize);
+                     const ViewRect& rect);
 
 }  // namespace sg::viewer

@@ -16,6 +16,7 @@
 
 #include "glfw_window.hpp"
 #include "imgui_layer.hpp"
+#include "panel_layout.hpp"
 #include "panels.hpp"
 #include "screenshot.hpp"
 #include "sg/core/error.hpp"
@@ -25,6 +26,7 @@
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
 #include "view_mouse.hpp"
+#include "view_target.hpp"
 #include "viewer_session.hpp"
 
 namespace sg::viewer {
@@ -112,7 +114,7 @@ class App {
         render::Renderer renderer(&GlfwWindow::getProcAddress, std::max(size.x, 1),
                                   std::max(size.y, 1));
         ImGuiLayer ui(window.handle(), window.uiScale());
-        applyStartOptions(window);
+        applyStartOptions(window, ui.uiScale());
 
         const long long frames = options_.frames.value_or(-1);
         std::uint64_t titleGeneration = 0;
@@ -137,21 +139,24 @@ class App {
             ui.begin(options_.scripted() ? options_.dt.value_or(TimeControl::kDefaultStep)
                                          : std::optional<double>(),
                      options_.scripted());
-            const glm::ivec2 windowSize = window.windowSize();
-            const glm::vec2 display(float(std::max(windowSize.x, 1)),
-                                    float(std::max(windowSize.y, 1)));
+            const glm::vec2 display = displaySize(window);
             if (options_.scripted()) {
                 const double dt = options_.dt.value_or(TimeControl::kDefaultStep);
                 if (script_)
                     session_.playScript(*script_, double(n) * dt, double(n + 1) * dt);
             } else {
-                handleViewMouse(session_, lastView_, lastProjection_, display);
+                // The frame on screen, where it is on screen.
+                handleViewMouse(session_, lastView_, lastProjection_, viewRect_);
             }
             session_.advance(seconds);
-            const bool haveFrame = flatten(size);
+            // Where this frame goes: keys and the mouse may have changed the UI or the scene.
+            viewRect_ = viewRect(display, size, panelMetrics(ui.uiScale()), viewSurround(session_));
+            const glm::ivec2 viewSize = viewRect_.pixelSize;
+            const bool haveFrame = flatten(viewSize);
             PanelContext context{session_,
                                  sceneFrame_.frame,
                                  display,
+                                 viewRect_,
                                  renderer.lastStats(),
                                  timings_,
                                  renderer.glRenderer(),
@@ -161,16 +166,12 @@ class App {
             ui.finish();
             const double cpuMs = millisecondsSince(start);
 
-            if (renderer.width() != size.x || renderer.height() != size.y)
-                renderer.resize(size.x, size.y);
-            if (haveFrame && drawFrame(renderer)) {
-                renderer.blitTo(0, size.x, size.y);
-            } else {
-                gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-                gl.Viewport(0, 0, size.x, size.y);
-                gl.ClearColor(0.1f, 0.1f, 0.1f, 1.0f);
-                gl.Clear(GL_COLOR_BUFFER_BIT);
-            }
+            if (renderer.width() != viewSize.x || renderer.height() != viewSize.y)
+                renderer.resize(viewSize.x, viewSize.y);
+            if (haveFrame && drawFrame(renderer))
+                presentView(gl, renderer, viewRect_, size);
+            else
+                clearWindow(gl, size);
             ui.draw();
             if (session_.takeScreenshotRequest())
                 takeScreenshot(gl, size, std::nullopt);
@@ -213,17 +214,23 @@ class App {
             session_.inform(session_.message().text + " (only the first dropped file opens)");
     }
 
-    void applyStartOptions(const GlfwWindow& window) {
+    static glm::vec2 displaySize(const GlfwWindow& window) {
         const glm::ivec2 size = window.windowSize();
-        session_.setCurrentView(glm::mat4(1.0f), glm::radians(60.0f),
-                                float(std::max(size.x, 1)) / float(std::max(size.y, 1)));
+        return {float(std::max(size.x, 1)), float(std::max(size.y, 1))};
+    }
+
+    void applyStartOptions(const GlfwWindow& window, float uiScale) {
         if (options_.noUi)
             session_.flags().ui = false;
+        // The view the first frame will have, which the orbit camera frames the scene for.
+        viewRect_ = viewRect(displaySize(window), window.framebufferSize(), panelMetrics(uiScale),
+                             viewSurround(session_));
+        session_.setCurrentView(glm::mat4(1.0f), glm::radians(60.0f), viewRect_.aspect());
         if (!options_.select.empty() && session_.hasScene() &&
             !session_.selectPath(options_.select) && options_.scripted()) {
             throw Error(ErrorCode::NotFound, session_.message().text);
         }
-        session_.applyCameraOption(options_.camera, window.framebufferSize());
+        session_.applyCameraOption(options_.camera, viewRect_.pixelSize);
     }
 
     // The scene as the camera in use sees it; false when there is nothing to draw (no scene, or
@@ -316,6 +323,7 @@ class App {
     render::SceneFrame sceneFrame_;
     glm::mat4 lastView_{1.0f};
     glm::mat4 lastProjection_{1.0f};
+    ViewRect viewRect_;  // where the frame on screen is (panel_layout.hpp)
     FrameTimings timings_;
     std::string renderFailure_;  // what the renderer last refused, said once
     std::uint64_t reportedErrorSerial_ = 0;

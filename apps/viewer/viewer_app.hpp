@@ -1,8 +1,9 @@
 // apps/viewer/viewer_app.hpp: sgview's main loop: window, renderer, UI and session together.
 //
 // Each frame: events in (window or input script), the clock advances the scene, the scene is
-// flattened for the camera in use, the panels are built, the renderer draws the frame offscreen
-// and blits it into the window, the UI is drawn over it, and the buffers swap. Scripted runs do
+// flattened for the camera in use at the size of the view's rectangle (panel_layout.hpp), the
+// panels are built, the renderer draws the frame offscreen and it is blitted into that
+// rectangle (view_target.hpp), the UI is drawn over it, and the buffers swap. Scripted runs do
 // the same with a fixed step and a hidden window, then write the screenshot and the dump.
 #pragma once
 

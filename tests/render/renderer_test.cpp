@@ -254,6 +254,11 @@ TEST(Renderer, RejectsBadSizes) {
     EXPECT_TRUE(throwsError([&] { h.renderer.resize(16000, 16000); }, ErrorCode::InvalidArgument,
                             "exceeds the cap"));
     EXPECT_EQ(h.renderer.width(), 64) << "a rejected size leaves the target as it was";
+    EXPECT_TRUE(throwsError([&] { h.renderer.blitTo(0, 0, 64); }, ErrorCode::InvalidArgument,
+                            "Renderer::blitTo(): size 0x64 is empty"));
+    EXPECT_TRUE(throwsError([&] { h.renderer.blitTo(0, -1, 0, 64, 64); },
+                            ErrorCode::InvalidArgument,
+                            "Renderer::blitTo(): corner (-1, 0) is negative"));
     EXPECT_TRUE(
         throwsError([] { sg::render::Renderer r(&sg::OsMesaContext::getProcAddress, 0, 0); },
                     ErrorCode::InvalidArgument, "Renderer::resize()"));

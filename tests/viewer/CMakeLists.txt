@@ -13,6 +13,7 @@ add_executable(viewer_tests
     key_relay_test.cpp
     orbit_camera_test.cpp
     overlay_geometry_test.cpp
+    panel_layout_test.cpp
     picking_test.cpp
     time_control_test.cpp
     ui_fields_test.cpp

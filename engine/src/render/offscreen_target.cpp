@@ -99,11 +99,11 @@ void OffscreenTarget::resolve() const {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void OffscreenTarget::blitTo(GLuint framebuffer, int width, int height) const {
+void OffscreenTarget::blitTo(GLuint framebuffer, int x, int y, int width, int height) const {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     const bool sameSize = width == width_ && height == height_;
-    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+    gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
                         sameSize ? GL_NEAREST : GL_LINEAR);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -30,9 +30,9 @@ class OffscreenTarget {
     void resolve() const;
     // The resolved pixels as stored (sRGB-encoded bytes), top row first.
     Image read() const;
-    // Blits the resolved pixels into `framebuffer` at 0, 0 .. width, height (linear filtering
-    // when scaled) and binds framebuffer 0 again.
-    void blitTo(GLuint framebuffer, int width, int height) const;
+    // Blits the resolved pixels into `framebuffer` at x, y .. x + width, y + height (linear
+    // filtering when scaled) and binds framebuffer 0 again.
+    void blitTo(GLuint framebuffer, int x, int y, int width, int height) const;
 
   private:
     void release();

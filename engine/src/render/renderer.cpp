@@ -299,13 +299,17 @@ Image Renderer::renderToImage(const Frame& frame) {
     return readPixels();
 }
 
-void Renderer::blitTo(unsigned framebuffer, int width, int height) {
+void Renderer::blitTo(unsigned framebuffer, int x, int y, int width, int height) {
     if (width < 1 || height < 1) {
         throw Error(ErrorCode::InvalidArgument, "Renderer::blitTo(): size " +
                                                     std::to_string(width) + "x" +
                                                     std::to_string(height) + " is empty");
     }
-    impl_->target->blitTo(GLuint(framebuffer), width, height);
+    if (x < 0 || y < 0) {
+        throw Error(ErrorCode::InvalidArgument, "Renderer::blitTo(): corner (" + std::to_string(x) +
+                                                    ", " + std::to_string(y) + ") is negative");
+    }
+    impl_->target->blitTo(GLuint(framebuffer), x, y, width, height);
     impl_->checkErrors("Renderer::blitTo()");
 }
 

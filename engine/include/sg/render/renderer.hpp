@@ -61,11 +61,15 @@ class Renderer {
     Image renderToImage(const Frame& frame);
 
     // Copies the last rendered frame into `framebuffer` (0: the window's default one), filling
-    // 0, 0 .. width, height of it, scaled (linearly) if that is not the target's size. The
-    // bytes are copied as stored, sRGB-encoded, which is what a window that is not
-    // sRGB-capable shows correctly. Leaves framebuffer 0 bound for drawing and reading.
-    // InvalidArgument for a size below 1; Unsupported if OpenGL reports an error.
-    void blitTo(unsigned framebuffer, int width, int height);
+    // 0, 0 .. width, height of it (or x, y .. x + width, y + height, in GL's window coordinates,
+    // origin bottom left), scaled (linearly) if that is not the target's size. The bytes are
+    // copied as stored, sRGB-encoded, which is what a window that is not sRGB-capable shows
+    // correctly. Leaves framebuffer 0 bound for drawing and reading. InvalidArgument for a size
+    // below 1 or a negative corner; Unsupported if OpenGL reports an error.
+    void blitTo(unsigned framebuffer, int width, int height) {
+        blitTo(framebuffer, 0, 0, width, height);
+    }
+    void blitTo(unsigned framebuffer, int x, int y, int width, int height);
 
     // Software rasterizers (Mesa's llvmpipe and softpipe, which OSMesa runs) keep every triangle
     // queued in a frame until they rasterize it: 100,000 built-in spheres held 1.1 to 2.2 GB.
