@@ -313,9 +313,11 @@ void readSceneExtras(Scene& scene, const tinygltf::Model& model, int chosen,
                      const Context& context) {
     if (chosen < 0)
         return;
-    const tinygltf::Value& sg = model.scenes[std::size_t(chosen)].extras.Get("sg");
-    if (!sg.IsObject())
+    // (tinygltf's Value::Get() asserts that the value is an object: asked in that order.)
+    const tinygltf::Value& extras = model.scenes[std::size_t(chosen)].extras;
+    if (!extras.IsObject() || !extras.Has("sg") || !extras.Get("sg").IsObject())
         return;  // none, or someone else's: extras are free-form
+    const tinygltf::Value& sg = extras.Get("sg");
     for (auto [key, out] :
          {std::pair{"ambient", &scene.ambient}, {"background", &scene.background}}) {
         if (!sg.Has(key))
