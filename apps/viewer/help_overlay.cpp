@@ -1,5 +1,6 @@
 // The help overlay (H or F1): every key and mouse gesture, from the tables in key_bindings.cpp,
 // so the help cannot disagree with what the keys do.
+#include <algorithm>
 #include <string>
 
 #include <imgui.h>
@@ -31,8 +32,9 @@ void table(const char* id, const char* title, auto&& rows) {
 }  // namespace
 
 void drawHelpOverlay(PanelContext& context) {
-    ImGui::SetNextWindowPos({context.displaySize.x * 0.5f, context.displaySize.y * 0.5f},
-                            ImGuiCond_Always, {0.5f, 0.5f});
+    // Centred on the view (the scene the keys act on), not on the window.
+    const glm::vec2 centre = context.view.pos + 0.5f * context.view.size;
+    ImGui::SetNextWindowPos({centre.x, centre.y}, ImGuiCond_Always, {0.5f, 0.5f});
     ImGui::SetNextWindowBgAlpha(0.92f);
     bool open = true;
     if (!ImGui::Begin("Help (H or F1 closes)", &open,
@@ -41,6 +43,12 @@ void drawHelpOverlay(PanelContext& context) {
         ImGui::End();
         return;
     }
+    // A help larger than the view (a small window) stays inside the window all the same.
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    const ImVec2 kept{std::clamp(pos.x, 0.0f, std::max(0.0f, context.displaySize.x - size.x)),
+                      std::clamp(pos.y, 0.0f, std::max(0.0f, context.displaySize.y - size.y))};
+    if (kept.x != pos.x || kept.y != pos.y)
+        ImGui::SetWindowPos(kept);
     table("viewer", "Viewer keys", [] {
         const auto bindings = viewerKeyBindings();
         for (std::size_t i = 0; i < bindings.size(); ++i) {
