@@ -10,8 +10,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/gltf_export_document.hpp"
-#include "sg/io/lens_limits.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/lens_limits.hpp"
 #include "sg/math/srgb.hpp"
 
 namespace sg::gltfexport {

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "io/gltf_validate.hpp"
-#include "sg/io/lens_limits.hpp"
 #include "sg/io/gltf_import.hpp"
+#include "sg/io/lens_limits.hpp"
 
 namespace sg::gltf {
 namespace {

@@ -24,12 +24,12 @@
 
 #include "core/in_quotes.hpp"
 #include "io/json_reader.hpp"
-#include "sg/io/lens_limits.hpp"
 #include "io/scene_file_model.hpp"
 #include "io/scene_file_values.hpp"
 #include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
+#include "sg/io/lens_limits.hpp"
 #include "sg/io/regular_file.hpp"
 #include "sg/math/angle.hpp"
 
