@@ -4,7 +4,7 @@ add_library(sg_gltf_test_support STATIC gltf_builder.cpp)
 target_include_directories(sg_gltf_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sg_gltf_test_support PUBLIC nlohmann_json::nlohmann_json PRIVATE sg_build_flags)
 
-sg_add_test_suite(gltf_tests import_test.cpp validation_test.cpp report_test.cpp
+sg_add_test_suite(gltf_tests import_test.cpp import_geometry_test.cpp validation_test.cpp report_test.cpp
                   property_types_test.cpp limits_test.cpp animation_test.cpp gltf_cli_test.cpp
                   overflow_test.cpp container_test.cpp)
 target_link_libraries(gltf_tests PRIVATE sg_gltf_test_support)

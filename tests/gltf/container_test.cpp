@@ -1,7 +1,8 @@
 // The bytes around the JSON: the GLB magic (a damaged one, or a .glb that is no GLB, is named as
-// such, not as invalid JSON at its first byte) and NUL bytes in the JSON text of a .gltf or of a
-// GLB's JSON chunk, where the JSON parser would otherwise stop as if the text ended there. Each
-// file ends the run at once: the import's error is the report's only one.
+// such, not as invalid JSON at its first byte), the GLB header and chunk rules, buffer 0 as the
+// BIN chunk, and NUL bytes in the JSON text of a .gltf or of a GLB's JSON chunk, where the JSON
+// parser would otherwise stop as if the text ended there. Each file ends the run at once: the
+// import's error is the report's only one.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -103,23 +104,100 @@ TEST_P(GltfBytesRule, IsRefusedWithItsMessage) {
 INSTANTIATE_TEST_SUITE_P(Files, GltfBytesRule, ::testing::ValuesIn(kContainerCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// The message of the error importing `bytes` as `source` ("" when they load).
+std::string importError(const std::vector<std::uint8_t>& bytes, const char* source = "test.glb") {
+    try {
+        importGltfFromMemory(bytes, source);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+void setU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t value) {
+    for (int i = 0; i < 4; ++i)
+        bytes[at + std::size_t(i)] = std::uint8_t(value >> (8 * i));
+}
+
+// GLB container rules, on the raw bytes.
+TEST(GltfContainerBytes, GlbHeaderAndChunks) {
+    const std::vector<std::uint8_t> good = base().glb();
+    EXPECT_EQ(importError(good), "");
+    std::vector<std::uint8_t> bytes = good;
+    setU32(bytes, 4, 1);
+    EXPECT_EQ(importError(bytes), "test.glb: (root): GLB: version 1 is not 2");
+    bytes = good;
+    setU32(bytes, 8, std::uint32_t(good.size() + 4));
+    EXPECT_EQ(importError(bytes),
+              "test.glb: (root): GLB: header length " + std::to_string(good.size() + 4) +
+                  " does not match the file size " + std::to_string(good.size()));
+    bytes = good;
+    setU32(bytes, 12, 0xFFFFFFF0u);
+    EXPECT_EQ(importError(bytes),
+              "test.glb: (root): GLB: chunk 0 at byte 12: length 4294967280 runs "
+              "past the end of the file (" +
+                  std::to_string(good.size() - 20) + " bytes left)");
+    bytes = good;
+    setU32(bytes, 16, 0x004E4942);
+    EXPECT_EQ(importError(bytes),
+              "test.glb: (root): GLB: chunk 0 at byte 12: the first chunk must be a non-empty JSON "
+              "chunk");
+    bytes = {good.begin(), good.begin() + 8};
+    EXPECT_EQ(importError(bytes),
+              "test.glb: (root): GLB: file of 8 bytes is shorter than the 12-byte header");
+    bytes = good;
+    bytes.resize(bytes.size() - 4);
+    setU32(bytes, 8, std::uint32_t(bytes.size()));
+    EXPECT_NE(importError(bytes).find("test.glb: (root): GLB: chunk 1 at byte"), std::string::npos);
+
+    // One more space in the JSON chunk: valid JSON still, but the chunks are no longer aligned.
+    const std::uint32_t jsonLength = std::uint32_t(good[12]) | std::uint32_t(good[13]) << 8 |
+                                     std::uint32_t(good[14]) << 16 | std::uint32_t(good[15]) << 24;
+    bytes = good;
+    bytes.insert(bytes.begin() + 20 + jsonLength, std::uint8_t(' '));
+    setU32(bytes, 8, std::uint32_t(bytes.size()));
+    setU32(bytes, 12, jsonLength + 1);
+    EXPECT_EQ(importError(bytes), "test.glb: (root): GLB: chunk 0 at byte 12: length " +
+                                      std::to_string(jsonLength + 1) +
+                                      " is not a multiple of 4 (every chunk starts and ends 4-byte "
+                                      "aligned; JSON is padded with spaces)");
+}
+
+// Buffer 0 of a GLB is its BIN chunk, read in place: the rules tinygltf would otherwise apply
+// without naming the buffer.
+TEST(GltfContainerBytes, GlbBufferWithoutUriIsTheBinChunk) {
+    GltfBuilder b = base();
+    const std::size_t chunk = (b.bin.size() + 3) / 4 * 4;
+    b.doc["buffers"] = {{{"byteLength", b.bin.size()}}, {{"byteLength", 4}}};
+    EXPECT_EQ(importError(b.glb()),
+              "test.glb: /buffers/1: only the first buffer of a GLB may leave "
+              "out uri (it is the BIN chunk)");
+    b.doc["buffers"] = {{{"byteLength", chunk + 4}}};
+    EXPECT_EQ(importError(b.glb()),
+              "test.glb: /buffers/0/byteLength: byteLength " + std::to_string(chunk + 4) +
+                  " is more than the BIN chunk's " + std::to_string(chunk) + " bytes");
+    b.doc["buffers"] = {{{"byteLength", 0}}};
+    EXPECT_EQ(importError(b.glb()),
+              "test.glb: /buffers/0/byteLength: byteLength must be at least 1");
+    b.doc["buffers"] = {{{"byteLength", chunk}}};  // the padding may be part of the buffer
+    EXPECT_EQ(importError(b.glb()), "");
+
+    GltfBuilder empty;
+    empty.doc["buffers"] = {{{"byteLength", 4}}};
+    EXPECT_EQ(importError(empty.glb()),
+              "test.glb: /buffers/0: no uri, and the GLB has no BIN chunk");
+}
+
 // What the checks above must not refuse: white space before the text, a GLB of any name, and a
 // NUL written as the escape JSON has for it.
 TEST(GltfContainerBytes, WellFormedFilesLoad) {
-    const auto loads = [](const Bytes& bytes, const char* source) {
-        try {
-            importGltfFromMemory(bytes, source);
-            return std::string();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-    };
-    EXPECT_EQ(loads(bytesOf(" \r\n\t" + kMinimal), "test.gltf"), "");
-    EXPECT_EQ(loads(glbOf(kMinimal), "test.glb"), "");
-    EXPECT_EQ(loads(glbOf(kMinimal), "test.gltf"), "");
-    EXPECT_EQ(loads(base().glb(), "model.GLB"), "");
-    EXPECT_EQ(loads(bytesOf(R"({"asset":{"version":"2.0","generator":"a\u0000b"}})"), "test.gltf"),
-              "");
+    EXPECT_EQ(importError(bytesOf(" \r\n\t" + kMinimal), "test.gltf"), "");
+    EXPECT_EQ(importError(glbOf(kMinimal), "test.glb"), "");
+    EXPECT_EQ(importError(glbOf(kMinimal), "test.gltf"), "");
+    EXPECT_EQ(importError(base().glb(), "model.GLB"), "");
+    EXPECT_EQ(
+        importError(bytesOf(R"({"asset":{"version":"2.0","generator":"a\u0000b"}})"), "test.gltf"),
+        "");
 }
 
 }  // namespace

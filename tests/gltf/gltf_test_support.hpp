@@ -77,6 +77,14 @@ inline GltfBuilder base() {
     return b;
 }
 
+// The imported geometry of the mesh at `path`, primitive `primitive`.
+inline const MeshData& primitiveGeometry(Scene& scene, const std::string& path,
+                                         std::size_t primitive = 0) {
+    const MeshComponent* mesh = scene.meshes().find(scene.find(path).handle());
+    EXPECT_NE(mesh, nullptr) << path;
+    return mesh->asset->primitives.at(primitive).geometry;
+}
+
 // Overwrites bytes of the binary buffer at a bufferView's start.
 inline void poke(GltfBuilder& b, int view, std::vector<std::uint8_t> bytes) {
     const std::size_t at = b.doc["bufferViews"][view]["byteOffset"].get<std::size_t>();
