@@ -438,9 +438,11 @@ TEST(LectureExamples, OrbitScriptStartsWhereTheObjectIsAndKeepsItsRadius) {
     }
 }
 
-TEST(LectureExamples, RotateFromToScriptConvergesBySlerp) {
-    // SimpleCube3D: localRotation = Slerp(localRotation, target, smooth * deltaTime) each frame
-    // closes a fixed fraction of the remaining angle.
+TEST(LectureExamples, RotateFromToScriptsBlendClosesAFixedFraction) {
+    // SimpleCube3D's script: localRotation = Slerp(localRotation, target, smooth * deltaTime)
+    // each frame closes a fixed fraction of the remaining angle. This pins that formula on
+    // sg::slerp; our RotateFromTo blends by 1 - exp(-smooth * dt) instead, so that the motion
+    // does not depend on the frame rate (rotate_from_to.hpp, tests/behaviours).
     const Quat target = euler(0, -90, 0);
     Quat rotation = euler(0, 0, 0);
     const double fraction = 2.0 / 60;  // smooth = 2, 60 frames a second
