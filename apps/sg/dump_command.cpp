@@ -20,8 +20,8 @@ namespace sg::tool {
 namespace {
 
 constexpr std::string_view kHelp =
-    R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt] [--scene S]
-       sg dump MODEL.gltf|MODEL.glb [same options]
+    R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt]
+       sg dump MODEL.gltf|MODEL.glb [same options] [--scene S]
 
 Loads a scene file or a glTF 2.0 model (whose animations play as scene time passes), runs its behaviours from time 0 to T in steps of S seconds (the last step
 shortened to land exactly on T) and prints JSON: the time, and every node in hierarchy order

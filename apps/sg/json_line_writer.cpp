@@ -27,11 +27,14 @@ JsonLineWriter& JsonLineWriter::number(double value) {
         text_ += "null";
         return *this;
     }
+    // -0 (a sign flip of a zero component, say) means nothing in a rotation: write it as 0.
+    if (value == 0.0)
+        value = 0.0;
     char buffer[32];
     const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
     const std::string_view digits(buffer, error == std::errc() ? std::size_t(end - buffer) : 0);
     text_ += digits;
-    // An integral value prints as "2" or "-0": add ".0" so it still reads as a floating-point
+    // An integral value prints as "2": add ".0" so it still reads as a floating-point
     // number, as nlohmann writes it (exponent forms such as "1e-07" already do).
     if (digits.find_first_of(".e") == std::string_view::npos)
         text_ += ".0";

@@ -4,7 +4,7 @@
 // conversions themselves (43% of the instructions for 3 targets per line): this appends keys and
 // numbers straight to a string. Numbers are the shortest text that reads back as the same double
 // (std::to_chars), written as nlohmann writes them ("1.0", not "1"), so outputs stay as they
-// were; NaN and infinities, which JSON cannot hold, become null as they do there.
+// were; NaN and infinities, which JSON cannot hold, become null as they do there; -0 becomes 0.
 #pragma once
 
 #include <initializer_list>

@@ -149,7 +149,10 @@ class DocumentBuilder {
 
 RequestLine parseRequestLine(std::string_view line) {
     if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos) {
-        RequestLine refused;
+        // The text before the NUL still gives the id, when it comes first, for the answer.
+        DocumentBuilder builder;
+        Json::sax_parse(line.data(), line.data() + nul, &builder);
+        RequestLine refused = std::move(builder).finish(false);
         refused.error = "line holds a NUL byte at column " + std::to_string(nul + 1);
         return refused;
     }

@@ -58,7 +58,8 @@ with integers beyond 64 bits as doubles), then one key per target, spelled as re
   Tait-Bryan middle angle in [-90, 90] degrees, proper Euler middle in [0, 180], the others in
   [-180, 180]; at gimbal lock the third angle is 0.
 A bad line gets {"id": ..., "error": "..."} naming the field, and the tool goes on. Its id is
-null when the line was refused before its id had been read (a syntax error before it, say).
+null when the line was refused before its id had been read (a syntax error before it, or a NUL
+byte before or inside it, say).
 
 Example:
   echo '{"id": 1, "from": "euler", "value": [45, 30, 60], "to": ["quat", "euler:XYZ:intrinsic"]}' | sg rotation

@@ -114,6 +114,20 @@ TEST(RotationRequest, QuaternionIsNormalized) {
     EXPECT_NEAR(r["axis_angle"]["angle"].get<double>(), kPi, kTolerance);
 }
 
+// A zero component whose sign flipped (w made positive, a mirrored angle) is written as 0.
+TEST(RotationRequest, NoNegativeZeros) {
+    const std::string quat =
+        sg::tool::answerRotationRequest(
+            R"({"from": "quat", "value": [0, 0, 0, -2], "to": ["quat", "euler"]})")
+            .json;
+    EXPECT_EQ(quat, R"({"id":null,"quat":[0.0,0.0,0.0,1.0],"euler":[0.0,0.0,0.0]})");
+    const std::string euler =
+        sg::tool::answerRotationRequest(
+            R"({"from": "euler", "order": "XYZ", "value": [0, 90, 0], "to": ["euler:XYZ"]})")
+            .json;
+    EXPECT_EQ(euler.find("-0.0"), std::string::npos) << euler;
+}
+
 TEST(RotationRequest, AxisAngleInRadiansToRotationVector) {
     const json r = answer(R"({"from": "axis_angle", "unit": "rad",
         "value": {"axis": [0, 0, 5], "angle": 1.5707963267948966}, "to": ["rotvec"]})");
@@ -314,6 +328,13 @@ TEST(RotationRequest, NumberIdsAreEchoedAsWritten) {
 TEST(RotationRequest, ErrorsAfterTheIdStillEchoIt) {
     EXPECT_EQ(sg::tool::answerRotationRequest(R"({"id": 9, "unit": "deg", "unit": "rad"})").json,
               R"({"id":9,"error":"duplicate key 'unit'"})");
+    // A NUL byte refuses the whole line, but an id before it is still read.
+    const std::string nulAfterId("{\"id\": \"a\", \"from\": \0\"quat\"}", 28);
+    EXPECT_EQ(sg::tool::answerRotationRequest(nulAfterId).json,
+              R"({"id":"a","error":"line holds a NUL byte at column 21"})");
+    const std::string nulInId("{\"id\": \"a\0\"}", 12);
+    EXPECT_EQ(sg::tool::answerRotationRequest(nulInId).json,
+              R"({"id":null,"error":"line holds a NUL byte at column 10"})");
 }
 
 TEST(RotationRequest, ManyKeysTakeLinearTime) {

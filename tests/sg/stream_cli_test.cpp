@@ -77,7 +77,7 @@ TEST(RotationCli, NulByteIsAnErrorLine) {
     const Outcome run = shell(
         R"(printf '{"id":1,"from":"quat","value":[0,0,0,1],"to":["quat"]}\0{"id":2}\n' | SG rotation)");
     EXPECT_EQ(run.status, 1);
-    EXPECT_EQ(run.out, R"({"id":null,"error":"line holds a NUL byte at column 55"})"
+    EXPECT_EQ(run.out, R"({"id":1,"error":"line holds a NUL byte at column 55"})"
                        "\n");
 }
 
