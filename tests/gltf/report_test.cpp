@@ -153,6 +153,17 @@ TEST(GltfReport, WarningsAreKeptWithErrors) {
     EXPECT_EQ(ok.warnings, imported);
 }
 
+// A required extension we lack is an error; it is not also "ignored" as an unsupported used one.
+TEST(GltfReport, AnUnsupportedRequiredExtensionIsOnlyAnError) {
+    GltfBuilder b = base();
+    b.doc["extensionsUsed"].push_back("EXT_unknown");
+    b.doc["extensionsRequired"] = {"EXT_unknown"};
+    const GltfReport r = report(b);
+    EXPECT_EQ(r.errors, Lines{"test.gltf: /extensionsRequired/0: required extension "
+                              "'EXT_unknown' is not supported"});
+    EXPECT_EQ(r.warnings, Lines{});
+}
+
 TEST(GltfReport, WarningsPastTheCapAreCounted) {
     GltfBuilder b = base();
     for (int i = 0; i < 5; ++i)

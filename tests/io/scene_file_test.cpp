@@ -184,8 +184,8 @@ const std::vector<Case> kCases = {
     {"FarBeforeNear", withNodes(R"([{"name": "A", "camera": {"near": 1, "far": 0.5}}])"), "/nodes/0/camera/far: far plane 0.5 is not beyond the near plane (1)"},
     // glTF's ranges, so that the scene exports to a file that loads (and its projection fits).
     {"FovTooNarrowForGltf", withNodes(R"([{"name": "A", "camera": {"fov": 1e-40}}])"),
-     "/nodes/0/camera/fov: field of view 1e-40 is outside glTF's range (1e-06 to 3.1415917 "
-     "radians)"},
+     "/nodes/0/camera/fov: field of view 1e-40 is outside glTF's range (5.729578e-05 to "
+     "179.99994 degrees)"},
     {"NearTooCloseForGltf", withNodes(R"([{"name": "A", "camera": {"near": 1e-31}}])"),
      "/nodes/0/camera/near: near plane 1e-31 is outside glTF's range (1e-30 to 1e+30)"},
     {"FarTooFarForGltf", withNodes(R"([{"name": "A", "camera": {"far": 3e38}}])"),

@@ -39,8 +39,13 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
             }
         });
     }
+    // An unsupported extension that is also required is an error above, not "ignored" too.
+    const auto required = [&](const std::string& name) {
+        const auto& list = model.extensionsRequired;
+        return std::find(list.begin(), list.end(), name) != list.end();
+    };
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
-        if (!supported(model.extensionsUsed[i])) {
+        if (!supported(model.extensionsUsed[i]) && !required(model.extensionsUsed[i])) {
             context.warn(
                 ptr("extensionsUsed", i),
                 "extension " + inQuotes(model.extensionsUsed[i]) + " is not supported; ignored");

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -55,13 +56,16 @@ using detail::floatText;
 
 // glTF's ranges (io/lens_limits.hpp), so that a scene that loads exports to a file that loads
 // and renders: beyond them a projection overflows float. Compared as the floats the scene holds
-// (1e30 is 1.00000002e30 as a float, and is written back as 1e30).
+// (1e30 is 1.00000002e30 as a float, and is written back as 1e30). `number`, `low` and `high`
+// are in glTF's unit; the message gives the range in the file's, `unit`, `perGltfUnit` of them
+// to one of glTF's (a field of view is checked in radians and written in degrees).
 void requireGltfRange(const JsonValue& value, const std::string& what, double number, double low,
-                      double high, const char* unit) {
+                      double high, const char* unit, double perGltfUnit = 1.0) {
     if (limits::withinAsFloats(number, low, high))
         return;
     char range[64];
-    std::snprintf(range, sizeof range, "%.8g to %.8g%s", low, high, unit);
+    std::snprintf(range, sizeof range, "%.8g to %.8g%s", low * perGltfUnit, high * perGltfUnit,
+                  unit);
     value.fail(what + " " + value.json().dump() + " is outside glTF's range (" + range + ")");
 }
 
@@ -319,7 +323,8 @@ class SceneBuilder {
                           " is outside 0..180 degrees (both excluded)");
             }
             requireGltfRange(*fov, "field of view", radians(double(degrees)),
-                             limits::kMinFieldOfView, limits::kMaxFieldOfView, " radians");
+                             limits::kMinFieldOfView, limits::kMaxFieldOfView, " degrees",
+                             180.0 / std::numbers::pi);
             camera.verticalFov = radians(degrees);
         }
         if (const auto nearPlane = object.get("near")) {
