@@ -1,12 +1,30 @@
 #include "asset_locator.hpp"
 
 #include <cstdlib>
+#include <string>
 #include <system_error>
 #include <vector>
 
 namespace sg::viewer {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+bool holdsAssets(const fs::path& dir) {
+    std::error_code ec;
+    return fs::is_regular_file(dir / "scenes" / kLectureScenes[0], ec);
+}
+
+}  // namespace
+
+std::string environmentProblem(const AssetSearch& search) {
+    if (search.environment.empty() || holdsAssets(search.environment))
+        return {};
+    return "SG_ASSETS_DIR '" + search.environment.string() + "' holds no scenes/" +
+           std::string(kLectureScenes[0]) +
+           " (it names the folder that holds scenes/); looking in the other places";
+}
 
 fs::path findAssetsDir(const AssetSearch& search) {
     std::vector<fs::path> candidates;
@@ -21,7 +39,7 @@ fs::path findAssetsDir(const AssetSearch& search) {
         candidates.push_back(search.sourceTree);
     for (const fs::path& dir : candidates) {
         std::error_code ec;
-        if (fs::is_regular_file(dir / "scenes" / kLectureScenes[0], ec))
+        if (holdsAssets(dir))
             return fs::weakly_canonical(dir, ec);
     }
     return {};

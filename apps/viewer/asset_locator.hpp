@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace sg::viewer {
@@ -28,6 +29,9 @@ struct AssetSearch {
 
 // The first candidate that holds scenes/<first lecture scene>; empty when none does.
 std::filesystem::path findAssetsDir(const AssetSearch& search);
+// What is wrong with $SG_ASSETS_DIR when it is set but holds no lecture scenes (a warning, since
+// the other places are searched then); empty when it is unset or fine.
+std::string environmentProblem(const AssetSearch& search);
 // The search for this process: /proc/self/exe (argv[0] where that is unreadable), the
 // environment and the source tree.
 AssetSearch currentAssetSearch(const char* argv0);

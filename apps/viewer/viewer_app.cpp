@@ -226,9 +226,11 @@ class App {
         viewRect_ = viewRect(displaySize(window), window.framebufferSize(), panelMetrics(uiScale),
                              viewSurround(session_));
         session_.setCurrentView(glm::mat4(1.0f), glm::radians(60.0f), viewRect_.aspect());
+        // A path the scene lacks fails a scripted run as an unknown --camera does: said now,
+        // and the run goes on to write its screenshot and dump.
         if (!options_.select.empty() && session_.hasScene() &&
             !session_.selectPath(options_.select) && options_.scripted()) {
-            throw Error(ErrorCode::NotFound, session_.message().text);
+            reportNewError(0);
         }
         session_.applyCameraOption(options_.camera, viewRect_.pixelSize);
     }
@@ -334,6 +336,8 @@ class App {
 }  // namespace
 
 int runViewer(const ViewerOptions& options, const AssetSearch& search) {
+    if (const std::string problem = environmentProblem(search); !problem.empty())
+        std::fprintf(stderr, "sgview: warning: %s\n", problem.c_str());
     try {
         App app(options, findAssetsDir(search));
         return app.run();

@@ -89,6 +89,10 @@ sg_viewer_test(scene_fails_midway DISPLAY CHECKS --expect-exit 1
 sg_viewer_test(unknown_camera DISPLAY CHECKS --expect-exit 1
                --expect-output "sgview: frame 0 .*Camera 'Nope': flattenScene\\(\\): no camera 'Nope'"
                ARGS ${SG_SCENES}/simple_solar.json --camera Nope --frames 1)
+sg_viewer_test(unknown_select DISPLAY
+               CHECKS --expect-exit 1 --screenshot unknown_select.png
+                      --expect-output "sgview: frame 0 .*No node at path 'Nope'"
+               ARGS ${SG_SCENES}/simple_solar.json --select Nope --frames 1)
 # A scene that can no longer be drawn (a Spinner turns a world matrix out of float's range) pauses
 # with the node named, and the run goes on to its last frame and screenshot; it used to end at
 # once, blaming a camera ('Camera '': ...'), with nothing written.

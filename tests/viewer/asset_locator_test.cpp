@@ -42,6 +42,19 @@ TEST_F(AssetLocator, PrefersTheEnvironmentThenTheInstallThenTheSource) {
     EXPECT_EQ(findAssetsDir({{}, {}, {}}), fs::path());
 }
 
+// A set $SG_ASSETS_DIR without the scenes is looked past, but said: pointing it at scenes/
+// itself is an easy slip.
+TEST_F(AssetLocator, AnEnvironmentFolderWithoutScenesIsSaid) {
+    const fs::path assets = makeAssets(root_ / "assets");
+    EXPECT_EQ(environmentProblem({assets, {}, {}}), "");
+    EXPECT_EQ(environmentProblem({{}, {}, {}}), "");
+    const fs::path scenes = assets / "scenes";
+    EXPECT_EQ(environmentProblem({scenes, {}, {}}),
+              "SG_ASSETS_DIR '" + scenes.string() +
+                  "' holds no scenes/simple_transform.json (it names the folder that holds "
+                  "scenes/); looking in the other places");
+}
+
 TEST(AssetLocatorBuildTree, FindsTheSourceTreesAssets) {
     const fs::path found = findAssetsDir(currentAssetSearch(nullptr));
     EXPECT_TRUE(fs::exists(found / "scenes" / "simple_solar.json")) << found;
