@@ -264,6 +264,24 @@ TEST(Scene, BehavioursOnNodesDestroyedThroughTheTreeAreDropped) {
     EXPECT_EQ(scene.behaviourCount(), 1u);
 }
 
+// The node that takes a dead node's slot keeps its own behaviours running, frame after frame:
+// dropping the dead node's once cleared the slot's "may have behaviours" mark for both.
+TEST(Scene, BehavioursOfANodeInADeadNodesSlotKeepRunning) {
+    Scene scene;
+    std::vector<std::string> log;
+    Transform a = scene.create("A");
+    scene.addBehaviour<Recorder>(a, log, "A");
+    scene.transforms().destroy(a);
+    const Transform b = scene.create("B");
+    ASSERT_EQ(b.handle().index, a.handle().index);
+    scene.addBehaviour<Recorder>(b, log, "B");
+    Input input;
+    for (int frame = 0; frame < 3; ++frame)
+        scene.step(0.1, input);
+    EXPECT_EQ(log, (std::vector<std::string>{"start B", "update B", "update B", "update B"}));
+    EXPECT_EQ(scene.behaviourCount(), 1u);
+}
+
 TEST(Scene, MainCameraIsTheFirstCameraInHierarchyOrder) {
     Scene scene;
     EXPECT_FALSE(scene.mainCamera());

@@ -103,7 +103,10 @@ void Scene::dropBehavioursOf(TransformHandle node) {
         }
     }
     behaviours_.remove(node);
-    mayHaveBehaviours_[node.index] = false;
+    // A dead node's slot may have a new owner by now, with behaviours of its own: its mark stays
+    // (a mark may be stale-true, never stale-false).
+    if (tree_->contains(node))
+        mayHaveBehaviours_[node.index] = false;
 }
 
 void Scene::destroy(const Transform& node) {
