@@ -95,6 +95,14 @@ TEST(IsMirrored, IsTheSignOfTheDeterminant) {
     EXPECT_FALSE(sg::render::isMirrored(glm::translate(scale(2, 3, 4), glm::vec3(-5))));
 }
 
+TEST(WindsClockwise, WhenTheItemOrTheViewMirrorsButNotBoth) {
+    const glm::mat4 plain(1), mirror = scale(-1, 1, 1);
+    EXPECT_FALSE(sg::render::windsClockwise(plain, plain));
+    EXPECT_TRUE(sg::render::windsClockwise(mirror, plain));
+    EXPECT_TRUE(sg::render::windsClockwise(plain, mirror));
+    EXPECT_FALSE(sg::render::windsClockwise(mirror, mirror));
+}
+
 TEST(Perspective, MatchesGlmAndLooksDownMinusZ) {
     const glm::mat4 p = sg::render::perspective(kPi / 3, 16.0f / 9.0f, 0.1f, 100.0f);
     const glm::mat4 expected = glm::perspective(kPi / 3, 16.0f / 9.0f, 0.1f, 100.0f);

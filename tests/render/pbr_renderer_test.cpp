@@ -252,6 +252,25 @@ TEST(PbrRenderer, SingleSidedBacksAreCulledDoubleSidedOnesDrawn) {
                 {255, 255, 0, 255}, 0, "double-sided");
 }
 
+// A view that mirrors (a camera under a parent scaled (-1, 1, 1)) flips every item's winding on
+// screen: the quad's front must still show and its back still be culled.
+TEST(PbrRenderer, AMirroredViewCullsTheBacksStill) {
+    const Material material = sg::test::unlit(glm::vec4(1.0f, 1.0f, 0.0f, 1.0f));
+    const glm::mat4 turned = glm::rotate(glm::mat4(1), kPi, glm::vec3(0, 1, 0));
+    Headless h;
+    for (const bool back : {false, true}) {
+        const std::vector<MeshDrawItem> items = {
+            itemOf(meshOf(quad(), material), back ? turned : glm::mat4(1))};
+        sg::render::Frame frame = sg::test::orthoFrame(items);
+        frame.view = glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1)) * frame.view;
+        const sg::Image image = h.renderer.renderToImage(frame);
+        if (back)
+            expectPixel(image, 32, 32, kClear, 1, "back, culled");
+        else
+            expectPixel(image, 32, 32, {255, 255, 0, 255}, 0, "front, drawn");
+    }
+}
+
 // --- Lighting --------------------------------------------------------------------------------
 // At normal incidence (n = v = l = +Z) glTF's BRDF is
 //   (1 - F) c_diff / pi + F D V,  F = f0, D = 1 / (pi alpha^2), V = 1 / 4,

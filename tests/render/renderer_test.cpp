@@ -107,6 +107,41 @@ TEST(Renderer, MirroredCubeLooksLikeTheUnmirroredOne) {
     EXPECT_LT(diff.meanAbsoluteDifference, 0.05) << sg::describe(diff, options);
 }
 
+sg::Image flippedLeftRight(const sg::Image& image) {
+    sg::Image out = image;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x)
+            out.setPixel(image.width - 1 - x, y, image.pixel(x, y));
+    }
+    return out;
+}
+
+// A camera whose world matrix mirrors (under a parent scaled (-1, 1, 1), as glTF files have)
+// sees the scene flipped left to right, and every item's winding with it: it must cull as an
+// unmirrored camera does, and not show the insides of single-sided items.
+TEST(Renderer, AMirroredCameraSeesTheSceneFlipped) {
+    Headless h;
+    const std::vector<DrawItem> items = {
+        {BuiltinMesh::Cube, turnedCube(), kRed, false},
+        {BuiltinMesh::Sphere,
+         glm::translate(glm::mat4(1), glm::vec3(1.2f, 0, -1)) * turnedCube() *
+             glm::scale(glm::mat4(1), glm::vec3(-0.5f, 0.5f, 0.5f)),
+         glm::vec3(0, 1, 0), false}};
+    const glm::mat4 camera = glm::translate(glm::mat4(1), glm::vec3(0, 0, 3));
+    const sg::Image plain = h.renderer.renderToImage(standardFrame(items, 1.0f, camera));
+    const sg::Image mirrored = h.renderer.renderToImage(
+        standardFrame(items, 1.0f, camera * glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1))));
+    // Flipped back, the picture is the plain one but for the outlines: the rasterizer's fill
+    // rule and MSAA sample positions are not symmetric left to right, so an edge pixel's
+    // coverage moves by a sample or so. Measured on llvmpipe: 1.8% of the pixels differ, mean
+    // difference 0.24; with the insides shown (the view's mirror ignored), 9.6% differ by more
+    // than 72 levels and the mean is 4.3. So at most 3% may differ, and the mean stays below 1.
+    const sg::ImageDiffOptions options{0, 0.03};
+    const sg::ImageDiffResult diff = sg::compareImages(plain, flippedLeftRight(mirrored), options);
+    EXPECT_TRUE(diff.matches) << sg::describe(diff, options);
+    EXPECT_LT(diff.meanAbsoluteDifference, 1.0) << sg::describe(diff, options);
+}
+
 TEST(Renderer, DoubleSidedQuadIsLitFromBehind) {
     Headless h;
     // The camera behind the quad (at z = -3, turned to face +Z) and the light travelling +Z,

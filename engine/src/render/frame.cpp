@@ -74,4 +74,8 @@ bool isMirrored(const glm::mat4& world) {
     return glm::determinant(glm::mat3(world)) < 0.0f;
 }
 
+bool windsClockwise(const glm::mat4& world, const glm::mat4& view) {
+    return isMirrored(world) != isMirrored(view);
+}
+
 }  // namespace sg::render

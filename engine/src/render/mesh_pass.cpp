@@ -220,7 +220,7 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
         } else {
             gl_.Enable(GL_CULL_FACE);
         }
-        gl_.FrontFace(isMirrored(draw.item->world) ? GL_CW : GL_CCW);  // see isMirrored()
+        gl_.FrontFace(windsClockwise(draw.item->world, frame.view) ? GL_CW : GL_CCW);
         if (&material != current) {
             program_->setMaterial(material);
             current = &material;

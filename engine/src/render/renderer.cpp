@@ -252,6 +252,7 @@ void Renderer::render(const Frame& frame) {
     impl_->stats = {};
     QueueThrottle& throttle = impl_->throttle;
     throttle.beginFrame();
+    const bool viewMirrored = isMirrored(frame.view);
     for (const InstanceBatch& batch : batches.batches()) {
         const long long trianglesEach = impl_->meshTriangles[std::size_t(batch.mesh)];
         impl_->stats.triangles += trianglesEach * static_cast<long long>(batch.count);
@@ -260,10 +261,10 @@ void Renderer::render(const Frame& frame) {
         } else {
             gl.Enable(GL_CULL_FACE);
         }
-        // A mirror reverses the on-screen winding of the outside faces (see isMirrored), so
+        // A mirror reverses the on-screen winding of the outside faces (see windsClockwise), so
         // the outside is what winds clockwise. gl_FrontFacing follows this setting too, which
         // keeps the double-sided normal flip right for mirrored items.
-        gl.FrontFace(batch.mirrored ? GL_CW : GL_CCW);
+        gl.FrontFace(batch.mirrored != viewMirrored ? GL_CW : GL_CCW);
         const GpuMesh& mesh = *impl_->meshes[std::size_t(batch.mesh)];
         for (std::size_t done = 0; done < batch.count;) {
             const std::size_t count = throttle.instancesToDraw(trianglesEach, batch.count - done);

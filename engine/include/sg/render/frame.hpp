@@ -109,5 +109,9 @@ glm::mat3 normalMatrix(const glm::mat4& world);
 // triangles clockwise on screen, so the renderer flips its front-face winding for such items;
 // without that, culling would remove the outside of a mirrored object and show its inside.
 bool isMirrored(const glm::mat4& world);
+// Whether an item's outside winds clockwise on screen: its world matrix or the view mirrors, but
+// not both (a camera under a mirroring parent mirrors every item, and two mirrors cancel). The
+// projection is taken to be a right-handed OpenGL one, as camera.hpp builds.
+bool windsClockwise(const glm::mat4& world, const glm::mat4& view);
 
 }  // namespace sg::render
