@@ -413,5 +413,28 @@ TEST(TransformUpdate, MemoryStaysUnder200BytesPerNode) {
     EXPECT_GT(perNode, 100.0);  // it does count the arrays
 }
 
+// Creating and destroying without ever calling update() (or hierarchyOrder(), which relayout):
+// each destroy leaves a hole in the dense arrays, and creates append; the holes are squeezed
+// out once they outnumber the live nodes, so memory stays bounded. It grew by 100 bytes a cycle.
+TEST(TransformUpdate, CreateDestroyCyclesWithoutUpdateKeepMemoryBounded) {
+    TransformTree tree;
+    const Transform root = tree.create("Root");
+    std::vector<Transform> nodes;
+    for (int i = 0; i < 1000; ++i)
+        nodes.push_back(tree.create("Node", root));
+    std::size_t largest = 0;
+    for (int cycle = 0; cycle < 100000; ++cycle) {
+        Transform& node = nodes[std::size_t(cycle % 1000)];
+        tree.destroy(node);
+        node = tree.create("Node", root);
+        largest = std::max(largest, tree.memoryBytes());
+    }
+    // 1000 live nodes, up to 4096 + 1000 holes between squeezes (the 4096 keeps small trees
+    // from relayouting on every few destroys), about 170 bytes each, with vector slack.
+    EXPECT_LT(largest, 3'000'000u);
+    tree.update();
+    EXPECT_EQ(tree.size(), 1001u);
+}
+
 }  // namespace
 }  // namespace sg

@@ -103,6 +103,11 @@ bool TransformTree::contains(TransformHandle handle) const {
 
 Transform TransformTree::create(std::string_view name, const Transform& parent) {
     const std::uint32_t parentId = resolveParent(parent, "TransformTree::create(): the parent");
+    // destroy() leaves holes and create() appends, and only update() squeezes the holes out: in
+    // a loop of both without update() the arrays would grow for ever. Squeeze them here too, at
+    // destroy()'s threshold (the relayout is O(N), paid for by the destroys behind the holes).
+    if (holes_ > 4096 && holes_ > liveCount_)
+        relayout();
     std::uint32_t id = freeHead_;
     if (id != kNone) {
         freeHead_ = nodes_[id].nextSibling;

@@ -15,7 +15,8 @@
 //                     marks the layout stale.
 //   setParent, setSiblingIndex, detachChildren
 //                     O(1) per node moved, and mark the layout stale.
-//   destroy           O(k). Leaves holes that are compacted at the next relayout.
+//   destroy           O(k). Leaves holes that are compacted at the next relayout (at update(),
+//                     or at a create() once they outnumber the live nodes and 4096).
 //   update()          one O(N) relayout if the layout is stale (any number of structural edits
 //                     share it), then O(size of the moved subtrees) + O(N / 4096).
 //   setLocal*, setPosition, ...
