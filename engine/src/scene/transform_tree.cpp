@@ -57,6 +57,12 @@ void TransformTree::throwBadHandle(TransformHandle handle, const char* where) co
         throwStale(where, "invalid", handle, "no such node was ever created");
     }
     const Node& node = nodes_[handle.index];
+    // A slot whose generation wrapped to 0 is retired (destroySubtree): every handle to it is
+    // old, however large its generation.
+    if (node.generation == 0 && node.dense == kNone) {
+        throwStale(where, "stale", handle,
+                   "the node was destroyed and its slot retired (its generation count wrapped)");
+    }
     // A slot's generation only grows, by one per destroy(); a handle from the future is forged.
     if (handle.generation >= node.generation) {
         throwStale(where, "invalid", handle, "no such node was ever created");
