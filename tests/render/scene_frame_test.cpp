@@ -86,6 +86,26 @@ TEST(FlattenScene, OneItemPerMeshWithWorldMatrixAndLinearColour) {
     EXPECT_TRUE(out.items[1].doubleSided);
 }
 
+// Moves since the last update() are updated first, in one pass over the moved subtrees, rather
+// than by each item's world read walking its pending parents (O(depth) an item: 70 s for a chain
+// of 80,000 meshes).
+TEST(FlattenScene, UpdatesPendingMovesFirst) {
+    Scene scene;
+    Transform parent;
+    for (int i = 0; i < 3; ++i) {
+        parent = scene.create("Link", parent);
+        scene.meshes().set(parent.handle(), builtin(BuiltinMesh::Cube, glm::vec3(1)));
+    }
+    scene.create("Other");
+    scene.transforms().update();
+    ASSERT_EQ(scene.transforms().lastUpdateStats().recomputed, 4u);
+    Transform root = scene.find("Link");
+    root.setLocalPosition({1, 0, 0});
+    const SceneFrame out = flattenScene(scene, {});
+    EXPECT_EQ(scene.transforms().lastUpdateStats().recomputed, 3u);  // the chain, not Other
+    expectNear(out.items[2].world, glm::translate(glm::mat4(1), {1, 0, 0}));
+}
+
 TEST(FlattenScene, SkipsComponentsOfDestroyedNodes) {
     Scene scene;
     Transform gone = scene.create("Gone");

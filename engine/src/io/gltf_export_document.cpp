@@ -154,7 +154,7 @@ class DocumentBuilder {
 
         const TransformHandle handle = node.handle();
         if (const MeshComponent* mesh = scene_.meshes().find(handle)) {
-            json["mesh"] = meshes_.meshFor(*mesh, node.path());
+            json["mesh"] = meshes_.meshFor(*mesh, node);
             if (!mesh->morphWeights.empty())
                 json["weights"] = jsonNumbers(mesh->morphWeights);
         }

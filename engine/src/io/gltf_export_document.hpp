@@ -47,8 +47,9 @@ class MeshWriter {
   public:
     MeshWriter(BufferBuilder& buffer, const std::string& where) : buffer_(buffer), where_(where) {}
 
-    // The glTF mesh index for a node's MeshComponent; `node` names it in messages.
-    int meshFor(const MeshComponent& component, const std::string& node);
+    // The glTF mesh index for a node's MeshComponent; `node` names it in messages (its path is
+    // only built for one: it costs O(depth), and a deep chain has a mesh on every node).
+    int meshFor(const MeshComponent& component, const Transform& node);
 
     // Moves "meshes", "materials", "textures", "images", "samplers" (the non-empty ones) into
     // the document, and adds the extensions they use to `extensionsUsed`.
@@ -60,7 +61,7 @@ class MeshWriter {
 
     Json primitive(const MeshData& geometry, const std::string& what);
     Json attributes(const MeshData& geometry, const std::string& what);
-    int builtinMaterial(const MeshComponent& component, const std::string& node);
+    int builtinMaterial(const MeshComponent& component, const Transform& node);
     int material(const Material& material);
     Json textureSlot(const TextureSlot& slot, const char* scaleKey, const std::string& what);
     int texture(const Texture& texture, const std::string& what);

@@ -151,12 +151,13 @@ Json MeshWriter::primitive(const MeshData& geometry, const std::string& what) {
     return out;
 }
 
-int MeshWriter::meshFor(const MeshComponent& component, const std::string& node) {
+int MeshWriter::meshFor(const MeshComponent& component, const Transform& node) {
     if (component.asset) {
         const Mesh& mesh = *component.asset;
         if (const auto it = assetMeshes_.find(&mesh); it != assetMeshes_.end())
             return it->second;
-        const std::string what = where_ + ": mesh '" + mesh.name + "' (on node '" + node + "')";
+        const std::string what =
+            where_ + ": mesh '" + mesh.name + "' (on node '" + node.path() + "')";
         if (mesh.primitives.empty())
             throw Error(ErrorCode::InvalidArgument, what + ": no primitives");
         Json primitives = Json::array();
@@ -190,11 +191,11 @@ int MeshWriter::meshFor(const MeshComponent& component, const std::string& node)
     return builtinMeshes_[key] = int(meshes_.size() - 1);
 }
 
-int MeshWriter::builtinMaterial(const MeshComponent& component, const std::string& node) {
+int MeshWriter::builtinMaterial(const MeshComponent& component, const Transform& node) {
     const glm::vec3 c = component.color;
     if (!isFinite(c)) {
-        throw Error(ErrorCode::NonFinite,
-                    where_ + ": node '" + node + "': mesh colour has a NaN or infinite value");
+        throw Error(ErrorCode::NonFinite, where_ + ": node '" + node.path() +
+                                              "': mesh colour has a NaN or infinite value");
     }
     const ColorKey key{c.r, c.g, c.b, component.doubleSided};
     if (const auto it = builtinMaterials_.find(key); it != builtinMaterials_.end())

@@ -334,6 +334,7 @@ CameraPose framingCamera(const BoundingSphere& bounds, float aspect) {
 
 void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out) {
     checkImageSize(view.width, view.height, kWhere);
+    scene.transforms().update();  // O(moved subtrees), where pending reads would be O(depth) each
     out.frame = Frame{};
     out.items.clear();
     out.items.reserve(scene.meshes().size());

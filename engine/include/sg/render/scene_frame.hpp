@@ -22,7 +22,9 @@
 //              node's world position and shining along its world -Z;
 //   ambient, clearColor
 //              the scene's ambient and background, sRGB to linear (clear alpha 1).
-// It reads the scene and changes nothing in it (world matrices need no update() first).
+// It changes nothing in the scene but this: nodes moved since the last update() are updated
+// first (TransformTree::update(), which sets their hasChanged flags as the next update() would),
+// since reading each item's world matrix through its pending parents would cost O(depth) an item.
 #pragma once
 
 #include <string>
