@@ -18,6 +18,7 @@
 #include "gltf_export/gltf_file.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/io/gltf_export.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/image.hpp"
 #include "sg/io/scene_file.hpp"
 #include "sg/math/srgb.hpp"
@@ -461,6 +462,22 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
                                       ErrorCode::InvalidArgument, row.message))
             << row.name;
     }
+}
+
+// The importer reads at most kMaxGltfNodeDepth levels, so the writer writes no deeper file: a
+// 256-level model imported as a scene sits under its file's name, at 257.
+TEST(GltfWriter, RefusesDepthsTheImporterWouldRefuse) {
+    Scene scene;
+    Transform last;
+    for (std::size_t level = 0; level < kMaxGltfNodeDepth; ++level)
+        last = scene.create("L", last);
+    const std::vector<std::uint8_t> bytes = encodeGltf(scene, GltfContainer::Binary);
+    EXPECT_EQ(importGltfFromMemory(bytes, "deep.glb").transforms().size(), kMaxGltfNodeDepth + 1);
+    scene.create("L", last);
+    EXPECT_TRUE(test::throwsError([&] { encodeGltf(scene, GltfContainer::Binary); },
+                                  ErrorCode::OutOfRange,
+                                  "/L/L': is at depth 257, deeper than the 256 levels sg reads "
+                                  "from glTF"));
 }
 
 TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {

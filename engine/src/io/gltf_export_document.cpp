@@ -11,6 +11,7 @@
 
 #include "io/gltf_export_document.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/lens_limits.hpp"
 #include "sg/math/srgb.hpp"
 
@@ -35,7 +36,18 @@ class DocumentBuilder {
         : scene_(scene), options_(options), where_(where), meshes_(buffer_, where) {}
 
     GltfDocument build() {
+        // Parents come first, so each node's depth is its parent's plus one. A file deeper than
+        // the importer reads would not load back (a model imported as a scene sits under one more
+        // level, its file's name, so a 256-level model exports to 257).
+        std::vector<std::size_t> depth;
         for (Transform node : scene_.transforms().hierarchyOrder()) {
+            const Transform parent = node.parent();
+            depth.push_back(parent ? depth[std::size_t(index_.at(parent.handle()))] + 1 : 1);
+            if (depth.back() > kMaxGltfNodeDepth) {
+                fail(ErrorCode::OutOfRange, node,
+                     "is at depth " + std::to_string(depth.back()) + ", deeper than the " +
+                         std::to_string(kMaxGltfNodeDepth) + " levels sg reads from glTF");
+            }
             index_.emplace(node.handle(), int(order_.size()));
             order_.push_back(node);
         }
