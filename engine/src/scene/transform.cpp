@@ -128,13 +128,11 @@ void Transform::setSiblingIndex(std::size_t index) {
 }
 
 void Transform::setAsFirstSibling() {
-    const std::uint32_t self = id("Transform::setAsFirstSibling()");
-    tree_->moveToSiblingIndex(self, 0);
+    tree_->moveToSiblingEnd(id("Transform::setAsFirstSibling()"), true);
 }
 
 void Transform::setAsLastSibling() {
-    const std::uint32_t self = id("Transform::setAsLastSibling()");
-    tree_->moveToSiblingIndex(self, tree_->nodes_[tree_->nodes_[self].parent].childCount - 1);
+    tree_->moveToSiblingEnd(id("Transform::setAsLastSibling()"), false);
 }
 
 Transform Transform::find(std::string_view path) const {

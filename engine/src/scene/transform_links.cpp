@@ -120,6 +120,17 @@ std::size_t TransformTree::siblingIndexOf(std::uint32_t id) const {
     return index;
 }
 
+// To the front or the end of its siblings, in O(1) (moveToSiblingIndex() walks the list).
+void TransformTree::moveToSiblingEnd(std::uint32_t id, bool first) {
+    const Node& node = nodes_[id];
+    if ((first ? node.prevSibling : node.nextSibling) == kNone)
+        return;
+    const std::uint32_t parent = node.parent;
+    unlink(id);
+    linkBefore(id, parent, first ? nodes_[parent].firstChild : kNone);
+    layoutStale_ = true;
+}
+
 // index < the parent's childCount. Sibling order is preorder order, so a real move marks the
 // layout stale; world matrices do not change.
 void TransformTree::moveToSiblingIndex(std::uint32_t id, std::size_t index) {

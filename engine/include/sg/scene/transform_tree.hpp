@@ -13,8 +13,12 @@
 //                     preorder: a new root, or a child of the node created last or of one of its
 //                     ancestors (creating in depth-first order, as an importer does). Elsewhere it
 //                     marks the layout stale.
-//   setParent, setSiblingIndex, detachChildren
-//                     O(1) per node moved, and mark the layout stale.
+//   setParent, detachChildren, setAsFirstSibling, setAsLastSibling
+//                     O(1) per node moved, and mark the layout stale. setParent's cycle check
+//                     is a range check while the layout is current, else a walk up from the new
+//                     parent, O(d).
+//   setSiblingIndex, siblingIndex, child(i)
+//                     O(position among the siblings): they walk the sibling list.
 //   destroy           O(k). Leaves holes that are compacted at the next relayout (at update(),
 //                     or at a create() once they outnumber the live nodes and 4096).
 //   update()          one O(N) relayout if the layout is stale (any number of structural edits
@@ -212,6 +216,7 @@ class TransformTree {
     std::uint32_t findPath(std::uint32_t from, std::string_view path) const;
     std::size_t siblingIndexOf(std::uint32_t id) const;
     void moveToSiblingIndex(std::uint32_t id, std::size_t index);
+    void moveToSiblingEnd(std::uint32_t id, bool first);
     void reparent(std::uint32_t id, std::uint32_t parent, bool keepWorld, const char* where);
     void detachChildren(std::uint32_t id, const char* where);
     [[noreturn]] void throwKeptWorldOverflows(std::uint32_t id, std::uint32_t parent,
