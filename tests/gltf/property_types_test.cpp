@@ -58,6 +58,15 @@ const Case kTypeCases[] = {
      "/scene: expected an index (a whole number), got a string"},
     {"SceneNegative", [](GltfBuilder& b) { b.doc["scene"] = -1; },
      "/scene: expected an index (a whole number >= 0), got -1"},
+    // A whole number too large is out of range, not "expected a whole number".
+    {"MeshIndexHuge", [](GltfBuilder& b) { b.doc["nodes"][0]["mesh"] = 4294967296ull; },
+     "/nodes/0/mesh: index 4294967296 is out of range (at most 2147483647)"},
+    {"SamplerFilterHuge",
+     [](GltfBuilder& b) {
+         b.doc["samplers"] = {{{"minFilter", 1099511627776ll}}};
+     },
+     "/samplers/0/minFilter: whole number 1099511627776 is out of range (-2147483648 to "
+     "2147483647)"},
     // Offsets and enumerations.
     {"AccessorByteOffsetString", [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = "0"; },
      "/accessors/0/byteOffset: expected a whole number >= 0, got a string"},

@@ -449,7 +449,7 @@ const Case kCases[] = {
      "/scenes/0/nodes/1: expected an index (a whole number), got a string"},
     {"ChildIndexOutOfRange",
      [](GltfBuilder& b) { b.doc["nodes"][1]["children"] = {std::uint64_t(1) << 32}; },
-     "/nodes/1/children/0: index 4294967296 is out of range"},
+     "/nodes/1/children/0: index 4294967296 is out of range (at most 2147483647)"},
     {"SkinJointsMissing", [](GltfBuilder& b) { b.doc["skins"][0].erase("joints"); },
      "/skins/0/joints: missing (required)"},
     {"ChannelSamplerMissing",

@@ -124,7 +124,7 @@ class Precheck {
                                          value.get<std::uint64_t>(), std::uint64_t(INT64_MAX)))
                                    : value.get<std::int64_t>();
         if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-            fail(at, "index " + value.dump() + " is out of range");
+            fail(at, "index " + value.dump() + " is out of range (at most 2147483647)");
     }
     void number(const Json& value, const std::string& at) const {
         if (!value.is_number())

@@ -198,16 +198,22 @@ void checkValue(const Json& value, const Property& property, const std::string& 
         case Type::Index:
             if (!value.is_number_integer())
                 expected("an index (a whole number)");  // as gltf_precheck.cpp says it
-            if (!fitsInt(value) || (!value.is_number_unsigned() && value.get<std::int64_t>() < 0))
+            if (!value.is_number_unsigned() && value.get<std::int64_t>() < 0)
                 expected("an index (a whole number >= 0)");
+            if (!fitsInt(value))
+                context.fail(at, "index " + value.dump() + " is out of range (at most 2147483647)");
             return;
         case Type::Offset:
             if (!value.is_number_unsigned())
                 expected("a whole number >= 0");
             return;
         case Type::Integer:
-            if (!value.is_number_integer() || !fitsInt(value))
+            if (!value.is_number_integer())
                 expected("a whole number");
+            if (!fitsInt(value)) {
+                context.fail(at, "whole number " + value.dump() +
+                                     " is out of range (-2147483648 to 2147483647)");
+            }
             return;
         case Type::Number:
             if (!value.is_number())
