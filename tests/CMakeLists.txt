@@ -57,6 +57,8 @@ set_source_files_properties(io/scene_file_test.cpp io/scene_file_model_test.cpp
 # tests/io/scene_file_model_test.cpp places the hand-written models of tests/data/gltf.
 target_compile_definitions(io_tests PRIVATE SG_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
                            SG_GLTF_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf")
+# tests/io/json_reader_test.cpp tests the private JSON reader (io/json_reader.hpp).
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 # Renders headless with OSMesa (llvmpipe): needs no GPU or display. Some tests reach the
 # renderer's private headers (render/...) and compare the embedded shaders with shaders/.
 # tests/scene/update_workers_test.cpp tests a private class (scene/update_workers.hpp).

@@ -377,8 +377,8 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
                : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
     // parser of extras, which recurses per level, sees the text.
-    json::Json document =
-        json::parseJsonDocument(text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth});
+    json::Json document = json::parseJsonDocument(
+        text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth, kMaxGltfJsonContainers});
     if (!document.is_object())
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
     ExternalFiles files;

@@ -78,8 +78,12 @@ std::string overflowError(const std::string& what) {
 // its objects find each key by a linear search; here each value is appended once.
 class DocumentBuilder {
   public:
-    DocumentBuilder(std::string_view text, const std::string& source, std::size_t maxDepth)
-        : text_(text), source_(source), maxDepth_(maxDepth), nul_(firstNulOutsideStrings(text)) {}
+    DocumentBuilder(std::string_view text, const std::string& source, const DocumentLimits& limits)
+        : text_(text),
+          source_(source),
+          maxDepth_(limits.maxDepth),
+          maxContainers_(limits.maxContainers),
+          nul_(firstNulOutsideStrings(text)) {}
 
     // The document, once sax_parse() has returned: a NUL after it is an error too (the parser
     // stopped there as if the text ended).
@@ -174,6 +178,11 @@ class DocumentBuilder {
             fail(source_, pointer,
                  "nested more than " + std::to_string(maxDepth_) + " levels deep");
         }
+        if (containers_ == maxContainers_) {
+            fail(source_, pointer,
+                 "more arrays and objects than the limit of " + std::to_string(maxContainers_));
+        }
+        ++containers_;
         Json& value = insert(std::move(empty));
         Container& opened = stack_.emplace_back();
         opened.value = &value;
@@ -190,6 +199,8 @@ class DocumentBuilder {
     std::string_view text_;
     const std::string& source_;
     std::size_t maxDepth_;
+    std::size_t maxContainers_;
+    std::size_t containers_ = 0;
     std::optional<std::size_t> nul_;  // the first NUL outside a string, where the parse stops
     Json root_;
     std::vector<Container> stack_;
@@ -223,7 +234,7 @@ Json parseJsonDocument(std::string_view text, const std::string& source,
              "the text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
                  std::to_string(limits.maxBytes));
     }
-    DocumentBuilder builder(text, source, limits.maxDepth);
+    DocumentBuilder builder(text, source, limits);
     Json::sax_parse(text.begin(), text.end(), &builder);  // every error throws from the builder
     return builder.take();
 }

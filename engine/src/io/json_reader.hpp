@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,6 +27,7 @@ using Json = nlohmann::ordered_json;
 struct DocumentLimits {
     std::size_t maxBytes = 0;
     std::size_t maxDepth = 0;  // nesting of arrays and objects; the top-level value is depth 1
+    std::size_t maxContainers = SIZE_MAX;  // arrays and objects in all, the top-level one included
 };
 
 // True when the double narrows to a finite float: below halfway between the largest float and
@@ -42,7 +44,8 @@ std::string escapePointerToken(std::string_view token);
 std::string displayPointer(const std::string& pointer);
 
 // Throws ParseError "<source>: <pointer>: <what>" for text over the size limit, invalid JSON
-// (with line and column; a NUL byte anywhere included), nesting deeper than the limit, a
+// (with line and column; a NUL byte anywhere included), nesting deeper than the limit, more
+// arrays and objects than the limit, a
 // duplicate key, or a number too large for a double. Keys and words from the text are quoted
 // through sg::printable(), pointers too (a key may hold any character, escaped as \u0000).
 Json parseJsonDocument(std::string_view text, const std::string& source,

@@ -35,6 +35,13 @@ namespace sg {
 inline constexpr std::size_t kMaxGltfFileBytes = std::size_t(1) << 30;
 // Nesting of JSON arrays and objects (checked on the raw text before it is parsed).
 inline constexpr std::size_t kMaxGltfJsonDepth = 64;
+// JSON objects and arrays in all (checked while the text is parsed). Each costs some 0.6 to 1.1
+// KB to load (the parsed document, tinygltf's model, the scene: measured on files of a million
+// empty nodes, a balanced million-node tree and 100,000 meshes), which the file's size does not
+// bound: `{}` is 3 bytes, so a 1 GiB file of empty nodes would ask for some 300 GB. At this cap
+// a model loads in about 4.5 GB at most; a million nodes fit (2.5 containers a node in a
+// balanced tree), a million meshes of one primitive each (6 a node) do not.
+inline constexpr std::size_t kMaxGltfJsonContainers = std::size_t(1) << 22;
 // Elements of an accessor with no bufferView (all zeros plus sparse values), which no byte in the
 // file backs, so the count alone could ask for any amount of memory.
 inline constexpr std::size_t kMaxGltfUnbackedElements = std::size_t(1) << 24;
