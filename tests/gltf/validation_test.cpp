@@ -91,6 +91,11 @@ const Case kCases[] = {
     {"AccessorOffsetPastView", [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = 4; },
      "/accessors/0/count: 3 elements of 12 bytes (stride 12) at offset 4 do not fit in bufferView "
      "0 (36 bytes)"},
+    // An offset past the view's end is to blame, not the count.
+    {"AccessorOffsetBeyondView",
+     [](GltfBuilder& b) { b.doc["accessors"][0]["byteOffset"] = std::uint64_t(1) << 53; },
+     "/accessors/0/byteOffset: 3 elements of 12 bytes (stride 12) at offset 9007199254740992 do "
+     "not fit in bufferView 0 (36 bytes)"},
     {"AccessorHugeCount",
      [](GltfBuilder& b) {
          b.doc["accessors"][0]["count"] = std::numeric_limits<std::uint64_t>::max() / 2;
@@ -110,7 +115,7 @@ const Case kCases[] = {
      [](GltfBuilder& b) {
          b.doc["bufferViews"][0]["byteOffset"] = std::numeric_limits<std::uint64_t>::max() - 8;
      },
-     "/bufferViews/0/byteLength: bytes 18446744073709551607 + 36 run past the end of buffer 0 (210 "
+     "/bufferViews/0/byteOffset: bytes 18446744073709551607 + 36 run past the end of buffer 0 (210 "
      "bytes)"},
     {"StrideNotMultipleOf4", [](GltfBuilder& b) { b.doc["bufferViews"][0]["byteStride"] = 14; },
      "/bufferViews/0/byteStride: byteStride 14 is not a multiple of 4 in 4..252"},

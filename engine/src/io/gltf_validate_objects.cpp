@@ -34,10 +34,12 @@ void validateBufferView(const ParsedGltf& parsed, std::size_t i, const Context& 
     if (view.byteLength == 0)
         context.fail(ptr("bufferViews", i, "byteLength"), "byteLength must be at least 1");
     if (!spanFits(view.byteOffset, view.byteLength, bufferSize)) {
-        context.fail(ptr("bufferViews", i, "byteLength"),
-                     "bytes " + str(view.byteOffset) + " + " + str(view.byteLength) +
-                         " run past the end of buffer " + std::to_string(view.buffer) + " (" +
-                         str(bufferSize) + " bytes)");
+        // An offset past the end is wrong whatever the length.
+        context.fail(
+            ptr("bufferViews", i, view.byteOffset >= bufferSize ? "byteOffset" : "byteLength"),
+            "bytes " + str(view.byteOffset) + " + " + str(view.byteLength) +
+                " run past the end of buffer " + std::to_string(view.buffer) + " (" +
+                str(bufferSize) + " bytes)");
     }
     // byteStride's range was checked on the JSON (parseGltf), before tinygltf refused it.
 }
@@ -130,7 +132,8 @@ void validateAccessor(const tinygltf::Model& model, std::size_t i, const Context
         std::size_t end = 0;
         if (!mulSize(accessor.count - 1, stride, end) || !addSize(end, element, end) ||
             !spanFits(accessor.byteOffset, end, view.byteLength)) {
-            context.fail(ptr("accessors", i, "count"),
+            const bool offsetPastView = accessor.byteOffset >= view.byteLength;
+            context.fail(ptr("accessors", i, offsetPastView ? "byteOffset" : "count"),
                          str(accessor.count) + " elements of " + str(element) + " bytes (stride " +
                              str(stride) + ") at offset " + str(accessor.byteOffset) +
                              " do not fit in bufferView " + std::to_string(accessor.bufferView) +
