@@ -107,6 +107,14 @@ TEST(InputScript, DefaultSourceName) {
               "<input>:1: unknown key 'Q1'");
 }
 
+// What the user wrote is quoted up to 200 bytes, with its length: a 5 MB key name made a 5 MB
+// message.
+TEST(InputScript, AVeryLongWordIsQuotedCut) {
+    const std::string key(5'000'000, 'K');
+    EXPECT_EQ(errorMessage([&] { InputScript::parse("1 down " + key); }, ErrorCode::ParseError),
+              "<input>:1: unknown key '" + key.substr(0, 200) + "...' (5000000 bytes)");
+}
+
 TEST(InputScript, LoadsAFileAndNamesItInErrors) {
     // Per process: the release and sanitizer suites may run at the same time.
     const std::string tag = std::to_string(::getpid());
