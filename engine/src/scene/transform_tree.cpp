@@ -47,6 +47,12 @@ namespace {
     throw Error(ErrorCode::StaleHandle, head + why);
 }
 
+// Holes cost update() time and iteration skips; once they outnumber the live nodes (and a few
+// thousand), the next relayout (O(N), as all the destroys before it were O(k)) squeezes them out.
+bool tooManyHoles(std::size_t holes, std::size_t live) {
+    return holes > 4096 && holes > live;
+}
+
 }  // namespace
 
 // Says which of the three ways the handle is wrong.
@@ -110,9 +116,8 @@ bool TransformTree::contains(TransformHandle handle) const {
 Transform TransformTree::create(std::string_view name, const Transform& parent) {
     const std::uint32_t parentId = resolveParent(parent, "TransformTree::create(): the parent");
     // destroy() leaves holes and create() appends, and only update() squeezes the holes out: in
-    // a loop of both without update() the arrays would grow for ever. Squeeze them here too, at
-    // destroy()'s threshold (the relayout is O(N), paid for by the destroys behind the holes).
-    if (holes_ > 4096 && holes_ > liveCount_)
+    // a loop of both without update() the arrays would grow for ever. So squeeze them here too.
+    if (tooManyHoles(holes_, liveCount_))
         relayout();
     std::uint32_t id = freeHead_;
     if (id != kNone) {
@@ -138,9 +143,7 @@ void TransformTree::destroy(const Transform& node) {
     const std::uint32_t id = resolve(node, "TransformTree::destroy()");
     unlink(id);
     destroySubtree(id);
-    // Holes cost update() time and iteration skips; once they outnumber the live nodes, the
-    // next relayout (O(N), as all the destroys before it were O(k)) squeezes them out.
-    if (holes_ > 4096 && holes_ > liveCount_)
+    if (tooManyHoles(holes_, liveCount_))
         layoutStale_ = true;
 }
 
