@@ -83,7 +83,7 @@ const std::vector<Case> kCases = {
     {"NewerVersion", R"({"format": "sg-scene", "version": 2, "nodes": []})", "/version: unsupported version 2 (this engine reads version 1)"},
     {"VersionString", R"({"format": "sg-scene", "version": "1", "nodes": []})", "/version: expected an integer, got a string"},
     {"VersionFraction", R"({"format": "sg-scene", "version": 1.5, "nodes": []})", "/version: expected an integer, got 1.5"},
-    {"VersionHuge", R"({"format": "sg-scene", "version": 99999999999, "nodes": []})", "/version: integer 99999999999 is out of range"},
+    {"VersionHuge", R"({"format": "sg-scene", "version": 99999999999, "nodes": []})", "/version: integer 99999999999 is out of range (-2147483647 to 2147483647)"},
     {"MissingNodes", R"({"format": "sg-scene", "version": 1})", "/nodes: missing (required)"},
     {"UnknownTopLevelKey", R"({"format": "sg-scene", "version": 1, "nodes": [], "ambiant": [0, 0, 0]})",
      "/ambiant: unknown key 'ambiant' (expected: ambient, attach, background, comment, format, nodes, version)"},

@@ -294,7 +294,8 @@ int JsonValue::integer() const {
     if (json_->is_number_unsigned()
             ? json_->get<unsigned long long>() > kMax
             : json_->get<long long>() < -kMax || json_->get<long long>() > kMax) {
-        fail("integer " + json_->dump() + " is out of range");
+        fail("integer " + json_->dump() + " is out of range (-" + std::to_string(kMax) + " to " +
+             std::to_string(kMax) + ")");
     }
     return json_->get<int>();
 }
