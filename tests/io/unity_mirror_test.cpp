@@ -109,6 +109,20 @@ Scene play(const json& doc, const char* script, double seconds) {
     return scene;
 }
 
+// A lecture scene played twice with the same keys: on Unity's numbers (the file with its camera
+// and light mirrored back) and converted by the recipe (everything else mirrored).
+struct MirroredRuns {
+    Scene unity;
+    Scene ours;
+};
+MirroredRuns playBoth(const char* file, const char* keys, double seconds) {
+    json unityNumbers = readScene(file);
+    mirrorNodes(unityNumbers["nodes"], true);
+    json converted = readScene(file);
+    mirrorNodes(converted["nodes"], false);
+    return {play(unityNumbers, keys, seconds), play(converted, keys, seconds)};
+}
+
 // The largest difference between `ours` and S M S of Unity's `unity`, over `ours`'s nodes
 // except `skip`, named.
 std::string largestDifference(Scene& ours, Scene& unity, float& largest,
@@ -156,14 +170,9 @@ class UnityMirror : public ::testing::TestWithParam<MirrorCase> {};
 
 TEST_P(UnityMirror, ConvertedScenePlaysAsTheMirrorOfUnitys) {
     const MirrorCase& c = GetParam();
-    json unityNumbers = readScene(c.file);
-    mirrorNodes(unityNumbers["nodes"], true);
-    json converted = readScene(c.file);
-    mirrorNodes(converted["nodes"], false);
-    Scene unity = play(unityNumbers, c.keys, c.seconds);
-    Scene ours = play(converted, c.keys, c.seconds);
+    MirroredRuns runs = playBoth(c.file, c.keys, c.seconds);
     float largest = 0.0f;
-    const std::string where = largestDifference(ours, unity, largest);
+    const std::string where = largestDifference(runs.ours, runs.unity, largest);
     // float world matrices of the same products in other signs: a few ulps of numbers up to 10
     EXPECT_LE(largest, 4e-6f) << where;
 }
@@ -175,13 +184,10 @@ INSTANTIATE_TEST_SUITE_P(LectureScenes, UnityMirror, ::testing::ValuesIn(kMirror
 // turns -Z there (the mirror maps Unity's forward, +Z, to our -Z). So the converted Cube is the
 // mirror of Unity's turned half round its up axis.
 TEST(UnityMirror, MoversLookAtTurnsPlusZNotTheMirrorsMinusZ) {
-    json unityNumbers = readScene("simple_transform.json");
-    mirrorNodes(unityNumbers["nodes"], true);
-    json converted = readScene("simple_transform.json");
-    mirrorNodes(converted["nodes"], false);
-    const char* keys = "0 down W\n0.3 up W\n0.3 down L\n0.5 up L\n";
-    Scene unity = play(unityNumbers, keys, 0.5);
-    Scene ours = play(converted, keys, 0.5);
+    MirroredRuns runs =
+        playBoth("simple_transform.json", "0 down W\n0.3 up W\n0.3 down L\n0.5 up L\n", 0.5);
+    Scene& unity = runs.unity;
+    Scene& ours = runs.ours;
     float largest = 0.0f;
     const std::string where = largestDifference(ours, unity, largest, "Cube");
     EXPECT_LE(largest, 4e-6f) << where;
