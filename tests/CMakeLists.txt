@@ -48,6 +48,10 @@ foreach(area math geometry scene behaviours io render)
     endif()
 endforeach()
 
+# tests/out_of_memory replaces the global operator new, to fail allocations on demand: it needs an
+# executable of its own.
+sg_add_test_suite(out_of_memory_tests out_of_memory/update_out_of_memory_test.cpp)
+
 # Their helpers (withNodes, parse, errorOf, kPi, expectNear...) share names with other files'.
 set_source_files_properties(io/scene_file_test.cpp io/scene_file_model_test.cpp
                             render/pbr_renderer_test.cpp render/renderer_test.cpp

@@ -18,7 +18,7 @@ struct Counts {
     explicit Counts(std::size_t n) : runs(n) {}
 };
 
-void countChunk(void* context, std::size_t chunk) {
+void countChunk(void* context, std::size_t chunk) noexcept {
     Counts& counts = *static_cast<Counts*>(context);
     if (counts.slow && chunk % 7 == 0)
         std::this_thread::sleep_for(std::chrono::microseconds(200));

@@ -1,8 +1,9 @@
 // Private: TransformTree::DirtySet, the set of dense indices whose world matrix is out of date.
 //
 // Two levels of 64-bit words: bits_ has one bit per dense index, summary_ one bit per word of
-// bits_. take() therefore reads N / 4096 summary words plus one word per member group, and
-// hands out members already sorted, which is the order update() needs (parents before children).
+// bits_. Taking the members therefore reads N / 4096 summary words plus one word per member group,
+// and hands out members already sorted, which is the order update() needs (parents before
+// children).
 #pragma once
 
 #include <algorithm>
@@ -77,13 +78,6 @@ inline std::uint32_t* TransformTree::DirtySet::takeWords(std::size_t begin, std:
         }
     }
     return out;
-}
-
-inline void TransformTree::DirtySet::take(std::vector<std::uint32_t>& members) {
-    members.resize(count_ + 1);
-    const std::uint32_t* end = takeWords(0, bits_.size(), members.data());
-    members.resize(std::size_t(end - members.data()));
-    endTakes();
 }
 
 inline std::size_t TransformTree::DirtySet::takeWords(std::size_t begin, std::size_t end,

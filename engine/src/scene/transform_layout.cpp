@@ -79,11 +79,17 @@ void TransformTree::ensureLayout() {
 // the permutation. In place because fresh arrays would cost more than the walk: first-touch page
 // faults are slow, on virtual machines especially. World matrices and dirty marks travel with
 // their nodes; the holes of destroyed subtrees end up past the live nodes and are cut off.
+//
+// Everything it allocates is allocated before the first change, so that if that throws (out of
+// memory) the tree is as it was.
 void TransformTree::relayout() {
     const std::uint32_t oldSize = std::uint32_t(denseId_.size());
     const std::uint32_t count = std::uint32_t(liveCount_ + 1);
     std::vector<std::uint32_t> from;  // new dense index -> old dense index
     from.reserve(oldSize);
+    std::vector<bool> seen(oldSize, false), placed(oldSize, false);
+    DirtySet dirty;
+    dirty.grow(count);
 
     std::uint32_t id = kRootId;
     for (bool done = false; !done;) {
@@ -110,22 +116,18 @@ void TransformTree::relayout() {
     }
 
     // Holes take the places after the live nodes, making `from` a permutation of [0, oldSize).
-    std::vector<bool> seen(oldSize, false);
     for (const std::uint32_t old : from)
         seen[old] = true;
     for (std::uint32_t old = 0; old < oldSize; ++old) {
         if (!seen[old])
             from.push_back(old);
     }
-    DirtySet dirty;
-    dirty.grow(count);
     for (std::uint32_t d = 0; d < count; ++d) {
         if (dirty_.contains(from[d]))
             dirty.insert(d);
     }
 
     // slot[j] = slot[from[j]] for every j, one cycle at a time.
-    std::vector<bool> placed(oldSize, false);
     for (std::uint32_t start = 0; start < oldSize; ++start) {
         if (placed[start])
             continue;

@@ -227,7 +227,7 @@ std::size_t TransformTree::memoryBytes() const {
     std::size_t bytes =
         nodes_.capacity() * sizeof(Node) + names_.capacity() * sizeof(std::string) +
         dense_.capacity() * sizeof(DenseNode) + world_.capacity() * sizeof(affine::Affine) +
-        (denseId_.capacity() + appendPath_.capacity() + moved_.capacity() + scratch_.capacity()) *
+        (denseId_.capacity() + appendPath_.capacity() + scratch_.capacity()) *
             sizeof(std::uint32_t) +
         changed_.capacity() / 8 + dirty_.memoryBytes() +
         movedParts_.capacity() * sizeof(MovedPart) + partStarts_.capacity() * sizeof(std::size_t);

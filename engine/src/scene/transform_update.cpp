@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -283,7 +283,7 @@ void TransformTree::computeRanges(const std::vector<std::uint32_t>& bounds, std:
     } job{this, &spans};
     workersFor(threads).run(
         spans.size(),
-        [](void* context, std::size_t part) {
+        [](void* context, std::size_t part) noexcept {
             const Job& j = *static_cast<const Job*>(context);
             const std::vector<std::uint32_t>& span = (*j.spans)[part];
             j.tree->computeSpans(span.data(), span.size() / 2);
@@ -417,87 +417,132 @@ bool TransformTree::splitDirty(std::size_t parts) {
     return true;
 }
 
+// Every moved node into movedParts_[0], in preorder.
+TransformTree::MovedPart& TransformTree::takeAllMoved() {
+    movedParts_.resize(1);  // before taking: should it throw, nothing is taken
+    MovedPart& part = movedParts_[0];
+    part.covered = 0;
+    part.taken = dirty_.takeWords(0, dirty_.words(), part.moved);
+    dirty_.endTakes();
+    return part;
+}
+
+// After an exception: the moved nodes taken from dirty_ are marked again, so that the next
+// update() recomputes what this one may not have (recomputing a current matrix is harmless).
+void TransformTree::putBackTaken() noexcept {
+    for (MovedPart& part : movedParts_) {
+        for (std::size_t i = 0; i < part.taken; ++i)
+            dirty_.insert(part.moved[i]);
+        part.taken = 0;
+    }
+}
+
 void TransformTree::update() {
     stats_ = {};
     stats_.relayout = layoutStale_;
     ensureLayout();
     if (dirty_.empty())
         return;
-
-    // (Tests that let threads start on a few nodes of work get no subtree on the spot, so that
-    // all their work goes through the threaded split of computeRanges().)
-    const std::size_t halfShare = options_.minNodesPerThread / 2;
-    const unsigned threads = threadsFor(options_, dirty_.size() * kMovedNodeWork);
-    const std::size_t parts = threads * kPartsPerThread;
-    const std::vector<std::uint32_t>* later = &scratch_;
-    std::size_t laterWork = 0;
-    if (threads > 1 && splitDirty(parts)) {
-        // Each part takes its own moved nodes from dirty_, so that is shared too, and sets the
-        // hasChanged flags in its own range of changed_: parts start at multiples of 64 nodes, so
-        // no two parts write one word of it (std::vector<bool> packs flags into words of at most
-        // 64 bits: unsigned long in libstdc++).
-        struct Job {
-            TransformTree* tree;
-            std::size_t onTheSpotMax;
-        } job{this, std::min(kOnTheSpotShared, halfShare)};
-        workersFor(threads).run(
-            parts,
-            [](void* context, std::size_t t) {
-                const Job& j = *static_cast<const Job*>(context);
-                MovedPart& part = j.tree->movedParts_[t];
-                const std::size_t count =
-                    j.tree->dirty_.takeWords(part.wordBegin, part.wordEnd, part.moved);
-                j.tree->computeMoved(part, part.moved.data(), count, j.onTheSpotMax,
-                                     std::uint32_t(part.wordEnd * 64));
-            },
-            &job, workerSpin(options_));
-        dirty_.endTakes();
-        stats_.threads = threads;
-        // What the parts could not mark themselves: the ends of subtrees that reach past them.
-        scratch_.clear();
-        for (std::size_t t = 0; t < parts; ++t) {
-            const MovedPart& part = movedParts_[t];
-            for (std::size_t r = 0; r < part.subtrees.size(); r += 2)
-                markChanged(part.subtrees[r], part.subtrees[r + 1]);
-            scratch_.insert(scratch_.end(), part.later.begin(), part.later.end());
-            stats_.subtrees += part.subtreeCount;
-            stats_.recomputed += part.recomputed;
-            laterWork += part.laterWork;
+    for (MovedPart& part : movedParts_)
+        part.taken = 0;
+    try {
+        // (Tests that let threads start on a few nodes of work get no subtree on the spot, so
+        // that all their work goes through the threaded split of computeRanges().)
+        const std::size_t halfShare = options_.minNodesPerThread / 2;
+        const unsigned threads = threadsFor(options_, dirty_.size() * kMovedNodeWork);
+        const std::size_t parts = threads * kPartsPerThread;
+        const std::vector<std::uint32_t>* later = &scratch_;
+        std::size_t laterWork = 0;
+        if (threads > 1 && splitDirty(parts)) {
+            // Each part takes its own moved nodes from dirty_, so that is shared too, and sets
+            // the hasChanged flags in its own range of changed_: parts start at multiples of 64
+            // nodes, so no two parts write one word of it (std::vector<bool> packs flags into
+            // words of at most 64 bits: unsigned long in libstdc++). A part that cannot allocate
+            // keeps the exception for this thread: a worker's would end the program.
+            struct Job {
+                TransformTree* tree;
+                std::size_t onTheSpotMax;
+            } job{this, std::min(kOnTheSpotShared, halfShare)};
+            workersFor(threads).run(
+                parts,
+                [](void* context, std::size_t t) noexcept {
+                    const Job& j = *static_cast<const Job*>(context);
+                    MovedPart& part = j.tree->movedParts_[t];
+                    try {
+                        part.taken =
+                            j.tree->dirty_.takeWords(part.wordBegin, part.wordEnd, part.moved);
+                        j.tree->computeMoved(part, part.moved.data(), part.taken, j.onTheSpotMax,
+                                             std::uint32_t(part.wordEnd * 64));
+                    } catch (...) {
+                        part.error = std::current_exception();
+                    }
+                },
+                &job, workerSpin(options_));
+            dirty_.endTakes();
+            stats_.threads = threads;
+            std::exception_ptr error;
+            for (MovedPart& part : movedParts_) {
+                if (part.error && !error)
+                    error = part.error;
+                part.error = nullptr;
+            }
+            if (error)
+                std::rethrow_exception(error);
+            // What the parts could not mark themselves: the ends of subtrees that reach past them.
+            scratch_.clear();
+            for (std::size_t t = 0; t < parts; ++t) {
+                const MovedPart& part = movedParts_[t];
+                for (std::size_t r = 0; r < part.subtrees.size(); r += 2)
+                    markChanged(part.subtrees[r], part.subtrees[r + 1]);
+                scratch_.insert(scratch_.end(), part.later.begin(), part.later.end());
+                stats_.subtrees += part.subtreeCount;
+                stats_.recomputed += part.recomputed;
+                laterWork += part.laterWork;
+            }
+        } else {
+            MovedPart& part = takeAllMoved();
+            computeMoved(part, part.moved.data(), part.taken, std::min(kOnTheSpot, halfShare),
+                         kNone);
+            stats_.subtrees = part.subtreeCount;
+            stats_.recomputed = part.recomputed;
+            laterWork = part.laterWork;
+            later = &part.later;
         }
-    } else {
-        dirty_.take(moved_);
-        movedParts_.resize(1);
-        MovedPart& part = movedParts_[0];
-        part.covered = 0;
-        computeMoved(part, moved_.data(), moved_.size(), std::min(kOnTheSpot, halfShare), kNone);
-        stats_.subtrees = part.subtreeCount;
-        stats_.recomputed = part.recomputed;
-        laterWork = part.laterWork;
-        later = &part.later;
+        if (laterWork > 0)
+            computeRanges(*later, laterWork);
+    } catch (...) {
+        putBackTaken();
+        throw;
     }
-    if (laterWork > 0)
-        computeRanges(*later, laterWork);
 }
 
 void TransformTree::updateAll() {
     stats_ = {};
     stats_.relayout = layoutStale_;
     ensureLayout();
-    dirty_.take(moved_);
-    std::uint32_t covered = 0;
-    for (const std::uint32_t d : moved_) {
-        if (d < covered)
-            continue;
-        covered = d + dense_[d].size;
-        markChanged(d, covered);
+    for (MovedPart& part : movedParts_)
+        part.taken = 0;
+    try {
+        const MovedPart& part = takeAllMoved();
+        std::uint32_t covered = 0;
+        for (std::size_t i = 0; i < part.taken; ++i) {
+            const std::uint32_t d = part.moved[i];
+            if (d < covered)
+                continue;
+            covered = d + dense_[d].size;
+            markChanged(d, covered);
+        }
+        const std::uint32_t end = std::uint32_t(denseId_.size());
+        if (end <= 1)
+            return;
+        stats_.subtrees = 1;
+        stats_.recomputed = end - 1;
+        scratch_.assign({1u, end});
+        computeRanges(scratch_, end - 1);
+    } catch (...) {
+        putBackTaken();
+        throw;
     }
-    const std::uint32_t end = std::uint32_t(denseId_.size());
-    if (end <= 1)
-        return;
-    stats_.subtrees = 1;
-    stats_.recomputed = end - 1;
-    scratch_.assign({1u, end});
-    computeRanges(scratch_, end - 1);
 }
 
 }  // namespace sg

@@ -1,7 +1,5 @@
 #include "scene/update_workers.hpp"
 
-#include <system_error>
-
 namespace sg {
 
 UpdateWorkers::UpdateWorkers(unsigned workers) {
@@ -9,8 +7,11 @@ UpdateWorkers::UpdateWorkers(unsigned workers) {
     for (unsigned i = 0; i < workers; ++i) {
         try {
             threads_.emplace_back([this] { work(); });
-        } catch (const std::system_error&) {
-            break;  // no thread to be had: the caller does the chunks of the missing ones
+        } catch (...) {
+            // No thread to be had (refused, or out of memory): the caller does the missing
+            // ones' chunks. Catching only std::system_error would let std::bad_alloc out with
+            // the threads already started still joinable, which ends the program.
+            break;
         }
     }
 }

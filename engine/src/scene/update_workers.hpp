@@ -28,7 +28,8 @@ namespace sg {
 
 class UpdateWorkers {
   public:
-    using ChunkFn = void (*)(void* context, std::size_t chunk);
+    using ChunkFn = void (*)(void* context,
+                             std::size_t chunk) noexcept;  // a throw would end a worker
 
     // Starts `workers` threads (fewer if the system refuses some: workers() says how many).
     explicit UpdateWorkers(unsigned workers);

@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <span>
 #include <string>
@@ -124,6 +125,8 @@ class TransformTree {
     // on the nodes whose matrix was recomputed. updateAll() recomputes every matrix regardless
     // (three.js' updateMatrixWorld(true); for benchmarks and checks), flagging only real changes.
     // Calling neither is correct, only slower: world reads compose the chain themselves.
+    // Either may throw std::bad_alloc; then the moves it had not applied are still pending (no
+    // world matrix is left stale), and a later call finishes the work.
     void update();
     void updateAll();
     const TransformUpdateStats& lastUpdateStats() const { return stats_; }
@@ -167,12 +170,11 @@ class TransformTree {
         void erase(std::uint32_t index);
         bool empty() const { return count_ == 0; }
         std::size_t size() const { return count_; }
-        // Replaces `members` with the members in ascending order and leaves the set empty.
-        void take(std::vector<std::uint32_t>& members);
-        // The same in parts, which may run on several threads: takeWords() moves the members
-        // in words [begin, end) of the bitmap (64 indices each) to members[0, returned count);
-        // once every word is taken, endTakes() empties the set. In between, contains() and
-        // size() are wrong.
+        // Taking the members, in ascending order, in parts that may run on several threads:
+        // takeWords() moves the members in words [begin, end) of the bitmap (64 indices each) to
+        // members[0, returned count), having made room first (so that if that throws, nothing is
+        // taken); once every word is taken, endTakes() empties the set. In between, contains()
+        // and size() are wrong.
         std::size_t words() const { return bits_.size(); }
         std::size_t takeWords(std::size_t begin, std::size_t end,
                               std::vector<std::uint32_t>& members);
@@ -244,11 +246,15 @@ class TransformTree {
     struct alignas(64) MovedPart {  // a cache line apart: parts run on several threads
         std::size_t wordBegin = 0, wordEnd = 0;
         std::uint32_t covered = 0;
-        std::vector<std::uint32_t> moved;     // its moved nodes, taken from dirty_ (a prefix of it)
+        std::vector<std::uint32_t> moved;  // its moved nodes, taken from dirty_: moved[0, taken)
+        std::size_t taken = 0;
         std::vector<std::uint32_t> subtrees;  // [begin, end) pairs past wordEnd, for changed_
         std::vector<std::uint32_t> later;     // [begin, end) pairs too large to do on the spot
         std::size_t subtreeCount = 0, recomputed = 0, laterWork = 0;
+        std::exception_ptr error;  // what stopped the part (out of memory), for the caller
     };
+    MovedPart& takeAllMoved();
+    void putBackTaken() noexcept;
     UpdateWorkers& workersFor(unsigned threads);
     void markChanged(std::uint32_t begin, std::uint32_t end);
     void computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t count,
@@ -295,7 +301,6 @@ class TransformTree {
 
     std::unique_ptr<UpdateWorkers> workers_;  // parked helper threads, made on first need
     std::size_t threadedMoves_ = 0;           // moved nodes from which update() uses threads
-    std::vector<std::uint32_t> moved_;        // update()'s moved nodes, in preorder
     std::vector<std::uint32_t> scratch_;      // update()'s range bounds
     std::vector<MovedPart> movedParts_;       // update()'s pass over the moved nodes, by part
     std::vector<std::size_t> partStarts_;     // where those parts begin in dirty_'s words
