@@ -1,8 +1,8 @@
-// TransformTree::update() and updateAll() when an allocation fails: std::bad_alloc reaches the
-// caller, no world matrix is left stale (reads right after the failure and after a retry match a
-// tree that never failed, bit for bit), and a failure on a helper thread does not end the
-// program. Each case fails its update's first allocation, then its second, and so on, until the
-// update needs no more than it is given.
+// TransformTree::update(), updateAll() and create() when an allocation fails: std::bad_alloc
+// reaches the caller; no world matrix is left stale (reads right after the failure and after a
+// retry match a tree that never failed, bit for bit); a failure on a helper thread does not end
+// the program; a failed create() leaves the tree as it was. Each case fails its first
+// allocation, then its second, and so on, until the code needs no more than it is given.
 //
 // This executable replaces the global allocation functions (hence its own executable): they fail
 // the allocation that failAfter() names, once, on whichever thread makes it.
@@ -175,6 +175,71 @@ TEST(UpdateOutOfMemory, EveryFailedAllocationLeavesTheTreeRight) {
         EXPECT_GT(failed, 0);
         std::printf("%s: %ld allocations failed in turn\n", c.name, failed);
     }
+}
+
+// create(): a tree built breadth-first (each new node off the append path), then as chains
+// (on it), with destroys (slots for reuse) between, by a script that each test run follows.
+// Names stay short enough for no allocation of their own.
+void createScript(TransformTree& tree, std::vector<Transform>& nodes, std::size_t& step) {
+    for (; step < 400; ++step) {
+        const std::size_t i = step;
+        Transform parent;
+        if (i > 0) {
+            parent = i < 200 ? nodes[(i - 1) / 4] : nodes[i % 3 == 0 ? i - 50 : i - 1];
+            if (!parent.alive())
+                parent = nodes[0];
+        }
+        nodes.push_back(tree.create("n" + std::to_string(i), parent));
+        nodes.back().setLocalPosition({0.1f * float(i), 0.0f, 1.0f});
+        if (i % 37 == 36)
+            tree.destroy(nodes[i - 20]);
+    }
+}
+
+// Every node's name, parent's name, sibling index and world matrix, in hierarchy order.
+std::string describeTree(TransformTree& tree) {
+    std::string out;
+    for (const Transform node : tree.hierarchyOrder()) {
+        const glm::mat4 world = node.localToWorldMatrix();
+        out += node.name() + " < " + (node.parent() ? node.parent().name() : "-") + " #" +
+               std::to_string(node.siblingIndex()) + " x" + std::to_string(world[3][0]) + "\n";
+    }
+    return out;
+}
+
+TEST(CreateOutOfMemory, EveryFailedAllocationLeavesTheTreeAsItWas) {
+    TransformTree reference;
+    std::vector<Transform> referenceNodes;
+    std::size_t step = 0;
+    createScript(reference, referenceNodes, step);
+    reference.update();
+    const std::string expected = describeTree(reference);
+
+    long failed = 0;
+    for (long k = 0;; ++k) {
+        ASSERT_LT(k, 10000) << "the script never ran out of allocations to fail";
+        TransformTree tree;
+        std::vector<Transform> nodes;
+        nodes.reserve(400);  // the test's own vector allocates nothing while armed
+        step = 0;
+        bool threw = false;
+        failAfter(k);
+        try {
+            createScript(tree, nodes, step);
+        } catch (const std::bad_alloc&) {
+            threw = true;
+        }
+        failNone();
+        if (!threw)
+            break;
+        ++failed;
+        // The failed create() left nothing behind: finishing the script gives the same tree.
+        createScript(tree, nodes, step);
+        tree.update();
+        ASSERT_EQ(describeTree(tree), expected) << "allocation " << k << " failed at step " << step;
+    }
+    EXPECT_GT(failed, 0);
+    std::printf("create: %ld allocations failed in turn\n", failed);
 }
 
 }  // namespace

@@ -18,8 +18,9 @@ namespace sg {
 inline void TransformTree::DirtySet::grow(std::size_t size) {
     const std::size_t words = (size + 63) / 64;
     if (words > bits_.size()) {
+        summary_.resize((words + 63) / 64,
+                        0);  // first: a longer summary is harmless if the next throws
         bits_.resize(words, 0);
-        summary_.resize((words + 63) / 64, 0);
     }
 }
 

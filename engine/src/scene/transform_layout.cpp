@@ -16,7 +16,38 @@
 
 namespace sg {
 
-// Gives a newly linked node its dense slot at the end, with identity local TRS.
+// Room for one more node in every array create() appends to (grown geometrically, as push_back
+// grows them) and the append path made valid, so that nothing create() does after it allocates:
+// if this throws (out of memory), the tree is as it was.
+void TransformTree::reserveForCreate() {
+    const auto roomForOne = [](auto& array) {
+        if (array.size() == array.capacity())
+            array.reserve(2 * array.size() + 16);
+    };
+    if (freeHead_ == kNone) {
+        roomForOne(nodes_);
+        roomForOne(names_);
+    }
+    roomForOne(dense_);
+    roomForOne(world_);
+    roomForOne(denseId_);
+    roomForOne(changed_);
+    dirty_.grow(denseId_.size() + 1);
+    if (!layoutStale_ && !appendPathValid_) {
+        appendPath_.clear();
+        for (std::uint32_t d = std::uint32_t(denseId_.size() - 1);; d = dense_[d].parent) {
+            appendPath_.push_back(d);
+            if (d == 0)
+                break;
+        }
+        std::reverse(appendPath_.begin(), appendPath_.end());
+        appendPathValid_ = true;
+    }
+    roomForOne(appendPath_);
+}
+
+// Gives a newly linked node its dense slot at the end, with identity local TRS. Allocates
+// nothing after reserveForCreate().
 void TransformTree::appendDenseSlot(std::uint32_t id, std::uint32_t parent) {
     const std::uint32_t dense = std::uint32_t(denseId_.size());
     const std::uint32_t parentDense = nodes_[parent].dense;
@@ -25,16 +56,6 @@ void TransformTree::appendDenseSlot(std::uint32_t id, std::uint32_t parent) {
     // slot; appendPath_ is that path (ascending dense indices). Nodes left on it have growing
     // subtrees, so their sizes are only settled by ensureLayout().
     if (!layoutStale_) {
-        if (!appendPathValid_) {
-            appendPath_.clear();
-            for (std::uint32_t d = dense - 1;; d = dense_[d].parent) {
-                appendPath_.push_back(d);
-                if (d == 0)
-                    break;
-            }
-            std::reverse(appendPath_.begin(), appendPath_.end());
-            appendPathValid_ = true;
-        }
         // Usually the parent is the last node (building a chain) or near it (siblings).
         const auto at = appendPath_.back() == parentDense
                             ? appendPath_.end() - 1

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "core/in_quotes.hpp"
 #include "scene/affine.hpp"
@@ -119,20 +120,23 @@ Transform TransformTree::create(std::string_view name, const Transform& parent) 
     // a loop of both without update() the arrays would grow for ever. So squeeze them here too.
     if (tooManyHoles(holes_, liveCount_))
         relayout();
+    if (freeHead_ == kNone && nodes_.size() >= kNone - 1) {
+        throw Error(ErrorCode::OutOfRange, "TransformTree::create(): the tree is full (" +
+                                               std::to_string(nodes_.size()) + " slots)");
+    }
+    // All that create() allocates, before its first change (for an out-of-memory throw).
+    std::string ownName(name);
+    reserveForCreate();
     std::uint32_t id = freeHead_;
     if (id != kNone) {
         freeHead_ = nodes_[id].nextSibling;
         nodes_[id].nextSibling = kNone;
     } else {
-        if (nodes_.size() >= kNone - 1) {
-            throw Error(ErrorCode::OutOfRange, "TransformTree::create(): the tree is full (" +
-                                                   std::to_string(nodes_.size()) + " slots)");
-        }
         id = std::uint32_t(nodes_.size());
         names_.emplace_back();
         nodes_.emplace_back();
     }
-    names_[id].assign(name);
+    names_[id] = std::move(ownName);
     linkLast(id, parentId);
     appendDenseSlot(id, parentId);
     ++liveCount_;

@@ -226,6 +226,7 @@ class TransformTree {
     void destroySubtree(std::uint32_t id);
 
     // Layout (transform_layout.cpp).
+    void reserveForCreate();
     void appendDenseSlot(std::uint32_t id, std::uint32_t parent);
     void ensureLayout();
     void relayout();
