@@ -93,8 +93,17 @@ int runDump(Arguments args) {
         Scene scene = loadCommandScene("dump", options.scene, options.gltfScene);
         const std::optional<InputScript> script = loadInputScript(options.input);
         simulate(scene, options.time, options.dt, script ? &*script : nullptr);
-        const std::string out = dumpSceneJson(scene);
-        std::fwrite(out.data(), 1, out.size(), stdout);
+        // Written as it is made (a deep tree's dump can be larger than memory). A write that
+        // fails (a closed pipe, a full disk) ends it: main() then reports why.
+        struct StandardOutputFailed {};
+        try {
+            writeSceneJson(scene, [](std::string_view piece) {
+                if (std::fwrite(piece.data(), 1, piece.size(), stdout) != piece.size())
+                    throw StandardOutputFailed{};
+            });
+        } catch (const StandardOutputFailed&) {
+            return kExitFailed;
+        }
         return kExitOk;
     });
 }

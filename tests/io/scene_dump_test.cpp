@@ -1,5 +1,9 @@
-// dumpSceneJson: the form `sg dump` prints, which sgview's --dump writes too.
+// dumpSceneJson: the form `sg dump` prints, which sgview's --dump writes too; writeSceneJson,
+// the same text in pieces.
 #include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
 
 #include "sg/core/error.hpp"
 #include "sg/io/scene_dump.hpp"
@@ -42,6 +46,38 @@ TEST(SceneDump, AWorldMatrixThatOverflowsIsAnErrorNamingTheNode) {
                      "position and scale, with those of its ancestors, go beyond the range of "
                      "32-bit floats");
     }
+}
+
+// A chain 300 deep: its dump (every node prints its full path) is some 700 KB.
+TEST(SceneDump, InPiecesTheSameTextWithNoPieceMuchOverSixtyFourKilobytes) {
+    sg::Scene scene;
+    sg::Transform node;
+    for (int i = 0; i < 300; ++i) {
+        node = scene.create("node" + std::to_string(i), node);
+        node.setLocalPosition({0.5f, float(i), -0.25f});
+    }
+    scene.transforms().update();
+    std::vector<std::string> pieces;
+    sg::writeSceneJson(scene, [&pieces](std::string_view piece) { pieces.emplace_back(piece); });
+    std::string joined;
+    for (const std::string& piece : pieces) {
+        joined += piece;
+        EXPECT_LT(piece.size(), 64u * 1024 + 8192);  // a piece ends after the node that fills it
+    }
+    EXPECT_GT(pieces.size(), 5u);
+    EXPECT_EQ(joined, sg::dumpSceneJson(scene));
+}
+
+TEST(SceneDump, InPiecesNothingIsWrittenBeforeANonFiniteValueIsFound) {
+    sg::Scene scene;
+    sg::Transform a = scene.create("a");
+    for (int i = 0; i < 1000; ++i)
+        scene.create("fine", a);
+    a.setLocalScale(glm::vec3(3e38f));
+    scene.create("b", a).setLocalPosition({0.0f, 2.0f, 0.0f});
+    std::size_t written = 0;
+    EXPECT_THROW(sg::writeSceneJson(scene, [&written](std::string_view) { ++written; }), sg::Error);
+    EXPECT_EQ(written, 0u);
 }
 
 TEST(SceneDump, AnEmptyScene) {

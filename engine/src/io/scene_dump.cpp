@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -67,12 +68,20 @@ void checkFinite(const Transform& node, const glm::vec3& p, const glm::quat& r, 
                            : ""));
 }
 
-void appendNode(std::string& out, const Transform& node, double time) {
-    const glm::vec3 p = node.localPosition();
-    const glm::quat r = node.localRotation();
-    const glm::vec3 s = node.localScale();
-    const glm::mat4 m = node.localToWorldMatrix();
-    checkFinite(node, p, r, s, m, time);
+struct NodeValues {
+    glm::vec3 position;
+    glm::quat rotation;
+    glm::vec3 scale;
+    glm::mat4 world;
+};
+
+NodeValues valuesOf(const Transform& node) {
+    return {node.localPosition(), node.localRotation(), node.localScale(),
+            node.localToWorldMatrix()};
+}
+
+void appendNode(std::string& out, const Transform& node) {
+    const auto [p, r, s, m] = valuesOf(node);
     out += R"(  {"path": )";
     // Names are free-form bytes; invalid UTF-8 is replaced rather than thrown on.
     out +=
@@ -96,18 +105,33 @@ void appendNode(std::string& out, const Transform& node, double time) {
 
 }  // namespace
 
-std::string dumpSceneJson(Scene& scene) {
+void writeSceneJson(Scene& scene, const std::function<void(std::string_view)>& write) {
+    for (Transform node : scene.transforms().hierarchyOrder()) {
+        const auto [p, r, s, m] = valuesOf(node);
+        checkFinite(node, p, r, s, m, scene.time());
+    }
+    constexpr std::size_t kPiece = 64 * 1024;
     std::string out = R"({"time": )";
     appendNumber(out, scene.time());
     out += R"(, "nodes": [)";
     const char* separator = "\n";
     for (Transform node : scene.transforms().hierarchyOrder()) {
         out += separator;
-        appendNode(out, node, scene.time());
+        appendNode(out, node);
         separator = ",\n";
+        if (out.size() >= kPiece) {
+            write(out);
+            out.clear();
+        }
     }
     out += "\n]}\n";
-    return out;
+    write(out);
+}
+
+std::string dumpSceneJson(Scene& scene) {
+    std::string dump;
+    writeSceneJson(scene, [&dump](std::string_view piece) { dump += piece; });
+    return dump;
 }
 
 }  // namespace sg

@@ -8,7 +8,9 @@
 // node and the value, never a null in the text.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "sg/scene/scene.hpp"
 
@@ -16,5 +18,10 @@ namespace sg {
 
 // The whole dump, ending in a newline.
 std::string dumpSceneJson(Scene& scene);
+
+// The same text in pieces of some 64 KB, each passed to `write` in turn: for dumps too large to
+// hold, since every node prints its full path (a chain's dump grows as nodes x depth). Every
+// value is checked before the first piece, so a NonFinite error writes nothing.
+void writeSceneJson(Scene& scene, const std::function<void(std::string_view)>& write);
 
 }  // namespace sg
