@@ -117,8 +117,8 @@ FrameRange parseFrames(std::string_view text) {
                           : parseWhole(text.substr(colon + 1), 0, kMaxFrameNumber);
     if (!first || !last || *last < *first) {
         throw Error(ErrorCode::InvalidArgument,
-                    "--frames wants FIRST:LAST, whole numbers with 0 <= FIRST <= LAST (e.g. "
-                    "0:120), not '" +
+                    "--frames wants FIRST:LAST, whole numbers with 0 <= FIRST <= LAST <= " +
+                        std::to_string(kMaxFrameNumber) + " (e.g. 0:120), not '" +
                         std::string(text) + "'");
     }
     if (*last - *first + 1 > kMaxFrames) {

@@ -241,8 +241,10 @@ sg_exit_test(render negative_time 2 "--time wants a number of seconds >= 0, not 
 sg_exit_test(render too_many_steps 2 "more than 10000000 steps" a.json --time 1e9 -o x.png)
 sg_exit_test(render bad_fps 2 "--fps wants a number of frames per second > 0, not '0'"
              a.json --frames 0:1 --fps 0 -o x%d.png)
-sg_exit_test(render bad_frames 2 "--frames wants FIRST:LAST, whole numbers with 0 <= FIRST <= LAST"
+sg_exit_test(render bad_frames 2 "--frames wants FIRST:LAST, whole numbers with 0 <= FIRST <= LAST <= 1000000000000000"
              a.json --frames 5:1 -o x%d.png)
+sg_exit_test(render huge_frames 2 "<= 1000000000000000 \\(e.g. 0:120\\), not '9223372036854775807:1'"
+             a.json --frames 9223372036854775807:1 -o x%d.png)
 sg_exit_test(render frames_need_pattern 2 "frame pattern 'x.png' has no frame number"
              a.json --frames 0:1 -o x.png)
 sg_exit_test(render bad_pattern 2 "frame pattern 'x%s.png' has '%s', which is not a frame number"
