@@ -194,6 +194,7 @@ void TransformTree::relayout() {
     appendPathValid_ = false;
     appendPath_.clear();
     holes_ = 0;
+    checkLayout();
 }
 
 }  // namespace sg

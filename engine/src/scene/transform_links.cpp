@@ -40,6 +40,7 @@ void TransformTree::linkBefore(std::uint32_t id, std::uint32_t parent, std::uint
         p.lastChild = id;
     }
     ++p.childCount;
+    checkLinks(id);
 }
 
 // Takes id out of its parent's child list; its parent link stays until it is linked again.
@@ -57,6 +58,7 @@ void TransformTree::unlink(std::uint32_t id) {
         p.lastChild = node.prevSibling;
     }
     --p.childCount;
+    checkUnlinked(node.parent, node.prevSibling, node.nextSibling);
     node.prevSibling = kNone;
     node.nextSibling = kNone;
 }

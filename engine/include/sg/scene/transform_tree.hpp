@@ -225,6 +225,17 @@ class TransformTree {
                                               const char* where) const;
     void destroySubtree(std::uint32_t id);
 
+    // The debug-only checker (transform_checks.cpp): nothing in builds with NDEBUG.
+#ifndef NDEBUG
+    void checkLinks(std::uint32_t id) const;
+    void checkUnlinked(std::uint32_t parent, std::uint32_t prev, std::uint32_t next) const;
+    void checkLayout() const;
+#else
+    void checkLinks(std::uint32_t) const {}
+    void checkUnlinked(std::uint32_t, std::uint32_t, std::uint32_t) const {}
+    void checkLayout() const {}
+#endif
+
     // Layout (transform_layout.cpp).
     void reserveForCreate();
     void appendDenseSlot(std::uint32_t id, std::uint32_t parent);
