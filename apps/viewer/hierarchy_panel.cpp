@@ -1,6 +1,7 @@
 // The hierarchy panel: the scene's nodes as a tree, in sibling order, with the selection. A node
 // picked in the view opens the tree down to it and scrolls it into sight. Only the rows in sight
 // are drawn (hierarchy_rows.hpp), so large scenes cost the UI little.
+#include <algorithm>
 #include <string>
 #include <unordered_set>
 
@@ -30,8 +31,8 @@ std::string badges(Scene& scene, const Transform& node) {
 }
 
 // One row: the node's tree item at its depth, its click and its arrow.
-void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, bool selected,
-             bool reveal, std::unordered_set<TransformHandle>& collapsed) {
+void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, int maxIndentSteps,
+             bool selected, bool reveal, std::unordered_set<TransformHandle>& collapsed) {
     const Transform& n = row.node;
     // The rows indent themselves (no TreePush), so each can be drawn alone, as clipping needs.
     ImGuiTreeNodeFlags flags =
@@ -42,13 +43,14 @@ void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, bool
     if (selected)
         flags |= ImGuiTreeNodeFlags_Selected;
     const TransformHandle h = n.handle();
-    const float indent = float(row.depth) * ImGui::GetStyle().IndentSpacing;
+    const float indent =
+        float(indentSteps(row.depth, maxIndentSteps)) * ImGui::GetStyle().IndentSpacing;
     if (indent > 0.0f)
         ImGui::Indent(indent);
     ImGui::PushID(int(h.index));
     ImGui::PushID(int(h.generation));
     ImGui::SetNextItemOpen(!collapsed.contains(h), ImGuiCond_Always);
-    const std::string label = n.name() + badges(scene, n);
+    const std::string label = depthPrefix(row.depth, maxIndentSteps) + n.name() + badges(scene, n);
     ImGui::TreeNodeEx("node", flags, "%s", label.c_str());
     if (ImGui::IsItemToggledOpen()) {
         if (!collapsed.erase(h))
@@ -99,10 +101,13 @@ void drawHierarchyPanel(PanelContext& context, PanelState& state) {
         if (selectedRow >= 0)
             clipper.ForceDisplayRangeByIndices(selectedRow, selectedRow + 1);
     }
+    const int maxIndentSteps =
+        std::max(2, int(0.5f * ImGui::GetContentRegionAvail().x / ImGui::GetStyle().IndentSpacing));
     while (clipper.Step()) {
         for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
             const HierarchyRow& row = state.rows[std::size_t(i)];
-            drawRow(session, scene, row, row.node == selected, reveal, state.collapsed);
+            drawRow(session, scene, row, maxIndentSteps, row.node == selected, reveal,
+                    state.collapsed);
         }
     }
     // A click on empty space below the tree clears the selection; one on the title bar (to move

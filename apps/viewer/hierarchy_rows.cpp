@@ -1,8 +1,17 @@
 #include "hierarchy_rows.hpp"
 
 #include <cstdint>
+#include <string>
 
 namespace sg::viewer {
+
+int indentSteps(int depth, int maxSteps) {
+    return depth < maxSteps ? depth : maxSteps;
+}
+
+std::string depthPrefix(int depth, int maxSteps) {
+    return depth > maxSteps ? "(" + std::to_string(depth) + ") " : std::string();
+}
 
 void buildHierarchyRows(TransformTree& tree, const std::unordered_set<TransformHandle>& collapsed,
                         std::vector<HierarchyRow>& rows) {

@@ -6,6 +6,7 @@
 // nodes, each with its depth. Built without recursion, in one pass over the hierarchy order.
 #pragma once
 
+#include <string>
 #include <unordered_set>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct HierarchyRow {
     int depth = 0;  // 0 for a root
     bool hasChildren = false;
 };
+
+// How far a row is indented, in indent steps, and the depth its label states when that is not
+// all of it: past maxSteps (what half the panel's width holds) the indent stops growing, so that
+// a row 256 levels deep stays in the panel; its label then starts with its depth, "(256) ".
+int indentSteps(int depth, int maxSteps);
+std::string depthPrefix(int depth, int maxSteps);  // empty when the indent shows the whole depth
 
 // Replaces `rows` with the rows of `tree` when the nodes in `collapsed` are closed (a collapsed
 // node has its row; its descendants have none).

@@ -51,6 +51,20 @@ TEST(HierarchyRows, LeaveOutWhatCollapsedNodesHold) {
         EXPECT_EQ(rowText(tree, row.collapsed), row.expected) << row.name;
 }
 
+// Deep rows stop moving right (a 256-deep glTF node stays in the panel) and say their depth.
+TEST(HierarchyRows, IndentStopsGrowingAndTheLabelSaysTheDepth) {
+    struct Row {
+        int depth, maxSteps, steps;
+        const char* prefix;
+    };
+    const Row rows[] = {{0, 5, 0, ""},     {1, 5, 1, ""},         {5, 5, 5, ""},
+                        {6, 5, 5, "(6) "}, {256, 5, 5, "(256) "}, {256, 300, 256, ""}};
+    for (const Row& row : rows) {
+        EXPECT_EQ(sg::viewer::indentSteps(row.depth, row.maxSteps), row.steps) << row.depth;
+        EXPECT_EQ(sg::viewer::depthPrefix(row.depth, row.maxSteps), row.prefix) << row.depth;
+    }
+}
+
 TEST(HierarchyRows, AChainTooDeepForRecursion) {
     sg::TransformTree tree;
     Transform node;
