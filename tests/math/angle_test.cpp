@@ -81,6 +81,33 @@ TEST(WrapAngles, Table) {
     }
 }
 
+// Out of range by many turns: the remainder by a true 2 pi, not by the rounded 2 pi<T> (whose
+// error grew with the turns: 0.028 rad at 1e6 rad in float). Checked through sin and cos in
+// long double, which reduce exactly: the wrapped angle turns as the given one does.
+template <typename T>
+void expectSameTurn(T angle, T wrapped, long double tolerance) {
+    EXPECT_NEAR(std::sin((long double)wrapped), std::sin((long double)angle), tolerance) << angle;
+    EXPECT_NEAR(std::cos((long double)wrapped), std::cos((long double)angle), tolerance) << angle;
+}
+
+TEST(WrapAngles, ManyTurnsKeepTheirRotation) {
+    for (const float angle : {7.0f, -100.5f, 1e6f, -3.3e7f, 1e30f, 3.4e38f}) {
+        const float s = sg::wrapSigned(angle), p = sg::wrapPositive(angle);
+        EXPECT_TRUE(s > -sg::pi<float> && s <= sg::pi<float>) << angle;
+        EXPECT_TRUE(p >= 0.0f && p < 2 * sg::pi<float>) << angle;
+        // An ulp or two of the result, and for [0, 2 pi) the rounding of adding 2 pi<float>.
+        expectSameTurn(angle, s, 3e-7L);
+        expectSameTurn(angle, p, 6e-7L);
+    }
+    for (const double angle : {7.0, -1e6, 1e15, -1e300}) {
+        const double s = sg::wrapSigned(angle), p = sg::wrapPositive(angle);
+        EXPECT_TRUE(s > -kPi && s <= kPi) << angle;
+        EXPECT_TRUE(p >= 0.0 && p < 2 * kPi) << angle;
+        expectSameTurn(angle, s, 6e-16L);
+        expectSameTurn(angle, p, 1.2e-15L);
+    }
+}
+
 // An int angle would be converted with pi<int> = 3 (sg::radians(90) == 0): refused at compile
 // time instead.
 template <typename T>

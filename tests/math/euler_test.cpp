@@ -285,6 +285,22 @@ TEST(GimbalLock, DistanceIsMeasuredFromTheNearestSingularValue) {
     }
 }
 
+// A middle angle many half turns out: the distance to the nearest true singular value (a true
+// pi / 2 + k pi for Tait-Bryan orders, k pi for proper ones), which long double sin and cos
+// give exactly: asin |cos| and asin |sin|. The old reduction by the rounded pi<float> was off by
+// 1.8e-6 at 64.4 and by 1.7e-4 at 6284.8 (an audit's figures).
+TEST(GimbalLock, DistanceOfAMiddleAngleManyHalfTurnsOut) {
+    const EulerConvention taitBryan{EulerOrder::YXZ, kExt}, proper{EulerOrder::ZXZ, kInt};
+    for (const float middle : {64.4026489f, 6284.75586f, -1000.25f, 3e7f}) {
+        const long double m = middle;
+        const float tb = gimbalLockDistance(EulerAngles<float>{{0.0f, middle, 0.0f}, taitBryan});
+        const float pe = gimbalLockDistance(EulerAngles<float>{{0.0f, middle, 0.0f}, proper});
+        // The wrapped angle's rounding (an ulp of up to pi: 2.4e-7) and pi<float>'s (1e-7).
+        EXPECT_NEAR(tb, std::asin(std::abs(std::cos(m))), 4e-7L) << middle;
+        EXPECT_NEAR(pe, std::asin(std::abs(std::sin(m))), 4e-7L) << middle;
+    }
+}
+
 TEST(EulerWrap, MovesEachAngleIntoTheRangeAndKeepsTheRotation) {
     const double p = pi<double>;
     const EulerAngles<double> e{{1.5 * p, -0.5 * p, 6.5 * p}, kUnityEuler};

@@ -142,6 +142,43 @@ TEST(ExtremeMagnitudes, ToEulerOfAHugeQuaternionIsThatOfItsDirection) {
     }
 }
 
+// All four components near FLT_MAX, so that the hypot of two sums of them overflowed after the
+// old halving (a false gimbal lock, 0.18 rad off; found by an audit over random such inputs).
+TEST(ExtremeMagnitudes, ToEulerOfAQuaternionNearFloatMaxIsThatOfItsDirection) {
+    const glm::quat huge =
+        quatXYZW(-1.32776908e38f, -1.11180056e38f, 1.16102415e38f, -1.39069435e38f);
+    const sg::EulerConvention xyz{sg::EulerOrder::XYZ, sg::EulerFrame::Extrinsic};
+    const glm::quat back = sg::toQuat(sg::toEuler(huge, xyz));
+    EXPECT_LE(rotationDifference(Quat(back), Quat(sg::normalize(huge))), 8e-7);
+}
+
+// Finite inputs whose length, or an intermediate, overflows float: each gave NaN, infinity or
+// a lost axis. Expected values from the inputs scaled down by hand.
+TEST(ExtremeMagnitudes, RotationVectorsAxesAndRotatedVectorsNearFloatMax) {
+    const glm::vec3 diagonal(3e38f, 3e38f, 0.0f);
+    const sg::AxisAngle<float> axisAngle = sg::toAxisAngle(quatXYZW(3e38f, 3e38f, 0.0f, 1.0f));
+    EXPECT_NEAR(axisAngle.axis.x, float(kRootHalf), 1e-7f);
+    EXPECT_NEAR(axisAngle.axis.y, float(kRootHalf), 1e-7f);
+    EXPECT_EQ(axisAngle.axis.z, 0.0f);
+    EXPECT_NEAR(axisAngle.angle, sg::pi<float>, 1e-6f);
+
+    // |v| = 4.24e38 > FLT_MAX; the half angle 2.12e38 is a float (this product, as the engine
+    // rounds it): the quaternion turns about the diagonal by cos/sin of it.
+    const double half = double(1.5e38f * std::sqrt(2.0f));
+    const glm::quat fromVector = sg::toQuat(sg::RotationVector<float>{diagonal});
+    EXPECT_NEAR(glm::length(fromVector), 1.0f, 2e-7f);
+    EXPECT_NEAR(fromVector.w, std::cos(half), 2e-7);
+    EXPECT_NEAR(fromVector.x, kRootHalf * std::sin(half), 2e-7);
+
+    const glm::quat exponential = sg::exp(quatXYZW(3e38f, 3e38f, 0.0f, 0.0f));
+    EXPECT_NEAR(glm::length(exponential), 1.0f, 4e-7f);
+    EXPECT_NEAR(exponential.w, std::cos(2 * half), 4e-7) << "cos |v|, |v| = 2 half";
+
+    const glm::vec3 rotated =
+        sg::rotate(quatXYZW(0.0f, 0.0f, 1.0f, 0.0f), glm::vec3(3e38f, 0.0f, 0.0f));
+    EXPECT_EQ(rotated, glm::vec3(-3e38f, 0.0f, 0.0f)) << "half a turn about Z";
+}
+
 TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {
     const Quat zero(0.0, 0.0, 0.0, 0.0);
     EXPECT_EQ(sg::toMat3(zero), glm::dmat3(1.0));

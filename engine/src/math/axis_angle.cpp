@@ -43,6 +43,13 @@ glm::qua<T> toQuat(const AxisAngle<T>& axisAngle, bool* degenerate) {
 template <typename T>
 glm::qua<T> toQuat(const RotationVector<T>& rotationVector) {
     const T angle = detail::stableLength(rotationVector.value);
+    if (std::isinf(angle) && detail::hasDirection(rotationVector.value)) {
+        // Finite, but too long for its length to be a T: the half angle still is one (halving
+        // a huge value is exact).
+        const T half = detail::stableLength(rotationVector.value * T(0.5));
+        const glm::vec<3, T> v = detail::stableUnit(rotationVector.value) * std::sin(half);
+        return glm::qua<T>(std::cos(half), v.x, v.y, v.z);
+    }
     const T half = angle / T(2);
     // v / |v| * sin(|v| / 2) without the division by |v|, which is 0 for the identity.
     const glm::vec<3, T> v = rotationVector.value * (sinOverX(half) / T(2));
@@ -58,8 +65,11 @@ AxisAngle<T> toAxisAngle(const glm::qua<T>& rotation) {
     if (sinHalf == T(0))
         return AxisAngle<T>{};
     // atan2 instead of the lecture's 2 acos(w): accurate for every angle (acos loses half the
-    // digits near w = 1) and correct for a q that is not exactly unit.
-    return AxisAngle<T>{v / sinHalf, T(2) * std::atan2(sinHalf, sign * rotation.w)};
+    // digits near w = 1) and correct for a q that is not exactly unit. A finite q whose vector
+    // part's length overflows keeps its axis (v / infinity would be 0).
+    const glm::vec<3, T> axis =
+        std::isinf(sinHalf) && detail::hasDirection(v) ? detail::stableUnit(v) : v / sinHalf;
+    return AxisAngle<T>{axis, T(2) * std::atan2(sinHalf, sign * rotation.w)};
 }
 
 template <typename T>

@@ -202,11 +202,11 @@ EulerAngles<T> toEuler(const glm::qua<T>& rotation, EulerConvention convention) 
     const int k = proper ? 3 - i - j : axisIndex(axes[2]);
     const T e = (j - i + 3) % 3 == 1 ? T(1) : T(-1);  // +1 for XYZ, YZX, ZXY
 
-    // Halved when a sum of two components could overflow (the angles do not depend on the
-    // scale, and halving is exact).
+    // Quartered when a sum of two components, or the hypot of two sums, could overflow (the
+    // angles do not depend on the scale, and the scaling is exact).
     const T largest = std::max(
         {std::abs(rotation.x), std::abs(rotation.y), std::abs(rotation.z), std::abs(rotation.w)});
-    const T scale = largest > std::numeric_limits<T>::max() / T(2) ? T(0.5) : T(1);
+    const T scale = largest > std::numeric_limits<T>::max() / T(4) ? T(0.25) : T(1);
     const std::array<T, 3> v = {scale * rotation.x, scale * rotation.y, scale * rotation.z};
     const T w = scale * rotation.w;
     const T a = proper ? w : w - v[j];
@@ -256,8 +256,10 @@ EulerAngles<T> toEuler(const EulerAngles<T>& euler, EulerConvention convention) 
 
 template <typename T>
 T gimbalLockDistance(const EulerAngles<T>& euler) {
-    // remainder() is exact, so an angle at its singular value gives exactly 0.
-    const T offset = std::abs(std::remainder(euler.angles[1], pi<T>));  // in [0, pi/2]
+    // remainder() is exact, so an angle at its singular value (a multiple of pi<T> / 2, what
+    // toEuler() returns at a lock) gives exactly 0. wrapSigned() first: for an angle many turns
+    // out the rounding of pi<T> would grow with the number of half turns.
+    const T offset = std::abs(std::remainder(wrapSigned(euler.angles[1]), pi<T>));  // [0, pi/2]
     return isProperEuler(euler.convention.order) ? offset : pi<T> / T(2) - offset;
 }
 

@@ -139,6 +139,15 @@ template <typename T>
 glm::qua<T> exp(const glm::qua<T>& q) {
     const glm::vec<3, T> v = vectorPart(q);
     const T angle = detail::stableLength(v);  // |v| of 1e154 squares to infinity in double
+    if (std::isinf(angle) && detail::hasDirection(v)) {
+        // Finite, but |v| is too large for a T: from its half, h = |v / 2| (exact halving),
+        // sin |v| = 2 sin h cos h and cos |v| = cos^2 h - sin^2 h.
+        const T h = detail::stableLength(v * T(0.5));
+        const T sinH = std::sin(h), cosH = std::cos(h);
+        const glm::vec<3, T> u = detail::stableUnit(v) * (T(2) * sinH * cosH);
+        return quatXYZW(scaledExp(q.w, u.x), scaledExp(q.w, u.y), scaledExp(q.w, u.z),
+                        scaledExp(q.w, cosH * cosH - sinH * sinH));
+    }
     const T s = sinc(angle);
     return quatXYZW(scaledExp(q.w, s * v.x), scaledExp(q.w, s * v.y), scaledExp(q.w, s * v.z),
                     scaledExp(q.w, std::cos(angle)));
@@ -169,12 +178,31 @@ glm::qua<T> pow(const glm::qua<T>& q, T t) {
     return sg::exp(sg::log(q) * t);
 }
 
+namespace {
+
+// q v q* expanded for unit q: two cross products instead of two quaternion products.
 template <typename T>
-glm::vec<3, T> rotate(const glm::qua<T>& q, const glm::vec<3, T>& v) {
-    // q v q* expanded for unit q: two cross products instead of two quaternion products.
+glm::vec<3, T> rotateUnscaled(const glm::qua<T>& q, const glm::vec<3, T>& v) {
     const glm::vec<3, T> u = vectorPart(q);
     const glm::vec<3, T> twiceCross = T(2) * glm::cross(u, v);
     return v + q.w * twiceCross + glm::cross(u, twiceCross);
+}
+
+}  // namespace
+
+template <typename T>
+glm::vec<3, T> rotate(const glm::qua<T>& q, const glm::vec<3, T>& v) {
+    const glm::vec<3, T> rotated = rotateUnscaled(q, v);
+    const auto finite = [](const glm::vec<3, T>& a) {
+        return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+    };
+    if (finite(rotated) || !finite(v))
+        return rotated;
+    // A finite v near the largest T overflowed in the cross products: rotation is linear, so
+    // rotate v scaled down by a power of two (exact) and scale back.
+    const T largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    const int exponent = std::ilogb(largest);
+    return rotateUnscaled(q, v * std::ldexp(T(1), -exponent)) * std::ldexp(T(1), exponent);
 }
 
 template <typename T>

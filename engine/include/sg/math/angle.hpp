@@ -39,25 +39,40 @@ constexpr T degrees(T radians) {
     return radians * (T(180) / pi<T>);
 }
 
-// Wraps to (-pi, pi]. Exact for inputs already in range.
+namespace detail {
+// The angle minus the nearest whole number of turns, in [-pi, pi]. Up to two turns, by the
+// 2 pi<T> the engine's own angles are made of, exactly (so 2 pi<T> wraps to 0, and a result of
+// atan2 plus or minus 2 pi<T> comes back as it was). Beyond, by a true 2 pi, within an ulp or two:
+// a remainder by the rounded 2 pi<T> would grow its error with the number of turns (0.028 rad
+// at 1e6 rad in float), while sin and cos reduce their argument exactly and atan2 reads the
+// angle back from them.
+template <std::floating_point T>
+T turnRemainder(T angle) {
+    if (std::abs(angle) <= T(4) * pi<T>)
+        return std::remainder(angle, T(2) * pi<T>);
+    return std::atan2(std::sin(angle), std::cos(angle));
+}
+}  // namespace detail
+
+// Wraps to (-pi, pi]. Exact for inputs already in range, and within an ulp or two of the true
+// remainder however many turns the angle holds. NaN or infinity in, NaN out.
 template <std::floating_point T>
 T wrapSigned(T angle) {
     if (angle > -pi<T> && angle <= pi<T>)
         return angle;
-    T wrapped = std::remainder(angle, T(2) * pi<T>);  // in [-pi, pi]
+    const T wrapped = detail::turnRemainder(angle);
     return wrapped <= -pi<T> ? wrapped + T(2) * pi<T> : wrapped;
 }
 
-// Wraps to [0, 2 pi), -0 to +0. Exact for inputs already in range. Unity's eulerAngles use this
-// range.
+// Wraps to [0, 2 pi), -0 to +0, as wrapSigned() does. Unity's eulerAngles use this range.
 template <std::floating_point T>
 T wrapPositive(T angle) {
     if (angle >= T(0) && angle < T(2) * pi<T>)
         return angle + T(0);  // + 0 turns -0 into 0
-    T wrapped = std::fmod(angle, T(2) * pi<T>);
+    T wrapped = detail::turnRemainder(angle);
     if (wrapped < T(0))
         wrapped += T(2) * pi<T>;
-    // fmod of a tiny negative number plus 2 pi rounds to exactly 2 pi.
+    // A tiny negative remainder plus 2 pi rounds to exactly 2 pi.
     return wrapped >= T(2) * pi<T> ? T(0) : wrapped + T(0);
 }
 
