@@ -151,6 +151,10 @@ TEST_F(CarFixture, SiblingIndexOutOfRange) {
 
 TEST_F(CarFixture, FindByPath) {
     Transform duplicate = tree.create("Wheel1", car);  // a later namesake is never found first
+    // ...but holds what the first lacks: Unity's Find goes on to the next match.
+    Transform nut = tree.create("Nut", duplicate);
+    Transform twin = tree.create("SimpleCar"), twinBody = tree.create("Body", twin);
+    Transform twinSpare = tree.create("Spare", twinBody);
     struct Row {
         Transform from;  // null: from the tree's roots
         const char* path;
@@ -175,6 +179,12 @@ TEST_F(CarFixture, FindByPath) {
         {wheel1, "Hub", hub},
         {hub, "Anything", {}},
         {car, "", {}},
+        {{}, "SimpleCar/Wheel1/Nut", nut},  // in the second Wheel1 only
+        {car, "Wheel1/Nut", nut},
+        {{}, "SimpleCar/Body/Spare", twinSpare},  // in the second root of that name
+        {{}, "SimpleCar/Body", body},             // the first still comes first
+        {{}, "SimpleCar/Wheel1/Bolt", {}},
+        {{}, "SimpleCar/Wheel1/Nut/", {}},
     };
     for (const Row& row : rows) {
         const Transform found = row.from ? row.from.find(row.path) : tree.find(row.path);

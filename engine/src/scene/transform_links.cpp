@@ -93,25 +93,38 @@ std::uint32_t TransformTree::childAt(std::uint32_t parent, std::size_t index) co
 }
 
 // The node reached from `from` by the '/'-separated child names in path; kNone if none is, or
-// if the path or one of its segments is empty.
+// if the path or one of its segments is empty. Depth first over the children whose names match,
+// in sibling order, as Unity's Find: when the first "A" of two lacks the rest of "A/B", the second
+// may hold it. Each node is tried at most once (at the segment of its depth), and no stack is
+// needed: the links lead back up, and the path leads back to the segment before.
 std::uint32_t TransformTree::findPath(std::uint32_t from, std::string_view path) const {
-    if (path.empty())
+    constexpr auto npos = std::string_view::npos;
+    if (path.empty() || path.front() == '/' || path.back() == '/' || path.find("//") != npos)
         return kNone;
-    std::uint32_t id = from;
+    std::size_t begin = 0, end = path.find('/');  // the segment tried at this depth
+    std::uint32_t parent = from, child = nodes_[from].firstChild;
     for (;;) {
-        const std::size_t slash = path.find('/');
-        const std::string_view segment = path.substr(0, slash);
-        if (segment.empty())
-            return kNone;
-        std::uint32_t child = nodes_[id].firstChild;
-        while (child != kNone && names_[child] != segment)
+        if (child == kNone) {  // no child of `parent` leads on: back to parent's next sibling
+            if (parent == from)
+                return kNone;
+            child = nodes_[parent].nextSibling;
+            parent = nodes_[parent].parent;
+            end = begin - 1;
+            const std::size_t slash = path.rfind('/', end - 1);
+            begin = slash == npos ? 0 : slash + 1;
+            continue;
+        }
+        const std::string_view segment = path.substr(begin, end == npos ? npos : end - begin);
+        if (names_[child] != segment) {
             child = nodes_[child].nextSibling;
-        if (child == kNone)
-            return kNone;
-        id = child;
-        if (slash == std::string_view::npos)
-            return id;
-        path.remove_prefix(slash + 1);
+        } else if (end == npos) {
+            return child;
+        } else {
+            parent = child;
+            child = nodes_[child].firstChild;
+            begin = end + 1;
+            end = path.find('/', begin);
+        }
     }
 }
 

@@ -73,7 +73,9 @@ class Transform {
     void setAsFirstSibling();
     void setAsLastSibling();
     // Unity's Transform.Find: a '/'-separated path of child names below this node ("Body",
-    // "Arm/Hand"), first match in sibling order. Null when nothing matches or a segment is empty.
+    // "Arm/Hand"), the first match depth first in sibling order (when the first "Arm" has no
+    // "Hand", a later "Arm" is tried). Null when nothing matches or a segment is empty. Each node
+    // below is tried at most once.
     Transform find(std::string_view path) const;
 
     // Makes this node the last child of `parent` (a null Transform: the last root). With

@@ -109,7 +109,7 @@ class TransformTree {
     void setLocalPoses(std::span<const LocalPose> poses);
 
     // --- Roots and lookup. find() takes "Root/Child/Grandchild" from the roots (a leading '/'
-    // is allowed), first match in sibling order, null when nothing matches.
+    // is allowed), the first match as Transform::find() takes it, null when nothing matches.
     std::size_t rootCount() const;
     ChildRange roots();
     Transform find(std::string_view path);
