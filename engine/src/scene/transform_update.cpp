@@ -427,13 +427,22 @@ TransformTree::MovedPart& TransformTree::takeAllMoved() {
     return part;
 }
 
-// After an exception: the moved nodes taken from dirty_ are marked again, so that the next
-// update() recomputes what this one may not have (recomputing a current matrix is harmless).
-void TransformTree::putBackTaken() noexcept {
-    for (MovedPart& part : movedParts_) {
-        for (std::size_t i = 0; i < part.taken; ++i)
-            dirty_.insert(part.moved[i]);
+// Runs `work`, which takes moved nodes from dirty_ into movedParts_ (each part's moved[0, taken)).
+// If it throws (out of memory only), they are marked again first, so that no world matrix is left
+// stale: the next update() recomputes what this one may not have (recomputing a current matrix
+// is harmless).
+void TransformTree::putBackMovesOnThrow(void (TransformTree::*work)()) {
+    for (MovedPart& part : movedParts_)
         part.taken = 0;
+    try {
+        (this->*work)();
+    } catch (...) {
+        for (MovedPart& part : movedParts_) {
+            for (std::size_t i = 0; i < part.taken; ++i)
+                dirty_.insert(part.moved[i]);
+            part.taken = 0;
+        }
+        throw;
     }
 }
 
@@ -441,108 +450,99 @@ void TransformTree::update() {
     stats_ = {};
     stats_.relayout = layoutStale_;
     ensureLayout();
-    if (dirty_.empty())
-        return;
-    for (MovedPart& part : movedParts_)
-        part.taken = 0;
-    try {
-        // (Tests that let threads start on a few nodes of work get no subtree on the spot, so
-        // that all their work goes through the threaded split of computeRanges().)
-        const std::size_t halfShare = options_.minNodesPerThread / 2;
-        const unsigned threads = threadsFor(options_, dirty_.size() * kMovedNodeWork);
-        const std::size_t parts = threads * kPartsPerThread;
-        const std::vector<std::uint32_t>* later = &scratch_;
-        std::size_t laterWork = 0;
-        if (threads > 1 && splitDirty(parts)) {
-            // Each part takes its own moved nodes from dirty_, so that is shared too, and sets
-            // the hasChanged flags in its own range of changed_: parts start at multiples of 64
-            // nodes, so no two parts write one word of it (std::vector<bool> packs flags into
-            // words of at most 64 bits: unsigned long in libstdc++). A part that cannot allocate
-            // keeps the exception for this thread: a worker's would end the program.
-            struct Job {
-                TransformTree* tree;
-                std::size_t onTheSpotMax;
-            } job{this, std::min(kOnTheSpotShared, halfShare)};
-            workersFor(threads).run(
-                parts,
-                [](void* context, std::size_t t) noexcept {
-                    const Job& j = *static_cast<const Job*>(context);
-                    MovedPart& part = j.tree->movedParts_[t];
-                    try {
-                        part.taken =
-                            j.tree->dirty_.takeWords(part.wordBegin, part.wordEnd, part.moved);
-                        j.tree->computeMoved(part, part.moved.data(), part.taken, j.onTheSpotMax,
-                                             std::uint32_t(part.wordEnd * 64));
-                    } catch (...) {
-                        part.error = std::current_exception();
-                    }
-                },
-                &job, workerSpin(options_));
-            dirty_.endTakes();
-            stats_.threads = threads;
-            std::exception_ptr error;
-            for (MovedPart& part : movedParts_) {
-                if (part.error && !error)
-                    error = part.error;
-                part.error = nullptr;
-            }
-            if (error)
-                std::rethrow_exception(error);
-            // What the parts could not mark themselves: the ends of subtrees that reach past them.
-            scratch_.clear();
-            for (std::size_t t = 0; t < parts; ++t) {
-                const MovedPart& part = movedParts_[t];
-                for (std::size_t r = 0; r < part.subtrees.size(); r += 2)
-                    markChanged(part.subtrees[r], part.subtrees[r + 1]);
-                scratch_.insert(scratch_.end(), part.later.begin(), part.later.end());
-                stats_.subtrees += part.subtreeCount;
-                stats_.recomputed += part.recomputed;
-                laterWork += part.laterWork;
-            }
-        } else {
-            MovedPart& part = takeAllMoved();
-            computeMoved(part, part.moved.data(), part.taken, std::min(kOnTheSpot, halfShare),
-                         kNone);
-            stats_.subtrees = part.subtreeCount;
-            stats_.recomputed = part.recomputed;
-            laterWork = part.laterWork;
-            later = &part.later;
+    if (!dirty_.empty())
+        putBackMovesOnThrow(&TransformTree::updateMoved);
+}
+
+void TransformTree::updateMoved() {
+    // (Tests that let threads start on a few nodes of work get no subtree on the spot, so
+    // that all their work goes through the threaded split of computeRanges().)
+    const std::size_t halfShare = options_.minNodesPerThread / 2;
+    const unsigned threads = threadsFor(options_, dirty_.size() * kMovedNodeWork);
+    const std::size_t parts = threads * kPartsPerThread;
+    const std::vector<std::uint32_t>* later = &scratch_;
+    std::size_t laterWork = 0;
+    if (threads > 1 && splitDirty(parts)) {
+        // Each part takes its own moved nodes from dirty_, so that is shared too, and sets
+        // the hasChanged flags in its own range of changed_: parts start at multiples of 64
+        // nodes, so no two parts write one word of it (std::vector<bool> packs flags into
+        // words of at most 64 bits: unsigned long in libstdc++). A part that cannot allocate
+        // keeps the exception for this thread: a worker's would end the program.
+        struct Job {
+            TransformTree* tree;
+            std::size_t onTheSpotMax;
+        } job{this, std::min(kOnTheSpotShared, halfShare)};
+        workersFor(threads).run(
+            parts,
+            [](void* context, std::size_t t) noexcept {
+                const Job& j = *static_cast<const Job*>(context);
+                MovedPart& part = j.tree->movedParts_[t];
+                try {
+                    part.taken = j.tree->dirty_.takeWords(part.wordBegin, part.wordEnd, part.moved);
+                    j.tree->computeMoved(part, part.moved.data(), part.taken, j.onTheSpotMax,
+                                         std::uint32_t(part.wordEnd * 64));
+                } catch (...) {
+                    part.error = std::current_exception();
+                }
+            },
+            &job, workerSpin(options_));
+        dirty_.endTakes();
+        stats_.threads = threads;
+        std::exception_ptr error;
+        for (MovedPart& part : movedParts_) {
+            if (part.error && !error)
+                error = part.error;
+            part.error = nullptr;
         }
-        if (laterWork > 0)
-            computeRanges(*later, laterWork);
-    } catch (...) {
-        putBackTaken();
-        throw;
+        if (error)
+            std::rethrow_exception(error);
+        // What the parts could not mark themselves: the ends of subtrees that reach past them.
+        scratch_.clear();
+        for (std::size_t t = 0; t < parts; ++t) {
+            const MovedPart& part = movedParts_[t];
+            for (std::size_t r = 0; r < part.subtrees.size(); r += 2)
+                markChanged(part.subtrees[r], part.subtrees[r + 1]);
+            scratch_.insert(scratch_.end(), part.later.begin(), part.later.end());
+            stats_.subtrees += part.subtreeCount;
+            stats_.recomputed += part.recomputed;
+            laterWork += part.laterWork;
+        }
+    } else {
+        MovedPart& part = takeAllMoved();
+        computeMoved(part, part.moved.data(), part.taken, std::min(kOnTheSpot, halfShare), kNone);
+        stats_.subtrees = part.subtreeCount;
+        stats_.recomputed = part.recomputed;
+        laterWork = part.laterWork;
+        later = &part.later;
     }
+    if (laterWork > 0)
+        computeRanges(*later, laterWork);
 }
 
 void TransformTree::updateAll() {
     stats_ = {};
     stats_.relayout = layoutStale_;
     ensureLayout();
-    for (MovedPart& part : movedParts_)
-        part.taken = 0;
-    try {
-        const MovedPart& part = takeAllMoved();
-        std::uint32_t covered = 0;
-        for (std::size_t i = 0; i < part.taken; ++i) {
-            const std::uint32_t d = part.moved[i];
-            if (d < covered)
-                continue;
-            covered = d + dense_[d].size;
-            markChanged(d, covered);
-        }
-        const std::uint32_t end = std::uint32_t(denseId_.size());
-        if (end <= 1)
-            return;
-        stats_.subtrees = 1;
-        stats_.recomputed = end - 1;
-        scratch_.assign({1u, end});
-        computeRanges(scratch_, end - 1);
-    } catch (...) {
-        putBackTaken();
-        throw;
+    putBackMovesOnThrow(&TransformTree::recomputeAll);
+}
+
+void TransformTree::recomputeAll() {
+    const MovedPart& part = takeAllMoved();
+    std::uint32_t covered = 0;
+    for (std::size_t i = 0; i < part.taken; ++i) {
+        const std::uint32_t d = part.moved[i];
+        if (d < covered)
+            continue;
+        covered = d + dense_[d].size;
+        markChanged(d, covered);
     }
+    const std::uint32_t end = std::uint32_t(denseId_.size());
+    if (end <= 1)
+        return;
+    stats_.subtrees = 1;
+    stats_.recomputed = end - 1;
+    scratch_.assign({1u, end});
+    computeRanges(scratch_, end - 1);
 }
 
 }  // namespace sg

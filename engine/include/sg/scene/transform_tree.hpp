@@ -266,7 +266,9 @@ class TransformTree {
         std::exception_ptr error;  // what stopped the part (out of memory), for the caller
     };
     MovedPart& takeAllMoved();
-    void putBackTaken() noexcept;
+    void putBackMovesOnThrow(void (TransformTree::*work)());
+    void updateMoved();
+    void recomputeAll();
     UpdateWorkers& workersFor(unsigned threads);
     void markChanged(std::uint32_t begin, std::uint32_t end);
     void computeMoved(MovedPart& part, const std::uint32_t* moved, std::size_t count,
