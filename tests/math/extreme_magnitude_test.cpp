@@ -177,6 +177,10 @@ TEST(ExtremeMagnitudes, RotationVectorsAxesAndRotatedVectorsNearFloatMax) {
     const glm::vec3 rotated =
         sg::rotate(quatXYZW(0.0f, 0.0f, 1.0f, 0.0f), glm::vec3(3e38f, 0.0f, 0.0f));
     EXPECT_EQ(rotated, glm::vec3(-3e38f, 0.0f, 0.0f)) << "half a turn about Z";
+    // A NaN quaternion still gives NaN, for a zero vector too (no rescaling by ilogb(0)).
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_TRUE(std::isnan(sg::rotate(quatXYZW(nan, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f)).x));
+    EXPECT_TRUE(std::isnan(sg::rotate(quatXYZW(nan, 0.0f, 0.0f, 1.0f), glm::vec3(1.0f)).y));
 }
 
 TEST(ExtremeMagnitudes, TheZeroQuaternionReadsAsTheIdentityInEveryForm) {

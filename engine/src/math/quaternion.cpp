@@ -196,11 +196,12 @@ glm::vec<3, T> rotate(const glm::qua<T>& q, const glm::vec<3, T>& v) {
     const auto finite = [](const glm::vec<3, T>& a) {
         return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
     };
-    if (finite(rotated) || !finite(v))
-        return rotated;
-    // A finite v near the largest T overflowed in the cross products: rotation is linear, so
-    // rotate v scaled down by a power of two (exact) and scale back.
     const T largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    // Only a finite v near the largest T overflows in the cross products (for a unit q they are
+    // at most a few times |v|): a non-finite q, or v, gives its NaN as it is.
+    if (finite(rotated) || !(largest > std::numeric_limits<T>::max() / T(64)) || !finite(v))
+        return rotated;
+    // Rotation is linear: rotate v scaled down by a power of two (exact) and scale back.
     const int exponent = std::ilogb(largest);
     return rotateUnscaled(q, v * std::ldexp(T(1), -exponent)) * std::ldexp(T(1), exponent);
 }
