@@ -46,10 +46,22 @@ bool finite(const glm::mat4& m) {
     return true;
 }
 
+struct NodeValues {
+    glm::vec3 position;
+    glm::quat rotation;
+    glm::vec3 scale;
+    glm::mat4 world;
+};
+
+NodeValues valuesOf(const Transform& node) {
+    return {node.localPosition(), node.localRotation(), node.localScale(),
+            node.localToWorldMatrix()};
+}
+
 // The scene format promises finite values, and a dump that printed null in their place would
 // hide where they went wrong: name the node and the value instead.
-void checkFinite(const Transform& node, const glm::vec3& p, const glm::quat& r, const glm::vec3& s,
-                 const glm::mat4& m, double time) {
+void checkFinite(const Transform& node, double time) {
+    const auto [p, r, s, m] = valuesOf(node);
     const char* what = !finite(p.x, p.y, p.z)        ? "local position"
                        : !finite(r.x, r.y, r.z, r.w) ? "local rotation"
                        : !finite(s.x, s.y, s.z)      ? "local scale"
@@ -66,18 +78,6 @@ void checkFinite(const Transform& node, const glm::vec3& p, const glm::quat& r, 
                     (world ? ": its position and scale, with those of its ancestors, go beyond "
                              "the range of 32-bit floats"
                            : ""));
-}
-
-struct NodeValues {
-    glm::vec3 position;
-    glm::quat rotation;
-    glm::vec3 scale;
-    glm::mat4 world;
-};
-
-NodeValues valuesOf(const Transform& node) {
-    return {node.localPosition(), node.localRotation(), node.localScale(),
-            node.localToWorldMatrix()};
 }
 
 void appendNode(std::string& out, const Transform& node) {
@@ -106,10 +106,8 @@ void appendNode(std::string& out, const Transform& node) {
 }  // namespace
 
 void writeSceneJson(Scene& scene, const std::function<void(std::string_view)>& write) {
-    for (Transform node : scene.transforms().hierarchyOrder()) {
-        const auto [p, r, s, m] = valuesOf(node);
-        checkFinite(node, p, r, s, m, scene.time());
-    }
+    for (Transform node : scene.transforms().hierarchyOrder())
+        checkFinite(node, scene.time());
     constexpr std::size_t kPiece = 64 * 1024;
     std::string out = R"({"time": )";
     appendNumber(out, scene.time());

@@ -18,8 +18,8 @@ namespace sg {
 inline void TransformTree::DirtySet::grow(std::size_t size) {
     const std::size_t words = (size + 63) / 64;
     if (words > bits_.size()) {
-        summary_.resize((words + 63) / 64,
-                        0);  // first: a longer summary is harmless if the next throws
+        // The summary first: if the bits then cannot grow, a longer summary is harmless.
+        summary_.resize((words + 63) / 64, 0);
         bits_.resize(words, 0);
     }
 }

@@ -102,7 +102,8 @@ void TransformTree::ensureLayout() {
 // their nodes; the holes of destroyed subtrees end up past the live nodes and are cut off.
 //
 // Everything it allocates is allocated before the first change, so that if that throws (out of
-// memory) the tree is as it was.
+// memory) the tree is as it was. (Only the debug checker at the end allocates after, when the new
+// layout is complete.)
 void TransformTree::relayout() {
     const std::uint32_t oldSize = std::uint32_t(denseId_.size());
     const std::uint32_t count = std::uint32_t(liveCount_ + 1);
