@@ -186,7 +186,9 @@ void componentsSection(ViewerSession& session, Transform& node) {
                         mesh->asset->primitives.size());
         } else {
             ImGui::Text("Mesh: %s", std::string(builtinMeshName(mesh->mesh)).c_str());
-            ImGui::ColorEdit3("colour (sRGB)", &mesh->color.x);
+            glm::vec3 colour = mesh->color;
+            if (colourEdit3("colour (sRGB)", &colour.x))
+                mesh->color = colour;
             ImGui::Checkbox("double-sided", &mesh->doubleSided);
         }
     }
@@ -202,7 +204,9 @@ void componentsSection(ViewerSession& session, Transform& node) {
             session.useSceneCamera(node.path());
     }
     if (DirectionalLightComponent* light = scene.lights().find(h)) {
-        ImGui::ColorEdit3("light colour", &light->color.x);
+        glm::vec3 colour = light->color;
+        if (colourEdit3("light colour", &colour.x))
+            light->color = colour;
         const float intensityBefore = light->intensity;
         float intensity = intensityBefore;
         if (dragFloats("intensity", &intensity, 1, 0.01f, 0.0f, 100.0f, "%.2f")) {

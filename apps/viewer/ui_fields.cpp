@@ -34,15 +34,9 @@ bool dragField(const char* label, float* values, int count, float speed, float m
     }
 }
 
-}  // namespace
-
-bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
-                const char* format) {
-    count = std::clamp(count, 1, 4);
-    const ImGuiID id = ImGui::GetID(label);
-    float edited[4] = {};
-    std::copy_n(values, count, edited);
-    const bool changed = dragField(label, edited, count, speed, min, max, format);
+// Whether `edited`, what the widget `id` (the last item) left in its copy of `values` this
+// frame, applies now; writes it to `values` when it does.
+bool applyLiveOrOnCommit(ImGuiID id, float* values, const float* edited, int count, bool changed) {
     // A drag holds the left button and no text cursor; a typed entry has the text cursor (and
     // the button is up, or down only to place that cursor).
     const bool dragging = ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
@@ -64,6 +58,25 @@ bool dragFloats(const char* label, float* values, int count, float speed, float 
         return true;
     }
     return false;
+}
+
+}  // namespace
+
+bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
+                const char* format) {
+    count = std::clamp(count, 1, 4);
+    const ImGuiID id = ImGui::GetID(label);
+    float edited[4] = {};
+    std::copy_n(values, count, edited);
+    const bool changed = dragField(label, edited, count, speed, min, max, format);
+    return applyLiveOrOnCommit(id, values, edited, count, changed);
+}
+
+bool colourEdit3(const char* label, float* rgb) {
+    const ImGuiID id = ImGui::GetID(label);
+    float edited[3] = {rgb[0], rgb[1], rgb[2]};
+    const bool changed = ImGui::ColorEdit3(label, edited);
+    return applyLiveOrOnCommit(id, rgb, edited, 3, changed);
 }
 
 bool clickedOnEmptyContent() {

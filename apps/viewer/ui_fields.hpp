@@ -14,6 +14,11 @@ namespace sg::viewer {
 bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
                 const char* format);
 
+// ImGui::ColorEdit3 over `rgb`, applied as dragFloats applies: live while the mouse drags a
+// channel or the picker, a typed channel or hex code only when committed (typing 200 would
+// otherwise apply 2 and 20 first). Returns true when `rgb` should be applied now.
+bool colourEdit3(const char* label, float* rgb);
+
 // True when the left button went down this frame on empty space inside the current window's
 // content: not on an item, nor the title bar, the scroll bars or the window's edges (which move,
 // collapse and resize the window).

@@ -1,9 +1,11 @@
 // ui_fields.hpp through Dear ImGui itself, without a window: a context with the default font,
 // fed mouse and keys frame by frame as the GLFW back end would feed them. A number typed into a
-// drag field applies once, when committed, never keystroke by keystroke; Escape drops it; a drag
-// still applies live. A click on a panel's empty content is told from one on its title bar.
+// drag field or a colour edit's channel applies once, when committed, never keystroke by
+// keystroke; Escape drops it; a drag still applies live. A click on a panel's empty content is told
+// from one on its title bar.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include <imgui.h>
@@ -71,8 +73,26 @@ struct Field {
     }
 };
 
+// A colour edit over `rgb`, as the inspector draws one; `centre` is that of its red channel.
+struct ColourField {
+    float rgb[3] = {0.0f, 0.0f, 0.0f};
+    std::vector<float> appliedRed;
+    ImVec2 centre;
+
+    void draw() {
+        float edited[3] = {rgb[0], rgb[1], rgb[2]};
+        if (colourEdit3("colour", edited)) {
+            appliedRed.push_back(edited[0]);
+            std::copy_n(edited, 3, rgb);
+        }
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        centre = ImVec2(min.x + 8.0f, 0.5f * (min.y + max.y));
+    }
+};
+
 // Ctrl+click on the field (text entry), then `text` typed a character a frame.
-void typeInto(HeadlessImGui& ui, Field& field, const char* text) {
+template <typename AnyField>
+void typeInto(HeadlessImGui& ui, AnyField& field, const char* text) {
     const auto draw = [&] { field.draw(); };
     ui.frame(draw);
     ui.io().MousePos = field.centre;
@@ -89,7 +109,8 @@ void typeInto(HeadlessImGui& ui, Field& field, const char* text) {
     }
 }
 
-void press(HeadlessImGui& ui, Field& field, int key) {
+template <typename AnyField>
+void press(HeadlessImGui& ui, AnyField& field, int key) {
     const auto draw = [&] { field.draw(); };
     ui.io().KeysDown[key] = true;
     ui.frame(draw);
@@ -141,6 +162,28 @@ TEST(UiFields, ADragAppliesLive) {
     const std::size_t applied = field.applied.size();
     ui.frame(draw, 2);
     EXPECT_EQ(field.applied.size(), applied) << "nothing more on release";
+}
+
+TEST(UiFields, ATypedColourChannelAppliesOnceWhenCommitted) {
+    HeadlessImGui ui;
+    ColourField field;
+    typeInto(ui, field, "200");
+    EXPECT_TRUE(field.appliedRed.empty())
+        << "applied " << field.appliedRed.front() * 255.0f << "/255 while typing";
+    EXPECT_EQ(field.rgb[0], 0.0f);
+    press(ui, field, kEnterKey);
+    ASSERT_EQ(field.appliedRed.size(), 1u);
+    EXPECT_FLOAT_EQ(field.appliedRed[0], 200.0f / 255.0f);
+    EXPECT_EQ(field.rgb[1], 0.0f) << "only the red channel was typed";
+}
+
+TEST(UiFields, EscapeDropsATypedColourChannel) {
+    HeadlessImGui ui;
+    ColourField field;
+    typeInto(ui, field, "90");
+    press(ui, field, kEscapeKey);
+    EXPECT_TRUE(field.appliedRed.empty());
+    EXPECT_EQ(field.rgb[0], 0.0f);
 }
 
 // Clicks at `where` in a panel with a button and many lines of text, scrolled down.
