@@ -229,26 +229,32 @@ TEST(GltfLimits, SharedWeightsAreCheckedAsWeights) {
 
 // Siblings with one name (glTF allows it) get "_1", "_2", ... in file order, with a warning, so
 // that a path names one node; a suffix that another sibling has as its own name is skipped, so
-// that sibling keeps it; names under different parents stay as they are.
+// that sibling keeps it, and so is a name made for a node (an unnamed one's "node<i>", '_' for
+// '/'), whichever comes first; names under different parents stay as they are.
 TEST(GltfLimits, SiblingNamesAreMadeUnique) {
     GltfBuilder b;
     const int leaf = b.addNode({{"name", "A"}});
-    for (const json& node : {json{{"name", "A"}, {"children", {leaf}}}, json{{"name", "A"}},
-                             json{{"name", "A_1"}}, json::object(), json{{"name", "node4"}}})
+    for (const json& node :
+         {json{{"name", "A"}, {"children", {leaf}}}, json{{"name", "A"}}, json{{"name", "A_1"}},
+          json::object(), json{{"name", "node4"}, {"translation", {0, 5, 0}}},
+          json{{"name", "a/b"}}, json{{"name", "a_b"}, {"translation", {0, 7, 0}}}})
         b.addRoot(b.addNode(node));
     std::vector<std::string> warnings;
     Scene scene = load(b, &warnings);
-    for (const char* path :
-         {"test/A", "test/A/A", "test/A_1", "test/A_2", "test/node4", "test/node4_1"})
+    for (const char* path : {"test/A", "test/A/A", "test/A_1", "test/A_2", "test/node4",
+                             "test/node4_1", "test/a_b", "test/a_b_1"})
         EXPECT_TRUE(scene.find(path)) << path;
     EXPECT_EQ(scene.find("test/A_2").childCount(), 0u);  // the second A, not the first
     EXPECT_EQ(scene.find("test").child(2).name(), "A_1") << "the file's own A_1";
-    EXPECT_EQ(warnings,
-              (std::vector<std::string>{
-                  "test.gltf: /nodes/2: another node under the same parent is named 'A'; "
-                  "imported as 'A_2'",
-                  "test.gltf: /nodes/5: another node under the same parent is named 'node4'; "
-                  "imported as 'node4_1'"}));
+    EXPECT_EQ(scene.find("test/node4").localPosition().y, 5.0f) << "the file's own node4";
+    EXPECT_EQ(scene.find("test/a_b").localPosition().y, 7.0f) << "the file's own a_b";
+    EXPECT_EQ(warnings, (std::vector<std::string>{
+                            "test.gltf: /nodes/2: another node under the same parent is named "
+                            "'A'; imported as 'A_2'",
+                            "test.gltf: /nodes/4: another node under the same parent is named "
+                            "'node4' (the name made for this unnamed node); imported as 'node4_1'",
+                            "test.gltf: /nodes/6: another node under the same parent is named "
+                            "'a_b' (this node's 'a/b' with '_' for '/'); imported as 'a_b_1'"}));
     EXPECT_EQ(validateText(b.gltf()).warnings, warnings);
 }
 

@@ -113,8 +113,8 @@ class SiblingNames {
     std::unordered_map<std::string, std::size_t> nextSuffix;
 
     std::string claim(const std::string& name) { return claimFrom(name, false); }
-    // For a node the file does not have (a matrix's extra parent): not even its first choice may
-    // be a name a sibling has in the file.
+    // For a name the file does not have (a matrix's extra parent, an unnamed node's "node<i>", a
+    // name with '_' for '/'): not even its first choice may be a name a sibling has in the file.
     std::string claimUnwritten(const std::string& name) { return claimFrom(name, true); }
 
   private:
@@ -224,10 +224,29 @@ void addComponents(Scene& scene, Transform node, const tinygltf::Model& model, i
     }
 }
 
-std::string nodeName(const tinygltf::Node& node, int index) {
-    std::string name = node.name.empty() ? "node" + std::to_string(index) : node.name;
-    std::replace(name.begin(), name.end(), '/', '_');
-    return name;
+// A node's name: the file's, or one made for it: "node<i>" (its index) for an unnamed node, and
+// '_' for each '/' (which paths use). Only a name as written is one the file has (the one a path
+// written for that node uses), so only such a name may be claimed over a made one.
+struct NodeName {
+    std::string name;
+    bool asWritten = true;
+};
+
+NodeName nodeName(const tinygltf::Node& node, int index) {
+    NodeName made{node.name.empty() ? "node" + std::to_string(index) : node.name};
+    made.asWritten = !node.name.empty() && node.name.find('/') == std::string::npos;
+    std::replace(made.name.begin(), made.name.end(), '/', '_');
+    return made;
+}
+
+std::string renamedWarning(const tinygltf::Node& node, const NodeName& wanted,
+                           const std::string& name) {
+    const std::string why = wanted.asWritten ? ""
+                            : node.name.empty()
+                                ? " (the name made for this unnamed node)"
+                                : " (this node's '" + node.name + "' with '_' for '/')";
+    return "another node under the same parent is named '" + wanted.name + "'" + why +
+           "; imported as '" + name + "'";
 }
 
 }  // namespace
@@ -253,19 +272,20 @@ int buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& load
     for (const Transform& child : parent.children())
         siblings[-1].taken.insert(child.name());
     for (int index : order) {
-        siblings[parents[std::size_t(index)]].written.insert(
-            nodeName(model.nodes[std::size_t(index)], index));
+        const NodeName name = nodeName(model.nodes[std::size_t(index)], index);
+        if (name.asWritten)
+            siblings[parents[std::size_t(index)]].written.insert(name.name);
     }
     try {
         for (int index : order) {
             const int up = parents[std::size_t(index)];
-            const std::string wanted = nodeName(model.nodes[std::size_t(index)], index);
+            const tinygltf::Node& n = model.nodes[std::size_t(index)];
+            const NodeName wanted = nodeName(n, index);
             SiblingNames& names = siblings[up];
-            const std::string name = names.claim(wanted);
-            if (name != wanted) {
-                context.warn(ptr("nodes", index), "another node under the same parent is named '" +
-                                                      wanted + "'; imported as '" + name + "'");
-            }
+            const std::string name =
+                wanted.asWritten ? names.claim(wanted.name) : names.claimUnwritten(wanted.name);
+            if (name != wanted.name)
+                context.warn(ptr("nodes", index), renamedWarning(n, wanted, name));
             const auto [top, node] =
                 createNode(scene, up >= 0 ? made[std::size_t(up)] : parent, model, index,
                            animated[std::size_t(index)] != 0, name, names, context);
