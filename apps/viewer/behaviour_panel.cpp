@@ -19,8 +19,10 @@ void tooltip(std::string_view text) {
         ImGui::SetTooltip("%.*s", int(text.size()), text.data());
 }
 
-// A reference is shown as its path; typing another path (Enter) retargets it.
-void referenceField(ViewerSession& session, const std::string& label, NodeReference& reference) {
+// A reference is shown as its path; typing another path (Enter) retargets it, unless the
+// parameter must stay outside `node`'s subtree and that path is below it.
+void referenceField(ViewerSession& session, const std::string& label, const Parameter& parameter,
+                    NodeReference& reference, const Transform& node) {
     const bool alive = reference.node && reference.node.alive();
     std::string path = alive ? reference.node.path() : std::string();
     char buffer[256] = {};
@@ -28,14 +30,17 @@ void referenceField(ViewerSession& session, const std::string& label, NodeRefere
     if (ImGui::InputText(label.c_str(), buffer, sizeof buffer,
                          ImGuiInputTextFlags_EnterReturnsTrue)) {
         const Transform target = session.scene().find(buffer);
-        if (target)
-            reference.node = target;
-        else
+        if (!target)
             session.fail(std::string("No node at path '") + buffer + "'");
+        else if (parameter.outsideSubtree && target != node && target.isChildOf(node))
+            session.fail(label + " cannot be '" + target.path() + "', below '" + node.path() +
+                         "': it would move with it");
+        else
+            reference.node = target;
     }
 }
 
-void parameterField(ViewerSession& session, const Parameter& parameter) {
+void parameterField(ViewerSession& session, const Parameter& parameter, const Transform& node) {
     const std::string label(parameter.name);
     if (float* const* value = std::get_if<float*>(&parameter.value)) {
         float edited = **value;
@@ -55,7 +60,7 @@ void parameterField(ViewerSession& session, const Parameter& parameter) {
                 **vector = edited;
         }
     } else if (NodeReference* const* reference = std::get_if<NodeReference*>(&parameter.value)) {
-        referenceField(session, label, **reference);
+        referenceField(session, label, parameter, **reference, node);
     } else {
         ImGui::TextDisabled("%s: (not editable here)", label.c_str());
     }
@@ -80,7 +85,7 @@ void drawBehaviourParameters(ViewerSession& session, const Transform& node) {
         ImGui::SameLine();
         if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             for (const Parameter& parameter : behaviour.parameters())
-                parameterField(session, parameter);
+                parameterField(session, parameter, node);
             ImGui::TreePop();
         }
         ImGui::PopID();

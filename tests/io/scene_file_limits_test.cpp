@@ -58,6 +58,12 @@ const std::vector<Case> kCases = {
      "/nodes/0/behaviours/0/objectToOrbit: missing (required): Orbit needs its node to orbit around"},
     {"OrbitWithoutTargetInAttach", withNodes(R"([{"name": "a"}])", R"(, "attach": [{"path": "a", "behaviours": [{"type": "Spinner"}, {"type": "Orbit", "speed": 5}]}])"),
      "/attach/0/behaviours/1/objectToOrbit: missing (required): Orbit needs its node to orbit around"},
+    {"OrbitAroundItsOwnChild", withNodes(R"([{"name": "p", "behaviours": [{"type": "Orbit", "objectToOrbit": "p/q"}], "children": [{"name": "q", "position": [2, 0, 0]}]}])"),
+     "/nodes/0/behaviours/0/objectToOrbit: 'p/q' is below 'p', the behaviour's own node, so it would move with it"},
+    {"OrbitAroundADeeperDescendantInAttach", withNodes(R"([{"name": "p", "children": [{"name": "q", "children": [{"name": "r"}]}]}])", R"(, "attach": [{"path": "p/q", "behaviours": [{"type": "Orbit", "objectToOrbit": "p/q/r"}]}])"),
+     "/attach/0/behaviours/0/objectToOrbit: 'p/q/r' is below 'p/q', the behaviour's own node, so it would move with it"},
+    {"OrbitAroundItselfOrItsParentLoads", withNodes(R"([{"name": "p", "children": [{"name": "q", "behaviours": [{"type": "Orbit", "objectToOrbit": "p"}, {"type": "Orbit", "objectToOrbit": "p/q"}]}]}])"),
+     "loaded without an error"},
     // World matrices: each value is finite, their product is not.
     {"ScaledChildOfScaledParent", withNodes(R"([{"name": "a", "scale": 3e38, "children": [{"name": "b", "scale": 3e38}]}])"),
      worldOverflow("/nodes/0/children/0", "a/b")},

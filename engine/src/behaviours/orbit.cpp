@@ -33,7 +33,8 @@ std::vector<Parameter> Orbit::parameters() {
         {.name = "objectToOrbit",
          .value = &objectToOrbit,
          .description = "node to orbit around",
-         .required = true},
+         .required = true,
+         .outsideSubtree = true},
         {"speed", &speed, "degrees per second"},
     };
 }

@@ -110,6 +110,7 @@ class SceneBuilder {
     struct PendingReference {
         NodeReference* reference;
         JsonValue value;
+        Transform owner;  // the behaviour's node, where the parameter is outsideSubtree
     };
     struct Attached {
         Transform node;
@@ -398,7 +399,7 @@ class SceneBuilder {
         for (const Parameter& parameter : behaviour->parameters()) {
             parameterNames.emplace_back(parameter.name);
             if (const auto parameterValue = object.get(parameter.name)) {
-                setParameter(parameter, *parameterValue);
+                setParameter(parameter, *parameterValue, node);
             } else if (parameter.required) {
                 object.fail(parameter.name, "missing (required): " + type + " needs its " +
                                                 std::string(parameter.description));
@@ -414,7 +415,7 @@ class SceneBuilder {
         scene_.addBehaviour(node, std::move(behaviour));
     }
 
-    void setParameter(const Parameter& parameter, const JsonValue& value) {
+    void setParameter(const Parameter& parameter, const JsonValue& value, const Transform& node) {
         std::visit(
             [&](auto* target) {
                 using T = std::remove_pointer_t<decltype(target)>;
@@ -429,7 +430,8 @@ class SceneBuilder {
                 } else {
                     static_assert(std::is_same_v<T, NodeReference>);
                     value.string();  // a path; checked for its type now, resolved at the end
-                    references_.push_back({target, value});
+                    references_.push_back(
+                        {target, value, parameter.outsideSubtree ? node : Transform()});
                 }
             },
             parameter.value);
@@ -441,6 +443,10 @@ class SceneBuilder {
             const Transform target = scene_.find(path);
             if (!target)
                 pending.value.fail("no node at path " + inQuotes(path));
+            if (pending.owner && target != pending.owner && target.isChildOf(pending.owner)) {
+                pending.value.fail(inQuotes(path) + " is below " + inQuotes(pending.owner.path()) +
+                                   ", the behaviour's own node, so it would move with it");
+            }
             pending.reference->node = target;
         }
     }

@@ -59,9 +59,12 @@ struct Parameter {
     bool eulerDegrees = false;
     // What a scene file must give, so that validating it finds what running it would refuse:
     // `required`, a parameter without a usable default (Orbit's objectToOrbit); `direction`, a
-    // vec3 used only for its direction (Spinner's axis), which must not be zero.
+    // vec3 used only for its direction (Spinner's axis), which must not be zero; `outsideSubtree`,
+    // a node reference that must not be below the behaviour's own node (Orbit's centre, which
+    // would move with the orbiting node).
     bool required = false;
     bool direction = false;
+    bool outsideSubtree = false;
 };
 
 // Subclass it, list your fields in parameters(), do the work in update(), and register the class
