@@ -40,18 +40,24 @@ class DocumentBuilder {
         if (!object.keys.insert(name).second)
             return refuse(field(open_.size() - 1) + "duplicate key '" + name + "'");
         object.key = std::move(name);
+        keyPending_ = true;
         return true;
     }
 
-    bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
+    bool parse_error(std::size_t /*position*/, const std::string& token,
                      const nlohmann::detail::exception& error) {
-        // Syntax errors and numbers too large for a double (out_of_range.406) land here. what()
-        // reads "[json.exception.parse_error.101] parse error at line 1, column 5: ...": keep
-        // the part after the bracketed tag.
+        // A number too large for a double (out_of_range.406) is a value in its place: it gets
+        // the scene reader's wording, "number 1e999 is out of range (infinite)".
+        if (error.id == 406)
+            return refuse(errorField(true) + "number " + token + " is out of range (infinite)");
+        // Syntax errors: what() reads "[json.exception.parse_error.101] parse error at line 1,
+        // column 5: ...": keep the part after the bracketed tag.
         std::string_view what = error.what();
         if (auto tagEnd = what.find("] "); tagEnd != std::string_view::npos)
             what.remove_prefix(tagEnd + 2);
-        return refuse("line is not valid JSON: " + std::string(what));
+        const std::string where = errorField(false);
+        return refuse((where.empty() ? "line is " : where) +
+                      "not valid JSON: " + std::string(what));
     }
 
     RequestLine finish(bool parsed) && {
@@ -78,8 +84,8 @@ class DocumentBuilder {
         return false;
     }
 
-    // "field 'value.axis': " for the container open_[index], "" for the line's own object.
-    std::string field(std::size_t index) const {
+    // "value.axis" for the container open_[index], "" for the line's own object.
+    std::string fieldPath(std::size_t index) const {
         std::string path;
         for (std::size_t i = 0; i < index; ++i) {
             const Json& parent = *open_[i].node;
@@ -88,6 +94,27 @@ class DocumentBuilder {
             else
                 path += "[" + std::to_string(parent.size() - 1) + "]";
         }
+        return path;
+    }
+
+    // "field 'value.axis': " for the container open_[index], "" for the line's own object.
+    std::string field(std::size_t index) const {
+        const std::string path = fieldPath(index);
+        return path.empty() ? std::string() : "field '" + path + "': ";
+    }
+
+    // Where a parse error happened: the innermost container being read, with the key whose
+    // value was expected or, for a value in its place, the array's next index; "" at the line's
+    // own level. A syntax error between the values of an array names the array.
+    std::string errorField(bool nextElement) const {
+        if (open_.empty())
+            return {};
+        const Open& last = open_.back();
+        std::string path = fieldPath(open_.size() - 1);
+        if (last.node->is_object() && keyPending_)
+            path += (path.empty() ? "" : ".") + last.key;
+        else if (last.node->is_array() && nextElement)
+            path += "[" + std::to_string(last.node->size()) + "]";
         return path.empty() ? std::string() : "field '" + path + "': ";
     }
 
@@ -113,6 +140,7 @@ class DocumentBuilder {
     }
 
     bool value(Json&& v, std::string_view text = {}) {
+        keyPending_ = false;
         const Json* placed = place(std::move(v));
         if (atTopLevelId())
             id_ = text.empty() ? dumpJsonLine(*placed) : std::string(text);
@@ -127,6 +155,7 @@ class DocumentBuilder {
                               " levels deep");
             return refuse("line nests arrays and objects more than " + cap + " levels deep");
         }
+        keyPending_ = false;
         open_.push_back({place(std::move(container)), {}, {}});
         return true;
     }
@@ -143,6 +172,7 @@ class DocumentBuilder {
     std::vector<Open> open_;
     std::string id_ = "null";
     std::string error_;
+    bool keyPending_ = false;  // a key has been read and its value not yet
 };
 
 }  // namespace

@@ -43,7 +43,8 @@ Request:
                   keys
     "rotvec"      [x, y, z]: axis times angle, radians
   "order" (default "ZXY"), "frame" ("extrinsic" default, or "intrinsic") apply to "euler";
-  "unit" ("deg" default, or "rad") applies to "euler" and "axis_angle".
+  "unit" ("deg" default, or "rad") applies to "euler" and "axis_angle". Given with another
+  form, each is an error (it would be ignored: a "rotvec" is in radians).
   TARGET: "quat", "matrix", "axis_angle", "rotvec", or "euler:ORDER:FRAME:UNIT" where each part
   after "euler" may be left out from the right ("euler" = "euler:ZXY:extrinsic:deg").
   Orders: XYZ XZY YXZ YZX ZXY ZYX (Tait-Bryan), XYX XZX YXY YZY ZXZ ZYZ (proper Euler).
@@ -57,7 +58,8 @@ with integers beyond 64 bits as doubles), then one key per target, spelled as re
   radians in [0, pi]}; "rotvec" radians; "euler:..." angles in that order, frame and unit:
   Tait-Bryan middle angle in [-90, 90] degrees, proper Euler middle in [0, 180], the others in
   [-180, 180]; at gimbal lock the third angle is 0.
-A bad line gets {"id": ..., "error": "..."} naming the field, and the tool goes on. Its id is
+A bad line gets {"id": ..., "error": "..."} naming the field (also for a NaN, Infinity or a
+number beyond a double, which JSON does not have), and the tool goes on. Its id is
 null when the line was refused before its id had been read (a syntax error before it, or a NUL
 byte before or inside it, say).
 

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -186,11 +187,28 @@ Quat parseRotationVector(const Json& value) {
     return toQuat(RotationVector<double>{vec3(numberArray<3>(value, "field 'value'"))});
 }
 
+// Order and frame belong to Euler input, a unit to Euler and axis/angle input; elsewhere they
+// would be ignored without a word (a rotation vector with "unit": "deg" read as radians).
+void refuseUnusedFields(const Json& request, const std::string& from) {
+    for (const char* name : {"order", "frame", "unit"}) {
+        const bool used =
+            from == "euler" || (from == "axis_angle" && name == std::string_view("unit"));
+        if (used || optionalField(request, name) == nullptr)
+            continue;
+        const std::string why = from == "rotvec" && name == std::string_view("unit")
+                                    ? " (a rotation vector is in radians)"
+                                    : "";
+        fail(std::string("field '") + name + "': from '" + from + "' takes no " + name + why);
+    }
+}
+
 Quat parseRotation(const Json& request) {
     const Json* value = optionalField(request, "value");
     if (value == nullptr)
         fail("field 'value': missing");
     const std::string from = stringField(request, "from", "");
+    if (from == "quat" || from == "matrix" || from == "axis_angle" || from == "rotvec")
+        refuseUnusedFields(request, from);
     if (from == "euler")
         return parseEuler(request, *value);
     if (from == "quat")
@@ -282,16 +300,15 @@ RotationResponse answerRotationRequest(std::string_view line) {
         out.key("id").rawValue(id);
         // A target asked for twice is answered once, where it first appears, as a JSON object
         // cannot hold a key twice.
-        std::vector<std::string_view> written;
+        std::unordered_set<std::string_view> written;
         for (std::size_t i = 0; i < targets->size(); ++i) {
             const std::string where = "field 'to'[" + std::to_string(i) + "]";
             if (!(*targets)[i].is_string())
                 fail(where + ": expected a string");
             const std::string_view target = (*targets)[i].get_ref<const std::string&>();
-            if (std::find(written.begin(), written.end(), target) != written.end())
+            if (!written.insert(target).second)
                 continue;
             writeTarget(out, q, target, where);
-            written.push_back(target);
         }
         return {std::move(out).finish(), false};
     } catch (const RequestError& error) {

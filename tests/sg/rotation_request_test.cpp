@@ -197,7 +197,31 @@ const ErrorCase kErrorCases[] = {
      "field 'value'[1]: expected a number"},
     // JSON has no NaN or infinity; a number too large for a double is refused by the parser.
     {"OverflowingAngle", R"({"from": "euler", "value": [1, 1e999, 3], "to": ["quat"]})",
-     "line is not valid JSON: number overflow parsing '1e999'"},
+     "field 'value[1]': number 1e999 is out of range (infinite)"},
+    {"OverflowingAxis",
+     R"({"from": "axis_angle", "value": {"axis": [-1e400, 0, 0], "angle": 1}, "to": []})",
+     "field 'value.axis[0]': number -1e400 is out of range (infinite)"},
+    {"NaNAngle", R"({"from": "euler", "value": [NaN, 0, 0], "to": ["quat"]})",
+     "field 'value': not valid JSON: parse error at line 1, column 29: syntax error while parsing "
+     "value - invalid literal; last read: '\"value\": [N'"},
+    {"InfinityAfterAKey", R"({"from": "euler", "value": Infinity, "to": ["quat"]})",
+     "field 'value': not valid JSON: parse error at line 1, column 28: syntax error while parsing "
+     "value - invalid literal; last read: '\"value\": I'"},
+    {"MissingCommaBetweenMembers", R"({"from": "euler" "value": [0, 0, 0]})",
+     "line is not valid JSON: parse error at line 1, column 24: syntax error while parsing "
+     "object - unexpected string literal; expected '}'"},
+    // Fields of other forms are refused rather than ignored.
+    {"OrderWithQuat", R"({"from": "quat", "order": "XYZ", "value": [0, 0, 0, 1], "to": ["quat"]})",
+     "field 'order': from 'quat' takes no order"},
+    {"FrameWithMatrix",
+     R"({"from": "matrix", "frame": "intrinsic", "value": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "to": ["quat"]})",
+     "field 'frame': from 'matrix' takes no frame"},
+    {"UnitWithRotationVector",
+     R"({"from": "rotvec", "unit": "deg", "value": [0, 0, 90], "to": ["quat"]})",
+     "field 'unit': from 'rotvec' takes no unit (a rotation vector is in radians)"},
+    {"OrderWithAxisAngle",
+     R"({"from": "axis_angle", "order": "ZXY", "unit": "rad", "value": {"axis": [0, 0, 1], "angle": 1}, "to": ["quat"]})",
+     "field 'order': from 'axis_angle' takes no order"},
     {"ZeroQuaternion", R"({"from": "quat", "value": [0, 0, 0, 0], "to": ["quat"]})",
      "field 'value': zero-length quaternion (x*x + y*y + z*z + w*w below "
      "2.2250738585072014e-308)"},
