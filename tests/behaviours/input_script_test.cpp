@@ -51,6 +51,25 @@ TEST(InputScript, ParsesEventsCommentsAndBlankLines) {
     }
 }
 
+TEST(InputScript, ALeadingByteOrderMarkIsSkipped) {
+    const InputScript script = InputScript::parse(
+        "\xEF\xBB\xBF"
+        "0 down W\n",
+        "keys.txt");
+    ASSERT_EQ(script.events().size(), 1u);
+    EXPECT_EQ(script.events()[0].key, Key::W);
+    EXPECT_EQ(errorMessage(
+                  [] {
+                      InputScript::parse(
+                          "0 down W\n\xEF\xBB\xBF"
+                          "1 up W\n",
+                          "keys.txt");
+                  },
+                  ErrorCode::ParseError),
+              "keys.txt:2: bad time '\\xef\\xbb\\xbf1' (expected seconds, e.g. 1.5)")
+        << "only at the start of the text";
+}
+
 TEST(InputScript, EmptyTextHasNoEvents) {
     EXPECT_TRUE(InputScript::parse("").events().empty());
     EXPECT_TRUE(InputScript::parse("# nothing\n\n").events().empty());

@@ -36,6 +36,11 @@ TEST(Printable, EscapesControlCharactersAndBytesThatAreNotUtf8) {
          "2J \xc2\xa0",
          "\\xc2\\x9b"
          "2J \xc2\xa0"},
+        // Invisible format characters: a byte order mark, a zero-width space, a right-to-left
+        // override; the visible U+2030 next to them stays.
+        {"\xef\xbb\xbf"
+         "0 \xe2\x80\x8b \xe2\x80\xae \xe2\x81\xa4 \xe2\x80\xb0",
+         "\\xef\\xbb\\xbf0 \\xe2\\x80\\x8b \\xe2\\x80\\xae \\xe2\\x81\\xa4 \xe2\x80\xb0"},
     };
     for (const Case& c : cases)
         EXPECT_EQ(sg::tool::printable(c.in), c.out);

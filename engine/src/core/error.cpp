@@ -28,6 +28,23 @@ std::size_t utf8SequenceLength(std::string_view text) {
     return 0;
 }
 
+// Code points that show as nothing, or reorder what follows, in a terminal: U+200B..U+200F (zero
+// width spaces and joiners, direction marks), U+2028..U+202E (line and paragraph separators,
+// direction embeddings and overrides), U+2060..U+2064 (word joiner, invisible operators) and
+// U+FEFF (the byte order mark). A quoted word holding one would look like another word.
+bool invisible(std::string_view sequence) {
+    if (sequence.size() != 3)
+        return false;
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(sequence[i]); };
+    if (byte(0) == 0xef)
+        return byte(1) == 0xbb && byte(2) == 0xbf;
+    if (byte(0) != 0xe2)
+        return false;
+    return (byte(1) == 0x80 &&
+            ((byte(2) >= 0x8b && byte(2) <= 0x8f) || (byte(2) >= 0xa8 && byte(2) <= 0xae))) ||
+           (byte(1) == 0x81 && byte(2) >= 0xa0 && byte(2) <= 0xa4);
+}
+
 void appendEscaped(std::string& out, unsigned char byte) {
     constexpr char kHex[] = "0123456789abcdef";
     out += "\\x";
@@ -48,7 +65,7 @@ std::string printable(std::string_view text) {
             (length == 2 && lead == 0xc2 && static_cast<unsigned char>(text[1]) < 0xa0);  // C1
         // A byte that starts no sequence is escaped alone: the next one may start a good one.
         const std::size_t taken = length == 0 ? 1 : length;
-        if (length == 0 || control) {
+        if (length == 0 || control || invisible(text.substr(0, length))) {
             for (const char c : text.substr(0, taken))
                 appendEscaped(out, static_cast<unsigned char>(c));
         } else {

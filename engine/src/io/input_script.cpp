@@ -99,6 +99,10 @@ class LineParser {
 }  // namespace
 
 InputScript InputScript::parse(std::string_view text, std::string_view sourceName) {
+    // Editors on Windows start UTF-8 text with a byte order mark; scene files and sg rotation
+    // lines take one too (the JSON parser skips it).
+    if (text.starts_with("\xEF\xBB\xBF"))
+        text.remove_prefix(3);
     InputScript script;
     int lineNumber = 0;
     std::string_view previousTime;  // as written, for the message
