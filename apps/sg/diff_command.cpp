@@ -1,9 +1,12 @@
 // sg diff: compares two PNG images, for golden-image tests and for people looking at them.
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
+#include <utility>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -32,7 +35,7 @@ channel, and the mean absolute difference over all channels, in 0..255 steps).
                      (0..1, default 0: no pixel may differ)
   -o, --output FILE  also write a diff image, a name ending in .png (any case): differing
                      pixels red over a dimmed grey copy of EXPECTED (not written when the
-                     sizes differ)
+                     sizes differ; never over EXPECTED or ACTUAL, even through a link)
 
 Images of different sizes never match. Options may also be written --tolerance=N.
 
@@ -94,6 +97,22 @@ Options parseArguments(Arguments args) {
     return options;
 }
 
+// A diff image written over EXPECTED or ACTUAL (by the same name, or through a link) would
+// destroy an image just compared, a golden perhaps.
+void refuseOutputOverAnInput(const Options& options) {
+    if (!options.output)
+        return;
+    for (const auto& [input, role] :
+         {std::pair{&options.expected, "EXPECTED"}, std::pair{&options.actual, "ACTUAL"}}) {
+        std::error_code error;  // no such file yet, say: then it is no input
+        if (std::filesystem::equivalent(*options.output, *input, error)) {
+            throw Error(ErrorCode::InvalidArgument, "-o '" + *options.output + "' is " + role +
+                                                        " ('" + *input +
+                                                        "'): the diff image would overwrite it");
+        }
+    }
+}
+
 }  // namespace
 
 int runDiff(Arguments args) {
@@ -103,6 +122,7 @@ int runDiff(Arguments args) {
             // Before either is opened: a named pipe would block readPng() until a writer came.
             requireRegularFile(options.expected, "");
             requireRegularFile(options.actual, "");
+            refuseOutputOverAnInput(options);
             const Image expected = readPng(options.expected);
             const Image actual = readPng(options.actual);
             const ImageDiffResult result = compareImages(expected, actual, options.diff);

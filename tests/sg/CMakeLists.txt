@@ -85,6 +85,32 @@ sg_diff_test(output_is_right 0 "images match" four_differ_expected_diff.png
              ${CMAKE_CURRENT_BINARY_DIR}/four_differ_diff.png)
 set_tests_properties(cli.diff.write_output PROPERTIES FIXTURES_SETUP sg_diff_output)
 set_tests_properties(cli.diff.output_is_right PROPERTIES FIXTURES_REQUIRED sg_diff_output)
+# -o over an input is refused before anything is written: by its own name and through a link.
+# The inputs are copies in the build tree, so that a regression cannot overwrite tests/data.
+add_test(NAME cli.diff.copy_inputs
+         COMMAND ${CMAKE_COMMAND} -E copy ${SG_DIFF_DATA}/base.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png)
+add_test(NAME cli.diff.link_input
+         COMMAND ${CMAKE_COMMAND} -E create_symlink ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/diff_input_link.png)
+sg_diff_test(output_over_expected 2
+             "-o '[^']*diff_input.png' is EXPECTED \\('[^']*diff_input.png'\\): the diff image would overwrite it"
+             ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png four_differ.png
+             -o ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png)
+sg_diff_test(output_over_actual_by_link 2 "is ACTUAL .*: the diff image would overwrite it"
+             four_differ.png ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png
+             -o ${CMAKE_CURRENT_BINARY_DIR}/diff_input_link.png)
+sg_diff_test(inputs_untouched 0 "images match: 0 of 64" base.png
+             ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png)
+set_tests_properties(cli.diff.copy_inputs cli.diff.link_input PROPERTIES LABELS cli)
+set_tests_properties(cli.diff.copy_inputs PROPERTIES FIXTURES_SETUP sg_diff_input)
+set_tests_properties(cli.diff.link_input PROPERTIES FIXTURES_SETUP sg_diff_input_link
+                     FIXTURES_REQUIRED sg_diff_input)
+set_tests_properties(cli.diff.output_over_expected cli.diff.output_over_actual_by_link
+                     PROPERTIES FIXTURES_REQUIRED "sg_diff_input;sg_diff_input_link"
+                     FIXTURES_SETUP sg_diff_refused)
+set_tests_properties(cli.diff.inputs_untouched PROPERTIES
+                     FIXTURES_REQUIRED "sg_diff_input;sg_diff_refused")
 
 # sg dump: exit statuses and messages here; what it prints, checked against closed-form answers
 # (orbits, spins, bounces, driving, folding), in dump_cli_test.cpp, which runs the executable.
