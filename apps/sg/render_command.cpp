@@ -52,9 +52,10 @@ metallic-roughness model under the scene's lights (docs/rendering.md).
                   `<seconds> <down|up|tap> <KEY>` (e.g. `0.5 tap Space`)
   --size WxH      image size in pixels, 1..16384 per side and at most 67108864 pixels in all
                   (8192x8192) (default 1280x720)
-  --camera NAME   the camera to look through: a node path ("Rig/Cam") or name. Default: the
-                  first camera in the hierarchy; a scene without cameras gets one that frames
-                  every mesh, from the +Z side and 30 degrees above, 60 degree field of view
+  --camera NAME   the camera to look through: a node path ("Rig/Cam", a leading / allowed)
+                  or name. Default: the first camera in the hierarchy; a scene without
+                  cameras gets one that frames every mesh, from the +Z side and 30 degrees
+                  above, 60 degree field of view
   --scene S       glTF only (a usage error for a .json scene file): the scene to load, by
                   index or name (default: the file's default scene, else scene 0)
   -o, --output FILE

@@ -150,6 +150,7 @@ TEST(FlattenScene, FindsACameraByPathOrName) {
     side.setLocalPosition({7, 0, 0});
     EXPECT_EQ(flattenScene(scene, {"Side"}).cameraPath, "Rig/Side");
     EXPECT_EQ(flattenScene(scene, {"Rig/Side"}).cameraPath, "Rig/Side");
+    EXPECT_EQ(flattenScene(scene, {"/Rig/Side"}).cameraPath, "Rig/Side");
     expectNear(flattenScene(scene, {"Side"}).frame.view, glm::translate(glm::mat4(1), {-7, 0, 0}));
 }
 

@@ -60,12 +60,14 @@ std::string cameraList(Scene& scene) {
     return list;
 }
 
-// The camera node `request` names: an exact path first, then a unique name.
+// The camera node `request` names: an exact path first (a leading '/' allowed, as in scene
+// files' references), then a unique name.
 Transform findCamera(Scene& scene, std::string_view request) {
+    const std::string_view path = request.starts_with('/') ? request.substr(1) : request;
     Transform byPath;
     std::vector<Transform> byName;
     scene.forEachLive(scene.cameras(), [&](const Transform& node, const CameraComponent&) {
-        if (!byPath && node.path() == request)
+        if (!byPath && node.path() == path)
             byPath = node;
         if (node.name() == request)
             byName.push_back(node);
