@@ -146,6 +146,26 @@ TEST(Perspective, ExtremeLensesAreComputedInDoubleOrRefused) {
                             "projection beyond float's range"));
 }
 
+// The values in the messages read back as the floats passed: std::to_string printed 1e-7 as
+// "0.000000" and 1e20 with twenty digits.
+TEST(Perspective, MessagesShowTheValuesPassed) {
+    using sg::render::orthographic;
+    using sg::render::perspective;
+    EXPECT_TRUE(throwsError([] { perspective(-1e-7f, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                            "perspective(): vertical field of view -1e-07 rad is outside (0, pi)"));
+    EXPECT_TRUE(throwsError([] { perspective(1, -1e-7f, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                            "perspective(): aspect ratio -1e-07 is not positive"));
+    EXPECT_TRUE(throwsError([] { perspective(1, 1, 1e-30f, 1e-31f); }, ErrorCode::InvalidArgument,
+                            "perspective(): clip planes near 1e-30, far 1e-31 do not satisfy"));
+    EXPECT_TRUE(throwsError([] { orthographic(-1e-7f, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                            "orthographic(): half height -1e-07 is not positive"));
+    EXPECT_TRUE(throwsError([] { orthographic(1, 1e20f * -1, 0.1f, 10); },
+                            ErrorCode::InvalidArgument,
+                            "orthographic(): aspect ratio -1e+20 is not positive"));
+    EXPECT_TRUE(throwsError([] { orthographic(1, 1, 0.5f, 0.25f); }, ErrorCode::InvalidArgument,
+                            "orthographic(): clip planes near 0.5, far 0.25 do not satisfy"));
+}
+
 TEST(Perspective, RejectsImpossibleParameters) {
     using sg::render::perspective;
     const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -180,10 +200,33 @@ TEST(ViewFromCameraWorld, PutsWhatTheCameraFacesAtNegativeZ) {
     EXPECT_NEAR(origin.z, -5.0f, 1e-5f);
 }
 
+// A camera under a rig of scale 1e13 has a 3x3 determinant of 1e39, infinity in float, and one
+// of scale 1e-13 has 1e-39, whose reciprocal is; their inverses are ordinary float matrices all
+// the same, and used to be refused as "singular (zero scale?)".
+TEST(ViewFromCameraWorld, InvertsScalesWhoseDeterminantLeavesFloat) {
+    using sg::render::viewFromCameraWorld;
+    for (const float s : {1e13f, 1e-13f, 1e30f, 1e-30f}) {
+        SCOPED_TRACE(s);
+        const glm::mat4 world =
+            glm::translate(glm::mat4(1), glm::vec3(0, 0, 5 * s)) * scale(s, s, s);
+        const glm::mat4 view = viewFromCameraWorld(world);
+        // The origin is 5 camera units ahead, whatever the scale: 1e-5 relative, float rounding.
+        const glm::vec4 origin = view * glm::vec4(0, 0, 0, 1);
+        EXPECT_NEAR(origin.z, -5.0f, 5e-5f);
+        EXPECT_NEAR(view[0][0] * s, 1.0f, 1e-5f);
+    }
+}
+
 TEST(ViewFromCameraWorld, RejectsSingularAndNonFiniteMatrices) {
     using sg::render::viewFromCameraWorld;
     EXPECT_TRUE(throwsError([] { viewFromCameraWorld(scale(1, 0, 1)); }, ErrorCode::InvalidArgument,
-                            "singular"));
+                            "viewFromCameraWorld(): the camera's world matrix is singular (a zero "
+                            "scale)"));
+    // Not zero, but its inverse (1e39) is past float's largest 3.4e38.
+    EXPECT_TRUE(throwsError([] { viewFromCameraWorld(scale(1e-39f, 1, 1)); },
+                            ErrorCode::InvalidArgument,
+                            "viewFromCameraWorld(): the camera's world matrix scales by so little "
+                            "that its inverse is beyond float's range"));
     glm::mat4 bad(1);
     bad[3][0] = std::numeric_limits<float>::infinity();
     EXPECT_TRUE(throwsError([&] { viewFromCameraWorld(bad); }, ErrorCode::NonFinite,

@@ -332,6 +332,22 @@ TEST(Renderer, RejectsDegenerateCameraAndLight) {
                             ErrorCode::InvalidArgument, "item 0 has unknown mesh kind 200"));
 }
 
+// The view of a camera under a rig of scale 1e13 has entries of 1e-13; the renderer's inverse
+// of it (for the camera position) used to overflow float on the way and refuse it as singular.
+TEST(Renderer, DrawsThroughACameraOfExtremeScale) {
+    Headless h;
+    for (const float s : {1e13f, 1e-13f}) {
+        SCOPED_TRACE(s);
+        // Cube and camera scaled alike: in camera space the unscaled picture.
+        const glm::mat4 scaled = glm::scale(glm::mat4(1), glm::vec3(s));
+        const std::vector<DrawItem> items = {{BuiltinMesh::Cube, scaled, kRed, false}};
+        const glm::mat4 cameraWorld = glm::translate(glm::mat4(1), glm::vec3(0, 0, 3 * s)) * scaled;
+        const sg::Image image = h.renderer.renderToImage(standardFrame(items, 1.0f, cameraWorld));
+        // The lit red front face in the middle, as for the unscaled camera.
+        EXPECT_GT(image.pixel(32, 32)[0], 200);
+    }
+}
+
 TEST(Renderer, FlattenedItemsRenderWithoutNaNs) {
     Headless h;
     // Scale zero along Z: the cube becomes a square facing the camera; its normals come from

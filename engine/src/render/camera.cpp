@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "render/affine_inverse.hpp"
 #include "render/finite.hpp"
 #include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
@@ -40,17 +41,17 @@ std::string planes(float zNear, float zFar) {
 glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) {
     if (!(verticalFov > 0.0f && verticalFov < std::numbers::pi_v<float>)) {
         throw Error(ErrorCode::InvalidArgument, "perspective(): vertical field of view " +
-                                                    std::to_string(verticalFov) +
+                                                    floatText(verticalFov) +
                                                     " rad is outside (0, pi)");
     }
     if (!(aspect > 0.0f && std::isfinite(aspect))) {
         throw Error(ErrorCode::InvalidArgument,
-                    "perspective(): aspect ratio " + std::to_string(aspect) + " is not positive");
+                    "perspective(): aspect ratio " + floatText(aspect) + " is not positive");
     }
     if (!(zNear > 0.0f && std::isfinite(zNear) && zFar > zNear)) {
-        throw Error(ErrorCode::InvalidArgument,
-                    "perspective(): clip planes near " + std::to_string(zNear) + ", far " +
-                        std::to_string(zFar) + " do not satisfy 0 < near < far");
+        throw Error(ErrorCode::InvalidArgument, "perspective(): clip planes near " +
+                                                    floatText(zNear) + ", far " + floatText(zFar) +
+                                                    " do not satisfy 0 < near < far");
     }
     const std::string lens =
         "field of view " + floatText(verticalFov) + " rad, " + planes(zNear, zFar);
@@ -66,18 +67,17 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar) 
 
 glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar) {
     if (!(halfHeight > 0.0f && std::isfinite(halfHeight))) {
-        throw Error(
-            ErrorCode::InvalidArgument,
-            "orthographic(): half height " + std::to_string(halfHeight) + " is not positive");
+        throw Error(ErrorCode::InvalidArgument,
+                    "orthographic(): half height " + floatText(halfHeight) + " is not positive");
     }
     if (!(aspect > 0.0f && std::isfinite(aspect))) {
         throw Error(ErrorCode::InvalidArgument,
-                    "orthographic(): aspect ratio " + std::to_string(aspect) + " is not positive");
+                    "orthographic(): aspect ratio " + floatText(aspect) + " is not positive");
     }
     if (!(zNear >= 0.0f && zFar > zNear && std::isfinite(zFar))) {
-        throw Error(ErrorCode::InvalidArgument,
-                    "orthographic(): clip planes near " + std::to_string(zNear) + ", far " +
-                        std::to_string(zFar) + " do not satisfy 0 <= near < far");
+        throw Error(ErrorCode::InvalidArgument, "orthographic(): clip planes near " +
+                                                    floatText(zNear) + ", far " + floatText(zFar) +
+                                                    " do not satisfy 0 <= near < far");
     }
     const std::string lens = "half height " + floatText(halfHeight) + ", aspect " +
                              floatText(aspect) + ", " + planes(zNear, zFar);
@@ -96,12 +96,20 @@ glm::mat4 viewFromCameraWorld(const glm::mat4& cameraWorld) {
         throw Error(ErrorCode::NonFinite,
                     "viewFromCameraWorld(): the camera's world matrix has NaN or infinite entries");
     }
-    const glm::mat4 view = glm::inverse(cameraWorld);
-    if (glm::determinant(glm::mat3(cameraWorld)) == 0.0f || !isFinite(view)) {
-        throw Error(ErrorCode::InvalidArgument,
-                    "viewFromCameraWorld(): the camera's world matrix is singular (zero scale?)");
+    glm::mat4 view;
+    switch (affineInverse(cameraWorld, view)) {
+        case InverseOutcome::Inverted:
+            return view;
+        case InverseOutcome::Singular:
+            throw Error(
+                ErrorCode::InvalidArgument,
+                "viewFromCameraWorld(): the camera's world matrix is singular (a zero scale)");
+        case InverseOutcome::OutOfRange:
+            break;
     }
-    return view;
+    throw Error(ErrorCode::InvalidArgument,
+                "viewFromCameraWorld(): the camera's world matrix scales by so little that its "
+                "inverse is beyond float's range");
 }
 
 }  // namespace sg::render

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "render/affine_inverse.hpp"
 #include "render/finite.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/instance_batches.hpp"
@@ -203,9 +204,18 @@ const std::string& Renderer::glVersion() const {
 
 void Renderer::render(const Frame& frame) {
     checkFrame(frame);
-    const glm::mat4 cameraWorld = glm::inverse(frame.view);
-    if (!isFinite(cameraWorld) || glm::determinant(glm::mat3(frame.view)) == 0.0f) {
-        throw Error(ErrorCode::InvalidArgument, "Renderer::render(): the view matrix is singular");
+    // The view of a camera under a rig of scale 1e13 has entries of 1e-13, which GLM's float
+    // inverse alone turns into NaN (see affineInverse).
+    glm::mat4 cameraWorld;
+    switch (affineInverse(frame.view, cameraWorld)) {
+        case InverseOutcome::Inverted:
+            break;
+        case InverseOutcome::Singular:
+            throw Error(ErrorCode::InvalidArgument,
+                        "Renderer::render(): the view matrix is singular");
+        case InverseOutcome::OutOfRange:
+            throw Error(ErrorCode::InvalidArgument,
+                        "Renderer::render(): the view matrix's inverse is beyond float's range");
     }
     impl_->meshPass->prepare(frame);  // checks and uploads the glTF items, before any drawing
     const gl::Functions& gl = *impl_->gl;

@@ -25,8 +25,10 @@ glm::mat4 perspective(float verticalFov, float aspect, float zNear, float zFar);
 glm::mat4 orthographic(float halfHeight, float aspect, float zNear, float zFar);
 
 // The view matrix of a camera whose world matrix is `cameraWorld`. Scale in the camera's world
-// matrix is allowed and undone along with the rest. Throws NonFinite for NaN or infinite
-// entries and InvalidArgument for a singular matrix (a camera scaled to zero).
+// matrix is allowed and undone along with the rest, also where float's own inverse would
+// overflow on the way (a rig scaled by 1e13). Throws NonFinite for NaN or infinite entries and
+// InvalidArgument for a singular matrix (a camera scaled to zero) or one whose inverse is beyond
+// float's range (scaled by 1e-39).
 glm::mat4 viewFromCameraWorld(const glm::mat4& cameraWorld);
 
 }  // namespace sg::render
