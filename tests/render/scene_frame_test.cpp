@@ -289,6 +289,64 @@ TEST(FlattenScene, TakesTheFirstLightInHierarchyOrder) {
     EXPECT_EQ(out.frame.light.intensity, 2.0f);
 }
 
+// A light travels along its node's world -Z, scale and mirroring included, as a camera looks
+// (KHR_lights_punctual counts the world scale too): a camera and a light on sibling nodes with
+// the same local rotation, under one rig, must agree on the direction for every rig scale.
+// -forward() used to leave the scale out, so under a mirror the light lit what the camera did
+// not see.
+TEST(FlattenScene, LightsShineTheWayACameraBesideThemLooks) {
+    struct Case {
+        const char* name;
+        glm::vec3 rigScale;
+    };
+    const Case cases[] = {
+        {"unscaled", {1, 1, 1}},          {"mirrored in z", {1, 1, -1}},
+        {"mirrored in x", {-1, 1, 1}},    {"non-uniform", {2, 0.5f, 3}},
+        {"large", {1e20f, 1e20f, 1e20f}},  // squaring the axis overflows float
+    };
+    // Turned off every axis, so that each scale above changes the direction.
+    const glm::quat turn = sg::toQuat(sg::unityEuler(glm::vec3(-30.0f, 40.0f, 10.0f)));
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Scene scene;
+        Transform rig = scene.create("Rig");
+        rig.setLocalScale(c.rigScale);
+        Transform camera = addCamera(scene, "Camera", rig);
+        camera.setLocalRotation(turn);
+        Transform key = scene.create("Key", rig);
+        key.setLocalRotation(turn);
+        scene.lights().set(key.handle(), {});
+        Transform fill = scene.create("Fill", rig);
+        fill.setLocalRotation(turn);
+        scene.lights().set(fill.handle(), {});
+        Transform spot = scene.create("Spot", rig);
+        spot.setLocalRotation(turn);
+        sg::PunctualLightComponent cone;
+        cone.type = sg::PunctualLightComponent::Type::Spot;
+        scene.punctualLights().set(spot.handle(), cone);
+
+        const SceneFrame out = flattenScene(scene, {});
+        // The camera looks down -Z of the inverse of its view matrix; in double, since the
+        // axis of the large rig squares to infinity in float.
+        const glm::dvec3 axis(glm::inverse(glm::dmat4(out.frame.view))[2]);
+        const glm::vec3 looks(-axis / glm::length(axis));
+        expectNear(out.frame.light.direction, looks);
+        ASSERT_EQ(out.lights.size(), 2u);
+        expectNear(out.lights[0].direction, looks);
+        expectNear(out.lights[1].direction, looks);
+    }
+}
+
+// A light scaled flat along its Z axis has no world -Z; it keeps shining along its rotation's.
+TEST(FlattenScene, LightScaledFlatShinesAlongItsRotation) {
+    Scene scene;
+    Transform sun = scene.create("Sun");
+    sun.setLocalRotation(sg::toQuat(sg::unityEuler(glm::vec3(-90.0f, 0.0f, 0.0f))));
+    sun.setLocalScale({1, 1, 0});
+    scene.lights().set(sun.handle(), {});
+    expectNear(flattenScene(scene, {}).frame.light.direction, glm::vec3(0, -1, 0));
+}
+
 TEST(FlattenScene, DefaultLightIsTheLectureScenesLight) {
     // The lecture scenes' light node: rotation (-50, 30, 0), travelling along its -Z.
     Scene lit;

@@ -94,6 +94,23 @@ Transform findCamera(Scene& scene, std::string_view request) {
                                           node.path() + "' is NaN or infinite");
 }
 
+// The way a light on `node` shines, a unit vector: its world matrix's -Z, scale and mirroring
+// included, as KHR_lights_punctual says (the light's transform includes the world scale) and as
+// a camera in the same rig looks (viewFromCameraWorld inverts the whole world matrix); forward()
+// leaves the mirror out, so a rig of scale (1, 1, -1) lit the side its camera did not see. Scaled
+// by the largest entry first, since squaring an axis of 1e20 overflows float. An axis flattened
+// to zero has no direction of its own; its rotation's -Z stands in, so a light scaled to nothing
+// still shines as it did before the scale was counted. NaN passes through to the callers' check.
+glm::vec3 lightDirection(const Transform& node) {
+    const glm::vec3 z(node.localToWorldMatrix()[2]);
+    if (!isFinite(z))
+        return z;
+    const float largest = std::max({std::abs(z.x), std::abs(z.y), std::abs(z.z)});
+    if (largest == 0.0f)
+        return -node.forward();
+    return -glm::normalize(z / largest);
+}
+
 void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {
     const float aspect = float(view.width) / float(view.height);
     const Transform node =
@@ -135,11 +152,11 @@ void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
             return;
         PunctualLight& light = out.lights.emplace_back();
         light.type = PunctualLight::Type::Directional;
-        light.direction = -node.forward();
+        light.direction = lightDirection(node);
         light.color = srgbToLinear(c.color);
         light.intensity = c.intensity;
         if (!isFinite(light.direction) || !isFinite(light.color) || !std::isfinite(light.intensity))
-            failNonFinite(node, "light rotation, colour or intensity");
+            failNonFinite(node, "world matrix, light colour or intensity");
     });
     scene.forEachLive(
         scene.punctualLights(), [&](const Transform& node, const PunctualLightComponent& c) {
@@ -147,7 +164,7 @@ void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
             light.type = c.type == PunctualLightComponent::Type::Spot ? PunctualLight::Type::Spot
                                                                       : PunctualLight::Type::Point;
             light.position = glm::vec3(node.localToWorldMatrix()[3]);
-            light.direction = -node.forward();
+            light.direction = lightDirection(node);
             light.color = c.color;  // already linear (glTF's)
             light.intensity = c.intensity;
             light.range = c.range;
@@ -176,11 +193,11 @@ void setLight(Scene& scene, SceneFrame& out) {
         return;
     }
     const DirectionalLightComponent& light = *scene.lights().find(node.handle());
-    frame.light.direction = -node.forward();
+    frame.light.direction = lightDirection(node);
     frame.light.color = srgbToLinear(light.color);
     frame.light.intensity = light.intensity;
     if (!isFinite(frame.light.direction))
-        failNonFinite(node, "rotation");
+        failNonFinite(node, "world matrix");
     if (!isFinite(frame.light.color) || !std::isfinite(frame.light.intensity))
         failNonFinite(node, "light colour or intensity");
 }

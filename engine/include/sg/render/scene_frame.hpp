@@ -15,11 +15,12 @@
 //              from the image size (also for glTF cameras with their own aspectRatio, so
 //              nothing is stretched), the lens, perspective or orthographic, from the
 //              CameraComponent;
-//   light      the first DirectionalLightComponent in hierarchy order, travelling along its
-//              node's world -Z, else kDefaultLight when the scene has no lights at all, else
-//              none (intensity 0);
+//   light      the first DirectionalLightComponent in hierarchy order, travelling along the
+//              -Z axis of its node's world matrix (scale and mirroring included, as for
+//              cameras; KHR_lights_punctual), else kDefaultLight when the scene has no lights at
+//              all, else none (intensity 0);
 //   lights     further DirectionalLightComponents, then every PunctualLightComponent, at its
-//              node's world position and shining along its world -Z;
+//              node's world position and shining along that world matrix's -Z axis;
 //   ambient, clearColor
 //              the scene's ambient and background, sRGB to linear (clear alpha 1).
 // It changes nothing in the scene but this: nodes moved since the last update() are updated

@@ -126,7 +126,9 @@ class Transform {
     // Unit world directions of the local axes (rotation() applied; scale and mirroring ignored).
     // Pitfall: these are Unity's names on right-handed axes. right() is +X, which is on the
     // node's left as it looks along forward() (and on the right of a camera facing its front).
-    // Cameras and lights look down -Z: their view or light direction is -forward().
+    // Cameras and lights look down local -Z through the whole world matrix (the normalized
+    // -localToWorldMatrix()[2]), not along -forward(): the two differ under a mirroring or
+    // non-uniformly scaled parent.
     glm::vec3 right() const;    // local +X
     glm::vec3 up() const;       // local +Y
     glm::vec3 forward() const;  // local +Z
