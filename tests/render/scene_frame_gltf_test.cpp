@@ -190,4 +190,47 @@ TEST(FlattenSceneGltf, AnAssetsBoundsJoinItsPrimitives) {
     EXPECT_NEAR(bounds.radius, std::sqrt(1.0f + 1.0f + 1.5f * 1.5f), 1e-5f);
 }
 
+// glTF places a skinned mesh by its joints alone, so the framing camera must too: a quad whose
+// node sits at x = 100 but whose joints hold it elsewhere used to be framed at x = 100, leaving
+// the picture empty. Bind-pose box (-1..1, -1..1, 0) under each case's joints.
+TEST(FlattenSceneGltf, SkinnedMeshesAreBoundWhereTheirJointsPlaceThem) {
+    struct Case {
+        const char* name;
+        glm::vec3 joint0, joint1;  // the joints' world positions (identity inverse binds)
+        glm::vec3 center;          // of the sphere
+        float radius;
+    };
+    const Case cases[] = {
+        {"both joints at the origin", {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, std::sqrt(2.0f)},
+        // The boxes placed at x = 0 and x = 4 join to -1..5: centre 2, half sides (3, 1, 0).
+        {"one joint moved", {0, 0, 0}, {4, 0, 0}, {2, 0, 0}, std::sqrt(10.0f)},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Scene scene;
+        Transform rig = scene.create("Rig");
+        Transform joint0 = scene.create("Joint0", rig);
+        joint0.setLocalPosition(c.joint0);
+        Transform joint1 = scene.create("Joint1", rig);
+        joint1.setLocalPosition(c.joint1);
+        Transform skinned = scene.create("Skinned");
+        skinned.setLocalPosition({100, 0, 0});  // ignored for a skinned mesh, as glTF says
+        auto mesh = std::make_shared<sg::Mesh>();
+        mesh->primitives.push_back({sg::test::quad(1.0f), nullptr});
+        sg::MeshComponent component;
+        component.asset = mesh;
+        scene.meshes().set(skinned.handle(), component);
+        scene.skins().set(skinned.handle(), {{joint0.handle(), joint1.handle()}, {}});
+
+        for (const sg::render::BoundingSphere& bounds :
+             {sg::render::meshBounds(scene), sg::render::meshBounds(scene, skinned)}) {
+            // 1e-5: float rounding of sums of unit-sized coordinates.
+            EXPECT_NEAR(bounds.center.x, c.center.x, 1e-5f);
+            EXPECT_NEAR(bounds.center.y, c.center.y, 1e-5f);
+            EXPECT_NEAR(bounds.center.z, c.center.z, 1e-5f);
+            EXPECT_NEAR(bounds.radius, c.radius, 1e-5f);
+        }
+    }
+}
+
 }  // namespace

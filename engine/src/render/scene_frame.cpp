@@ -207,6 +207,13 @@ const SkinComponent* liveSkin(Scene& scene, const Transform& node) {
     return skin != nullptr && !skin->joints.empty() ? skin : nullptr;
 }
 
+// Joint i's matrix in world space (joint world * inverse bind), for a joint still in the tree.
+glm::mat4 worldJointMatrix(TransformTree& tree, const SkinComponent& skin, std::size_t i) {
+    const glm::mat4 inverseBind =
+        i < skin.inverseBindMatrices.size() ? skin.inverseBindMatrices[i] : glm::mat4(1.0f);
+    return Transform(tree, skin.joints[i]).localToWorldMatrix() * inverseBind;
+}
+
 std::size_t weightCount(const MeshComponent& mesh) {
     return mesh.morphWeights.empty() ? mesh.asset->defaultWeights.size() : mesh.morphWeights.size();
 }
@@ -251,11 +258,7 @@ void addAssetItems(Scene& scene, const Transform& node, const MeshComponent& mes
                             std::string(kWhere) + ": joint " + std::to_string(i) +
                                 " of the skin on '" + node.path() + "' is no longer in the scene");
             }
-            const glm::mat4 inverseBind = i < skin->inverseBindMatrices.size()
-                                              ? skin->inverseBindMatrices[i]
-                                              : glm::mat4(1.0f);
-            out.joints.push_back(Transform(tree, skin->joints[i]).localToWorldMatrix() *
-                                 inverseBind);
+            out.joints.push_back(worldJointMatrix(tree, *skin, i));
             if (!isFinite(out.joints.back()))
                 failNonFinite(node, "skin joint matrix");
         }
@@ -296,9 +299,25 @@ namespace {
 template <typename Keep>
 BoundingSphere sphereAroundMeshes(Scene& scene, Keep&& keep, const glm::vec3& fallback) {
     Bounds world;
+    TransformTree& tree = scene.transforms();
     scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
-        if (keep(node))
+        if (!keep(node))
+            return;
+        const SkinComponent* skin = mesh.asset != nullptr ? liveSkin(scene, node) : nullptr;
+        if (skin == nullptr) {
             world.add(localBounds(mesh), node.localToWorldMatrix());
+            return;
+        }
+        // A skinned mesh ignores its node's transform; its joints place it (addAssetItems).
+        // Each vertex lands on a blend of its joints' placements, with weights that sum to 1,
+        // so inside the box around the bind-pose box under every joint: the union of those
+        // boxes, not tight, but never cutting off a vertex. A joint gone from the tree is
+        // skipped here (flattenScene refuses it).
+        const Bounds bindPose = localBounds(mesh);
+        for (std::size_t i = 0; i < skin->joints.size(); ++i) {
+            if (tree.contains(skin->joints[i]))
+                world.add(bindPose, worldJointMatrix(tree, *skin, i));
+        }
     });
     if (world.empty() || !world.isFinite())
         return {fallback, 1.0f};

@@ -85,11 +85,13 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out);
 SceneFrame flattenScene(Scene& scene, const SceneView& view);
 
 // A sphere around everything the scene's meshes cover: the world-space box of each mesh's
-// local bounds (sg::localBounds), joined, and a sphere through that box's corners. Not the
-// smallest sphere, but never cutting anything off. A scene without meshes gives the unit sphere
-// at the origin; so do meshes whose world matrices are not finite.
-// The second form bounds the meshes of `subtree` (its root included), for framing a selection;
-// without any it gives the unit sphere at the root's world position.
+// local bounds (sg::localBounds), joined, and a sphere through that box's corners. A skinned
+// glTF mesh ignores its node's transform, so its bind-pose box is placed by each of its joints'
+// world matrices times inverse bind instead, and the boxes joined (a vertex blends its joints'
+// placements). Not the smallest sphere, but never cutting anything off. A scene without meshes
+// gives the unit sphere at the origin; so do meshes whose world matrices are not finite. The second
+// form bounds the meshes of `subtree` (its root included), for framing a selection; without any it
+// gives the unit sphere at the root's world position.
 struct BoundingSphere {
     glm::vec3 center{0.0f};
     float radius = 1.0f;
