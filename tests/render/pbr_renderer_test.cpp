@@ -271,6 +271,47 @@ TEST(PbrRenderer, AMirroredViewCullsTheBacksStill) {
     }
 }
 
+// glTF places a skinned mesh by its joints alone (flattenScene gives it an identity world), so a
+// mirror in the joint matrices flips its winding on screen as a mirroring world matrix does. A
+// single-sided quad mirrored by its joint used to be culled: its outside taken for its inside.
+TEST(PbrRenderer, SkinMirroredByItsJointsKeepsItsOutside) {
+    const glm::mat4 mirror = glm::scale(glm::mat4(1), glm::vec3(-1, 1, 1));
+    const glm::mat4 turned = glm::rotate(glm::mat4(1), kPi, glm::vec3(0, 1, 0));
+    struct Case {
+        const char* name;
+        glm::mat4 world, joint;
+        bool mirroredView;
+        bool shown;  // else culled
+    };
+    const Case cases[] = {
+        {"the joint mirrors", glm::mat4(1), mirror, false, true},
+        {"joint and world mirror, which cancel", mirror, mirror, false, true},
+        {"joint and camera mirror, which cancel", glm::mat4(1), mirror, true, true},
+        {"the joint turns the back to us", glm::mat4(1), turned, false, false},
+        {"the joint mirrors and turns the back to us", glm::mat4(1), turned * mirror, false, false},
+    };
+    const Material material = sg::test::unlit(glm::vec4(1.0f, 1.0f, 0.0f, 1.0f));
+    MeshData mesh = quad();
+    mesh.joints.assign(4, {0, 0, 0, 0});
+    mesh.weights.assign(4, glm::vec4(1, 0, 0, 0));
+    const auto asset = meshOf(mesh, material);
+    Headless h;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const std::vector<glm::mat4> joints = {c.joint};
+        std::vector<MeshDrawItem> items = {itemOf(asset, c.world)};
+        items[0].joints = joints;
+        sg::render::Frame frame = orthoFrame(items);
+        if (c.mirroredView)
+            frame.view = mirror * frame.view;
+        const sg::Image image = h.renderer.renderToImage(frame);
+        if (c.shown)
+            expectPixel(image, 32, 32, {255, 255, 0, 255}, 0, "the outside, drawn");
+        else
+            expectPixel(image, 32, 32, kClear, 1, "the inside, culled");
+    }
+}
+
 // --- Lighting --------------------------------------------------------------------------------
 // At normal incidence (n = v = l = +Z) glTF's BRDF is
 //   (1 - F) c_diff / pi + F D V,  F = f0, D = 1 / (pi alpha^2), V = 1 / 4,

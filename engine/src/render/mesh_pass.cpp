@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "render/finite.hpp"
 #include "sg/core/error.hpp"
@@ -44,6 +47,20 @@ void checkLights(std::span<const PunctualLight> lights) {
             fail(ErrorCode::ZeroVector, "the direction of " + label + " is zero");
         }
     }
+}
+
+// Whether skinning with `joints` mirrors the geometry. glTF places a skinned mesh by its joint
+// matrices alone (flattenScene gives such items an identity world), so a mirroring parent of
+// the skeleton shows only here. Each vertex blends its own joints; a rig mirrors all of them or
+// none, and for a mixed one the majority's sign keeps the most faces' outsides. A joint scaled
+// to nothing (det 0) has no side and no vote.
+bool skinMirrors(std::span<const glm::mat4> joints) {
+    int vote = 0;
+    for (const glm::mat4& joint : joints) {
+        const float det = glm::determinant(glm::mat3(joint));
+        vote += det < 0.0f ? -1 : det > 0.0f ? 1 : 0;
+    }
+    return vote < 0;
 }
 
 // Draw order: opaque, then mask, then blend; blended items far to near. Stable, so opaque and
@@ -142,6 +159,7 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
     });
     Draw draw;
     draw.item = &item;
+    draw.mirrored = isMirrored(item.world);
     draw.gpu = &gpu;
     draw.material = primitive.material != nullptr ? primitive.material.get() : &defaultMaterial();
     draw.itemBase = int(itemData_.size());
@@ -152,6 +170,7 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
                      std::to_string(item.joints.size()) + " joint matrices");
         }
         draw.jointCount = int(item.joints.size());
+        draw.mirrored = isMirrored(item.world) != skinMirrors(item.joints);
         for (const glm::mat4& joint : item.joints)
             itemData_.insert(itemData_.end(), {joint[0], joint[1], joint[2], joint[3]});
     }
@@ -220,7 +239,8 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
         } else {
             gl_.Enable(GL_CULL_FACE);
         }
-        gl_.FrontFace(windsClockwise(draw.item->world, frame.view) ? GL_CW : GL_CCW);
+        // windsClockwise(), with the skin's mirror counted.
+        gl_.FrontFace(draw.mirrored != isMirrored(frame.view) ? GL_CW : GL_CCW);
         if (&material != current) {
             program_->setMaterial(material);
             current = &material;

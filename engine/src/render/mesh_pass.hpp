@@ -66,7 +66,8 @@ class MeshPass {
         int itemBase = 0;
         int jointCount = 0;
         int morphTargets = 0;
-        float depth = 0.0f;  // view-space z of the centre: more negative is farther
+        bool mirrored = false;  // world * skin has a negative determinant: outside winds clockwise
+        float depth = 0.0f;     // view-space z of the centre: more negative is farther
     };
 
     void prepareItem(const Frame& frame, std::size_t index);

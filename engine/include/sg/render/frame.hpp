@@ -55,7 +55,8 @@ struct MeshDrawItem {
     glm::mat4 world{1.0f};             // affine, as DrawItem's
     // Skinning (glTF skins): joint i's matrix, in the mesh node's space (see SkinComponent).
     // Empty: not skinned, even when the primitive has JOINTS_0/WEIGHTS_0. When set, every joint
-    // index the primitive uses must be below its size.
+    // index the primitive uses must be below its size. Joints that mirror (most of them with a
+    // negative determinant) flip the item's winding and normal-map bitangent as `world` does.
     std::span<const glm::mat4> joints;
     // Morph target weights, one per target; missing ones count as 0, extra ones are ignored.
     std::span<const float> morphWeights;
@@ -111,7 +112,8 @@ glm::mat3 normalMatrix(const glm::mat4& world);
 bool isMirrored(const glm::mat4& world);
 // Whether an item's outside winds clockwise on screen: its world matrix or the view mirrors, but
 // not both (a camera under a mirroring parent mirrors every item, and two mirrors cancel). The
-// projection is taken to be a right-handed OpenGL one, as camera.hpp builds.
+// projection is taken to be a right-handed OpenGL one, as camera.hpp builds. For a skinned
+// MeshDrawItem the renderer counts its joints' mirror as well (see MeshDrawItem::joints).
 bool windsClockwise(const glm::mat4& world, const glm::mat4& view);
 
 }  // namespace sg::render
