@@ -24,6 +24,10 @@ uniform float uAlphaCutoff;
 uniform bool uUnlit;
 uniform bool uHasNormalTexture;
 uniform bool uHasTangents;
+// -1 when the item's world matrix times its skin mirrors (a negative determinant), else 1: the
+// bitangent is rebuilt as cross(normal, tangent), and under a mirror M that cross product of the
+// transformed normal and tangent is -M applied to the mesh's own bitangent.
+uniform float uMirrorSign;
 uniform sampler2D uBaseColorTexture;  // sRGB, decoded by the GL
 uniform sampler2D uMetallicRoughnessTexture;
 uniform sampler2D uNormalTexture;
@@ -106,7 +110,8 @@ vec3 shadingNormal(vec3 geometric) {
         handedness = vWorldTangent.w < 0.0 ? -1.0 : 1.0;
     } else {
         // No TANGENT: the direction of increasing u on screen, from derivatives (as the Khronos
-        // sample viewer does), which assumes unmirrored UVs.
+        // sample viewer does), which assumes UVs unmirrored in the mesh's own space; a mirroring
+        // world or skin matrix is uMirrorSign's to undo, as for TANGENT.
         vec2 uv = uvFor(2);
         vec2 uvDx = dFdx(uv), uvDy = dFdy(uv);
         vec3 pDx = dFdx(vWorldPosition), pDy = dFdy(vWorldPosition);
@@ -116,8 +121,12 @@ vec3 shadingNormal(vec3 geometric) {
     t -= geometric * dot(geometric, t);
     if (dot(t, t) <= 0.0) return geometric;  // degenerate UVs: no frame to map into
     t = normalize(t);
-    if (!gl_FrontFacing) t = -t;  // the back of a double-sided sheet: the frame turns over
-    vec3 b = cross(geometric, t) * handedness;
+    // On the back of a double-sided sheet the whole frame turns over (t, b and n, as the Khronos
+    // sample viewer does), so the shading normal is the front's negated. `geometric` is already
+    // turned, so b is taken before t turns: cross(-n, t) is the front's b negated, where
+    // cross(-n, -t) would leave it as it was and tilt the back the wrong way along b.
+    vec3 b = cross(geometric, t) * handedness * uMirrorSign;
+    if (!gl_FrontFacing) t = -t;
     vec3 m = texture(uNormalTexture, uvFor(2)).rgb * 2.0 - 1.0;
     m.xy *= uNormalScale;
     return normalize(mat3(t, b, geometric) * m);

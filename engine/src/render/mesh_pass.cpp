@@ -255,6 +255,7 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
         program_->setItem({.world = draw.item->world,
                            .hasColors = draw.gpu->hasColors(),
                            .hasTangents = draw.gpu->hasTangents(),
+                           .mirrored = draw.mirrored,
                            .jointCount = draw.jointCount,
                            .morphTargets = draw.morphTargets,
                            .vertexCount = draw.gpu->vertexCount(),

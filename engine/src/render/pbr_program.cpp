@@ -34,6 +34,7 @@ PbrProgram::PbrProgram(const gl::Functions& gl)
     u_ = {.viewProjection = p.uniform("uViewProjection"),
           .world = p.uniform("uWorld"),
           .normalMatrix = p.uniform("uNormalMatrix"),
+          .mirrorSign = p.uniform("uMirrorSign"),
           .hasColors = p.uniform("uHasColors"),
           .skinned = p.uniform("uSkinned"),
           .itemBase = p.uniform("uItemBase"),
@@ -147,6 +148,7 @@ void PbrProgram::setItem(const PbrItemState& item) const {
     gl_.UniformMatrix3fv(u_.normalMatrix, 1, GL_FALSE, glm::value_ptr(normals));
     gl_.Uniform1i(u_.hasColors, item.hasColors ? 1 : 0);
     gl_.Uniform1i(u_.hasTangents, item.hasTangents ? 1 : 0);
+    gl_.Uniform1f(u_.mirrorSign, item.mirrored ? -1.0f : 1.0f);
     gl_.Uniform1i(u_.skinned, item.jointCount > 0 ? 1 : 0);
     gl_.Uniform1i(u_.jointCount, item.jointCount);
     gl_.Uniform1i(u_.morphTargets, item.morphTargets);

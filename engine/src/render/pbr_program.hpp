@@ -45,6 +45,8 @@ struct PbrItemState {
     glm::mat4 world{1.0f};
     bool hasColors = false;
     bool hasTangents = false;
+    // Whether world * skin has a negative determinant: the normal map's bitangent turns over.
+    bool mirrored = false;
     int jointCount = 0;  // 0: not skinned
     int morphTargets = 0;
     int vertexCount = 0;
@@ -68,8 +70,8 @@ class PbrProgram {
     const gl::Functions& gl_;
     ShaderProgram program_;
     struct Locations {
-        GLint viewProjection, world, normalMatrix, hasColors, skinned, itemBase, jointCount,
-            morphTargets, vertexCount;
+        GLint viewProjection, world, normalMatrix, mirrorSign, hasColors, skinned, itemBase,
+            jointCount, morphTargets, vertexCount;
         GLint baseColorFactor, metallicFactor, roughnessFactor, emissiveFactor, normalScale,
             occlusionStrength, alphaMode, alphaCutoff, unlit, hasNormalTexture, hasTangents,
             texCoordSet, uvTransform;
