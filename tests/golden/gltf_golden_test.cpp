@@ -12,7 +12,10 @@
 #include <iterator>
 #include <numbers>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -402,14 +405,40 @@ std::string gltfTestName(const ::testing::TestParamInfo<GltfGoldenCase>& info) {
 // too; CommittedFileIsWhatTheBuilderWrites keeps it in step with gltfScene().
 const fs::path kGltfFile = fs::path(SG_SOURCE_DIR) / "tests/data/gltf/pbr_scene.gltf";
 
+// Replaces `path` by `text` in one step: written beside it, then renamed over it. With
+// SG_UPDATE_GOLDENS=1 under ctest -j, other tests read the committed file while it is being
+// rewritten, and a plain ofstream let them see it truncated or half written.
+void replaceFile(const fs::path& path, const std::string& text) {
+    const fs::path temporary = path.string() + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        out.close();
+        ASSERT_TRUE(out) << "replaceFile(): cannot write " << temporary;
+    }
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    ASSERT_FALSE(error) << "replaceFile(): cannot rename " << temporary << " to " << path << ": "
+                        << error.message();
+}
+
+// The committed file, except when updating: then CommittedFileIsWhatTheBuilderWrites may be
+// rewriting it in another process at this moment, or not have run yet, so the image is drawn
+// from what the builder writes now, through a private copy (loadScene reads files).
 Scene loadGltfCase() {
-    return sg::loadScene(kGltfFile, sg::BehaviourRegistry::withBuiltins());
+    fs::path file = kGltfFile;
+    if (sg::test::updatingGoldens()) {
+        file = fs::path(SG_GOLDEN_OUTPUT_DIR) / kGltfFile.filename();
+        fs::create_directories(file.parent_path());
+        replaceFile(file, gltfScene());
+    }
+    return sg::loadScene(file, sg::BehaviourRegistry::withBuiltins());
 }
 
 TEST(GltfGoldenFile, CommittedFileIsWhatTheBuilderWrites) {
     const std::string written = gltfScene();
     if (sg::test::updatingGoldens()) {
-        std::ofstream(kGltfFile, std::ios::binary) << written;
+        replaceFile(kGltfFile, written);
         return;
     }
     std::ifstream file(kGltfFile, std::ios::binary);
