@@ -20,7 +20,8 @@ constexpr int kDiffer = 1;
 constexpr int kError = 2;
 
 constexpr std::string_view kHelp =
-    R"(usage: sg diff EXPECTED.png ACTUAL.png [--tolerance N] [--max-fraction F] [-o DIFF.png]
+    R"(usage: sg diff EXPECTED.png ACTUAL.png [--tolerance N] [--max-fraction F]
+                [--max-difference D] [--max-mean-excess E] [-o DIFF.png]
 
 Compares two PNG images pixel by pixel, as 8-bit RGBA with alpha included, and prints how many
 pixels differ (count and fraction of all pixels) and by how much (the largest difference of any
@@ -30,6 +31,11 @@ channel, and the mean absolute difference over all channels, in 0..255 steps).
                      (0..255, default 0: any difference counts)
   --max-fraction F   the images match when at most this fraction of the pixels differ
                      (0..1, default 0: no pixel may differ)
+  --max-difference D and no channel of any pixel differs by more than D
+                     (N..255, default 255: no cap)
+  --max-mean-excess E
+                     and the mean over all channels of what lies beyond the tolerance,
+                     max(0, |a - b| - N), is at most E (0..255, default 255: no limit)
   -o, --output FILE  also write a diff image, a name ending in .png (any case): differing
                      pixels red over a dimmed grey copy of EXPECTED (not written when the
                      sizes differ)
@@ -76,6 +82,10 @@ Options parseArguments(Arguments args) {
             options.diff.tolerance = parseNumber(arg, in.value(), 0, 255, "0..255");
         } else if (arg == "--max-fraction") {
             options.diff.maxFraction = parseNumber(arg, in.value(), 0.0, 1.0, "0..1");
+        } else if (arg == "--max-difference") {
+            options.diff.maxDifference = parseNumber(arg, in.value(), 0, 255, "0..255");
+        } else if (arg == "--max-mean-excess") {
+            options.diff.maxMeanExcess = parseNumber(arg, in.value(), 0.0, 255.0, "0..255");
         } else if (arg == "-o" || arg == "--output") {
             options.output = std::string(in.value());
             checkPngOutput(arg, *options.output);

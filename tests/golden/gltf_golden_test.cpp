@@ -376,6 +376,8 @@ void PrintTo(const GltfGoldenCase& c, std::ostream* out) {
     *out << c.name;
 }
 
+// Tolerance and fraction only, without the lecture suite's cap and mean limit: those were set
+// from the solar scene's edges, and here whole highlights and lines flip by design.
 const GltfGoldenCase kGltfCases[] = {
     // Twelve sphere outlines (about 2,000 edge pixels) and steep GGX highlights at roughness
     // 0.15, where a one-ulp change of n.h moves a highlight pixel by more than 3 levels:

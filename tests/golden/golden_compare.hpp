@@ -33,6 +33,23 @@ inline constexpr int kGoldenTolerance = 3;
 // samples pass, while the smallest object in the lecture suite (the Moon, about 6x6 pixels)
 // moving by its own width changes about 70 pixels and fails.
 inline constexpr double kGoldenMaxFraction = 0.0005;
+// The fraction alone let a few pixels far off pass: the Moon spun at 100 instead of 120 degrees
+// per second (turned 30 degrees wrong at 1.5 s) changes 36 pixels, under the 38, by up to 67
+// levels. No channel may be further off than 64: that fails it, and today's renders, bit-exact
+// on one host, pass with 0. Pitfall: it is tight for the edge samples the fraction excuses. A
+// camera moved by 1/100 of a pixel flips samples by up to 61 levels, by 1/30 of a pixel up to
+// 83, so a host whose llvmpipe moves an edge may fail here and need its goldens re-rendered
+// (README.md) where the fraction alone would have passed.
+inline constexpr int kGoldenMaxDifference = 64;
+// The mean beyond the tolerance, over all channels (ImageDiffResult::meanExcessDifference): it
+// grows with how many pixels are off and how far, and not with shading drift inside the
+// tolerance. The Moon above gives 0.0051; moving the camera by 1/30 of a pixel, which flips
+// about 20 edge pixels, gives 0.0036 at most over the three solar times; 0.0045 is between.
+inline constexpr double kGoldenMaxMeanExcess = 0.0045;
+
+// The lecture suite's limits, all four.
+inline constexpr ImageDiffOptions kGoldenOptions{kGoldenTolerance, kGoldenMaxFraction,
+                                                 kGoldenMaxDifference, kGoldenMaxMeanExcess};
 
 inline bool updatingGoldens() {
     const char* value = std::getenv("SG_UPDATE_GOLDENS");
@@ -42,8 +59,7 @@ inline bool updatingGoldens() {
 // Compares `actual` with <SG_GOLDEN_DIR>/<name>.png (or rewrites it when updating).
 inline void expectMatchesGolden(std::string_view name, const Image& actual,
                                 const render::Renderer& renderer,
-                                const ImageDiffOptions& options = {kGoldenTolerance,
-                                                                   kGoldenMaxFraction}) {
+                                const ImageDiffOptions& options = kGoldenOptions) {
     namespace fs = std::filesystem;
     const fs::path golden = fs::path(SG_GOLDEN_DIR) / (std::string(name) + ".png");
     if (updatingGoldens()) {

@@ -29,7 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The tolerances (3 levels, 0.05% of the pixels) and why: golden_compare.hpp.
+// The limits (3 levels; 0.05% of the pixels beyond them; none more than 64 off; a mean excess
+// of 0.0045) and why: golden_compare.hpp.
 
 struct GoldenCase {
     std::string_view name;   // the golden file's stem, and the test's name

@@ -49,6 +49,50 @@ TEST(ImageDiff, CountsPixelsBeyondTheTolerance) {
     EXPECT_FALSE(sg::compareImages(a, b, {0, 0.1}).matches);
 }
 
+// A few pixels far off can hide under the fraction; the cap and the mean excess catch them.
+// One pixel of 16 off by 67 in red (excess 64 over a tolerance of 3) and one off by 2 (none).
+TEST(ImageDiff, CapAndMeanExcessLimitPixelsFarOff) {
+    const Image a = sg::makeImage(4, 4, {100, 100, 100, 255});
+    Image b = a;
+    b.setPixel(1, 2, {167, 100, 100, 255});
+    b.setPixel(2, 1, {100, 102, 100, 255});
+    const double excess = 64.0 / 64.0;  // over 16 pixels x 4 channels
+    struct Case {
+        int maxDifference;
+        double maxMeanExcess;
+        bool matches;
+    };
+    const Case cases[] = {
+        {255, 255.0, true},   // fraction only: 1 of 16 is within 0.1
+        {67, 255.0, true},    // the cap is inclusive
+        {66, 255.0, false},   //
+        {255, excess, true},  // so is the mean limit
+        {255, 0.99 * excess, false},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.maxDifference);
+        SCOPED_TRACE(c.maxMeanExcess);
+        const ImageDiffOptions options{3, 0.1, c.maxDifference, c.maxMeanExcess};
+        const sg::ImageDiffResult r = sg::compareImages(a, b, options);
+        EXPECT_EQ(r.maxChannelDifference, 67);
+        EXPECT_DOUBLE_EQ(r.meanExcessDifference, excess);
+        EXPECT_EQ(r.matches, c.matches);
+    }
+    EXPECT_EQ(sg::describe(sg::compareImages(a, b, {3, 0.1, 64, 0.5}), {3, 0.1, 64, 0.5}),
+              "1 of 16 pixels differ (6.250%) by more than 3; max channel difference 67 (limit "
+              "64), mean absolute difference 1.078, mean excess 1.0000 (limit 0.5000)");
+    EXPECT_TRUE(throwsError(
+        [&] {
+            sg::compareImages(a, b, {3, 0.1, 2, 255.0});
+        },
+        ErrorCode::InvalidArgument, "compareImages(): maxDifference 2 is outside tolerance..255"));
+    EXPECT_TRUE(throwsError(
+        [&] {
+            sg::compareImages(a, b, {3, 0.1, 255, -1.0});
+        },
+        ErrorCode::InvalidArgument, "compareImages(): maxMeanExcess -1 is outside 0..255"));
+}
+
 TEST(ImageDiff, SizeMismatchIsAResultNotAnError) {
     const sg::ImageDiffResult r =
         sg::compareImages(sg::makeImage(4, 4), sg::makeImage(4, 3), {255, 1.0});

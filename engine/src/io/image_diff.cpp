@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
+#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg {
@@ -40,6 +42,17 @@ ImageDiffResult compareImages(const Image& expected, const Image& actual,
                                                     std::to_string(options.maxFraction) +
                                                     " is outside 0..1");
     }
+    if (!(options.maxDifference >= options.tolerance && options.maxDifference <= 255)) {
+        throw Error(ErrorCode::InvalidArgument, "compareImages(): maxDifference " +
+                                                    std::to_string(options.maxDifference) +
+                                                    " is outside tolerance..255 (tolerance " +
+                                                    std::to_string(options.tolerance) + ")");
+    }
+    if (!(options.maxMeanExcess >= 0.0 && options.maxMeanExcess <= 255.0)) {
+        throw Error(ErrorCode::InvalidArgument, "compareImages(): maxMeanExcess " +
+                                                    detail::numberText(options.maxMeanExcess) +
+                                                    " is outside 0..255");
+    }
     checkImage(expected, "compareImages(): expected image");
     checkImage(actual, "compareImages(): actual image");
 
@@ -55,18 +68,27 @@ ImageDiffResult compareImages(const Image& expected, const Image& actual,
 
     r.pixelCount = std::size_t(expected.width) * std::size_t(expected.height);
     // Per-pixel sums stay small; the total needs 64 bits (kMaxImagePixels * 4 * 255 > 2^32).
-    std::uint64_t total = 0;
+    std::uint64_t total = 0, excess = 0;
     for (std::size_t i = 0; i < expected.pixels.size(); i += 4) {
         int sum = 0;
         const int d = pixelDifference(expected, actual, i, sum);
         total += std::uint64_t(sum);
+        if (d > options.tolerance) {
+            for (std::size_t c = 0; c < 4; ++c) {
+                const int e = std::abs(int(expected.pixels[i + c]) - int(actual.pixels[i + c]));
+                excess += std::uint64_t(std::max(0, e - options.tolerance));
+            }
+        }
         r.maxChannelDifference = std::max(r.maxChannelDifference, d);
         if (d > options.tolerance)
             ++r.differingPixels;
     }
     r.differingFraction = double(r.differingPixels) / double(r.pixelCount);
     r.meanAbsoluteDifference = double(total) / double(r.pixelCount * 4);
-    r.matches = r.differingFraction <= options.maxFraction;
+    r.meanExcessDifference = double(excess) / double(r.pixelCount * 4);
+    r.matches = r.differingFraction <= options.maxFraction &&
+                r.maxChannelDifference <= options.maxDifference &&
+                r.meanExcessDifference <= options.maxMeanExcess;
     return r;
 }
 
@@ -78,11 +100,24 @@ std::string describe(const ImageDiffResult& r, const ImageDiffOptions& options) 
     } else {
         std::snprintf(buffer, sizeof buffer,
                       "%zu of %zu pixels differ (%.3f%%) by more than %d; max channel difference "
-                      "%d, mean absolute difference %.3f",
+                      "%d",
                       r.differingPixels, r.pixelCount, 100.0 * r.differingFraction,
-                      options.tolerance, r.maxChannelDifference, r.meanAbsoluteDifference);
+                      options.tolerance, r.maxChannelDifference);
     }
-    return buffer;
+    std::string text = buffer;
+    if (r.sizeMismatch)
+        return text;
+    if (options.maxDifference < 255)
+        text += " (limit " + std::to_string(options.maxDifference) + ")";
+    std::snprintf(buffer, sizeof buffer, ", mean absolute difference %.3f",
+                  r.meanAbsoluteDifference);
+    text += buffer;
+    if (options.maxMeanExcess < 255.0) {
+        std::snprintf(buffer, sizeof buffer, ", mean excess %.4f (limit %.4f)",
+                      r.meanExcessDifference, options.maxMeanExcess);
+        text += buffer;
+    }
+    return text;
 }
 
 Image makeDiffImage(const Image& expected, const Image& actual, int tolerance) {

@@ -1,9 +1,11 @@
 // sg/io/image_diff.hpp: comparing two RGBA8 images, as golden-image tests and `sg diff` do.
 //
-// Rendering is not bit-exact across drivers, so a comparison has two knobs: a per-channel
-// tolerance (a pixel differs only when some channel, alpha included, differs by more than it) and
-// the fraction of pixels allowed to differ. The statistics are reported either way, so a failing
-// test can say how far off it was, not only that it was.
+// Rendering is not bit-exact across drivers, so a comparison has a per-channel tolerance (a pixel
+// differs only when some channel, alpha included, differs by more than it) and the fraction of
+// pixels allowed to differ; optionally also a cap on how far any channel may be off and a limit
+// on the mean of what lies beyond the tolerance, so that a few pixels far off (a small object
+// turned wrong) need not hide under the fraction. The statistics are reported either way, so a
+// failing test can say how far off it was, not only that it was.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +18,10 @@ namespace sg {
 struct ImageDiffOptions {
     int tolerance = 0;         // 0..255, in 8-bit channel steps
     double maxFraction = 0.0;  // 0..1 of all pixels; 0 means no pixel may differ
+    // tolerance..255: no channel of any pixel may differ by more; 255 is no cap.
+    int maxDifference = 255;
+    // 0..255: the limit on meanExcessDifference; 255 is no limit.
+    double maxMeanExcess = 255.0;
 };
 
 struct ImageDiffResult {
@@ -30,7 +36,12 @@ struct ImageDiffResult {
     double differingFraction = 0.0;       // differingPixels / pixelCount
     int maxChannelDifference = 0;         // over all pixels and channels, tolerance or not
     double meanAbsoluteDifference = 0.0;  // mean |a - b| over all channels of all pixels
-    bool matches = false;                 // same size and differingFraction <= maxFraction
+    // Mean of max(0, |a - b| - tolerance) over all channels of all pixels: shading within the
+    // tolerance adds nothing, so this grows only with what the tolerance does not excuse.
+    double meanExcessDifference = 0.0;
+    // Same size, differingFraction <= maxFraction, maxChannelDifference <= maxDifference and
+    // meanExcessDifference <= maxMeanExcess.
+    bool matches = false;
 };
 
 // Compares `actual` against `expected`. Throws InvalidArgument for options out of range or an
@@ -39,7 +50,9 @@ ImageDiffResult compareImages(const Image& expected, const Image& actual,
                               const ImageDiffOptions& options = {});
 
 // One line for people, e.g. "12 of 4096 pixels differ (0.293%) by more than 2; max channel
-// difference 37, mean absolute difference 0.41" or "size mismatch: expected 64x64, got 32x32".
+// difference 37, mean absolute difference 0.41" or "size mismatch: expected 64x64, got 32x32";
+// with a cap or mean limit set, each is added with its result ("max channel difference 67
+// (limit 64)", ", mean excess 0.0051 (limit 0.0045)").
 std::string describe(const ImageDiffResult& result, const ImageDiffOptions& options = {});
 
 // A picture of where the images differ: the expected image as dimmed grey, with every pixel that
