@@ -96,6 +96,23 @@ Transform findCamera(Scene& scene, std::string_view request) {
                                           node.path() + "' is NaN or infinite");
 }
 
+// The way a light on `node` shines, a unit vector: its world matrix's -Z, scale and mirroring
+// included, as KHR_lights_punctual says (the light's transform includes the world scale) and as
+// a camera in the same rig looks (viewFromCameraWorld inverts the whole world matrix); forward()
+// leaves the mirror out, so a rig of scale (1, 1, -1) lit the side its camera did not see. Scaled
+// by the largest entry first, since squaring an axis of 1e20 overflows float. An axis flattened
+// to zero has no direction of its own; its rotation's -Z stands in, so a light scaled to nothing
+// still shines as it did before the scale was counted. NaN passes through to the callers' check.
+glm::vec3 lightDirection(const Transform& node) {
+    const glm::vec3 z(node.localToWorldMatrix()[2]);
+    if (!isFinite(z))
+        return z;
+    const float largest = std::max({std::abs(z.x), std::abs(z.y), std::abs(z.z)});
+    if (largest == 0.0f)
+        return -node.forward();
+    return -glm::normalize(z / largest);
+}
+
 void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {
     const float aspect = float(view.width) / float(view.height);
     const Transform node =
@@ -137,11 +154,11 @@ void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
             return;
         PunctualLight& light = out.lights.emplace_back();
         light.type = PunctualLight::Type::Directional;
-        light.direction = -node.forward();
+        light.direction = lightDirection(node);
         light.color = srgbToLinear(c.color);
         light.intensity = c.intensity;
         if (!isFinite(light.direction) || !isFinite(light.color) || !std::isfinite(light.intensity))
-            failNonFinite(node, "light rotation, colour or intensity");
+            failNonFinite(node, "world matrix, light colour or intensity");
     });
     scene.forEachLive(
         scene.punctualLights(), [&](const Transform& node, const PunctualLightComponent& c) {
@@ -149,7 +166,7 @@ void addFurtherLights(Scene& scene, const Transform& key, SceneFrame& out) {
             light.type = c.type == PunctualLightComponent::Type::Spot ? PunctualLight::Type::Spot
                                                                       : PunctualLight::Type::Point;
             light.position = glm::vec3(node.localToWorldMatrix()[3]);
-            light.direction = -node.forward();
+            light.direction = lightDirection(node);
             light.color = c.color;  // already linear (glTF's)
             light.intensity = c.intensity;
             light.range = c.range;
@@ -178,11 +195,11 @@ void setLight(Scene& scene, SceneFrame& out) {
         return;
     }
     const DirectionalLightComponent& light = *scene.lights().find(node.handle());
-    frame.light.direction = -node.forward();
+    frame.light.direction = lightDirection(node);
     frame.light.color = srgbToLinear(light.color);
     frame.light.intensity = light.intensity;
     if (!isFinite(frame.light.direction))
-        failNonFinite(node, "rotation");
+        failNonFinite(node, "world matrix");
     if (!isFinite(frame.light.color) || !std::isfinite(frame.light.intensity))
         failNonFinite(node, "light colour or intensity");
 }
@@ -190,6 +207,13 @@ void setLight(Scene& scene, SceneFrame& out) {
 const SkinComponent* liveSkin(Scene& scene, const Transform& node) {
     const SkinComponent* skin = scene.skins().find(node.handle());
     return skin != nullptr && !skin->joints.empty() ? skin : nullptr;
+}
+
+// Joint i's matrix in world space (joint world * inverse bind), for a joint still in the tree.
+glm::mat4 worldJointMatrix(TransformTree& tree, const SkinComponent& skin, std::size_t i) {
+    const glm::mat4 inverseBind =
+        i < skin.inverseBindMatrices.size() ? skin.inverseBindMatrices[i] : glm::mat4(1.0f);
+    return Transform(tree, skin.joints[i]).localToWorldMatrix() * inverseBind;
 }
 
 std::size_t weightCount(const MeshComponent& mesh) {
@@ -236,11 +260,7 @@ void addAssetItems(Scene& scene, const Transform& node, const MeshComponent& mes
                             std::string(kWhere) + ": joint " + std::to_string(i) +
                                 " of the skin on '" + node.path() + "' is no longer in the scene");
             }
-            const glm::mat4 inverseBind = i < skin->inverseBindMatrices.size()
-                                              ? skin->inverseBindMatrices[i]
-                                              : glm::mat4(1.0f);
-            out.joints.push_back(Transform(tree, skin->joints[i]).localToWorldMatrix() *
-                                 inverseBind);
+            out.joints.push_back(worldJointMatrix(tree, *skin, i));
             if (!isFinite(out.joints.back()))
                 failNonFinite(node, "skin joint matrix");
         }
@@ -281,9 +301,25 @@ namespace {
 template <typename Keep>
 BoundingSphere sphereAroundMeshes(Scene& scene, Keep&& keep, const glm::vec3& fallback) {
     Bounds world;
+    TransformTree& tree = scene.transforms();
     scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
-        if (keep(node))
+        if (!keep(node))
+            return;
+        const SkinComponent* skin = mesh.asset != nullptr ? liveSkin(scene, node) : nullptr;
+        if (skin == nullptr) {
             world.add(localBounds(mesh), node.localToWorldMatrix());
+            return;
+        }
+        // A skinned mesh ignores its node's transform; its joints place it (addAssetItems).
+        // Each vertex lands on a blend of its joints' placements, with weights that sum to 1,
+        // so inside the box around the bind-pose box under every joint: the union of those
+        // boxes, not tight, but never cutting off a vertex. A joint gone from the tree is
+        // skipped here (flattenScene refuses it).
+        const Bounds bindPose = localBounds(mesh);
+        for (std::size_t i = 0; i < skin->joints.size(); ++i) {
+            if (tree.contains(skin->joints[i]))
+                world.add(bindPose, worldJointMatrix(tree, *skin, i));
+        }
     });
     if (world.empty() || !world.isFinite())
         return {fallback, 1.0f};

@@ -15,11 +15,12 @@
 //              from the image size (also for glTF cameras with their own aspectRatio, so
 //              nothing is stretched), the lens, perspective or orthographic, from the
 //              CameraComponent;
-//   light      the first DirectionalLightComponent in hierarchy order, travelling along its
-//              node's world -Z, else kDefaultLight when the scene has no lights at all, else
-//              none (intensity 0);
+//   light      the first DirectionalLightComponent in hierarchy order, travelling along the
+//              -Z axis of its node's world matrix (scale and mirroring included, as for
+//              cameras; KHR_lights_punctual), else kDefaultLight when the scene has no lights at
+//              all, else none (intensity 0);
 //   lights     further DirectionalLightComponents, then every PunctualLightComponent, at its
-//              node's world position and shining along its world -Z;
+//              node's world position and shining along that world matrix's -Z axis;
 //   ambient, clearColor
 //              the scene's ambient and background, sRGB to linear (clear alpha 1).
 // It changes nothing in the scene but this: nodes moved since the last update() are updated
@@ -84,11 +85,13 @@ void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out);
 SceneFrame flattenScene(Scene& scene, const SceneView& view);
 
 // A sphere around everything the scene's meshes cover: the world-space box of each mesh's
-// local bounds (sg::localBounds), joined, and a sphere through that box's corners. Not the
-// smallest sphere, but never cutting anything off. A scene without meshes gives the unit sphere
-// at the origin; so do meshes whose world matrices are not finite.
-// The second form bounds the meshes of `subtree` (its root included), for framing a selection;
-// without any it gives the unit sphere at the root's world position.
+// local bounds (sg::localBounds), joined, and a sphere through that box's corners. A skinned
+// glTF mesh ignores its node's transform, so its bind-pose box is placed by each of its joints'
+// world matrices times inverse bind instead, and the boxes joined (a vertex blends its joints'
+// placements). Not the smallest sphere, but never cutting anything off. A scene without meshes
+// gives the unit sphere at the origin; so do meshes whose world matrices are not finite. The second
+// form bounds the meshes of `subtree` (its root included), for framing a selection; without any it
+// gives the unit sphere at the root's world position.
 struct BoundingSphere {
     glm::vec3 center{0.0f};
     float radius = 1.0f;
