@@ -5,36 +5,40 @@ target_link_libraries(sg_tool_tests PRIVATE sg_tool GTest::gtest GTest::gtest_ma
 sg_gtest(sg_tool_tests LABEL unit)
 
 set(SG_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
-function(sg_cli_test name)
-    cmake_parse_arguments(ARG "WILL_FAIL" "PASS;STDIN" "COMMAND" ${ARGN})
+# sg_cli_test(NAME STATUS PATTERN [STDIN FILE] ARGS...): `sg ARGS...` (with FILE on its standard
+# input) must exit with STATUS exactly and print (stdout and stderr together) what the regular
+# expression PATTERN matches (expect_exit.cmake: ctest alone tells only zero from nonzero, and
+# ignores the status once an output pattern is set).
+function(sg_cli_test name status pattern)
+    cmake_parse_arguments(ARG "" "STDIN" "" ${ARGN})
+    string(JOIN "|" args ${ARG_UNPARSED_ARGUMENTS})
+    set(stdin "")
     if(ARG_STDIN)
-        add_test(NAME cli.${name}
-                 COMMAND sh -c "\"$<TARGET_FILE:sg>\" ${ARG_COMMAND} < \"${ARG_STDIN}\"")
-    else()
-        add_test(NAME cli.${name} COMMAND sg ${ARG_COMMAND})
+        set(stdin "-DINPUT=${ARG_STDIN}")
     endif()
+    add_test(NAME cli.${name}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sg> "-DARGS=${args}" ${stdin}
+                     -DEXPECT_EXIT=${status} "-DEXPECT_OUTPUT=${pattern}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
     set_tests_properties(cli.${name} PROPERTIES LABELS cli)
-    if(ARG_PASS)
-        set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_PASS}")
-    endif()
-    if(ARG_WILL_FAIL)
-        set_tests_properties(cli.${name} PROPERTIES WILL_FAIL TRUE)
-    endif()
 endfunction()
 
-sg_cli_test(usage COMMAND help PASS "usage: sg <command>")
-sg_cli_test(unknown_command COMMAND frobnicate WILL_FAIL)
-sg_cli_test(rotation.help COMMAND rotation --help PASS "euler:ORDER:FRAME:UNIT")
-sg_cli_test(rotation.bad_argument COMMAND rotation --frobnicate WILL_FAIL)
-sg_cli_test(rotation.all_good COMMAND rotation STDIN ${SG_CLI_DATA}/rotations_good.jsonl
-            PASS "\"id\":2,\"quat\":\\[0\\.0,0\\.70710678118654[0-9]*,0\\.0,0\\.70710678118654[0-9]*\\]")
+sg_cli_test(usage 0 "^usage: sg <command>" help)
+sg_cli_test(no_command 2 "^usage: sg <command>")
+sg_cli_test(unknown_command 2 "^sg: unknown command 'frobnicate'\n\nusage: sg <command>"
+            frobnicate)
+sg_cli_test(rotation.help 0 "euler:ORDER:FRAME:UNIT" rotation --help)
+sg_cli_test(rotation.bad_argument 2
+            "^sg rotation: unknown argument '--frobnicate' \\(see sg rotation --help\\)\n$"
+            rotation --frobnicate)
+sg_cli_test(rotation.all_good 0
+            "\"id\":2,\"quat\":\\[0\\.0,0\\.70710678118654[0-9]*,0\\.0,0\\.70710678118654[0-9]*\\]"
+            rotation STDIN ${SG_CLI_DATA}/rotations_good.jsonl)
 # A bad line in the middle: its error is printed (with the id, read before the syntax error),
 # the lines after it still answered, exit 1.
-# (With PASS_REGULAR_EXPRESSION ctest ignores the exit status, hence two tests.)
-sg_cli_test(rotation.bad_line_exit_status COMMAND rotation
-            STDIN ${SG_CLI_DATA}/rotations_one_bad.jsonl WILL_FAIL)
-sg_cli_test(rotation.bad_line_goes_on COMMAND rotation STDIN ${SG_CLI_DATA}/rotations_one_bad.jsonl
-            PASS "\"id\":\"bad\",\"error\":\"line is not valid JSON: [^\n]*\"}\n{\"id\":\"after\"")
+sg_cli_test(rotation.bad_line 1
+            "\"id\":\"bad\",\"error\":\"line is not valid JSON: [^\n]*\"}\n{\"id\":\"after\""
+            rotation STDIN ${SG_CLI_DATA}/rotations_one_bad.jsonl)
 
 # sg diff: exact exit statuses (0 match, 1 differ, 2 usage or file error) and what it prints.
 # The images in tests/data/diff are 8x8 (narrow.png 4x8); four_differ.png changes 4 pixels.
@@ -50,7 +54,7 @@ function(sg_diff_test name status pattern)
 endfunction()
 
 sg_diff_test(help 0 "usage: sg diff EXPECTED.png ACTUAL.png" --help)
-sg_cli_test(diff.listed COMMAND help PASS "diff +compare two PNG images")
+sg_cli_test(diff.listed 0 "\n  diff +compare two PNG images" help)
 sg_diff_test(same 0 "images match: 0 of 64 pixels differ \\(0.000%\\)" base.png base.png)
 sg_diff_test(off_by_two 1
              "images differ: 64 of 64 pixels differ \\(100.000%\\) by more than 0; max channel difference 2, mean absolute difference 0.500"
@@ -134,7 +138,7 @@ endfunction()
 
 sg_dump_test(help 0 "usage: sg dump SCENE.json \\[--time T\\] \\[--dt S\\] \\[--input SCRIPT.txt\\]"
              --help)
-sg_cli_test(dump.listed COMMAND help PASS "dump +print a scene's nodes at a simulated time")
+sg_cli_test(dump.listed 0 "\n  dump +print a scene's nodes at a simulated time" help)
 sg_dump_test(static 0 "\"path\": \"SimpleSolar/Earth/Moon\", \"local\": {\"position\": \\[2, 0, 0\\]"
              ${SG_SCENES}/simple_solar.json)
 sg_dump_test(time_option 0 "^{\"time\": 0.25, \"nodes\": \\[\n  {\"path\": \"Main Camera\""
@@ -205,7 +209,7 @@ endfunction()
 
 set(SG_GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden)
 sg_exit_test(render help 0 "usage: sg render SCENE \\[--time T\\]" --help)
-sg_cli_test(render.listed COMMAND help PASS "render +render a scene at a simulated time")
+sg_cli_test(render.listed 0 "\n  render +render a scene at a simulated time" help)
 sg_exit_test(render writes 0
              "wrote solar.png \\(64x48, camera 'Main Camera', t = 1.5 s\\)"
              ${SG_SCENES}/simple_solar.json --time 1.5 --size 64x48 -o solar.png)
