@@ -51,3 +51,35 @@ sg_fuzzer(scene CORPUS ../../assets/scenes scene_corpus SECONDS 30
 # sg rotation's request lines (the tool's own tests' request files as seeds).
 sg_fuzzer(rotation CORPUS ../sg/data SECONDS 30 LIBS sg_tool
           FUZZ_ARGS -dict=${CMAKE_CURRENT_SOURCE_DIR}/rotation.dict -max_len=4096)
+
+# The regression runner itself: a missing corpus, a device, or a folder without inputs is an
+# error (exit 1), not "0 inputs handled" or an empty input (tests/sg's checker).
+set(SG_FUZZ_EMPTY ${CMAKE_CURRENT_BINARY_DIR}/empty_corpus)
+set(SG_FUZZ_README_ONLY ${CMAKE_CURRENT_BINARY_DIR}/readme_only_corpus)
+file(MAKE_DIRECTORY ${SG_FUZZ_EMPTY} ${SG_FUZZ_README_ONLY})
+file(WRITE ${SG_FUZZ_README_ONLY}/README.md "Not an input.\n")
+function(sg_fuzz_runner_test name status pattern)
+    string(JOIN "|" args ${ARGN})
+    add_test(NAME fuzz.runner.${name}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:png_fuzz_regressions>
+                     "-DARGS=${args}" -DEXPECT_EXIT=${status} "-DEXPECT_OUTPUT=${pattern}"
+                     -P ${PROJECT_SOURCE_DIR}/tests/sg/expect_exit.cmake)
+    set_tests_properties(fuzz.runner.${name} PROPERTIES LABELS unit)
+endfunction()
+# (The checker matches stdout, then stderr: the count comes first.)
+set(png_corpus ${CMAKE_CURRENT_SOURCE_DIR}/png_corpus)
+sg_fuzz_runner_test(corpus 0 "^[1-9][0-9]* inputs handled\n$" ${png_corpus})
+sg_fuzz_runner_test(no_arguments 1
+                    "^0 inputs handled\nusage: [^\n]*png_fuzz_regressions FILE_OR_FOLDER...\n$")
+sg_fuzz_runner_test(missing_path 1 "^0 inputs handled\n'${png_corpus}/nope': no such file or folder\n$"
+                    ${png_corpus}/nope)
+sg_fuzz_runner_test(missing_after_good 1
+                    "^[1-9][0-9]* inputs handled\n'${png_corpus}/nope': no such file or folder\n$"
+                    ${png_corpus} ${png_corpus}/nope)
+sg_fuzz_runner_test(device 1 "^0 inputs handled\n'/dev/null': not a regular file or folder\n$"
+                    /dev/null)
+sg_fuzz_runner_test(empty_folder 1 "^0 inputs handled\n'${SG_FUZZ_EMPTY}': a folder without inputs\n$"
+                    ${SG_FUZZ_EMPTY})
+sg_fuzz_runner_test(readme_only 1
+                    "^0 inputs handled\n'${SG_FUZZ_README_ONLY}': a folder without inputs\n$"
+                    ${SG_FUZZ_README_ONLY})
