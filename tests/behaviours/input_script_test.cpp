@@ -12,6 +12,7 @@
 
 #include "behaviour_support.hpp"
 #include "sg/io/input_script.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg {
 namespace {
@@ -116,35 +117,29 @@ TEST(InputScript, AVeryLongWordIsQuotedCut) {
 }
 
 TEST(InputScript, LoadsAFileAndNamesItInErrors) {
-    // Per process: the release and sanitizer suites may run at the same time.
-    const std::string tag = std::to_string(::getpid());
-    const std::filesystem::path dir = std::filesystem::temp_directory_path();
-    const std::filesystem::path good = dir / ("sg_input_script_good_" + tag + ".txt");
-    const std::filesystem::path bad = dir / ("sg_input_script_bad_" + tag + ".txt");
+    const test::TempFolder dir;
+    const std::filesystem::path good = dir / "good.txt";
+    const std::filesystem::path bad = dir / "bad.txt";
     std::ofstream(good) << "0 down W\n1 up W\n";
     std::ofstream(bad) << "0 down W\n1 up Wheel\n";
     EXPECT_EQ(InputScript::load(good).events().size(), 2u);
     EXPECT_EQ(errorMessage([&] { InputScript::load(bad); }, ErrorCode::ParseError),
               bad.string() + ":2: unknown key 'Wheel'");
-    std::filesystem::remove(good);
-    std::filesystem::remove(bad);
 }
 
 // Refused before it is opened: opening a named pipe waits for a writer, which may never come.
 // (alarm: should the check go, the test fails instead of hanging.)
 TEST(InputScript, LoadsOnlyRegularFiles) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path();
-    const std::filesystem::path pipe =
-        dir / ("sg_input_script_pipe_" + std::to_string(::getpid()) + ".txt");
-    std::filesystem::remove(pipe);
+    const test::TempFolder dir;
+    const std::filesystem::path pipe = dir / "pipe.txt";
     ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
     ::alarm(30);
     EXPECT_EQ(errorMessage([&] { InputScript::load(pipe); }, ErrorCode::IoError),
               "InputScript::load(): '" + pipe.string() + "': not a regular file (a named pipe)");
-    EXPECT_EQ(errorMessage([&] { InputScript::load(dir); }, ErrorCode::IoError),
-              "InputScript::load(): '" + dir.string() + "': not a regular file (a directory)");
+    EXPECT_EQ(
+        errorMessage([&] { InputScript::load(dir); }, ErrorCode::IoError),
+        "InputScript::load(): '" + dir.path().string() + "': not a regular file (a directory)");
     ::alarm(0);
-    std::filesystem::remove(pipe);
 }
 
 TEST(InputScript, MissingFileIsAnIoError) {

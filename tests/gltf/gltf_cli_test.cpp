@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gltf_test_support.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg::test {
 namespace {
@@ -34,9 +35,8 @@ ToolRun run(const std::string& arguments) {
     return result;
 }
 
-std::filesystem::path write(const std::string& name, const std::string& text) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_cli";
-    std::filesystem::create_directories(dir);
+std::filesystem::path write(const TempFolder& dir, const std::string& name,
+                            const std::string& text) {
     std::ofstream(dir / name, std::ios::binary) << text;
     return dir / name;
 }
@@ -71,7 +71,8 @@ GltfBuilder turning() {
 }
 
 TEST(GltfCli, DumpShowsAnimatedWorldMatrices) {
-    const std::filesystem::path file = write("turning.gltf", turning().gltf());
+    const TempFolder dir;
+    const std::filesystem::path file = write(dir, "turning.gltf", turning().gltf());
     const ToolRun result = run("dump " + file.string() + " --time 0.5 --scene Main");
     ASSERT_EQ(result.status, 0) << result.out;
     const nlohmann::json dump = nlohmann::json::parse(result.out);
@@ -83,8 +84,10 @@ TEST(GltfCli, DumpShowsAnimatedWorldMatrices) {
 }
 
 TEST(GltfCli, DumpReadsGlb) {
+    const TempFolder dir;
     const std::vector<std::uint8_t> glb = turning().glb();
-    const std::filesystem::path file = write("turning.glb", std::string(glb.begin(), glb.end()));
+    const std::filesystem::path file =
+        write(dir, "turning.glb", std::string(glb.begin(), glb.end()));
     // 0.75 s: 67.5 degrees. (At 1 s the clip has looped back to its start.)
     const ToolRun result = run("dump " + file.string() + " --time 0.75 --scene 0");
     ASSERT_EQ(result.status, 0) << result.out;
@@ -94,7 +97,8 @@ TEST(GltfCli, DumpReadsGlb) {
 }
 
 TEST(GltfCli, DumpRefusesAMissingScene) {
-    const std::filesystem::path file = write("turning.gltf", turning().gltf());
+    const TempFolder dir;
+    const std::filesystem::path file = write(dir, "turning.gltf", turning().gltf());
     const ToolRun result = run("dump " + file.string() + " --scene Nope");
     EXPECT_EQ(result.status, 1);
     EXPECT_NE(result.out.find("sg dump: " + file.string() +
@@ -104,19 +108,20 @@ TEST(GltfCli, DumpRefusesAMissingScene) {
 }
 
 TEST(GltfCli, ValidateOkWarningsAndErrors) {
+    const TempFolder dir;
     GltfBuilder b = turning();
-    const ToolRun ok = run("validate " + write("ok.gltf", b.gltf()).string());
+    const ToolRun ok = run("validate " + write(dir, "ok.gltf", b.gltf()).string());
     EXPECT_EQ(ok.status, 0);
     EXPECT_EQ(ok.out, "ok\n");
     b.doc["extensionsUsed"] = {"EXT_other"};
-    const std::filesystem::path warned = write("warned.gltf", b.gltf());
+    const std::filesystem::path warned = write(dir, "warned.gltf", b.gltf());
     const ToolRun warning = run("validate " + warned.string());
     EXPECT_EQ(warning.status, 0);
     EXPECT_EQ(warning.out, "warning: " + warned.string() +
                                ": /extensionsUsed/0: extension 'EXT_other' is not supported; "
                                "ignored\nok\n");
     b.doc["nodes"][0]["children"] = {1};
-    const std::filesystem::path broken = write("broken.gltf", b.gltf());
+    const std::filesystem::path broken = write(dir, "broken.gltf", b.gltf());
     const ToolRun error = run("validate " + broken.string());
     EXPECT_EQ(error.status, 1);
     // Warnings first (also those of a file that does not load), then the errors; no "ok".
@@ -131,11 +136,12 @@ TEST(GltfCli, ValidateOkWarningsAndErrors) {
 }
 
 TEST(GltfCli, ValidateListsEveryError) {
+    const TempFolder dir;
     GltfBuilder b = turning();
     b.doc["accessors"][0]["count"] = 3;                           // past its bufferView
     b.doc["nodes"][0]["mesh"] = 4;                                // no meshes
     b.doc["animations"][0]["channels"][0]["target"]["node"] = 9;  // 2 nodes
-    const std::filesystem::path file = write("several.gltf", b.gltf());
+    const std::filesystem::path file = write(dir, "several.gltf", b.gltf());
     const ToolRun result = run("validate " + file.string());
     EXPECT_EQ(result.status, 1);
     const std::string f = file.string();
@@ -149,10 +155,11 @@ TEST(GltfCli, ValidateListsEveryError) {
 }
 
 TEST(GltfCli, ValidateCapsTheList) {
+    const TempFolder dir;
     GltfBuilder b = turning();
     for (int i = 0; i < 130; ++i)
         b.addNode({{"camera", 0}});
-    const std::filesystem::path file = write("many.gltf", b.gltf());
+    const std::filesystem::path file = write(dir, "many.gltf", b.gltf());
     const ToolRun result = run("validate " + file.string());
     EXPECT_EQ(result.status, 1);
     EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 101);
@@ -163,6 +170,7 @@ TEST(GltfCli, ValidateCapsTheList) {
 }
 
 TEST(GltfCli, ValidateUsageAndGarbage) {
+    const TempFolder dir;
     EXPECT_EQ(run("validate").status, 2);
     EXPECT_EQ(run("validate a.gltf b.gltf").status, 2);
     EXPECT_EQ(run("validate --frobnicate x.gltf").status, 2);
@@ -170,7 +178,7 @@ TEST(GltfCli, ValidateUsageAndGarbage) {
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("usage: sg validate FILE"), std::string::npos);
     const ToolRun garbage =
-        run("validate " + write("garbage.glb", std::string("glTF\x02\0\0\0zz", 10)).string());
+        run("validate " + write(dir, "garbage.glb", std::string("glTF\x02\0\0\0zz", 10)).string());
     EXPECT_EQ(garbage.status, 1);
     EXPECT_NE(garbage.out.find("GLB: file of 10 bytes is shorter than the 12-byte header"),
               std::string::npos)

@@ -13,6 +13,7 @@
 #include "gltf_test_support.hpp"
 #include "sg/io/image.hpp"
 #include "support/expect_error.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg::test {
 namespace {
@@ -359,8 +360,7 @@ TEST(GltfImport, ExtensionsRequiredAndUsed) {
 }
 
 TEST(GltfImport, FailedImportIntoLeavesTheSceneUntouched) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_into";
-    std::filesystem::create_directories(dir);
+    const TempFolder dir;
     GltfBuilder b;
     b.addRoot(b.addNode({{"name", "A"}, {"mesh", b.addTriangleMesh()}}));
     b.addRoot(b.addNode({{"name", "B"}, {"mesh", 7}}));
@@ -379,7 +379,7 @@ TEST(GltfImport, FailedImportIntoLeavesTheSceneUntouched) {
 }
 
 TEST(GltfImport, ExternalFilesInsideTheFolder) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_external";
+    const TempFolder dir;
     std::filesystem::create_directories(dir / "sub");
     GltfBuilder b;
     b.addRoot(b.addNode({{"name", "T"}, {"mesh", b.addTriangleMesh()}}));
@@ -401,8 +401,7 @@ TEST(GltfImport, ExternalFilesInsideTheFolder) {
 // glTF URIs are RFC 3986: "a%20b.bin" names "a b.bin", and "a+b.bin" names "a+b.bin" (tinygltf
 // alone would read that as "a b.bin", and look in the current folder too).
 TEST(GltfImport, PercentEncodedUrisNameTheDecodedFile) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_encoded";
-    std::filesystem::create_directories(dir);
+    const TempFolder dir;
     GltfBuilder b;
     b.addRoot(b.addNode({{"name", "T"}, {"mesh", b.addTriangleMesh()}}));
     const auto write = [&](const std::string& name, std::vector<std::uint8_t> bytes) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "gltf_test_support.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg::test {
 namespace {
@@ -194,8 +195,7 @@ TEST(GltfReport, FatalStagesGiveOneError) {
 
 TEST(GltfReport, FromAFileWithExternalBuffers) {
     GltfBuilder b = base();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sg_gltf_report";
-    std::filesystem::create_directories(dir);
+    const TempFolder dir;
     std::ofstream(dir / "data.bin", std::ios::binary)
         .write(reinterpret_cast<const char*>(b.bin.data()), std::streamsize(b.bin.size()));
     json doc = json::parse(b.gltf());

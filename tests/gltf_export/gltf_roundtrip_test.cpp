@@ -26,6 +26,7 @@
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/input_script.hpp"
 #include "sg/io/scene_loader.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg {
 namespace {
@@ -40,12 +41,6 @@ std::vector<fs::path> lectureScenes() {
     }
     std::sort(out.begin(), out.end());
     return out;
-}
-
-fs::path outputDir() {
-    const fs::path dir = fs::path(::testing::TempDir()) / "gltf_roundtrip_test";
-    fs::create_directories(dir);
-    return dir;
 }
 
 Scene loadOriginal(const fs::path& path) {
@@ -84,10 +79,11 @@ void expectSameWorlds(Scene& original, Scene& imported, const std::string& impor
 TEST(GltfRoundTrip, EveryLectureSceneKeepsItsWorldMatrices) {
     const auto scenes = lectureScenes();
     ASSERT_GE(scenes.size(), 4u);
+    const test::TempFolder dir;
     for (const fs::path& path : scenes) {
         for (const char* ext : {".glb", ".gltf"}) {
             Scene original = loadOriginal(path);
-            const fs::path out = outputDir() / (path.stem().string() + ext);
+            const fs::path out = dir / (path.stem().string() + ext);
             exportGltf(original, out);
             Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
             expectSameWorlds(original, imported, path.stem().string(), 1e-6f, out.string());
@@ -107,7 +103,8 @@ TEST(GltfRoundTrip, AmbientAndBackgroundComeBack) {
     original.create("Empty");
     original.ambient = {0.8f, 0.1f, 0.3f};
     original.background = {1.0f, 0.0f, 0.123456789f};
-    const fs::path out = outputDir() / "settings.gltf";
+    const test::TempFolder dir;
+    const fs::path out = dir / "settings.gltf";
     exportGltf(original, out);
     const Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
     EXPECT_EQ(imported.ambient, original.ambient);
@@ -119,6 +116,7 @@ TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
     // Key times (30 fps), the last one (the clip's duration) included: a looping clip shows its
     // last key there, not its first.
     const std::vector<double> times = {0.0, 0.5, 1.0, 4.0 / 3.0, 2.5, 3.9, kEnd};
+    const test::TempFolder dir;
     for (const fs::path& path : lectureScenes()) {
         // Key presses for the scenes that only move when asked: the car drives and turns, the
         // cube's net folds.
@@ -137,7 +135,7 @@ TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
         const BakedAnimation animation = bakeAnimation(baked, bake);
         GltfExportOptions options;
         options.animation = &animation;
-        const fs::path out = outputDir() / (path.stem().string() + "_baked.glb");
+        const fs::path out = dir / (path.stem().string() + "_baked.glb");
         exportGltf(baked, out, options);
 
         for (double t : times) {

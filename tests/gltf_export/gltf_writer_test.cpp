@@ -23,6 +23,7 @@
 #include "sg/io/scene_file.hpp"
 #include "sg/math/srgb.hpp"
 #include "support/expect_error.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg {
 namespace {
@@ -482,9 +483,7 @@ TEST(GltfWriter, RefusesDepthsTheImporterWouldRefuse) {
 
 TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
     const Scene scene = loadText(kScene);
-    const std::filesystem::path dir =
-        std::filesystem::path(::testing::TempDir()) / "gltf_writer_test";
-    std::filesystem::remove_all(dir);
+    const test::TempFolder dir;
     exportGltf(scene, dir / "sub" / "car.GLB");
     std::ifstream in(dir / "sub" / "car.GLB", std::ios::binary);
     const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
@@ -497,7 +496,6 @@ TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, "/proc/no/such/car.gltf"); },
                                   ErrorCode::IoError,
                                   "exportGltf(): '/proc/no/such/car.gltf': cannot create"));
-    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

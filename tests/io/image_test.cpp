@@ -8,10 +8,9 @@
 #include <string>
 #include <utility>
 
-#include <unistd.h>
-
 #include "sg/io/image.hpp"
 #include "support/expect_error.hpp"
+#include "support/temp_folder.hpp"
 
 namespace {
 
@@ -19,13 +18,10 @@ using sg::ErrorCode;
 using sg::Image;
 using sg::test::throwsError;
 
-// A directory of its own per test process, removed afterwards.
+// A folder of its own per test, removed afterwards.
 class ImageFileTest : public ::testing::Test {
   protected:
-    std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("sg_io_tests_" + std::to_string(::getpid()));
-    void SetUp() override { std::filesystem::create_directories(dir); }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    const sg::test::TempFolder dir;
 
     std::filesystem::path writeBytes(const std::string& name, const std::vector<std::uint8_t>& b) {
         const std::filesystem::path path = dir / name;

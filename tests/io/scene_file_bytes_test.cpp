@@ -18,6 +18,7 @@
 #include "sg/io/scene_loader.hpp"
 #include "support/expect_error.hpp"
 #include "support/scene_file_errors.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg {
 namespace {
@@ -98,12 +99,10 @@ TEST(SceneFileBytes, ValidUtf8IsShownAsItIs) {
 // Refused before anything opens them: open() on a named pipe waits for a writer, which may never
 // come. (alarm: should the check go, the test fails instead of hanging.)
 TEST(SceneFileBytes, OnlyRegularFilesLoad) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path();
-    const std::string tag = std::to_string(::getpid());
-    const std::filesystem::path json = dir / ("sg_scene_pipe_" + tag + ".json");
-    const std::filesystem::path gltf = dir / ("sg_scene_pipe_" + tag + ".gltf");
+    const test::TempFolder dir;
+    const std::filesystem::path json = dir / "pipe.json";
+    const std::filesystem::path gltf = dir / "pipe.gltf";
     for (const std::filesystem::path& pipe : {json, gltf}) {
-        std::filesystem::remove(pipe);
         ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0) << pipe;
     }
     const BehaviourRegistry registry = BehaviourRegistry::withBuiltins();
@@ -117,15 +116,12 @@ TEST(SceneFileBytes, OnlyRegularFilesLoad) {
     EXPECT_TRUE(test::throwsError(
         [&] { loadScene(gltf, registry); }, ErrorCode::IoError,
         "importGltf(): '" + gltf.string() + "': not a regular file (a named pipe)"));
-    const std::filesystem::path folder = dir / ("sg_scene_folder_" + tag + ".json");
+    const std::filesystem::path folder = dir / "folder.json";
     std::filesystem::create_directory(folder);
     EXPECT_TRUE(test::throwsError(
         [&] { loadSceneFile(folder, registry); }, ErrorCode::IoError,
         "loadSceneFile(): '" + folder.string() + "': not a regular file (a directory)"));
     ::alarm(0);
-    std::filesystem::remove(json);
-    std::filesystem::remove(gltf);
-    std::filesystem::remove(folder);
 }
 
 }  // namespace

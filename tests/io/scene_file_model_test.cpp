@@ -10,8 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -23,6 +21,7 @@
 #include "sg/scene/mesh.hpp"
 #include "sg/scene/simulation.hpp"
 #include "support/scene_file_errors.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg {
 namespace {
@@ -263,10 +262,7 @@ TEST(SceneFileModel, LoadsFromItsFileWithModelsBesideIt) {
 // path: its models are still looked for, and found, in the current folder.
 TEST(SceneFileModel, ASceneFileInTheCurrentFolderFindsItsModels) {
     namespace fs = std::filesystem;
-    const fs::path folder =
-        fs::temp_directory_path() / ("sg_scene_file_model_test_" + std::to_string(::getpid()));
-    fs::remove_all(folder);
-    fs::create_directories(folder);
+    const test::TempFolder folder;
     fs::copy_file(kDir + "/arm.gltf", folder / "arm.gltf");
     const fs::path before = fs::current_path();
     fs::current_path(folder);
@@ -295,7 +291,6 @@ TEST(SceneFileModel, ASceneFileInTheCurrentFolderFindsItsModels) {
         EXPECT_EQ(outcome, row.outcome) << row.model;
     }
     fs::current_path(before);
-    fs::remove_all(folder);
 }
 
 TEST(SceneFileModel, TheAssetSceneLoads) {

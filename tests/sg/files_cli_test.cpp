@@ -3,7 +3,6 @@
 // until a writer came; bytes of a file that could cut or garble a message (NUL, ESC, ill-formed
 // UTF-8) are shown as \xHH; and an error of a behaviour names the behaviour, node and time.
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,18 +12,18 @@
 #include <gtest/gtest.h>
 
 #include "support/run_command.hpp"
+#include "support/temp_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// The folder the commands run in, with the files they read; made once per process (the
-// release and sanitizer suites may run at the same time).
+// The folder the commands run in, with the files they read; made once per process and removed
+// as it ends.
 const fs::path& folder() {
-    static const fs::path made = [] {
-        const fs::path dir =
-            fs::path(testing::TempDir()) / ("sg_files_cli_" + std::to_string(::getpid()));
-        fs::remove_all(dir);
+    static const sg::test::TempFolder made("sg_files_cli");
+    static const bool filled = [] {
+        const fs::path& dir = made.path();
         fs::create_directories(dir / "folder.json");
         for (const char* pipe : {"pipe.json", "pipe.gltf", "pipe.png", "pipe.txt"})
             EXPECT_EQ(::mkfifo((dir / pipe).c_str(), 0600), 0) << pipe;
@@ -49,9 +48,10 @@ const fs::path& folder() {
             R"({"format":"sg-scene","version":1,"nodes":[{"name":"A","scale":0},)"
             R"({"name":"B","position":[1,0,0],"behaviours":[{"type":"Orbit","objectToOrbit":"A"}]},)"
             R"({"name":"C","scale":0,"children":[{"name":"D","behaviours":[{"type":"Orbit","objectToOrbit":"B"}]}]}]})");
-        return dir;
+        return true;
     }();
-    return made;
+    static_cast<void>(filled);
+    return made.path();
 }
 
 struct FileCase {

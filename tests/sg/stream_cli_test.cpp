@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "support/run_command.hpp"
+#include "support/temp_folder.hpp"
 
 namespace {
 
@@ -28,8 +29,9 @@ Outcome shell(const std::string& command) {
     return sg::test::runCommand(line);
 }
 
-std::string writeFile(const std::string& name, const std::string& text) {
-    const std::string path = testing::TempDir() + name;
+std::string writeFile(const sg::test::TempFolder& dir, const std::string& name,
+                      const std::string& text) {
+    const std::string path = (dir / name).string();
     std::ofstream(path, std::ios::binary) << text;
     return path;
 }
@@ -41,11 +43,13 @@ const std::string kGoodAnswer = R"({"id":2,"quat":[0.0,0.0,0.0,1.0]})"
 
 TEST(RotationCli, DeepNestingIsAnErrorLineAndTheToolGoesOn) {
     const std::size_t depth = 100'000;  // crashed the tool (exit 139)
+    const sg::test::TempFolder dir;
     const std::string path =
-        writeFile("deep.jsonl", R"({"id": )" + std::string(depth, '[') + std::string(depth, ']') +
-                                    R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})"
-                                    "\n" +
-                                    kGoodLine);
+        writeFile(dir, "deep.jsonl",
+                  R"({"id": )" + std::string(depth, '[') + std::string(depth, ']') +
+                      R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})"
+                      "\n" +
+                      kGoodLine);
     const Outcome run = shell("SG rotation < '" + path + "'");
     EXPECT_EQ(run.status, 1);
     EXPECT_EQ(run.out, R"({"id":null,"error":"field 'id': nested more than 64 levels deep"})"
@@ -54,8 +58,9 @@ TEST(RotationCli, DeepNestingIsAnErrorLineAndTheToolGoesOn) {
 }
 
 TEST(RotationCli, OverlongLineIsAnErrorLineAndTheToolGoesOn) {
-    const std::string path =
-        writeFile("long.jsonl", R"({"id": ")" + std::string(3 << 20, 'x') + "\"}\n" + kGoodLine);
+    const sg::test::TempFolder dir;
+    const std::string path = writeFile(
+        dir, "long.jsonl", R"({"id": ")" + std::string(3 << 20, 'x') + "\"}\n" + kGoodLine);
     // (No address-space limit here: the sanitizer build reserves terabytes of it. The reader
     // keeps at most the cap of a line: line_reader_test.)
     const Outcome run = shell("SG rotation < '" + path + "'");
@@ -85,7 +90,8 @@ TEST(RotationCli, NulByteIsAnErrorLine) {
 // stderr and its failure status (sg diff's is 2: its 1 means "the images differ").
 TEST(StandardOutput, WriteFailuresAreErrors) {
     const std::string scene = std::string("'") + SG_SCENES_DIR + "/simple_solar.json'";
-    const std::string requests = writeFile("requests.jsonl", kGoodLine);
+    const sg::test::TempFolder dir;
+    const std::string requests = writeFile(dir, "requests.jsonl", kGoodLine);
     struct Case {
         std::string arguments, command;
         int status;

@@ -23,6 +23,7 @@ add_executable(viewer_tests
 target_link_libraries(viewer_tests PRIVATE sg_viewer_core sg_viewer_ui GTest::gtest
                       GTest::gtest_main sg_build_flags)
 target_include_directories(viewer_tests PRIVATE ${GLFW3_INCLUDE_DIRS})  # key codes only
+target_include_directories(viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
 target_compile_definitions(viewer_tests PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sg_gtest(viewer_tests LABEL unit PREFIX viewer.)
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "asset_locator.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg::viewer {
 namespace {
@@ -13,20 +14,12 @@ namespace fs = std::filesystem;
 
 class AssetLocator : public ::testing::Test {
   protected:
-    void SetUp() override {
-        root_ = fs::temp_directory_path() /
-                ("sg_asset_locator_" +
-                 std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(root_);
-    }
-    void TearDown() override { fs::remove_all(root_); }
     fs::path makeAssets(const fs::path& dir) {
         fs::create_directories(dir / "scenes");
         std::ofstream(dir / "scenes" / std::string(kLectureScenes[0])) << "{}";
         return fs::weakly_canonical(dir);
     }
-    fs::path root_;
+    const test::TempFolder root_;
 };
 
 TEST_F(AssetLocator, PrefersTheEnvironmentThenTheInstallThenTheSource) {
