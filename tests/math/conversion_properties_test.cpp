@@ -1,6 +1,7 @@
 // Property tests: 10,000 random rotations through every conversion between quaternions,
-// matrices, axis/angle, rotation vectors and Euler angles in all 24 conventions, in float and
-// double, including rotations at and near gimbal lock.
+// matrices, axis/angle, rotation vectors and Euler angles, for each of the 24 Euler conventions
+// (as the source and as the target of an Euler-to-Euler conversion), in float and double,
+// including rotations at and near gimbal lock.
 //
 // Errors are measured as the angle of the rotation between two results (test::rotationDistance),
 // or as the largest difference of matrix entries, in multiples of the type's epsilon. Each limit
@@ -30,7 +31,7 @@
 namespace sg {
 namespace {
 
-constexpr int kSamples = 10000;
+constexpr int kSamples = 10000;  // per conversion, and per Euler convention
 
 // Tolerances, in epsilons. A unit quaternion built from sin/cos or read from a matrix carries
 // about an ulp per component, which is about 2 epsilon of rotation angle; each further product or
@@ -44,9 +45,9 @@ constexpr double kAxisAngleRoundTrip = 6;
 // As axis/angle, plus the product axis * angle and the series for sin(x)/x. 4.9 / 4.4.
 constexpr double kRotationVectorRoundTrip = 10;
 // Four atan2s, two hypots and two sums, then three sin/cos pairs and two quaternion products.
-// 7.7 / 6.4 at random, 9.6 / 5.5 at and near the lock.
+// 7.7 / 6.4 at random, 9.8 / 6.4 at and near the lock.
 constexpr double kEulerRoundTrip = 16;
-// Two extractions and two rebuilds. 9.7 / 7.9.
+// Two extractions and two rebuilds. 10.5 / 9.4.
 constexpr double kEulerCrossRoundTrip = 20;
 // Entries of two matrices of one rotation built different ways. 6.5 / 6.0.
 constexpr double kMatrixEntries = 12;
@@ -225,20 +226,27 @@ TYPED_TEST(ConversionProperties, EulerToEulerAcrossAllPairsOfConventions) {
     using T = TypeParam;
     const std::vector<EulerConvention> conventions = allConventions();
     test::RandomRotations<T> random(5);
-    WorstCase<T> rotation("toEuler(toEuler(q, a), b) vs q", kEulerCrossRoundTrip);
-    WorstCase<T> direct("toEuler(toEuler(q, a), b) vs toEuler(q, b)", kEulerCrossRoundTrip);
-    // Sample n goes from convention n % 24 to (n / 24) % 24: every one of the 576 pairs, 17 times.
-    for (int n = 0; n < kSamples; ++n) {
-        const EulerConvention from = conventions[n % 24], to = conventions[(n / 24) % 24];
-        const glm::qua<T> q = random.next();
-        const EulerAngles<T> converted = toEuler(toEuler(q, from), to);
-        ASSERT_EQ(converted.convention, to);
-        ASSERT_TRUE(inDocumentedRanges(converted)) << n;
-        rotation.record(test::rotationDistance(q, toQuat(converted)), n);
-        direct.record(test::rotationDistance(toQuat(toEuler(q, to)), toQuat(converted)), n);
+    // kSamples from each source convention, to the 24 targets in turn: each convention is the
+    // source of kSamples conversions and the target of kSamples (24 x kSamples / 24), and each of
+    // the 576 pairs gets kSamples / 24 (416 or 417).
+    for (std::size_t a = 0; a < conventions.size(); ++a) {
+        const EulerConvention from = conventions[a];
+        SCOPED_TRACE("from " + conventionName(from));
+        WorstCase<T> rotation("toEuler(toEuler(q, a), b) vs q", kEulerCrossRoundTrip);
+        WorstCase<T> direct("toEuler(toEuler(q, a), b) vs toEuler(q, b)", kEulerCrossRoundTrip);
+        for (int n = 0; n < kSamples; ++n) {
+            // Shifted by the source, so that sample n of different sources meets other targets.
+            const EulerConvention to = conventions[(a + std::size_t(n)) % conventions.size()];
+            const glm::qua<T> q = random.next();
+            const EulerAngles<T> converted = toEuler(toEuler(q, from), to);
+            ASSERT_EQ(converted.convention, to);
+            ASSERT_TRUE(inDocumentedRanges(converted)) << n;
+            rotation.record(test::rotationDistance(q, toQuat(converted)), n);
+            direct.record(test::rotationDistance(toQuat(toEuler(q, to)), toQuat(converted)), n);
+        }
+        EXPECT_TRUE(rotation.withinLimit());
+        EXPECT_TRUE(direct.withinLimit());
     }
-    EXPECT_TRUE(rotation.withinLimit());
-    EXPECT_TRUE(direct.withinLimit());
 }
 
 TYPED_TEST(ConversionProperties, UnityEulerDegreesAreInRangeAndRebuildTheRotation) {
@@ -259,31 +267,33 @@ TYPED_TEST(ConversionProperties, UnityEulerDegreesAreInRangeAndRebuildTheRotatio
 
 // Away from the lock the angles themselves come back, not just the rotation. Their error grows
 // as 1 / sin(distance to the lock) (the lock's ill-conditioning); scaled by that, it is a few ulps
-// of pi (the angles are up to pi in size). Measured 2.9 / 3.0.
+// of pi (the angles are up to pi in size). Measured 3.5 / 3.0.
 TYPED_TEST(ConversionProperties, EulerAnglesComeBackAwayFromTheLock) {
     using T = TypeParam;
     const std::vector<EulerConvention> conventions = allConventions();
     test::RandomRotations<T> random(6);
-    WorstCase<T> angles("angle error * sin(lock distance)", 8);
     const T p = pi<T>;
-    for (int n = 0; n < kSamples; ++n) {
-        const EulerConvention convention = conventions[n % 24];
+    for (const EulerConvention& convention : conventions) {
+        SCOPED_TRACE(conventionName(convention));
+        WorstCase<T> angles("angle error * sin(lock distance)", 8);
         const bool proper = isProperEuler(convention.order);
-        // A middle angle at least 0.05 from the lock (and first, third inside (-pi, pi)).
-        const T middle = proper ? random.uniform(T(0.05), p - T(0.05))
-                                : random.uniform(-p / 2 + T(0.05), p / 2 - T(0.05));
-        const T margin = T(1e-3);  // keeps the first and third away from the +-pi seam
-        const EulerAngles<T> e{{random.uniform(-p + margin, p - margin), middle,
-                                random.uniform(-p + margin, p - margin)},
-                               convention};
-        const EulerAngles<T> back = toEuler(toQuat(e), convention);
-        const T conditioning = std::sin(gimbalLockDistance(e));
-        T worst = 0;
-        for (int i = 0; i < 3; ++i)
-            worst = std::max(worst, std::abs(wrapSigned(back.angles[i] - e.angles[i])));
-        angles.record(worst * conditioning, n);
+        for (int n = 0; n < kSamples; ++n) {
+            // A middle angle at least 0.05 from the lock (and first, third inside (-pi, pi)).
+            const T middle = proper ? random.uniform(T(0.05), p - T(0.05))
+                                    : random.uniform(-p / 2 + T(0.05), p / 2 - T(0.05));
+            const T margin = T(1e-3);  // keeps the first and third away from the +-pi seam
+            const EulerAngles<T> e{{random.uniform(-p + margin, p - margin), middle,
+                                    random.uniform(-p + margin, p - margin)},
+                                   convention};
+            const EulerAngles<T> back = toEuler(toQuat(e), convention);
+            const T conditioning = std::sin(gimbalLockDistance(e));
+            T worst = 0;
+            for (int i = 0; i < 3; ++i)
+                worst = std::max(worst, std::abs(wrapSigned(back.angles[i] - e.angles[i])));
+            angles.record(worst * conditioning, n);
+        }
+        EXPECT_TRUE(angles.withinLimit());
     }
-    EXPECT_TRUE(angles.withinLimit());
 }
 
 TYPED_TEST(ConversionProperties, RotationsAtAndNearTheLockRebuildExactly) {
@@ -298,8 +308,7 @@ TYPED_TEST(ConversionProperties, RotationsAtAndNearTheLockRebuildExactly) {
         WorstCase<T> fromMatrix("near lock: toQuat(toEuler(toMat3(q)))", kEulerRoundTrip);
         // 1e-9 .. 1e-3 from the singular value (in float the smallest round to it exactly),
         // on both sides of both singular values, and exactly at them.
-        const int kPerConvention = kSamples / 4;
-        for (int n = 0; n < kPerConvention; ++n) {
+        for (int n = 0; n < kSamples; ++n) {
             const T singular = proper ? (n % 2 ? p : T(0)) : (n % 2 ? p / 2 : -p / 2);
             const T side = (n / 2) % 2 ? T(1) : T(-1);
             const T offset = n % 8 < 4 ? std::pow(T(10), random.uniform(T(-9), T(-3))) : T(0);
