@@ -18,33 +18,51 @@ if(SG_TEST_CXX_FLAGS)
     set(CMAKE_CXX_FLAGS_${build_type} "${SG_TEST_CXX_FLAGS}")
 endif()
 
-# sg_gtest(TARGET LABEL label [PREFIX prefix]): registers a GoogleTest executable with ctest,
-# each case as its own test (SG_TEST_EACH_CASE, the default), or else the executable as one
-# test, which the sanitizer build does: a process start costs it some 0.3 s, more than most
-# cases take.
+# sg_gtest(TARGET LABEL label [PREFIX prefix] [TIMEOUT seconds]): registers a GoogleTest
+# executable with ctest, each case as its own test (SG_TEST_EACH_CASE, the default), or else the
+# executable as one test, which the sanitizer build does: a process start costs it some 0.3 s,
+# more than most cases take. TIMEOUT, where given, is each case's ctest TIMEOUT (the executable
+# as one test keeps the preset's): no unit test times itself, so a case whose failure is a
+# hang (a destructor that waits out a spin, a lookup that turns quadratic) relies on it.
 function(sg_gtest target)
-    cmake_parse_arguments(ARG "" "LABEL;PREFIX" "" ${ARGN})
+    cmake_parse_arguments(ARG "" "LABEL;PREFIX;TIMEOUT" "" ${ARGN})
     if(SG_TEST_EACH_CASE)
+        set(timeout "")
+        if(ARG_TIMEOUT)
+            set(timeout TIMEOUT ${ARG_TIMEOUT})
+        endif()
         gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_PREFIX}"
-                             PROPERTIES LABELS ${ARG_LABEL})
+                             PROPERTIES LABELS ${ARG_LABEL} ${timeout})
     else()
         add_test(NAME ${ARG_PREFIX}${target} COMMAND ${target})
         set_tests_properties(${ARG_PREFIX}${target} PROPERTIES LABELS ${ARG_LABEL})
     endif()
 endfunction()
 
+# A case's TIMEOUT, for the suites with a case that fails by hanging: 120 s, where the slowest
+# such case takes about a second (tests/scene/update_workers_test.cpp, StopsWhileSpinning;
+# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime), and its hang would last a day or
+# some ten minutes.
+set(SG_CASE_TIMEOUT 120)
+
+# sg_add_test_suite(NAME [TIMEOUT seconds] SOURCES...)
 function(sg_add_test_suite name)
-    add_executable(${name} ${ARGN})
+    cmake_parse_arguments(ARG "" "TIMEOUT" "" ${ARGN})
+    add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE sg::engine GTest::gtest GTest::gtest_main sg_build_flags)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "support/..."
-    sg_gtest(${name} LABEL unit)
+    sg_gtest(${name} LABEL unit TIMEOUT "${ARG_TIMEOUT}")
 endfunction()
 
 # One suite per engine area, named <area>_tests, from tests/<area>/*.cpp.
 foreach(area math geometry scene behaviours io render)
     file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+    set(timeout "")
+    if(area STREQUAL "scene")  # UpdateWorkers.StopsWhileSpinning
+        set(timeout TIMEOUT ${SG_CASE_TIMEOUT})
+    endif()
     if(area_tests)
-        sg_add_test_suite(${area}_tests ${area_tests})
+        sg_add_test_suite(${area}_tests ${timeout} ${area_tests})
     endif()
 endforeach()
 

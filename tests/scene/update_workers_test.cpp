@@ -66,29 +66,61 @@ TEST(UpdateWorkers, SpinningWorkersStillRunEveryChunkOnce) {
     }
 }
 
-// A worker that has just been woken to spin (expect()) or is spinning after a run stops at once
-// when the workers are destroyed: destruction does not wait out the spin.
+// A worker that is spinning after a run (and has been told by expect() to spin again) stops at
+// once when the workers are destroyed: destruction does not wait out the spin. No clock is
+// read: the spins last a day, so a destruction that waited one out would run into the ctest
+// TIMEOUT of this test (tests/CMakeLists.txt, SG_CASE_TIMEOUT) and fail it. Each round runs
+// jobs (with slow chunks, so that a worker has time to wake) until a worker took part: that
+// worker then spins, as the destructor comes.
 TEST(UpdateWorkers, StopsWhileSpinning) {
-    const auto start = std::chrono::steady_clock::now();
+    constexpr auto kDay = std::chrono::hours(24);
+    constexpr int kTries = 100;  // a worker joins the first job but on a very busy machine
+    int destroyed = 0;
     for (int i = 0; i < 10; ++i) {
-        UpdateWorkers workers(2);
-        Counts counts(4);
-        workers.run(4, &countChunk, &counts, std::chrono::seconds(10));
-        workers.expect(std::chrono::seconds(10));
+        {
+            UpdateWorkers workers(2);
+            ASSERT_EQ(workers.workers(), 2u);
+            unsigned threads = 1;
+            for (int t = 0; t < kTries && threads == 1; ++t) {
+                Counts counts(64);
+                counts.slow = true;
+                threads = workers.run(64, &countChunk, &counts, kDay);
+                for (std::size_t c = 0; c < 64; ++c)
+                    ASSERT_EQ(counts.runs[c].load(), 1) << "round " << i << ", chunk " << c;
+            }
+            ASSERT_GE(threads, 2u)
+                << "round " << i << ": no worker took part in " << kTries << " jobs";
+            workers.expect(kDay);
+        }
+        ++destroyed;
     }
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10))
-        << "ten destructions, each of which would otherwise wait out a 10 s spin";
+    EXPECT_EQ(destroyed, 10);
 }
 
+// Workers destroyed at once after they start (possibly before they wait), or parked after a
+// run: the destructor returns (the loop completes), every chunk handed out before was run once,
+// and none runs after the destruction.
 TEST(UpdateWorkers, StopsWhileParked) {
+    int destroyed = 0, runs = 0;
     for (int i = 0; i < 20; ++i) {
-        UpdateWorkers workers(3);  // destroyed at once, workers possibly not yet waiting
-        if (i % 2 == 0) {
-            Counts counts(8);
-            workers.run(8, &countChunk, &counts);
+        Counts counts(8);
+        {
+            UpdateWorkers workers(3);
+            ASSERT_EQ(workers.workers(), 3u);
+            if (i % 2 == 0) {
+                const unsigned threads = workers.run(8, &countChunk, &counts);
+                EXPECT_GE(threads, 1u);
+                EXPECT_LE(threads, 4u);
+                ++runs;
+            }
         }
+        ++destroyed;
+        for (std::size_t c = 0; c < 8; ++c)
+            EXPECT_EQ(counts.runs[c].load(), i % 2 == 0 ? 1 : 0)
+                << "round " << i << ", chunk " << c;
     }
-    SUCCEED();
+    EXPECT_EQ(destroyed, 20);
+    EXPECT_EQ(runs, 10);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 # executable, as a user runs it).
 add_executable(sg_tool_tests rotation_request_test.cpp line_reader_test.cpp tool_output_test.cpp)
 target_link_libraries(sg_tool_tests PRIVATE sg_tool GTest::gtest GTest::gtest_main sg_build_flags)
-sg_gtest(sg_tool_tests LABEL unit)
+# (A TIMEOUT for RotationRequest.ManyKeysTakeLinearTime, which would hang if it failed.)
+sg_gtest(sg_tool_tests LABEL unit TIMEOUT ${SG_CASE_TIMEOUT})
 
 set(SG_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # sg_cli_test(NAME STATUS PATTERN [STDIN FILE] ARGS...): `sg ARGS...` (with FILE on its standard

@@ -1,6 +1,5 @@
 // `sg rotation` request handling, in-process: every form in and out, checked against rotations
 // built independently with GLM's angleAxis, and every error message.
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -338,18 +337,19 @@ TEST(RotationRequest, ErrorsAfterTheIdStillEchoIt) {
 }
 
 TEST(RotationRequest, ManyKeysTakeLinearTime) {
-    // ~90000 keys fit in a 1 MiB line; looking each up in the object so far (ordered_json's
-    // linear search) took 20 s. Now well under a second; 5 s leaves room for a loaded machine.
+    // ~90000 keys fit in a 1 MiB line (the tool's cap; answerRotationRequest has none); looking
+    // each up among the keys so far (ordered_json's linear search, or the duplicate check's)
+    // took 20 s for those. No clock is read: 500000 keys take about a second when each lookup
+    // is constant, and would take 30 times 20 s, some 10 minutes, if one were linear again,
+    // which the ctest TIMEOUT of this test (tests/CMakeLists.txt, SG_CASE_TIMEOUT) fails.
+    constexpr int kKeys = 500'000;
     std::string id = "{";
-    for (int i = 0; i < 90'000; ++i)
+    for (int i = 0; i < kKeys; ++i)
         id += (i == 0 ? "\"k" : ",\"k") + std::to_string(i) + "\":0";
     id += "}";
-    const auto start = std::chrono::steady_clock::now();
     const sg::tool::RotationResponse r = sg::tool::answerRotationRequest(
         R"({"id": )" + id + R"(, "from": "quat", "value": [0, 0, 0, 1], "to": ["quat"]})");
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     EXPECT_EQ(r.json, R"({"id":)" + id + R"(,"quat":[0.0,0.0,0.0,1.0]})");
-    EXPECT_LT(took.count(), 5.0);
 }
 
 TEST(RotationRequest, TinyAxisIsAccepted) {
