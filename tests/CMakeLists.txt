@@ -55,7 +55,7 @@ function(sg_add_test_suite name)
 endfunction()
 
 # One suite per engine area, named <area>_tests, from tests/<area>/*.cpp.
-foreach(area math geometry scene behaviours io render)
+foreach(area core math geometry scene behaviours io render)
     file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     set(timeout "")
     if(area STREQUAL "scene")  # UpdateWorkers.StopsWhileSpinning
