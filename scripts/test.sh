@@ -7,6 +7,9 @@
 # documented in docs/gltf.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# install-deps.sh installs Xvfb: a viewer test that finds none fails instead of skipping
+# (tests/viewer/run_viewer_test.sh), so that CI cannot pass with the windowed tests unrun.
+export SG_REQUIRE_XVFB=1
 
 ./scripts/install-deps.sh
 

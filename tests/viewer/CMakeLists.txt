@@ -65,6 +65,27 @@ function(sg_viewer_test name)
                          TIMEOUT 180)
 endfunction()
 
+# Without Xvfb a windowed test is skipped (exit 77), unless SG_REQUIRE_XVFB=1 (scripts/test.sh)
+# makes that a failure: the script run with a PATH that holds no Xvfb (only the mkdir it calls
+# first), either way.
+set(SG_NO_XVFB_PATH ${CMAKE_CURRENT_BINARY_DIR}/path_without_xvfb)
+file(MAKE_DIRECTORY ${SG_NO_XVFB_PATH})
+file(CREATE_LINK /bin/mkdir ${SG_NO_XVFB_PATH}/mkdir SYMBOLIC)
+function(sg_viewer_xvfb_test name status pattern)
+    string(JOIN "|" args -i PATH=${SG_NO_XVFB_PATH} ${ARGN} /bin/bash
+                ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh --display
+                --out ${SG_VIEWER_OUT}/${name} -- /bin/true)
+    add_test(NAME viewer.xvfb.${name}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=/usr/bin/env "-DARGS=${args}"
+                     -DEXPECT_EXIT=${status} "-DEXPECT_OUTPUT=${pattern}"
+                     -P ${PROJECT_SOURCE_DIR}/tests/sg/expect_exit.cmake)
+    set_tests_properties(viewer.xvfb.${name} PROPERTIES LABELS viewer)
+endfunction()
+sg_viewer_xvfb_test(missing_skips 77 "^SKIP: Xvfb is not installed \\(apt-get install xvfb\\)\n$")
+sg_viewer_xvfb_test(missing_fails_when_required 1
+                    "^FAIL: Xvfb is not installed \\(apt-get install xvfb\\), and SG_REQUIRE_XVFB=1 wants it\n$"
+                    SG_REQUIRE_XVFB=1)
+
 # --- Without a window: the command line.
 sg_viewer_test(help CHECKS --expect-output "usage: sgview \\[SCENE\\]" ARGS --help)
 sg_viewer_test(usage_error CHECKS --expect-exit 2

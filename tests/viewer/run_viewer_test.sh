@@ -6,7 +6,9 @@
 # Checks (each optional, any order):
 #   --display              sgview opens a window: run it on a private Xvfb server (Mesa's
 #                          llvmpipe draws). Without Xvfb installed the test is skipped: exit 77,
-#                          ctest's SKIP_RETURN_CODE for these tests.
+#                          ctest's SKIP_RETURN_CODE for these tests; with SG_REQUIRE_XVFB=1 in
+#                          the environment (scripts/test.sh, as CI runs) it fails instead (exit 1),
+#                          so that a run without Xvfb cannot pass with these tests unrun.
 #   --out DIR              where the run's files go (created; default: the current folder)
 #   --sg PATH              the sg tool, for the checks below that compare with it
 #   --expect-exit N        sgview's exit status (default 0)
@@ -90,6 +92,8 @@ start_private_x_server() {
 
 if [ "$display" = 1 ]; then
     if ! command -v Xvfb >/dev/null; then
+        [ "${SG_REQUIRE_XVFB:-0}" = 1 ] &&
+            fail "Xvfb is not installed (apt-get install xvfb), and SG_REQUIRE_XVFB=1 wants it"
         echo "SKIP: Xvfb is not installed (apt-get install xvfb)"
         exit 77
     fi
