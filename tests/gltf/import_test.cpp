@@ -367,8 +367,9 @@ TEST(GltfImport, FailedImportIntoLeavesTheSceneUntouched) {
     { std::ofstream(dir / "bad.gltf") << b.gltf(); }
     Scene scene;
     const Transform holder = scene.create("Holder");
-    EXPECT_TRUE(throwsError([&] { importGltfInto(scene, holder, dir / "bad.gltf"); },
-                            ErrorCode::ParseError, "/nodes/1/mesh: mesh 7 does not exist"));
+    EXPECT_TRUE(throwsError(
+        [&] { importGltfInto(scene, holder, dir / "bad.gltf"); }, ErrorCode::ParseError,
+        (dir / "bad.gltf").string() + ": /nodes/1/mesh: mesh 7 does not exist (there are 1)"));
     EXPECT_EQ(scene.transforms().size(), 1u);
     EXPECT_EQ(scene.meshes().size(), 0u);
     b.doc["nodes"][1].erase("mesh");

@@ -215,16 +215,19 @@ TEST(GltfBake, MorphWeightChannelsAreNamedInAWarning) {
 TEST(GltfBake, RefusesBadRanges) {
     Scene scene = load();
     EXPECT_TRUE(test::throwsError([&] { bakeAnimation(scene, {.start = 1.0, .end = 0.5}); },
-                                  ErrorCode::InvalidArgument, "bakeAnimation(): end 0.5"));
+                                  ErrorCode::InvalidArgument,
+                                  "bakeAnimation(): end 0.500000 s is before start 1.000000 s"));
     EXPECT_TRUE(
         test::throwsError([&] { bakeAnimation(scene, {.start = 0.0, .end = 1.0, .fps = 0.0}); },
-                          ErrorCode::InvalidArgument, "fps must be > 0"));
+                          ErrorCode::InvalidArgument, "bakeAnimation(): fps must be > 0"));
     EXPECT_TRUE(
         test::throwsError([&] { bakeAnimation(scene, {.start = 0.0, .end = 1e9, .fps = 30}); },
-                          ErrorCode::InvalidArgument, "more than 1000000 keys"));
+                          ErrorCode::InvalidArgument,
+                          "bakeAnimation(): the bake has more than 1000000 keys; lower --fps"));
     simulate(scene, 1.0);
-    EXPECT_TRUE(test::throwsError([&] { bakeAnimation(scene, {.start = 0.5, .end = 2.0}); },
-                                  ErrorCode::InvalidArgument, "before the scene's time"));
+    EXPECT_TRUE(test::throwsError(
+        [&] { bakeAnimation(scene, {.start = 0.5, .end = 2.0}); }, ErrorCode::InvalidArgument,
+        "bakeAnimation(): start 0.500000 s is before the scene's time 1.000000 s"));
 }
 
 }  // namespace

@@ -402,7 +402,7 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     scene.meshes().set(scene.create("N").handle(), broken);
     EXPECT_TRUE(test::throwsError(
         [&] { encodeGltf(scene, GltfContainer::Binary); }, ErrorCode::InvalidArgument,
-        "encodeGltf(): mesh 'Broken' (on node 'N') primitive 0: normals"));
+        "encodeGltf(): mesh 'Broken' (on node 'N') primitive 0: normals: 3 values for 4 vertices"));
 
     Scene nan;
     auto nanMesh = std::make_shared<Mesh>();
@@ -415,7 +415,8 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     nan.meshes().set(nan.create("M").handle(), nanComponent);
     EXPECT_TRUE(test::throwsError([&] { encodeGltf(nan, GltfContainer::Binary); },
                                   ErrorCode::NonFinite,
-                                  "mesh 'Nan' (on node 'M') primitive 0: POSITION"));
+                                  "encodeGltf(): mesh 'Nan' (on node 'M') primitive 0: POSITION "
+                                  "has a NaN or infinite value"));
 
     Scene both;
     Transform node = both.create("Lamp");
@@ -423,7 +424,8 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     both.punctualLights().set(node.handle(), {});
     EXPECT_TRUE(test::throwsError([&] { encodeGltf(both, GltfContainer::Binary); },
                                   ErrorCode::InvalidArgument,
-                                  "node 'Lamp': has a directional and a punctual light"));
+                                  "encodeGltf(): node 'Lamp': has a directional and a punctual "
+                                  "light; a glTF node holds one light"));
 
     // Only a perspective camera can do without a far plane.
     Scene endless;
@@ -431,9 +433,9 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     ortho.projection = CameraComponent::Projection::Orthographic;
     ortho.farPlane = std::numeric_limits<float>::infinity();
     endless.cameras().set(endless.create("Ortho").handle(), ortho);
-    EXPECT_TRUE(test::throwsError([&] { encodeGltf(endless, GltfContainer::Binary); },
-                                  ErrorCode::NonFinite,
-                                  "node 'Ortho': camera has a NaN or infinite value"));
+    EXPECT_TRUE(
+        test::throwsError([&] { encodeGltf(endless, GltfContainer::Binary); }, ErrorCode::NonFinite,
+                          "encodeGltf(): node 'Ortho': camera has a NaN or infinite value"));
 
     // Numbers beyond glTF's ranges as sg's validator reads them: the file would not load.
     const struct {
@@ -442,14 +444,17 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
         const char* message;
     } outOfRange[] = {
         {"narrow", [](CameraComponent& c, PunctualLightComponent&) { c.verticalFov = 1e-30f; },
-         "node 'N': camera's field of view (radians) 1e-30 is outside glTF's range (1e-06 "
-         "to 3.14159165)"},
+         "encodeGltf(): node 'N': camera's field of view (radians) 1e-30 is outside glTF's range "
+         "(1e-06 to 3.14159165)"},
         {"far", [](CameraComponent& c, PunctualLightComponent&) { c.farPlane = 3e38f; },
-         "node 'N': camera's far plane 3.00000001e+38 is outside glTF's range"},
+         "encodeGltf(): node 'N': camera's far plane 3.00000001e+38 is outside glTF's range "
+         "(0.300000312 to 1e+30)"},
         {"near", [](CameraComponent& c, PunctualLightComponent&) { c.nearPlane = 1e-31f; },
-         "node 'N': camera's near plane 9.9999998e-32 is outside glTF's range"},
+         "encodeGltf(): node 'N': camera's near plane 9.9999998e-32 is outside glTF's range (1e-30 "
+         "to 1e+30)"},
         {"intensity", [](CameraComponent&, PunctualLightComponent& l) { l.intensity = 3e38f; },
-         "node 'N': light's intensity 3.00000001e+38 is outside glTF's range (0 to 1e+30)"},
+         "encodeGltf(): node 'N': light's intensity 3.00000001e+38 is outside glTF's range (0 to "
+         "1e+30)"},
     };
     for (const auto& row : outOfRange) {
         Scene out;
@@ -475,10 +480,14 @@ TEST(GltfWriter, RefusesDepthsTheImporterWouldRefuse) {
     const std::vector<std::uint8_t> bytes = encodeGltf(scene, GltfContainer::Binary);
     EXPECT_EQ(importGltfFromMemory(bytes, "deep.glb").transforms().size(), kMaxGltfNodeDepth + 1);
     scene.create("L", last);
+    std::string path = "L";
+    for (std::size_t level = 0; level < kMaxGltfNodeDepth; ++level)
+        path += "/L";
     EXPECT_TRUE(test::throwsError([&] { encodeGltf(scene, GltfContainer::Binary); },
                                   ErrorCode::OutOfRange,
-                                  "/L/L': is at depth 257, deeper than the 256 levels sg reads "
-                                  "from glTF"));
+                                  "encodeGltf(): node '" + path +
+                                      "': is at depth 257, deeper than the 256 levels sg reads "
+                                      "from glTF"));
 }
 
 TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
@@ -492,10 +501,12 @@ TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
 
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, dir / "car.obj"); },
                                   ErrorCode::Unsupported,
-                                  "unknown extension '.obj' (expected .gltf or .glb)"));
+                                  "exportGltf(): '" + (dir / "car.obj").string() +
+                                      "': unknown extension '.obj' (expected .gltf or .glb)"));
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, "/proc/no/such/car.gltf"); },
                                   ErrorCode::IoError,
-                                  "exportGltf(): '/proc/no/such/car.gltf': cannot create"));
+                                  "exportGltf(): '/proc/no/such/car.gltf': cannot create the "
+                                  "folder '/proc/no/such': No such file or directory"));
 }
 
 }  // namespace

@@ -85,7 +85,8 @@ TEST(ImageDiff, CapAndMeanExcessLimitPixelsFarOff) {
         [&] {
             sg::compareImages(a, b, {3, 0.1, 2, 255.0});
         },
-        ErrorCode::InvalidArgument, "compareImages(): maxDifference 2 is outside tolerance..255"));
+        ErrorCode::InvalidArgument,
+        "compareImages(): maxDifference 2 is outside tolerance..255 (tolerance 3)"));
     EXPECT_TRUE(throwsError(
         [&] {
             sg::compareImages(a, b, {3, 0.1, 255, -1.0});
@@ -113,20 +114,21 @@ TEST(ImageDiff, RejectsBadOptionsAndImages) {
         [&] {
             sg::compareImages(a, a, {256, 0.0});
         },
-        ErrorCode::InvalidArgument, "tolerance 256"));
+        ErrorCode::InvalidArgument, "compareImages(): tolerance 256 is outside 0..255"));
     EXPECT_TRUE(throwsError(
         [&] {
             sg::compareImages(a, a, {0, 1.5});
         },
-        ErrorCode::InvalidArgument, "maxFraction"));
+        ErrorCode::InvalidArgument, "compareImages(): maxFraction 1.5 is outside 0..1"));
     EXPECT_TRUE(throwsError(
         [&] {
             sg::compareImages(a, a, {0, std::numeric_limits<double>::quiet_NaN()});
         },
-        ErrorCode::InvalidArgument, "maxFraction"));
+        ErrorCode::InvalidArgument, "compareImages(): maxFraction nan is outside 0..1"));
     const Image lying{2, 2, std::vector<std::uint8_t>(3)};
-    EXPECT_TRUE(throwsError([&] { sg::compareImages(a, lying); }, ErrorCode::InvalidArgument,
-                            "compareImages(): actual image"));
+    EXPECT_TRUE(throwsError(
+        [&] { sg::compareImages(a, lying); }, ErrorCode::InvalidArgument,
+        "compareImages(): actual image: a 2x2 image needs 16 bytes of pixels, it has 3"));
 }
 
 TEST(ImageDiff, DiffImagePaintsDifferencesRedOverDimmedGrey) {

@@ -77,27 +77,28 @@ TEST(Image, PixelAccessChecksBounds) {
     EXPECT_TRUE(throwsError([&] { image.pixel(4, 0); }, ErrorCode::OutOfRange,
                             "Image::pixel(): pixel (4, 0) is outside the 4x3 image"));
     EXPECT_TRUE(throwsError([&] { image.setPixel(0, -1, {}); }, ErrorCode::OutOfRange,
-                            "Image::setPixel()"));
+                            "Image::setPixel(): pixel (0, -1) is outside the 4x3 image"));
     image.pixels.resize(8);  // a hand-made Image that lies about its size
     EXPECT_TRUE(throwsError([&] { image.pixel(3, 2); }, ErrorCode::InvalidArgument,
-                            "smaller than width * height * 4"));
+                            "Image::pixel(): pixel buffer is smaller than width * height * 4"));
 }
 
 TEST(Image, SizesAreCapped) {
     EXPECT_TRUE(throwsError([] { sg::makeImage(0, 5); }, ErrorCode::InvalidArgument,
-                            "makeImage(): image size 0x5 is outside 1..16384"));
+                            "makeImage(): image size 0x5 is outside 1..16384 per side"));
     EXPECT_TRUE(throwsError([] { sg::makeImage(20000, 1); }, ErrorCode::InvalidArgument,
-                            "outside 1..16384"));
-    EXPECT_TRUE(throwsError([] { sg::makeImage(16384, 16384); }, ErrorCode::InvalidArgument,
-                            "exceeds the cap of 67108864 pixels"));
+                            "makeImage(): image size 20000x1 is outside 1..16384 per side"));
+    EXPECT_TRUE(
+        throwsError([] { sg::makeImage(16384, 16384); }, ErrorCode::InvalidArgument,
+                    "makeImage(): image size 16384x16384 exceeds the cap of 67108864 pixels"));
 }
 
 TEST(Image, CheckImageCatchesInconsistentBuffers) {
     const Image bad{2, 2, std::vector<std::uint8_t>(15)};
     EXPECT_TRUE(throwsError([&] { sg::checkImage(bad, "here()"); }, ErrorCode::InvalidArgument,
                             "here(): a 2x2 image needs 16 bytes of pixels, it has 15"));
-    EXPECT_TRUE(
-        throwsError([&] { sg::encodePng(bad); }, ErrorCode::InvalidArgument, "encodePng()"));
+    EXPECT_TRUE(throwsError([&] { sg::encodePng(bad); }, ErrorCode::InvalidArgument,
+                            "encodePng(): a 2x2 image needs 16 bytes of pixels, it has 15"));
 }
 
 TEST(Png, RoundTripsInMemory) {
@@ -153,13 +154,16 @@ TEST_F(ImageFileTest, MissingFileIsAnIoErrorNamingThePath) {
 }
 
 TEST_F(ImageFileTest, DirectoryIsAnIoError) {
-    EXPECT_TRUE(throwsError([&] { sg::readPng(dir); }, ErrorCode::IoError, "readPng()"));
+    EXPECT_TRUE(
+        throwsError([&] { sg::readPng(dir); }, ErrorCode::IoError,
+                    "readPng(): '" + dir.path().string() + "': not a regular file (a directory)"));
 }
 
 TEST_F(ImageFileTest, UnwritablePathIsAnIoError) {
     const auto path = dir / "no" / "such" / "dir.png";
-    EXPECT_TRUE(throwsError([&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
-                            "writePng(): cannot create '" + path.string() + "'"));
+    EXPECT_TRUE(throwsError(
+        [&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
+        "writePng(): cannot create '" + path.string() + "': No such file or directory"));
 }
 
 TEST_F(ImageFileTest, NotAPngIsAParseError) {
@@ -167,16 +171,28 @@ TEST_F(ImageFileTest, NotAPngIsAParseError) {
     EXPECT_TRUE(throwsError([&] { sg::readPng(path); }, ErrorCode::ParseError,
                             "readPng(): '" + path.string() + "': not a PNG file (bad signature)"));
     const auto empty = writeBytes("empty.png", {});
-    EXPECT_TRUE(throwsError([&] { sg::readPng(empty); }, ErrorCode::ParseError, "bad signature"));
+    EXPECT_TRUE(throwsError([&] { sg::readPng(empty); }, ErrorCode::ParseError,
+                            "readPng(): '" + empty.string() + "': not a PNG file (bad signature)"));
 }
 
 TEST_F(ImageFileTest, TruncatedPngIsAParseError) {
     std::vector<std::uint8_t> png = sg::encodePng(gradient(16, 16));
-    for (std::size_t keep : {std::size_t(8), std::size_t(20), png.size() / 2, png.size() - 13}) {
-        const auto path = writeBytes("cut.png", {png.begin(), png.begin() + long(keep)});
-        EXPECT_TRUE(throwsError([&] { sg::readPng(path); }, ErrorCode::ParseError,
-                                "readPng(): '" + path.string() + "': corrupt PNG"))
-            << "kept " << keep << " of " << png.size() << " bytes";
+    const struct {
+        std::size_t keep;
+        const char* problem;
+    } cuts[] = {
+        {8, "byte 8: no IHDR chunk"},
+        {20, "byte 8: chunk 'IHDR' of 13 bytes runs past the end of the file"},
+        {png.size() / 2, "byte 33: chunk 'IDAT' of 134 bytes runs past the end of the file"},
+        // IEND's 12 bytes and the last of IDAT's
+        {png.size() - 13, "byte 33: chunk 'IDAT' of 134 bytes runs past the end of the file"},
+    };
+    for (const auto& cut : cuts) {
+        const auto path = writeBytes("cut.png", {png.begin(), png.begin() + long(cut.keep)});
+        EXPECT_TRUE(
+            throwsError([&] { sg::readPng(path); }, ErrorCode::ParseError,
+                        "readPng(): '" + path.string() + "': corrupt PNG at " + cut.problem))
+            << "kept " << cut.keep << " of " << png.size() << " bytes";
     }
 }
 
@@ -186,7 +202,10 @@ TEST_F(ImageFileTest, CorruptPixelDataIsAParseError) {
     for (std::size_t i = 45; i < png.size() - 20; ++i)
         png[i] = std::uint8_t(i * 37);
     const auto path = writeBytes("garbage.png", png);
-    EXPECT_TRUE(throwsError([&] { sg::readPng(path); }, ErrorCode::ParseError, "corrupt PNG"));
+    EXPECT_TRUE(throwsError([&] { sg::readPng(path); }, ErrorCode::ParseError,
+                            "readPng(): '" + path.string() +
+                                "': corrupt PNG at byte 33: chunk 'IDAT': CRC 0xfead0706 does not "
+                                "match its contents (0x57ba813d)"));
 }
 
 TEST(Png, HugeDimensionsInTheHeaderAreRefusedBeforeDecoding) {
@@ -196,8 +215,9 @@ TEST(Png, HugeDimensionsInTheHeaderAreRefusedBeforeDecoding) {
     const std::uint8_t big[4] = {0x00, 0x01, 0x86, 0xa0};
     std::copy(big, big + 4, png.begin() + 16);
     std::copy(big, big + 4, png.begin() + 20);
-    EXPECT_TRUE(throwsError([&] { sg::decodePng(png, "huge"); }, ErrorCode::ParseError,
-                            "decodePng(): 'huge'"));
+    EXPECT_TRUE(
+        throwsError([&] { sg::decodePng(png, "huge"); }, ErrorCode::ParseError,
+                    "decodePng(): 'huge': image size 100000x100000 is outside 1..16384 per side"));
 }
 
 }  // namespace

@@ -84,21 +84,21 @@ const PngChunkCase kPngChunkCases[] = {
          png[33 + 8 + 4] ^= 0x01;  // inside the IDAT's zlib stream, past its header
          return png;
      },
-     "33: chunk 'IDAT': CRC 0x"},
+     "33: chunk 'IDAT': CRC 0x82712f3f does not match its contents (0x2c19beae)"},
     {"HeaderBitDepthChanged",
      [] {
          Bytes png = encodedPng();
          png[8 + 8 + 8] = 16;  // IHDR bit depth: 8 -> 16
          return png;
      },
-     "8: chunk 'IHDR': CRC 0x"},
+     "8: chunk 'IHDR': CRC 0xa9f19e7e does not match its contents (0xf961423d)"},
     {"TypeNotLetters",
      [] {
          Bytes png = encodedPng();
          png[33 + 4] = 0;
          return png;
      },
-     "33: chunk 0x00444154: CRC 0x"},
+     "33: chunk 0x00444154: CRC 0x82712f3f does not match its contents (0xf7858c13)"},
     {"NoIend",
      [] {
          return pngFromChunks({&kPaletteIhdr, &kTwoColourPlte, &kIndexIdat});
@@ -110,7 +110,7 @@ const PngChunkCase kPngChunkCases[] = {
          png[33] = 0x7f;  // IDAT length 0x7f0000xx
          return png;
      },
-     "33: chunk 'IDAT' of "},
+     "33: chunk 'IDAT' of 2130706452 bytes runs past the end of the file"},
     {"LengthOverPngsLimit",
      [] {
          Bytes png = encodedPng();

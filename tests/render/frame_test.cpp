@@ -155,37 +155,44 @@ TEST(Perspective, MessagesShowTheValuesPassed) {
                             "perspective(): vertical field of view -1e-07 rad is outside (0, pi)"));
     EXPECT_TRUE(throwsError([] { perspective(1, -1e-7f, 0.1f, 10); }, ErrorCode::InvalidArgument,
                             "perspective(): aspect ratio -1e-07 is not positive"));
-    EXPECT_TRUE(throwsError([] { perspective(1, 1, 1e-30f, 1e-31f); }, ErrorCode::InvalidArgument,
-                            "perspective(): clip planes near 1e-30, far 1e-31 do not satisfy"));
+    EXPECT_TRUE(throwsError(
+        [] { perspective(1, 1, 1e-30f, 1e-31f); }, ErrorCode::InvalidArgument,
+        "perspective(): clip planes near 1e-30, far 1e-31 do not satisfy 0 < near < far"));
     EXPECT_TRUE(throwsError([] { orthographic(-1e-7f, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
                             "orthographic(): half height -1e-07 is not positive"));
     EXPECT_TRUE(throwsError([] { orthographic(1, 1e20f * -1, 0.1f, 10); },
                             ErrorCode::InvalidArgument,
                             "orthographic(): aspect ratio -1e+20 is not positive"));
-    EXPECT_TRUE(throwsError([] { orthographic(1, 1, 0.5f, 0.25f); }, ErrorCode::InvalidArgument,
-                            "orthographic(): clip planes near 0.5, far 0.25 do not satisfy"));
+    EXPECT_TRUE(throwsError(
+        [] { orthographic(1, 1, 0.5f, 0.25f); }, ErrorCode::InvalidArgument,
+        "orthographic(): clip planes near 0.5, far 0.25 do not satisfy 0 <= near < far"));
 }
 
 TEST(Perspective, RejectsImpossibleParameters) {
     using sg::render::perspective;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     EXPECT_TRUE(throwsError([] { perspective(0.0f, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
-                            "perspective(): vertical field of view"));
-    EXPECT_TRUE(throwsError([] { perspective(kPi, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
-                            "outside (0, pi)"));
-    EXPECT_TRUE(throwsError([&] { perspective(nan, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
-                            "field of view"));
-    EXPECT_TRUE(throwsError([] { perspective(1, 0, 0.1f, 10); }, ErrorCode::InvalidArgument,
-                            "aspect ratio"));
-    EXPECT_TRUE(throwsError([] { perspective(1, 1, 0, 10); }, ErrorCode::InvalidArgument,
-                            "0 < near < far"));
+                            "perspective(): vertical field of view 0 rad is outside (0, pi)"));
     EXPECT_TRUE(
-        throwsError([] { perspective(1, 1, 1, 1); }, ErrorCode::InvalidArgument, "0 < near < far"));
+        throwsError([] { perspective(kPi, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                    "perspective(): vertical field of view 3.1415927 rad is outside (0, pi)"));
+    EXPECT_TRUE(throwsError([&] { perspective(nan, 1, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                            "perspective(): vertical field of view nan rad is outside (0, pi)"));
+    EXPECT_TRUE(throwsError([] { perspective(1, 0, 0.1f, 10); }, ErrorCode::InvalidArgument,
+                            "perspective(): aspect ratio 0 is not positive"));
+    EXPECT_TRUE(
+        throwsError([] { perspective(1, 1, 0, 10); }, ErrorCode::InvalidArgument,
+                    "perspective(): clip planes near 0, far 10 do not satisfy 0 < near < far"));
+    EXPECT_TRUE(
+        throwsError([] { perspective(1, 1, 1, 1); }, ErrorCode::InvalidArgument,
+                    "perspective(): clip planes near 1, far 1 do not satisfy 0 < near < far"));
     const float inf = std::numeric_limits<float>::infinity();
-    EXPECT_TRUE(throwsError([&] { perspective(1, 1, inf, inf); }, ErrorCode::InvalidArgument,
-                            "0 < near < far"));
-    EXPECT_TRUE(throwsError([&] { perspective(1, 1, 0.1f, nan); }, ErrorCode::InvalidArgument,
-                            "0 < near < far"));
+    EXPECT_TRUE(
+        throwsError([&] { perspective(1, 1, inf, inf); }, ErrorCode::InvalidArgument,
+                    "perspective(): clip planes near inf, far inf do not satisfy 0 < near < far"));
+    EXPECT_TRUE(
+        throwsError([&] { perspective(1, 1, 0.1f, nan); }, ErrorCode::InvalidArgument,
+                    "perspective(): clip planes near 0.1, far nan do not satisfy 0 < near < far"));
 }
 
 TEST(ViewFromCameraWorld, PutsWhatTheCameraFacesAtNegativeZ) {
@@ -229,8 +236,9 @@ TEST(ViewFromCameraWorld, RejectsSingularAndNonFiniteMatrices) {
                             "that its inverse is beyond float's range"));
     glm::mat4 bad(1);
     bad[3][0] = std::numeric_limits<float>::infinity();
-    EXPECT_TRUE(throwsError([&] { viewFromCameraWorld(bad); }, ErrorCode::NonFinite,
-                            "viewFromCameraWorld()"));
+    EXPECT_TRUE(throwsError(
+        [&] { viewFromCameraWorld(bad); }, ErrorCode::NonFinite,
+        "viewFromCameraWorld(): the camera's world matrix has NaN or infinite entries"));
 }
 
 // A fake context for the loader: it has every function except one. The addresses are never
@@ -251,14 +259,15 @@ TEST(GlFunctions, LoadsEveryFunctionThroughTheCallback) {
 
 TEST(GlFunctions, NamesTheMissingFunction) {
     gMissing = "glBlitFramebuffer";
-    EXPECT_TRUE(throwsError([] { sg::gl::Functions gl(&fakeProcAddress); }, ErrorCode::Unsupported,
-                            "has no glBlitFramebuffer"));
+    EXPECT_TRUE(throwsError(
+        [] { sg::gl::Functions gl(&fakeProcAddress); }, ErrorCode::Unsupported,
+        "gl::Functions::Functions(): the current OpenGL context has no glBlitFramebuffer"));
     gMissing = nullptr;
 }
 
 TEST(GlFunctions, RejectsANullCallback) {
     EXPECT_TRUE(throwsError([] { sg::gl::Functions gl(nullptr); }, ErrorCode::InvalidArgument,
-                            "callback is null"));
+                            "gl::Functions::Functions(): the get-proc-address callback is null"));
 }
 
 TEST(GlFunctions, NamesErrorCodes) {

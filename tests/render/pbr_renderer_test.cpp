@@ -545,7 +545,8 @@ TEST(PbrRenderer, SkinningMovesVerticesWithTheirJoints) {
 
     items[0].joints = std::span(joints).first(1);  // joint 1 is used but not given
     EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
-                            "uses joint 1 but has 1 joint matrices"));
+                            "Renderer::render(): mesh item 0 ('test', primitive 0) uses joint 1 "
+                            "but has 1 joint matrices"));
 }
 
 TEST(PbrRenderer, MorphTargetsAddWeightedOffsets) {
@@ -621,21 +622,24 @@ TEST(PbrRenderer, RejectsBadItemsBeforeDrawing) {
     std::vector<MeshDrawItem> items = good;
     items[0].mesh = nullptr;
     EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
-                            "mesh item 0 has no mesh"));
+                            "Renderer::render(): mesh item 0 has no mesh"));
     items = good;
     items[0].primitive = 1;
-    EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
-                            "primitive 1): the mesh has 1 primitives"));
+    EXPECT_TRUE(throwsError(
+        [&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
+        "Renderer::render(): mesh item 0 ('test', primitive 1): the mesh has 1 primitives"));
     items = good;
     items[0].world[3][0] = std::numeric_limits<float>::quiet_NaN();
     EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::NonFinite,
-                            "the world matrix of mesh item 0"));
+                            "Renderer::render(): the world matrix of mesh item 0 ('test', "
+                            "primitive 0) is NaN or infinite"));
     MeshData broken = quad();
     broken.indices.push_back(9);
     broken.indices.push_back(0);
     broken.indices.push_back(1);
     items = {itemOf(meshOf(broken, sg::test::unlit(glm::vec4(1))))};
     EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
+                            "Renderer::render(): mesh item 0 ('test', primitive 0): indices[6] = 9 "
                             "is not below the vertex count 4"));
     std::vector<PunctualLight> lights(1);
     lights[0].type = PunctualLight::Type::Spot;
@@ -643,7 +647,7 @@ TEST(PbrRenderer, RejectsBadItemsBeforeDrawing) {
     sg::render::Frame frame = orthoFrame(good);
     frame.lights = lights;
     EXPECT_TRUE(throwsError([&] { h.renderer.render(frame); }, ErrorCode::ZeroVector,
-                            "the direction of light 0 is zero"));
+                            "Renderer::render(): the direction of light 0 is zero"));
     EXPECT_TRUE(h.renderer.readPixels().pixels == before.pixels) << "the target is unchanged";
 }
 

@@ -281,13 +281,15 @@ TEST(Renderer, ResizesItsTarget) {
 TEST(Renderer, RejectsBadSizes) {
     Headless h;
     EXPECT_TRUE(throwsError([&] { h.renderer.resize(0, 16); }, ErrorCode::InvalidArgument,
-                            "Renderer::resize(): image size 0x16"));
+                            "Renderer::resize(): image size 0x16 is outside 1..16384 per side"));
     EXPECT_TRUE(throwsError([&] { h.renderer.resize(64, -1); }, ErrorCode::InvalidArgument,
-                            "Renderer::resize()"));
+                            "Renderer::resize(): image size 64x-1 is outside 1..16384 per side"));
     EXPECT_TRUE(throwsError([&] { h.renderer.resize(100000, 100000); }, ErrorCode::InvalidArgument,
-                            "Renderer::resize()"));
-    EXPECT_TRUE(throwsError([&] { h.renderer.resize(16000, 16000); }, ErrorCode::InvalidArgument,
-                            "exceeds the cap"));
+                            "Renderer::resize(): image size 100000x100000 is outside 1..16384 "
+                            "per side"));
+    EXPECT_TRUE(throwsError(
+        [&] { h.renderer.resize(16000, 16000); }, ErrorCode::InvalidArgument,
+        "Renderer::resize(): image size 16000x16000 exceeds the cap of 67108864 pixels"));
     EXPECT_EQ(h.renderer.width(), 64) << "a rejected size leaves the target as it was";
     EXPECT_TRUE(throwsError([&] { h.renderer.blitTo(0, 0, 64); }, ErrorCode::InvalidArgument,
                             "Renderer::blitTo(): size 0x64 is empty"));
@@ -296,7 +298,8 @@ TEST(Renderer, RejectsBadSizes) {
                             "Renderer::blitTo(): corner (-1, 0) is negative"));
     EXPECT_TRUE(
         throwsError([] { sg::render::Renderer r(&sg::OsMesaContext::getProcAddress, 0, 0); },
-                    ErrorCode::InvalidArgument, "Renderer::resize()"));
+                    ErrorCode::InvalidArgument,
+                    "Renderer::resize(): image size 0x0 is outside 1..16384 per side"));
 }
 
 TEST(Renderer, RejectsNonFiniteInput) {
@@ -305,16 +308,17 @@ TEST(Renderer, RejectsNonFiniteInput) {
     std::vector<DrawItem> items = {{BuiltinMesh::Cube, glm::mat4(1), kRed, false},
                                    {BuiltinMesh::Sphere, glm::mat4(1), kRed, false}};
     items[1].world[3][1] = nan;
-    EXPECT_TRUE(throwsError([&] { h.renderer.render(standardFrame(items)); }, ErrorCode::NonFinite,
-                            "the world matrix of item 1 (sphere)"));
+    EXPECT_TRUE(
+        throwsError([&] { h.renderer.render(standardFrame(items)); }, ErrorCode::NonFinite,
+                    "Renderer::render(): the world matrix of item 1 (sphere) is NaN or infinite"));
     items[1].world = glm::mat4(1);
     items[0].color.g = nan;
     EXPECT_TRUE(throwsError([&] { h.renderer.render(standardFrame(items)); }, ErrorCode::NonFinite,
-                            "the colour of item 0 (cube)"));
+                            "Renderer::render(): the colour of item 0 (cube) is NaN or infinite"));
     sg::render::Frame frame = standardFrame({});
     frame.projection[0][0] = std::numeric_limits<float>::infinity();
     EXPECT_TRUE(throwsError([&] { h.renderer.render(frame); }, ErrorCode::NonFinite,
-                            "the projection matrix"));
+                            "Renderer::render(): the projection matrix is NaN or infinite"));
 }
 
 TEST(Renderer, RejectsDegenerateCameraAndLight) {
@@ -326,10 +330,11 @@ TEST(Renderer, RejectsDegenerateCameraAndLight) {
     frame = standardFrame({});
     frame.view = glm::mat4(0);
     EXPECT_TRUE(throwsError([&] { h.renderer.render(frame); }, ErrorCode::InvalidArgument,
-                            "the view matrix is singular"));
+                            "Renderer::render(): the view matrix is singular"));
     std::vector<DrawItem> items = {{BuiltinMesh(200), glm::mat4(1), kRed, false}};
     EXPECT_TRUE(throwsError([&] { h.renderer.render(standardFrame(items)); },
-                            ErrorCode::InvalidArgument, "item 0 has unknown mesh kind 200"));
+                            ErrorCode::InvalidArgument,
+                            "Renderer::render(): item 0 has unknown mesh kind 200"));
 }
 
 // The view of a camera under a rig of scale 1e13 has entries of 1e-13; the renderer's inverse

@@ -90,8 +90,9 @@ TEST(FlattenSceneGltf, SkinnedItemsGetWorldSpaceJointsAndAnIdentityWorld) {
     EXPECT_EQ(out.meshItems[1].joints.data(), item.joints.data()) << "shared by the primitives";
 
     scene.transforms().destroy(bone1);
-    EXPECT_TRUE(sg::test::throwsError([&] { flattenScene(scene, {}); }, sg::ErrorCode::StaleHandle,
-                                      "joint 1 of the skin on 'Armature/Skinned'"));
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] { flattenScene(scene, {}); }, sg::ErrorCode::StaleHandle,
+        "flattenScene(): joint 1 of the skin on 'Armature/Skinned' is no longer in the scene"));
 }
 
 TEST(FlattenSceneGltf, PunctualLightsFollowTheirNodesAndTurnTheDefaultLightOff) {
@@ -146,9 +147,9 @@ TEST(FlattenSceneGltf, OrthographicCamerasUseTheImageAspect) {
     expectNear(out.frame.projection, glm::ortho(-6.0f, 6.0f, -2.0f, 2.0f, 0.5f, 50.0f));
 
     scene.cameras().find(node.handle())->orthoHalfHeight = 0.0f;
-    EXPECT_TRUE(sg::test::throwsError([&] { flattenScene(scene, {}); },
-                                      sg::ErrorCode::InvalidArgument,
-                                      "camera 'Ortho': orthographic(): half height"));
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] { flattenScene(scene, {}); }, sg::ErrorCode::InvalidArgument,
+        "flattenScene(): camera 'Ortho': orthographic(): half height 0 is not positive"));
 }
 
 TEST(FlattenSceneGltf, FramingCameraSeesAssetBounds) {

@@ -164,16 +164,16 @@ TEST(FlattenScene, UnknownCameraListsTheCameras) {
                             "'Rig/Side')"));
     Scene bare;
     EXPECT_TRUE(throwsError([&] { flattenScene(bare, {"Main Camera"}); }, ErrorCode::NotFound,
-                            "no camera 'Main Camera' (the scene has no cameras)"));
+                            "flattenScene(): no camera 'Main Camera' (the scene has no cameras)"));
 }
 
 TEST(FlattenScene, SharedCameraNameAsksForAPath) {
     Scene scene;
     addCamera(scene, "Cam", scene.create("A"));
     addCamera(scene, "Cam", scene.create("B"));
-    EXPECT_TRUE(throwsError([&] { flattenScene(scene, {"Cam"}); }, ErrorCode::InvalidArgument,
-                            "2 cameras are called 'Cam'; give one of their paths: 'A/Cam', "
-                            "'B/Cam'"));
+    EXPECT_TRUE(throwsError(
+        [&] { flattenScene(scene, {"Cam"}); }, ErrorCode::InvalidArgument,
+        "flattenScene(): 2 cameras are called 'Cam'; give one of their paths: 'A/Cam', 'B/Cam'"));
     EXPECT_EQ(flattenScene(scene, {"B/Cam"}).cameraPath, "B/Cam");
 }
 
@@ -401,7 +401,8 @@ TEST(FlattenScene, NamesTheCameraWhoseMatrixIsSingular) {
     Transform camera = addCamera(scene, "Flat Camera");
     camera.setLocalScale({1, 0, 1});
     EXPECT_TRUE(throwsError([&] { flattenScene(scene, {}); }, ErrorCode::InvalidArgument,
-                            "flattenScene(): camera 'Flat Camera': viewFromCameraWorld()"));
+                            "flattenScene(): camera 'Flat Camera': viewFromCameraWorld(): the "
+                            "camera's world matrix is singular (a zero scale)"));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ namespace {
 
 using sg::ErrorCode;
 using sg::test::throwsError;
+using sg::test::throwsErrorStartingWith;
 
 constexpr const char* kVertex = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
 
@@ -30,14 +31,16 @@ TEST(EmbeddedShaders, MatchTheFilesInShadersDir) {
 
 TEST(EmbeddedShaders, UnknownNameListsWhatThereIs) {
     EXPECT_TRUE(throwsError([] { sg::render::embeddedShader("nope.frag"); }, ErrorCode::NotFound,
-                            "no shader 'nope.frag' was embedded (there are: blinn_phong.frag"));
+                            "embeddedShader(): no shader 'nope.frag' was embedded (there are: "
+                            "blinn_phong.frag, blinn_phong.vert, pbr.frag, pbr.vert)"));
 }
 
 TEST(ShaderProgram, CompileErrorNamesTheFileAndGivesTheLog) {
     sg::OsMesaContext context;
     const sg::gl::Functions gl(&sg::OsMesaContext::getProcAddress);
     const char* bad = "#version 330 core\nout vec4 color;\nvoid main() { color = vec3(1.0); }\n";
-    EXPECT_TRUE(throwsError(
+    // The log after the colon is the driver's own (here Mesa's, naming line 3).
+    EXPECT_TRUE(throwsErrorStartingWith(
         [&] { sg::render::ShaderProgram program(gl, "ok.vert", kVertex, "broken.frag", bad); },
         ErrorCode::ParseError,
         "ShaderProgram::ShaderProgram(): broken.frag failed to compile:\n0:3"));
@@ -48,8 +51,9 @@ TEST(ShaderProgram, MissingUniformIsNamed) {
     const sg::gl::Functions gl(&sg::OsMesaContext::getProcAddress);
     const char* fragment = "#version 330 core\nout vec4 color;\nvoid main() { color = vec4(1); }\n";
     const sg::render::ShaderProgram program(gl, "a.vert", kVertex, "a.frag", fragment);
-    EXPECT_TRUE(throwsError([&] { program.uniform("uTypo"); }, ErrorCode::NotFound,
-                            "a.vert + a.frag has no active uniform 'uTypo'"));
+    EXPECT_TRUE(
+        throwsError([&] { program.uniform("uTypo"); }, ErrorCode::NotFound,
+                    "ShaderProgram::uniform(): a.vert + a.frag has no active uniform 'uTypo'"));
 }
 
 }  // namespace

@@ -24,19 +24,29 @@ TEST(FramePattern, DoublePercentIsALiteralPercent) {
 
 TEST(FramePattern, RefusesWhatIsNotOneFrameNumber) {
     EXPECT_TRUE(throwsError([] { FramePattern::parse("out.png"); }, ErrorCode::InvalidArgument,
-                            "frame pattern 'out.png' has no frame number (write the frame"));
+                            "frame pattern 'out.png' has no frame number (write the frame number "
+                            "as %d or %04d, a literal % as %%)"));
     EXPECT_TRUE(throwsError([] { FramePattern::parse("%d_%d.png"); }, ErrorCode::InvalidArgument,
-                            "has more than one frame number"));
+                            "frame pattern '%d_%d.png' has more than one frame number (write the "
+                            "frame number as %d or %04d, a literal % as %%)"));
     EXPECT_TRUE(throwsError([] { FramePattern::parse("%s.png"); }, ErrorCode::InvalidArgument,
-                            "has '%s', which is not a frame number"));
+                            "frame pattern '%s.png' has '%s', which is not a frame number (write "
+                            "the frame number as %d or %04d, a literal % as %%)"));
     EXPECT_TRUE(throwsError([] { FramePattern::parse("x%"); }, ErrorCode::InvalidArgument,
-                            "has '%', which is not a frame number"));
-    EXPECT_TRUE(throwsError([] { FramePattern::parse("%4d.png"); }, ErrorCode::InvalidArgument,
-                            "has '%4d'; only %d and %01d .. %09d are understood"));
-    EXPECT_TRUE(throwsError([] { FramePattern::parse("%010d.png"); }, ErrorCode::InvalidArgument,
-                            "has '%010d'"));
-    EXPECT_TRUE(throwsError([] { FramePattern::parse("%00d.png"); }, ErrorCode::InvalidArgument,
-                            "has '%00d'"));
+                            "frame pattern 'x%' has '%', which is not a frame number (write the "
+                            "frame number as %d or %04d, a literal % as %%)"));
+    EXPECT_TRUE(
+        throwsError([] { FramePattern::parse("%4d.png"); }, ErrorCode::InvalidArgument,
+                    "frame pattern '%4d.png' has '%4d'; only %d and %01d .. %09d are understood "
+                    "(write the frame number as %d or %04d, a literal % as %%)"));
+    EXPECT_TRUE(
+        throwsError([] { FramePattern::parse("%010d.png"); }, ErrorCode::InvalidArgument,
+                    "frame pattern '%010d.png' has '%010d'; only %d and %01d .. %09d are "
+                    "understood (write the frame number as %d or %04d, a literal % as %%)"));
+    EXPECT_TRUE(
+        throwsError([] { FramePattern::parse("%00d.png"); }, ErrorCode::InvalidArgument,
+                    "frame pattern '%00d.png' has '%00d'; only %d and %01d .. %09d are understood "
+                    "(write the frame number as %d or %04d, a literal % as %%)"));
 }
 
 TEST(FramePattern, LooksLikePatternSeesOnlyFrameNumbers) {

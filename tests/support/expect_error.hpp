@@ -1,9 +1,12 @@
 // support/expect_error.hpp: asserting that code throws the sg::Error we mean.
 //
-//     EXPECT_TRUE(sg::test::throwsError([&] { readPng("x"); }, sg::ErrorCode::IoError, "'x'"));
+//     EXPECT_TRUE(sg::test::throwsError([&] { readPng("x"); }, sg::ErrorCode::IoError,
+//                                       "readPng(): cannot open 'x': No such file or directory"));
 //
-// Checks the code and that the message contains a fragment, so tests pin down which failure
-// was reported without repeating whole messages.
+// Checks the code and the whole message, so that a test fails when a message loses the function
+// that raised it or the value it names ("Class::method(): what went wrong"). Only a message that
+// ends in text from outside the project, a GL driver's compile log, is checked up to where that
+// text starts, by throwsErrorStartingWith().
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,13 +14,17 @@
 #include <exception>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "sg/core/error.hpp"
 
 namespace sg::test {
 
+enum class MessageMatch { Whole, Start };
+
 template <typename F>
-::testing::AssertionResult throwsError(F&& f, ErrorCode code, std::string_view fragment) {
+::testing::AssertionResult throwsErrorMatching(F&& f, ErrorCode code, std::string_view expected,
+                                               MessageMatch match) {
     try {
         f();
     } catch (const Error& e) {
@@ -27,15 +34,29 @@ template <typename F>
                    << "threw " << errorCodeName(e.code()) << " instead of " << errorCodeName(code)
                    << ": " << message;
         }
-        if (message.find(fragment) == std::string::npos) {
+        const bool matches =
+            match == MessageMatch::Whole ? message == expected : message.starts_with(expected);
+        if (!matches) {
             return ::testing::AssertionFailure()
-                   << "message \"" << message << "\" lacks \"" << fragment << "\"";
+                   << "message \"" << message << "\"\n"
+                   << (match == MessageMatch::Whole ? "expected \"" : "expected a start \"")
+                   << expected << "\"";
         }
         return ::testing::AssertionSuccess() << message;
     } catch (const std::exception& e) {
         return ::testing::AssertionFailure() << "threw a non-sg exception: " << e.what();
     }
     return ::testing::AssertionFailure() << "did not throw";
+}
+
+template <typename F>
+::testing::AssertionResult throwsError(F&& f, ErrorCode code, std::string_view message) {
+    return throwsErrorMatching(std::forward<F>(f), code, message, MessageMatch::Whole);
+}
+
+template <typename F>
+::testing::AssertionResult throwsErrorStartingWith(F&& f, ErrorCode code, std::string_view start) {
+    return throwsErrorMatching(std::forward<F>(f), code, start, MessageMatch::Start);
 }
 
 }  // namespace sg::test

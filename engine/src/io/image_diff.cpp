@@ -39,7 +39,7 @@ ImageDiffResult compareImages(const Image& expected, const Image& actual,
     checkTolerance(options.tolerance, "compareImages()");
     if (!(options.maxFraction >= 0.0 && options.maxFraction <= 1.0)) {
         throw Error(ErrorCode::InvalidArgument, "compareImages(): maxFraction " +
-                                                    std::to_string(options.maxFraction) +
+                                                    detail::numberText(options.maxFraction) +
                                                     " is outside 0..1");
     }
     if (!(options.maxDifference >= options.tolerance && options.maxDifference <= 255)) {
