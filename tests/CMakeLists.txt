@@ -72,7 +72,8 @@ sg_add_test_suite(out_of_memory_tests out_of_memory/update_out_of_memory_test.cp
 
 # Their helpers (withNodes, parse, errorOf, kPi, expectNear...) share names with other files'.
 set_source_files_properties(io/scene_file_test.cpp io/scene_file_model_test.cpp
-                            render/pbr_renderer_test.cpp render/renderer_test.cpp
+                            render/pbr_renderer_test.cpp render/pbr_normal_map_test.cpp
+                            render/renderer_test.cpp
                             render/scene_frame_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # tests/io/lecture_scene_files_test.cpp loads the lecture's scenes from assets/scenes.
