@@ -24,6 +24,7 @@
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
 #include "sg/scene/simulation.hpp"
+#include "support/temp_folder.hpp"
 
 namespace {
 
@@ -122,9 +123,8 @@ TEST(ScenesInCode, ABehaviourOfYourOwn) {
 TEST(ScenesInCode, DrawingItWithoutAWindow) {
     CupScene s;
     sg::Scene& scene = s.scene;
-    const std::filesystem::path png =
-        std::filesystem::path(testing::TempDir()) / "scenes_in_code_scene.png";
-    std::filesystem::remove(png);
+    const sg::test::TempFolder dir;
+    const std::filesystem::path png = dir / "scene.png";
 
     sg::OsMesaContext context;  // first: the context must outlive the renderer
     sg::render::Renderer renderer(&sg::OsMesaContext::getProcAddress, 640, 360);
