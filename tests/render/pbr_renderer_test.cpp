@@ -323,6 +323,23 @@ TEST(PbrRenderer, DirectionalLightOnADielectricAtNormalIncidence) {
                 "dielectric");
 }
 
+// The metal below, seen through an orthographic camera scaled, with the quad, by 1e20: the
+// camera's view direction (its world matrix's +Z, 1e20 long) squared past float in the
+// normalization and came out zero, which left a metal, all specular, black.
+TEST(PbrRenderer, AnOrthographicCameraOfHugeScaleLightsAsAnUnscaledOne) {
+    Headless h;
+    const float s = 1e20f;
+    const glm::mat4 scaled = glm::scale(glm::mat4(1), glm::vec3(s));
+    const std::vector<MeshDrawItem> items = {itemOf(
+        meshOf(quad(), sg::test::pbr(glm::vec4(1.0f, 0.5f, 0.25f, 1.0f), 1.0f, 1.0f)), scaled)};
+    sg::render::Frame frame = orthoFrame(items);
+    frame.view = sg::render::viewFromCameraWorld(
+        glm::translate(glm::mat4(1), glm::vec3(0, 0, 5 * s)) * scaled);
+    frame.light = {glm::vec3(0, 0, -1), glm::vec3(1.0f), kPi};
+    expectPixel(h.renderer.renderToImage(frame), 32, 32, linearBytes(0.25f, 0.125f, 0.0625f), 1,
+                "metal through a camera of scale 1e20");
+}
+
 TEST(PbrRenderer, DirectionalLightOnAMetal) {
     Headless h;
     const std::vector<MeshDrawItem> items = {

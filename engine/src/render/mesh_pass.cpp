@@ -10,6 +10,7 @@
 #include <glm/matrix.hpp>
 
 #include "render/finite.hpp"
+#include "render/unit_direction.hpp"
 #include "sg/core/error.hpp"
 
 namespace sg::render {
@@ -215,7 +216,7 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
     state.cameraPosition = glm::vec3(cameraWorld[3]);
     // An orthographic projection has no perspective divide: its w row is (0, 0, 0, 1).
     state.orthographic = frame.projection[2][3] == 0.0f;
-    state.toCamera = glm::normalize(glm::vec3(cameraWorld[2]));  // the camera looks down -Z
+    state.toCamera = unitDirection(glm::vec3(cameraWorld[2]));  // the camera looks down -Z
     state.ambient = frame.ambient;
     program_->setFrame(state, frame.light, frame.lights);
     gl_.ActiveTexture(GL_TEXTURE0 + kItemDataUnit);

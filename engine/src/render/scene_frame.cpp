@@ -14,6 +14,7 @@
 
 #include "core/in_quotes.hpp"
 #include "render/finite.hpp"
+#include "render/unit_direction.hpp"
 #include "sg/core/error.hpp"
 #include "sg/geometry/builtin_mesh.hpp"
 #include "sg/io/image.hpp"
@@ -99,18 +100,16 @@ Transform findCamera(Scene& scene, std::string_view request) {
 // The way a light on `node` shines, a unit vector: its world matrix's -Z, scale and mirroring
 // included, as KHR_lights_punctual says (the light's transform includes the world scale) and as
 // a camera in the same rig looks (viewFromCameraWorld inverts the whole world matrix); forward()
-// leaves the mirror out, so a rig of scale (1, 1, -1) lit the side its camera did not see. Scaled
-// by the largest entry first, since squaring an axis of 1e20 overflows float. An axis flattened
-// to zero has no direction of its own; its rotation's -Z stands in, so a light scaled to nothing
-// still shines as it did before the scale was counted. NaN passes through to the callers' check.
+// leaves the mirror out, so a rig of scale (1, 1, -1) lit the side its camera did not see. An
+// axis flattened to zero has no direction of its own; its rotation's -Z stands in, so a light
+// scaled to nothing still shines as it did before the scale was counted. NaN passes through to
+// the callers' check.
 glm::vec3 lightDirection(const Transform& node) {
     const glm::vec3 z(node.localToWorldMatrix()[2]);
     if (!isFinite(z))
         return z;
-    const float largest = std::max({std::abs(z.x), std::abs(z.y), std::abs(z.z)});
-    if (largest == 0.0f)
-        return -node.forward();
-    return -glm::normalize(z / largest);
+    const glm::vec3 direction = unitDirection(z);
+    return direction == glm::vec3(0.0f) ? -node.forward() : -direction;
 }
 
 void setCamera(Scene& scene, const SceneView& view, SceneFrame& out) {

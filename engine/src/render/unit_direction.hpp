@@ -1,0 +1,23 @@
+// render/unit_direction.hpp (private): the direction of a matrix's axis as a unit vector, for
+// axes of any finite length.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+namespace sg::render {
+
+// v / |v|, scaled by its largest component first: an axis 1e20 long (a node or camera under a
+// scale of 1e20) squares to 1e40, past float, and glm::normalize would give 0 or NaN. A zero
+// vector has no direction and stays zero; the caller decides what stands in for it.
+inline glm::vec3 unitDirection(const glm::vec3& v) {
+    const float largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (largest == 0.0f)
+        return glm::vec3(0.0f);
+    return glm::normalize(v / largest);
+}
+
+}  // namespace sg::render
