@@ -164,6 +164,33 @@ TEST(FlattenSceneGltf, FramingCameraSeesAssetBounds) {
     EXPECT_NEAR(bounds.radius, 10.0f * std::sqrt(2.0f), 1e-4f);
 }
 
+// A morph target moves the box as it moves the vertices the renderer draws: by the node's own
+// weights, else the asset's defaults; a zero weight leaves it where it was.
+TEST(FlattenSceneGltf, AnAssetsBoundsFollowItsMorphWeights) {
+    auto mesh = std::make_shared<sg::Mesh>();
+    sg::MeshData geometry = sg::test::quad(1.0f);
+    geometry.morphTargets.push_back({std::vector<glm::vec3>(4, glm::vec3(0, 0, 2)), {}, {}});
+    geometry.morphTargets.push_back({std::vector<glm::vec3>(4, glm::vec3(3, 0, 0)), {}, {}});
+    mesh->primitives.push_back({geometry, nullptr});
+    mesh->defaultWeights = {0.5f, 0.0f};
+    sg::MeshComponent component;
+    component.asset = mesh;
+    const struct {
+        std::vector<float> weights;
+        glm::vec3 min, max;
+    } rows[] = {
+        {{}, {-1, -1, 1}, {1, 1, 1}},           // the defaults: half of target 0
+        {{0.0f, 1.0f}, {2, -1, 0}, {4, 1, 0}},  // the node's own: all of target 1
+        {{0.0f, 0.0f}, {-1, -1, 0}, {1, 1, 0}},
+    };
+    for (const auto& row : rows) {
+        component.morphWeights = row.weights;
+        const sg::Bounds box = sg::localBounds(component);
+        EXPECT_EQ(box.min, row.min) << row.weights.size();
+        EXPECT_EQ(box.max, row.max) << row.weights.size();
+    }
+}
+
 // An asset's box is the union of its primitives' (bind pose); one without vertices has none and
 // adds nothing to the scene's sphere (it used to add its node's origin).
 TEST(FlattenSceneGltf, AnAssetsBoundsJoinItsPrimitives) {

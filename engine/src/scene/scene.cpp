@@ -17,10 +17,23 @@ namespace sg {
 Bounds localBounds(const MeshComponent& mesh) {
     if (!mesh.asset)
         return builtinMeshBounds(mesh.mesh);
+    const std::vector<float>& weights =
+        mesh.morphWeights.empty() ? mesh.asset->defaultWeights : mesh.morphWeights;
     Bounds box;
     for (const MeshPrimitive& primitive : mesh.asset->primitives) {
-        for (const glm::vec3& p : primitive.geometry.positions)
+        const MeshData& geometry = primitive.geometry;
+        const std::size_t targets = std::min(weights.size(), geometry.morphTargets.size());
+        for (std::size_t v = 0; v < geometry.positions.size(); ++v) {
+            // Where the renderer draws the vertex: its position plus each target's weighted
+            // offset (a target without positions moves none).
+            glm::vec3 p = geometry.positions[v];
+            for (std::size_t t = 0; t < targets; ++t) {
+                const std::vector<glm::vec3>& offsets = geometry.morphTargets[t].positions;
+                if (weights[t] != 0.0f && v < offsets.size())
+                    p += weights[t] * offsets[v];
+            }
             box.add(p);
+        }
     }
     return box;
 }

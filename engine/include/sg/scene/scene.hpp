@@ -45,9 +45,10 @@ struct MeshComponent {
 };
 
 // The box around what the component draws, in its node's frame: the built-in shape's, or the
-// union of its asset's primitives in the bind pose (no morph target or skin applied; empty for an
-// asset without vertices). Computed on each call, linear in an asset's vertices. Pitfall: the
-// framing camera of a scene without one and the viewer's grid ask for it every frame.
+// union of its asset's primitives with the component's morph weights applied (its own, else the
+// asset's defaults) and no skin (empty for an asset without vertices). Computed on each call,
+// linear in an asset's vertices times its weighted targets. Pitfall: the framing camera of a
+// scene without one and the viewer's grid ask for it every frame.
 Bounds localBounds(const MeshComponent& mesh);
 
 // A camera looking down its node's local -Z, +Y up (OpenGL, glTF). Unity's defaults.
