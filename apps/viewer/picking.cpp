@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "sg/render/scene_frame.hpp"
+
 namespace sg::viewer {
 
 namespace {
@@ -61,22 +63,24 @@ std::optional<float> intersectBox(const Ray& ray, const glm::vec3& lo, const glm
 std::optional<PickHit> pickNode(Scene& scene, const Ray& ray) {
     std::optional<PickHit> best;
     scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
-        const glm::mat4 world = node.localToWorldMatrix();
-        if (glm::determinant(glm::mat3(world)) == 0.0f)
-            return;
-        const glm::mat4 toLocal = glm::inverse(world);
-        if (!isFiniteMatrix(toLocal))
-            return;
         const Bounds box = localBounds(mesh);
         if (box.empty())
             return;
-        // The local ray keeps the world ray's parameter: p(t) = o + t d maps to o' + t d'. Its
-        // direction is not unit length, which the slab test does not need.
-        const Ray local{glm::vec3(toLocal * glm::vec4(ray.origin, 1.0f)),
-                        glm::vec3(toLocal * glm::vec4(ray.direction, 0.0f))};
-        const std::optional<float> t = intersectBox(local, box.min, box.max);
-        if (t && (!best || *t < best->distance))
-            best = PickHit{node, *t};
+        // A skinned mesh is where its joints place it, not at its node: one box per placement.
+        for (const glm::mat4& placement : render::meshPlacements(scene, node, mesh)) {
+            if (glm::determinant(glm::mat3(placement)) == 0.0f)
+                continue;
+            const glm::mat4 toLocal = glm::inverse(placement);
+            if (!isFiniteMatrix(toLocal))
+                continue;
+            // The local ray keeps the world ray's parameter: p(t) = o + t d maps to o' + t d'.
+            // Its direction is not unit length, which the slab test does not need.
+            const Ray local{glm::vec3(toLocal * glm::vec4(ray.origin, 1.0f)),
+                            glm::vec3(toLocal * glm::vec4(ray.direction, 0.0f))};
+            const std::optional<float> t = intersectBox(local, box.min, box.max);
+            if (t && (!best || *t < best->distance))
+                best = PickHit{node, *t};
+        }
     });
     return best;
 }

@@ -1,7 +1,10 @@
-// Picking: rays through pixels, the slab test, the nearest mesh under the cursor, subtree bounds.
+// Picking: rays through pixels, the slab test, the nearest mesh under the cursor (skinned ones
+// where their joints place them), subtree bounds.
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -98,6 +101,29 @@ TEST(Picking, ShapesUseTheirOwnBoxesAndZeroScaleCannotBeHit) {
     EXPECT_TRUE(pickNode(scene, {{4.5f, 3, 0}, {0, -1, 0}}));  // the plane is 10 x 10
     plane.setLocalScale(glm::vec3(0.0f));
     EXPECT_FALSE(pickNode(scene, {{0, 3, 0}, {0, -1, 0}}));
+}
+
+// A skinned glTF mesh is drawn where its joint places it, not at its node (glTF ignores the
+// node's transform): it is picked there. It used to be picked at its node, where nothing shows.
+TEST(Picking, ASkinnedMeshIsPickedWhereItsJointPlacesIt) {
+    Scene scene;
+    Transform joint = scene.create("Joint");
+    joint.setLocalPosition({0, 4, 0});
+    Transform skinned = scene.create("Skinned");
+    skinned.setLocalPosition({100, 0, 0});
+    auto mesh = std::make_shared<Mesh>();
+    MeshData quad;
+    quad.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    mesh->primitives.push_back({quad, nullptr});
+    MeshComponent component;
+    component.asset = mesh;
+    scene.meshes().set(skinned.handle(), component);
+    scene.skins().set(skinned.handle(), {{joint.handle()}, {glm::mat4(1)}});
+    const std::optional<PickHit> hit = pickNode(scene, {{0.5f, 4.5f, 10}, {0, 0, -1}});
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->node, skinned);
+    EXPECT_FALSE(pickNode(scene, {{100, 0, 10}, {0, 0, -1}})) << "nothing is drawn at its node";
 }
 
 }  // namespace

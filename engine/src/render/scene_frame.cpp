@@ -293,6 +293,24 @@ glm::vec3 srgbToLinear(const glm::vec3& srgb) {
     return sg::srgbToLinear(srgb);
 }
 
+std::vector<glm::mat4> meshPlacements(Scene& scene, const Transform& node,
+                                      const MeshComponent& mesh) {
+    const SkinComponent* skin = mesh.asset != nullptr ? liveSkin(scene, node) : nullptr;
+    if (skin == nullptr)
+        return {node.localToWorldMatrix()};
+    // Each vertex lands on a blend of its joints' placements, with weights that sum to 1, so
+    // inside the box around the bind-pose box under every joint: not tight, but never cutting
+    // off a vertex.
+    TransformTree& tree = scene.transforms();
+    std::vector<glm::mat4> placements;
+    placements.reserve(skin->joints.size());
+    for (std::size_t i = 0; i < skin->joints.size(); ++i) {
+        if (tree.contains(skin->joints[i]))
+            placements.push_back(worldJointMatrix(tree, *skin, i));
+    }
+    return placements;
+}
+
 namespace {
 
 // A sphere through the corners of the world-space box around the meshes on the nodes that
@@ -300,25 +318,12 @@ namespace {
 template <typename Keep>
 BoundingSphere sphereAroundMeshes(Scene& scene, Keep&& keep, const glm::vec3& fallback) {
     Bounds world;
-    TransformTree& tree = scene.transforms();
     scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent& mesh) {
         if (!keep(node))
             return;
-        const SkinComponent* skin = mesh.asset != nullptr ? liveSkin(scene, node) : nullptr;
-        if (skin == nullptr) {
-            world.add(localBounds(mesh), node.localToWorldMatrix());
-            return;
-        }
-        // A skinned mesh ignores its node's transform; its joints place it (addAssetItems).
-        // Each vertex lands on a blend of its joints' placements, with weights that sum to 1,
-        // so inside the box around the bind-pose box under every joint: the union of those
-        // boxes, not tight, but never cutting off a vertex. A joint gone from the tree is
-        // skipped here (flattenScene refuses it).
-        const Bounds bindPose = localBounds(mesh);
-        for (std::size_t i = 0; i < skin->joints.size(); ++i) {
-            if (tree.contains(skin->joints[i]))
-                world.add(bindPose, worldJointMatrix(tree, *skin, i));
-        }
+        const Bounds local = localBounds(mesh);
+        for (const glm::mat4& placement : meshPlacements(scene, node, mesh))
+            world.add(local, placement);
     });
     if (world.empty() || !world.isFinite())
         return {fallback, 1.0f};

@@ -84,6 +84,14 @@ struct SceneFrame {
 void flattenScene(Scene& scene, const SceneView& view, SceneFrame& out);
 SceneFrame flattenScene(Scene& scene, const SceneView& view);
 
+// The matrices that place a mesh's local bounds (sg::localBounds) in the world: its node's world
+// matrix, or for a skinned glTF mesh, which ignores its node's transform, each of its joints'
+// world matrix times inverse bind (a vertex blends its joints' placements, so it lies inside the
+// box around those placed boxes). Joints gone from the tree are left out (flattenScene refuses
+// them). For framing and picking.
+std::vector<glm::mat4> meshPlacements(Scene& scene, const Transform& node,
+                                      const MeshComponent& mesh);
+
 // A sphere around everything the scene's meshes cover: the world-space box of each mesh's
 // local bounds (sg::localBounds), joined, and a sphere through that box's corners. A skinned
 // glTF mesh ignores its node's transform, so its bind-pose box is placed by each of its joints'
