@@ -104,6 +104,12 @@ Options parseArguments(Arguments args) {
     if (positional != 2) {
         throw Error(ErrorCode::InvalidArgument, "give two images, EXPECTED.png and ACTUAL.png");
     }
+    if (options.diff.maxDifference < options.diff.tolerance) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "--max-difference " + std::to_string(options.diff.maxDifference) +
+                        " is below --tolerance " + std::to_string(options.diff.tolerance) +
+                        " (it takes tolerance..255)");
+    }
     return options;
 }
 

@@ -71,6 +71,19 @@ sg_diff_test(beyond_fraction 1 "images differ: 4 of 64" base.png four_differ.png
              --max-fraction 0.06)
 sg_diff_test(size_mismatch 1 "size mismatch: expected 8x8, got 4x8" base.png narrow.png
              --tolerance 255 --max-fraction 1)
+# The caps on how far off the differing pixels may be: off_by_two.png is 2 off in one channel of
+# every pixel, so 1 beyond a tolerance of 1 there: a mean excess of 0.25 over the four channels.
+sg_diff_test(max_difference_caps 1 "images differ: .*max channel difference 2 \\(limit 1\\)"
+             base.png off_by_two.png --tolerance 1 --max-fraction 1 --max-difference 1)
+sg_diff_test(max_difference_within 0 "images match: .*max channel difference 2 \\(limit 2\\)"
+             base.png off_by_two.png --tolerance 1 --max-fraction 1 --max-difference 2)
+sg_diff_test(mean_excess_caps 1 "images differ: .*mean excess 0.2500 \\(limit 0.2000\\)"
+             base.png off_by_two.png --tolerance 1 --max-fraction 1 --max-mean-excess 0.2)
+sg_diff_test(mean_excess_within 0 "images match: .*mean excess 0.2500 \\(limit 0.5000\\)"
+             base.png off_by_two.png --tolerance 1 --max-fraction 1 --max-mean-excess 0.5)
+sg_diff_test(max_difference_below_tolerance 2
+             "--max-difference 2 is below --tolerance 3 \\(it takes tolerance..255\\)"
+             base.png four_differ.png --tolerance 3 --max-difference 2)
 sg_diff_test(missing_file 2 "readPng\\(\\): cannot open 'nope.png': No such file" base.png nope.png)
 sg_diff_test(corrupt_file 2 "readPng\\(\\): 'truncated.png': corrupt PNG" base.png truncated.png)
 sg_diff_test(one_image 2 "give two images" base.png)

@@ -37,10 +37,12 @@ TEST(Printable, EscapesControlCharactersAndBytesThatAreNotUtf8) {
          "\\xc2\\x9b"
          "2J \xc2\xa0"},
         // Invisible format characters: a byte order mark, a zero-width space, a right-to-left
-        // override; the visible U+2030 next to them stays.
+        // override, an invisible plus, a right-to-left isolate; U+2030 (a per mille sign) and
+        // U+2065 (unassigned, between the invisible ranges) stay.
         {"\xef\xbb\xbf"
-         "0 \xe2\x80\x8b \xe2\x80\xae \xe2\x81\xa4 \xe2\x80\xb0",
-         "\\xef\\xbb\\xbf0 \\xe2\\x80\\x8b \\xe2\\x80\\xae \\xe2\\x81\\xa4 \xe2\x80\xb0"},
+         "0 \xe2\x80\x8b \xe2\x80\xae \xe2\x81\xa4 \xe2\x81\xa7 \xe2\x80\xb0 \xe2\x81\xa5",
+         "\\xef\\xbb\\xbf0 \\xe2\\x80\\x8b \\xe2\\x80\\xae \\xe2\\x81\\xa4 \\xe2\\x81\\xa7 "
+         "\xe2\x80\xb0 \xe2\x81\xa5"},
     };
     for (const Case& c : cases)
         EXPECT_EQ(sg::tool::printable(c.in), c.out);

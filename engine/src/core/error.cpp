@@ -30,8 +30,9 @@ std::size_t utf8SequenceLength(std::string_view text) {
 
 // Code points that show as nothing, or reorder what follows, in a terminal: U+200B..U+200F (zero
 // width spaces and joiners, direction marks), U+2028..U+202E (line and paragraph separators,
-// direction embeddings and overrides), U+2060..U+2064 (word joiner, invisible operators) and
-// U+FEFF (the byte order mark). A quoted word holding one would look like another word.
+// direction embeddings and overrides), U+2060..U+2064 (word joiner, invisible operators),
+// U+2066..U+2069 (direction isolates) and U+FEFF (the byte order mark). A quoted word holding one
+// would look like another word.
 bool invisible(std::string_view sequence) {
     if (sequence.size() != 3)
         return false;
@@ -42,7 +43,8 @@ bool invisible(std::string_view sequence) {
         return false;
     return (byte(1) == 0x80 &&
             ((byte(2) >= 0x8b && byte(2) <= 0x8f) || (byte(2) >= 0xa8 && byte(2) <= 0xae))) ||
-           (byte(1) == 0x81 && byte(2) >= 0xa0 && byte(2) <= 0xa4);
+           (byte(1) == 0x81 &&
+            ((byte(2) >= 0xa0 && byte(2) <= 0xa4) || (byte(2) >= 0xa6 && byte(2) <= 0xa9)));
 }
 
 void appendEscaped(std::string& out, unsigned char byte) {
