@@ -37,13 +37,14 @@ std::string_view errorCodeName(ErrorCode code);
 // "invalid argument", ...: the code's one-line meaning.
 std::string_view errorCodeDescription(ErrorCode code);
 
-// `text` with every byte that could cut or garble a message written as \xHH: the control
-// characters (0x00..0x1f, 0x7f, and the C1 controls U+0080..U+009F as their two UTF-8 bytes) and
-// bytes that are not part of well-formed UTF-8, and the invisible format characters (zero-width
-// spaces, direction marks, overrides and isolates, the byte order mark U+FEFF) as their three bytes; the
-// rest as it is. A raw NUL would end the
-// message wherever what() is read as a C string, an ESC would drive the terminal it is shown on,
-// and a stray byte >= 0x80 turns into mojibake or breaks JSON that carries the message.
+// `text` with every byte that could cut, garble or hide part of a message written as \xHH: the
+// control characters (0x00..0x1f, 0x7f, and the C1 controls U+0080..U+009F as their two UTF-8
+// bytes), bytes that are not part of well-formed UTF-8, and the invisible format characters
+// (zero-width spaces, direction marks, overrides and isolates, the byte order mark U+FEFF) as
+// their three bytes; the rest as it is. A raw NUL would end the message wherever what() is read
+// as a C string, an ESC would drive the terminal it is shown on, a stray byte >= 0x80 turns into
+// mojibake or breaks JSON that carries the message, and a direction override makes a quoted word
+// read as another.
 std::string printable(std::string_view text);
 
 class Error : public std::runtime_error {
