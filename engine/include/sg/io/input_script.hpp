@@ -3,8 +3,9 @@
 // A script is text, one event a line: `<seconds> <down|up|tap> <KEY>`, e.g. `1.5 down W`.
 // Seconds are scene time (a scene starts at 0), a finite decimal number >= 0. `#` starts a
 // comment; blank lines are ignored; words are separated by spaces or tabs; CRLF line ends and
-// a leading UTF-8 byte order mark are fine. Keys are named as in sg/behaviours/input.hpp (W, Space, Up, 1, F12 ...), in any case;
-// actions are lower case. Times must not decrease (equal times keep their order).
+// a leading UTF-8 byte order mark are fine. Keys are named as in sg/behaviours/input.hpp (W,
+// Space, Up, 1, F12 ...), in any case; actions are lower case. Times must not decrease (equal
+// times keep their order).
 //
 // A malformed line is a ParseError naming the source and line number, compiler-style, and what
 // is wrong, quoting the words as written (control characters, a NUL among them, and bytes that
