@@ -184,9 +184,10 @@ sg_viewer_test(gltf_opens DISPLAY
 # renderer, blitted into the window, through GLX instead of OSMesa. The thresholds are the
 # golden tests' (tests/golden/golden_test.cpp says why): both are llvmpipe, but GLX and OSMesa
 # may pick different SIMD paths, which moves smooth shading by a level or two and flips a few
-# MSAA samples on edges.
+# MSAA samples on edges. On this machine they draw it bit for bit alike (0 pixels differ).
 sg_viewer_test(view_matches_sg_render DISPLAY
                CHECKS --screenshot view.png --tolerance 3 --max-fraction 0.0005
+                      --max-difference 64 --max-mean-excess 0.0045
                       --same-as-render "${SG_SCENES}/simple_solar.json --time 1.5 --size 320x240"
                ARGS ${SG_SCENES}/simple_solar.json --frames 90 --size 320x240 --no-ui)
 
@@ -196,8 +197,10 @@ sg_viewer_test(view_matches_sg_render DISPLAY
 # between Mesa versions and CPUs is the 3D view's shading and edges (as for the goldens above)
 # and, in the UI, a blended anti-aliased pixel now and then. A tolerance of 3 levels covers the
 # shading; 0.1% of the pixels (922 at 1280x720) covers flipped edge samples and fringe pixels,
-# while a moved panel, a changed label or a wrong number changes thousands.
-set(SG_GOLDEN_CHECKS --tolerance 3 --max-fraction 0.001)
+# while a moved panel changes thousands. A changed letter does not: "Rotation (locak)" in the
+# inspector changes 22 pixels, by up to 239 levels. So no channel may be off by more than 64 (the
+# lecture goldens' cap, and their pitfall: an edge sample moved on another host can exceed it).
+set(SG_GOLDEN_CHECKS --tolerance 3 --max-fraction 0.001 --max-difference 64)
 sg_viewer_test(golden_solar_panels DISPLAY
                CHECKS --screenshot solar_panels.png ${SG_GOLDEN_CHECKS}
                       --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_solar_panels.png

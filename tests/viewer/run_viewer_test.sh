@@ -23,6 +23,7 @@
 #   --same-as-render "ARGS"
 #                          compare the screenshot with `sg render ARGS -o DIR/render.png`
 #   --tolerance N --max-fraction F   for --golden and --same-as-render
+#   --max-difference N --max-mean-excess M   likewise, passed on to sg diff when given
 #   --preload LIB          runs sgview (not the X server) with LIB in LD_PRELOAD
 #   --terminate-after S    for an interactive run (no --frames), which runs until closed: send
 #                          it SIGTERM after S seconds, which closes its window as File > Quit does
@@ -31,6 +32,7 @@ set -uo pipefail
 
 display=0 out=. sg="" expect_exit=0 expect_output="" dump="" screenshot="" golden=""
 dump_equals="" same_as_render="" tolerance=0 max_fraction=0 preload=""
+caps=()
 terminate_after="" terminate_when=""
 dump_has=() dump_lacks=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
@@ -49,6 +51,7 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
         --same-as-render) same_as_render=$2; shift ;;
         --tolerance) tolerance=$2; shift ;;
         --max-fraction) max_fraction=$2; shift ;;
+        --max-difference | --max-mean-excess) caps+=("$1" "$2"); shift ;;
         --preload) preload=$2; shift ;;
         --terminate-after) terminate_after=$2; shift ;;
         --terminate-when) terminate_when=$2; shift ;;
@@ -155,7 +158,7 @@ if [ -n "$dump" ]; then
 fi
 
 compare() {  # expected actual
-    "$sg" diff "$1" "$2" --tolerance "$tolerance" --max-fraction "$max_fraction" \
+    "$sg" diff "$1" "$2" --tolerance "$tolerance" --max-fraction "$max_fraction" "${caps[@]}" \
         -o "$out/${screenshot%.png}.diff.png" || fail "$2 differs from $1 (see $out)"
 }
 
