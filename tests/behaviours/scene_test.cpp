@@ -249,6 +249,53 @@ TEST(Scene, DestroyRemovesTheSubtreesComponentsAndBehaviours) {
               "Scene::destroy(): the transform's node was destroyed");
 }
 
+// forEachLive() walks the store's arrays: a visitor that moves them gets an error, not a read of
+// freed or moved elements. Replacing the component of a node that has one moves nothing.
+TEST(Scene, ForEachLiveRefusesAVisitorThatChangesTheStore) {
+    constexpr const char* message =
+        "Scene::forEachLive(): the visitor added or removed a component of the store it walks (or "
+        "destroyed a node that has one)";
+    struct Case {
+        const char* name;
+        void (*change)(Scene&, const Transform& visited);
+    };
+    const Case cases[] = {
+        {"a component of a new node",
+         [](Scene& s, const Transform&) { s.meshes().set(s.create("New").handle(), {}); }},
+        {"removing the visited one",
+         [](Scene& s, const Transform& node) { s.meshes().remove(node.handle()); }},
+        {"destroying the visited node", [](Scene& s, const Transform& node) { s.destroy(node); }},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Scene scene;
+        for (const char* name : {"A", "B", "C", "D"})
+            scene.meshes().set(scene.create(name).handle(), {});
+        int visits = 0;
+        EXPECT_EQ(errorMessage(
+                      [&] {
+                          scene.forEachLive(scene.meshes(),
+                                            [&](const Transform& node, const MeshComponent&) {
+                                                ++visits;
+                                                c.change(scene, node);
+                                            });
+                      },
+                      ErrorCode::InvalidArgument),
+                  message);
+        EXPECT_EQ(visits, 1);
+    }
+
+    Scene scene;
+    for (const char* name : {"A", "B"})
+        scene.meshes().set(scene.create(name).handle(), {});
+    int visits = 0;
+    scene.forEachLive(scene.meshes(), [&](const Transform& node, const MeshComponent&) {
+        ++visits;
+        scene.meshes().set(node.handle(), {});
+    });
+    EXPECT_EQ(visits, 2);
+}
+
 // Behaviours on nodes destroyed through the tree (bypassing the scene) are dropped, not run.
 TEST(Scene, BehavioursOnNodesDestroyedThroughTheTreeAreDropped) {
     Scene scene;

@@ -89,6 +89,12 @@ Transform Scene::create(std::string_view name, const Transform& parent) {
     return tree_->create(name, parent);
 }
 
+void Scene::throwStoreChangedDuringWalk() {
+    throw Error(ErrorCode::InvalidArgument,
+                "Scene::forEachLive(): the visitor added or removed a component of the store it "
+                "walks (or destroyed a node that has one)");
+}
+
 void Scene::checkOwnNode(const Transform& node, const char* where) const {
     if (!node)
         throw Error(ErrorCode::StaleHandle, std::string(where) + ": null transform");

@@ -30,6 +30,7 @@ class ComponentStore {
         try {
             handles_.push_back(node);
             values_.push_back(std::move(value));
+            ++layoutChanges_;
         } catch (...) {
             if (handles_.size() > values_.size())
                 handles_.pop_back();
@@ -59,6 +60,7 @@ class ComponentStore {
         }
         values_.pop_back();
         handles_.pop_back();
+        ++layoutChanges_;
         return true;
     }
 
@@ -68,11 +70,15 @@ class ComponentStore {
     std::span<const TransformHandle> handles() const { return handles_; }
     std::span<T> values() { return values_; }
     std::span<const T> values() const { return values_; }
+    // Counts the set() calls of new nodes and the remove() calls, the changes that invalidate the
+    // spans: a walk over them compares it before and after each step.
+    std::size_t layoutChanges() const { return layoutChanges_; }
 
   private:
     std::vector<T> values_;
     std::vector<TransformHandle> handles_;
     std::unordered_map<TransformHandle, std::size_t> index_;
+    std::size_t layoutChanges_ = 0;
 };
 
 }  // namespace sg

@@ -113,14 +113,20 @@ class Scene {
     const ComponentStore<SkinComponent>& skins() const { return skins_; }
     // visit(node, component) for each component in `store` (one of the above) whose node is
     // alive, in the store's order (not the hierarchy's). The walk every reader of the stores needs:
-    // transforms().destroy() leaves components behind (the pitfall above).
+    // transforms().destroy() leaves components behind (the pitfall above). The visitor must not
+    // add a component of a new node to `store`, remove one, or destroy a node that has one: that
+    // moves the elements under the walk, which then throws InvalidArgument (collect the nodes,
+    // change them after the walk).
     template <typename T, typename Visit>
     void forEachLive(const ComponentStore<T>& store, Visit&& visit) {
         const auto handles = store.handles();
         const auto values = store.values();
+        const std::size_t layout = store.layoutChanges();
         for (std::size_t i = 0; i < handles.size(); ++i) {
             if (tree_->contains(handles[i]))
                 visit(Transform(*tree_, handles[i]), values[i]);
+            if (store.layoutChanges() != layout)
+                throwStoreChangedDuringWalk();
         }
     }
     // Unity's Camera.main: the first camera in hierarchy order; null when there is none. O(1) for
@@ -160,6 +166,7 @@ class Scene {
     using SlotList = std::vector<std::unique_ptr<BehaviourSlot>>;
 
     void checkOwnNode(const Transform& node, const char* where) const;
+    [[noreturn]] static void throwStoreChangedDuringWalk();
     void collectFrameOrder();
     void dropBehavioursOf(TransformHandle node);
     void runFrame(const FrameTime& frame, Input& input);
