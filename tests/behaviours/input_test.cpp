@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sg/behaviours/input.hpp"
+#include "support/expect_error.hpp"
 
 namespace sg {
 namespace {
@@ -117,6 +118,31 @@ TEST(KeyNames, ScriptSpellings) {
     EXPECT_EQ(keyName(Key::Q), "Q");
     for (const char* bad : {"", "Q1", "Digit1", "Spacebar", " W", "F13", "10"}) {
         EXPECT_EQ(parseKey(bad), std::nullopt) << "'" << bad << "'";
+    }
+}
+
+// A Key value out of the enum (Key::Count, a cast integer) would index past the key bits.
+TEST(Input, RefusesValuesThatAreNoKey) {
+    struct Call {
+        const char* method;
+        void (*call)(Input&, Key);
+    };
+    const Call calls[] = {
+        {"press", [](Input& in, Key k) { in.press(k); }},
+        {"release", [](Input& in, Key k) { in.release(k); }},
+        {"held", [](Input& in, Key k) { (void)in.held(k); }},
+        {"pressed", [](Input& in, Key k) { (void)in.pressed(k); }},
+        {"released", [](Input& in, Key k) { (void)in.released(k); }},
+    };
+    const auto count = static_cast<std::size_t>(Key::Count);
+    for (const Call& c : calls) {
+        for (const std::size_t value : {count, std::size_t{200}}) {
+            Input input;
+            EXPECT_TRUE(test::throwsError([&] { c.call(input, static_cast<Key>(value)); },
+                                          ErrorCode::InvalidArgument,
+                                          "Input::" + std::string(c.method) + "(): key value " +
+                                              std::to_string(value) + " is not a Key"));
+        }
     }
 }
 

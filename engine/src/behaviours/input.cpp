@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cctype>
+#include <string>
+
+#include "sg/core/error.hpp"
 
 namespace sg {
 namespace {
@@ -48,8 +51,13 @@ std::optional<Key> parseKey(std::string_view name) {
     return std::nullopt;
 }
 
+void Input::throwNotAKey(std::size_t value, const char* where) {
+    throw Error(ErrorCode::InvalidArgument,
+                std::string(where) + ": key value " + std::to_string(value) + " is not a Key");
+}
+
 void Input::press(Key key) {
-    const std::size_t i = index(key);
+    const std::size_t i = index(key, "Input::press()");
     releaseAfterFrame_[i] = false;  // down again before the frame ran: it stays held
     if (held_[i])
         return;
@@ -58,7 +66,7 @@ void Input::press(Key key) {
 }
 
 void Input::release(Key key) {
-    const std::size_t i = index(key);
+    const std::size_t i = index(key, "Input::release()");
     if (!held_[i])
         return;
     if (pressed_[i]) {

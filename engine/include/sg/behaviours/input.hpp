@@ -56,14 +56,25 @@ class Input {
     // Releases every held key, as release() would (a window losing focus).
     void releaseAll();
 
-    // --- Read by behaviours.
-    bool held(Key key) const { return held_[index(key)]; }
-    bool pressed(Key key) const { return pressed_[index(key)]; }    // went down this frame
-    bool released(Key key) const { return released_[index(key)]; }  // went up this frame
+    // --- Read by behaviours. A value that is no Key (Key::Count, a cast integer) is refused
+    // (InvalidArgument) here and by press() and release().
+    bool held(Key key) const { return held_[index(key, "Input::held()")]; }
+    bool pressed(Key key) const {  // went down this frame
+        return pressed_[index(key, "Input::pressed()")];
+    }
+    bool released(Key key) const {  // went up this frame
+        return released_[index(key, "Input::released()")];
+    }
 
   private:
-    static std::size_t index(Key key) { return static_cast<std::size_t>(key); }
     static constexpr std::size_t kKeys = static_cast<std::size_t>(Key::Count);
+    static std::size_t index(Key key, const char* where) {
+        const auto i = static_cast<std::size_t>(key);
+        if (i >= kKeys)
+            throwNotAKey(i, where);
+        return i;
+    }
+    [[noreturn]] static void throwNotAKey(std::size_t value, const char* where);
     std::bitset<kKeys> held_, pressed_, released_, releaseAfterFrame_;
 };
 
