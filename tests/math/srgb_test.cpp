@@ -29,8 +29,9 @@ constexpr SrgbRow kLinearToSrgb[] = {
     {"above white: the power curve, not clamped", 2.0f, 1.3532560461493863},
 };
 
-// powf and the float multiply-add each round: a few float ulps at 1 (1.2e-7 each).
-constexpr double kSrgbTolerance = 5e-7;
+// Evaluated in double and rounded once to float: within half a float ulp of 1 (6e-8) of the
+// exact curve, plus the rounding of the double evaluation, far below that.
+constexpr double kSrgbTolerance = 6e-8;
 
 TEST(Srgb, LinearToSrgbFollowsTheCurve) {
     for (const SrgbRow& row : kLinearToSrgb) {
@@ -54,9 +55,25 @@ TEST(Srgb, LinearToSrgbIsContinuousAtTheJoint) {
 TEST(Srgb, LinearToSrgbUndoesSrgbToLinear) {
     for (int i = 0; i <= 255; ++i) {
         const float srgb = float(i) / 255.0f;
-        // Two powf and the arithmetic around them: a few ulps of 1.
-        EXPECT_NEAR(linearToSrgb(srgbToLinear(srgb)), srgb, kSrgbTolerance) << i;
+        // Two roundings to float, each within half an ulp of 1.
+        EXPECT_NEAR(linearToSrgb(srgbToLinear(srgb)), srgb, 2 * kSrgbTolerance) << i;
     }
+}
+
+// glTF export writes linear colours, import turns them back into sRGB: after one such round, the
+// colour must not move again. (Computed in float, a light's green 0.9 crept by 25 ulps in 12
+// rounds.) Every float sRGB value in steps of 2^-16, and the one the audit found.
+TEST(Srgb, ARoundTripIsStableAfterTheFirst) {
+    EXPECT_EQ(srgbToLinear(0.9f), 0.78741223f);
+    int moved = 0;
+    for (int i = 0; i <= 65536; ++i) {
+        const float srgb = float(i) / 65536.0f;
+        const float linear = srgbToLinear(srgb);
+        const float again = srgbToLinear(linearToSrgb(linear));
+        moved += again != linear;
+        EXPECT_EQ(linearToSrgb(again), linearToSrgb(linear)) << srgb;
+    }
+    EXPECT_EQ(moved, 0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "io/gltf_node_trs.hpp"
 #include "io/gltf_validate.hpp"
+#include "sg/math/srgb.hpp"
 #include "sg/math/trs.hpp"
 
 namespace sg::gltf {
@@ -167,8 +168,7 @@ std::pair<Transform, Transform> createNode(Scene& scene, const Transform& parent
 }
 
 float toSrgb(double linear) {
-    const double c = std::clamp(linear, 0.0, 1.0);
-    return float(c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+    return linearToSrgb(std::clamp(linear, 0.0, 1.0));
 }
 
 void addComponents(Scene& scene, Transform node, const tinygltf::Model& model, int index,

@@ -14,12 +14,15 @@
 
 namespace sg {
 
-inline float srgbToLinear(float c) {
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+// Both evaluate in double and round once. In float, powf and the arithmetic around it rounded
+// several times, and a colour exported and imported again (glTF's factors are linear) crept by an
+// ulp or two on every round; rounded once, the first round trip gives values that later ones keep.
+inline float srgbToLinear(double c) {
+    return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
-inline float linearToSrgb(float c) {
-    return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+inline float linearToSrgb(double c) {
+    return float(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
 }
 
 inline glm::vec3 srgbToLinear(const glm::vec3& srgb) {
