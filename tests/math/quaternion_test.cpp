@@ -111,6 +111,23 @@ TYPED_TEST(QuaternionProperty, NormalizeGivesTheDirectionAtAnyScale) {
     EXPECT_LE(worstLength, 2 * kEpsilon<T>);
 }
 
+// normalize() of its own result changes nothing, so a rotation normalized on every set (and on
+// every glTF import) stops moving after the first. Inputs of any scale and of lengths near 1,
+// where a division by a length an ulp off 1 used to move the components by an ulp.
+TYPED_TEST(QuaternionProperty, NormalizeIsIdempotent) {
+    using T = TypeParam;
+    sg::test::RandomRotations<T> random(7);
+    int moved = 0;
+    for (int i = 0; i < kQuatCases; ++i) {
+        const glm::qua<T> unit = random.next();
+        const T scale = i % 2 == 0 ? std::pow(T(10), random.uniform(T(-15), T(15)))
+                                   : T(1) + random.uniform(T(-8), T(8)) * kEpsilon<T>;
+        const glm::qua<T> once = sg::normalize(unit * scale);
+        moved += sg::normalize(once) != once;
+    }
+    EXPECT_EQ(moved, 0);
+}
+
 TYPED_TEST(QuaternionProperty, InverseTimesQuaternionIsIdentity) {
     using T = TypeParam;
     sg::test::RandomRotations<T> random(2);

@@ -53,13 +53,20 @@ TEST(TransformDeepChain, MillionDeepChain) {
     EXPECT_TRUE(test::sameRotation(bottom.rotation(), glm::dquat(top.localRotation())));
 
     // Cut the chain in the middle, keeping the world: a structural edit and a deep relayout.
+    // The bottom's y (about 1) is 500,000 times the middle's cos(90 degrees) in float, so an ulp
+    // of the middle's new local rotation moves it by some 0.06: kept is the position as a whole,
+    // to float's precision of its length (1e6).
     const glm::vec3 before = bottom.position();
+    const auto kept = [&] {
+        return glm::distance(glm::dvec3(bottom.position()), glm::dvec3(before)) <=
+               1e-6 * glm::length(glm::dvec3(before));
+    };
     middle.setParent({}, true);
-    EXPECT_TRUE(test::near(bottom.position(), glm::dvec3(before), 1e-5));
+    EXPECT_TRUE(kept()) << glm::to_string(bottom.position()) << " vs " << glm::to_string(before);
     EXPECT_FALSE(bottom.isChildOf(top));  // answered by walking: the layout is stale
     tree.update();
     EXPECT_TRUE(tree.lastUpdateStats().relayout);
-    EXPECT_TRUE(test::near(bottom.position(), glm::dvec3(before), 1e-5));
+    EXPECT_TRUE(kept()) << glm::to_string(bottom.position()) << " vs " << glm::to_string(before);
     EXPECT_EQ(tree.rootCount(), 2u);
     std::size_t count = 0;
     for (Transform t : tree.hierarchyOrder(middle))

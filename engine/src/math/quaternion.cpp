@@ -92,8 +92,14 @@ glm::qua<T> normalize(const glm::qua<T>& q, bool* degenerate) {
     report(degenerate, isZero);
     if (isZero)
         return glm::identity<glm::qua<T>>();
+    // What normalize() returns has |q|^2 within 3 ulp of 1, so a q that close is returned as it
+    // is: dividing it by a length one ulp off 1 would move its components by an ulp, again on
+    // every call (a rotation set, read back and set again, or exported and imported, crept).
+    const glm::vec<4, T> v = components(q);
+    if (std::abs(glm::dot(v, v) - T(1)) <= 4 * std::numeric_limits<T>::epsilon())
+        return q;
     // Four divisions rather than one reciprocal and four products: one rounding per component.
-    const glm::vec<4, T> unit = detail::stableUnit(components(q));
+    const glm::vec<4, T> unit = detail::stableUnit(v);
     return quatXYZW(unit.x, unit.y, unit.z, unit.w);
 }
 
