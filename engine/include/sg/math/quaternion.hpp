@@ -23,6 +23,8 @@ constexpr glm::qua<T> quatXYZW(T x, T y, T z, T w) {
 // Unit length. A zero, tiny (|q|^2 below the smallest normal number, where the squares have lost
 // their precision) or non-finite quaternion gives the identity and sets *degenerate (when given)
 // to true; otherwise *degenerate is set to false. Never returns NaN; huge finite q are fine.
+// A q with |q|^2 within 4 ulp of 1 (as every result is) comes back unchanged, so normalizing
+// again, as each setLocalRotation() and glTF import does, never moves a component.
 template <typename T>
 glm::qua<T> normalize(const glm::qua<T>& q, bool* degenerate = nullptr);
 template <typename T>
