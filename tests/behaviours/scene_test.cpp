@@ -169,11 +169,24 @@ TEST_F(SceneLoop, StepRejectsBadTimesAndReentry) {
     r.action = [&](BehaviourContext& c) { c.scene.step(0.1, input); };
     // Named as every error of a behaviour's update is: which one called, on which node, when.
     EXPECT_EQ(errorMessage([&] { scene.step(0.1, input); }, ErrorCode::InvalidArgument),
-              "Recorder::update() on 'A' at time 1.1: Scene::stepTo(): called from a behaviour "
+              "Recorder::update() on 'A' at time 1.1: Scene::step(): called from a behaviour "
+              "during a frame");
+    r.action = [&](BehaviourContext& c) { c.scene.stepTo(5.0, input); };
+    EXPECT_EQ(errorMessage([&] { scene.stepTo(1.5, input); }, ErrorCode::InvalidArgument),
+              "Recorder::update() on 'A' at time 1.5: Scene::stepTo(): called from a behaviour "
               "during a frame");
     r.action = nullptr;
-    scene.step(0.1, input);  // the failed frame left the scene usable
-    EXPECT_EQ(r.frames.size(), 2u);
+    scene.step(0.1, input);  // the failed frames left the scene usable
+    EXPECT_EQ(r.frames.size(), 3u);
+}
+
+// A finite deltaTime whose sum with the scene's time overflows is step()'s error, in its words.
+TEST_F(SceneLoop, StepNamesAnOverflowingTime) {
+    scene.step(1e308, input);
+    EXPECT_EQ(errorMessage([&] { scene.step(1e308, input); }, ErrorCode::InvalidArgument),
+              "Scene::step(): the scene's time 1e+308 plus deltaTime 1e+308 is beyond the range "
+              "of a double");
+    EXPECT_EQ(scene.time(), 1e308);
 }
 
 TEST_F(SceneLoop, StepUpdatesWorldMatricesAndEndsTheInputFrame) {

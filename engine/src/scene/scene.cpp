@@ -258,7 +258,14 @@ void Scene::step(double deltaTime, Input& input) {
                     "Scene::step(): deltaTime must be finite and >= 0, got " +
                         detail::numberText(deltaTime));
     }
-    stepTo(time_ + deltaTime, input);
+    const double time = time_ + deltaTime;
+    if (!std::isfinite(time)) {
+        throw Error(ErrorCode::InvalidArgument, "Scene::step(): the scene's time " +
+                                                    detail::numberText(time_) + " plus deltaTime " +
+                                                    detail::numberText(deltaTime) +
+                                                    " is beyond the range of a double");
+    }
+    runFrameTo(time, input, "Scene::step()");
 }
 
 void Scene::stepTo(double time, Input& input) {
@@ -269,10 +276,13 @@ void Scene::stepTo(double time, Input& input) {
                 (std::isfinite(time) ? " is before the scene's time " + detail::numberText(time_)
                                      : " is not finite"));
     }
-    if (inFrame_) {
+    runFrameTo(time, input, "Scene::stepTo()");
+}
+
+void Scene::runFrameTo(double time, Input& input, const char* where) {
+    if (inFrame_)
         throw Error(ErrorCode::InvalidArgument,
-                    "Scene::stepTo(): called from a behaviour during a frame");
-    }
+                    std::string(where) + ": called from a behaviour during a frame");
     // Ends the frame state however the frame ends, exceptions included.
     struct FrameGuard {
         Scene& scene;

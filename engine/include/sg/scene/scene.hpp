@@ -170,6 +170,7 @@ class Scene {
     void collectFrameOrder();
     void dropBehavioursOf(TransformHandle node);
     void runFrame(const FrameTime& frame, Input& input);
+    void runFrameTo(double time, Input& input, const char* where);
 
     std::unique_ptr<TransformTree> tree_;
     ComponentStore<MeshComponent> meshes_;
