@@ -188,6 +188,10 @@ sg_dump_test(two_scenes 2 "too many arguments \\('b.json'\\): give one scene fil
 sg_dump_test(bad_time 2 "--time wants a number of seconds >= 0, not 'soon'" a.json --time soon)
 sg_dump_test(negative_time 2 "--time wants a number of seconds >= 0, not '-1'" a.json --time -1)
 sg_dump_test(zero_dt 2 "--dt wants a number of seconds > 0, not '0'" a.json --dt 0)
+sg_dump_test(tiny_time 2 "--time wants a number of seconds, and '1e-400' is too small for a double"
+             a.json --time 1e-400)
+sg_dump_test(huge_dt 2 "--dt wants a number of seconds, and '1e999' is too large for a double"
+             a.json --dt 1e999)
 sg_dump_test(too_many_steps 2
              "the simulated time 1e\\+09 s / --dt 0.0166667 s is more than 10000000 steps \\(the cap\\)"
              a.json --time 1e9)
