@@ -71,10 +71,10 @@ double parseAmount(std::string_view option, std::string_view text, bool zeroAllo
     if (ec == std::errc::result_out_of_range && end == text.data() + text.size()) {
         // A number, but not a double: say which way, since "1e-400" is >= 0 as written.
         const bool tiny = std::abs(std::strtod(std::string(text).c_str(), nullptr)) < 1.0;
-        throw Error(ErrorCode::InvalidArgument,
-                    std::string(option) + " wants a number of " + std::string(unit) + ", and '" +
-                        std::string(text) + "' is too " + (tiny ? "small" : "large") +
-                        " for a double");
+        throw Error(ErrorCode::InvalidArgument, std::string(option) + " wants a number of " +
+                                                    std::string(unit) + ", and '" +
+                                                    std::string(text) + "' is too " +
+                                                    (tiny ? "small" : "large") + " for a double");
     }
     const bool ok = ec == std::errc() && end == text.data() + text.size() && std::isfinite(value) &&
                     (zeroAllowed ? value >= 0.0 : value > 0.0);
