@@ -147,6 +147,72 @@ TEST(TransformHandle, HandlesAreKeys) {
     EXPECT_EQ(tree.get(nodes[42].handle()), nodes[42]);
 }
 
+// Every Transform method called on `node`, by name; `other` is a live node to pass as an
+// argument. The calls copy what they need, so they outlive this function (node excepted).
+std::vector<std::pair<const char*, std::function<void()>>> everyCall(Transform& node,
+                                                                     Transform other) {
+    const glm::vec3 v(1, 2, 3);
+    const glm::quat q(1, 0, 0, 0);
+    return {
+        {"name", [=, &node] { (void)node.name(); }},
+        {"setName", [=, &node] { node.setName("x"); }},
+        {"path", [=, &node] { (void)node.path(); }},
+        {"parent", [=, &node] { (void)node.parent(); }},
+        {"root", [=, &node] { (void)node.root(); }},
+        {"isChildOf", [=, &node] { (void)node.isChildOf(other); }},
+        {"childCount", [=, &node] { (void)node.childCount(); }},
+        {"child", [=, &node] { (void)node.child(0); }},
+        {"children", [=, &node] { (void)node.children(); }},
+        {"siblingIndex", [=, &node] { (void)node.siblingIndex(); }},
+        {"setSiblingIndex", [=, &node] { node.setSiblingIndex(0); }},
+        {"setAsFirstSibling", [=, &node] { node.setAsFirstSibling(); }},
+        {"setAsLastSibling", [=, &node] { node.setAsLastSibling(); }},
+        {"find", [=, &node] { (void)node.find("x"); }},
+        {"setParent", [=, &node] { node.setParent(other); }},
+        {"detachChildren", [=, &node] { node.detachChildren(); }},
+        {"localPosition", [=, &node] { (void)node.localPosition(); }},
+        {"setLocalPosition", [=, &node] { node.setLocalPosition(v); }},
+        {"localRotation", [=, &node] { (void)node.localRotation(); }},
+        {"setLocalRotation", [=, &node] { node.setLocalRotation(q); }},
+        {"localEulerAngles", [=, &node] { (void)node.localEulerAngles(); }},
+        {"setLocalEulerAngles", [=, &node] { node.setLocalEulerAngles({}); }},
+        {"localScale", [=, &node] { (void)node.localScale(); }},
+        {"setLocalScale", [=, &node] { node.setLocalScale(v); }},
+        {"setLocalPositionAndRotation", [=, &node] { node.setLocalPositionAndRotation(v, q); }},
+        {"localMatrix", [=, &node] { (void)node.localMatrix(); }},
+        {"position", [=, &node] { (void)node.position(); }},
+        {"setPosition", [=, &node] { node.setPosition(v); }},
+        {"rotation", [=, &node] { (void)node.rotation(); }},
+        {"setRotation", [=, &node] { node.setRotation(q); }},
+        {"eulerAngles", [=, &node] { (void)node.eulerAngles(); }},
+        {"setEulerAngles", [=, &node] { node.setEulerAngles({}); }},
+        {"setPositionAndRotation", [=, &node] { node.setPositionAndRotation(v, q); }},
+        {"lossyScale", [=, &node] { (void)node.lossyScale(); }},
+        {"worldAffine", [=, &node] { (void)node.worldAffine(); }},
+        {"localToWorldMatrix", [=, &node] { (void)node.localToWorldMatrix(); }},
+        {"worldToLocalMatrix", [=, &node] { (void)node.worldToLocalMatrix(); }},
+        {"right", [=, &node] { (void)node.right(); }},
+        {"up", [=, &node] { (void)node.up(); }},
+        {"forward", [=, &node] { (void)node.forward(); }},
+        {"translate", [=, &node] { node.translate(v); }},
+        {"translate", [=, &node] { node.translate(v, other); }},
+        {"rotate", [=, &node] { node.rotate(q); }},
+        {"rotate", [=, &node] { node.rotate(EulerAngles<float>{}); }},
+        {"rotate", [=, &node] { node.rotate(v, 1.0f); }},
+        {"rotateAround", [=, &node] { node.rotateAround(v, v, 1.0f); }},
+        {"lookAt", [=, &node] { node.lookAt(v); }},
+        {"lookAt", [=, &node] { node.lookAt(other); }},
+        {"transformPoint", [=, &node] { (void)node.transformPoint(v); }},
+        {"transformDirection", [=, &node] { (void)node.transformDirection(v); }},
+        {"transformVector", [=, &node] { (void)node.transformVector(v); }},
+        {"inverseTransformPoint", [=, &node] { (void)node.inverseTransformPoint(v); }},
+        {"inverseTransformDirection", [=, &node] { (void)node.inverseTransformDirection(v); }},
+        {"inverseTransformVector", [=, &node] { (void)node.inverseTransformVector(v); }},
+        {"hasChanged", [=, &node] { (void)node.hasChanged(); }},
+        {"setHasChanged", [=, &node] { node.setHasChanged(false); }},
+    };
+}
+
 // Every call on a destroyed node fails with its own name in the message: none reads or writes
 // through the stale slot.
 TEST(TransformHandle, EveryCallChecksItsHandle) {
@@ -155,66 +221,7 @@ TEST(TransformHandle, EveryCallChecksItsHandle) {
     Transform gone = tree.create("Gone");
     tree.destroy(gone);
     const glm::vec3 v(1, 2, 3);
-    const glm::quat q(1, 0, 0, 0);
-    const std::vector<std::pair<const char*, std::function<void()>>> calls = {
-        {"name", [&] { (void)gone.name(); }},
-        {"setName", [&] { gone.setName("x"); }},
-        {"path", [&] { (void)gone.path(); }},
-        {"parent", [&] { (void)gone.parent(); }},
-        {"root", [&] { (void)gone.root(); }},
-        {"isChildOf", [&] { (void)gone.isChildOf(other); }},
-        {"childCount", [&] { (void)gone.childCount(); }},
-        {"child", [&] { (void)gone.child(0); }},
-        {"children", [&] { (void)gone.children(); }},
-        {"siblingIndex", [&] { (void)gone.siblingIndex(); }},
-        {"setSiblingIndex", [&] { gone.setSiblingIndex(0); }},
-        {"setAsFirstSibling", [&] { gone.setAsFirstSibling(); }},
-        {"setAsLastSibling", [&] { gone.setAsLastSibling(); }},
-        {"find", [&] { (void)gone.find("x"); }},
-        {"setParent", [&] { gone.setParent(other); }},
-        {"detachChildren", [&] { gone.detachChildren(); }},
-        {"localPosition", [&] { (void)gone.localPosition(); }},
-        {"setLocalPosition", [&] { gone.setLocalPosition(v); }},
-        {"localRotation", [&] { (void)gone.localRotation(); }},
-        {"setLocalRotation", [&] { gone.setLocalRotation(q); }},
-        {"localEulerAngles", [&] { (void)gone.localEulerAngles(); }},
-        {"setLocalEulerAngles", [&] { gone.setLocalEulerAngles({}); }},
-        {"localScale", [&] { (void)gone.localScale(); }},
-        {"setLocalScale", [&] { gone.setLocalScale(v); }},
-        {"setLocalPositionAndRotation", [&] { gone.setLocalPositionAndRotation(v, q); }},
-        {"localMatrix", [&] { (void)gone.localMatrix(); }},
-        {"position", [&] { (void)gone.position(); }},
-        {"setPosition", [&] { gone.setPosition(v); }},
-        {"rotation", [&] { (void)gone.rotation(); }},
-        {"setRotation", [&] { gone.setRotation(q); }},
-        {"eulerAngles", [&] { (void)gone.eulerAngles(); }},
-        {"setEulerAngles", [&] { gone.setEulerAngles({}); }},
-        {"setPositionAndRotation", [&] { gone.setPositionAndRotation(v, q); }},
-        {"lossyScale", [&] { (void)gone.lossyScale(); }},
-        {"worldAffine", [&] { (void)gone.worldAffine(); }},
-        {"localToWorldMatrix", [&] { (void)gone.localToWorldMatrix(); }},
-        {"worldToLocalMatrix", [&] { (void)gone.worldToLocalMatrix(); }},
-        {"right", [&] { (void)gone.right(); }},
-        {"up", [&] { (void)gone.up(); }},
-        {"forward", [&] { (void)gone.forward(); }},
-        {"translate", [&] { gone.translate(v); }},
-        {"translate", [&] { gone.translate(v, other); }},
-        {"rotate", [&] { gone.rotate(q); }},
-        {"rotate", [&] { gone.rotate(EulerAngles<float>{}); }},
-        {"rotate", [&] { gone.rotate(v, 1.0f); }},
-        {"rotateAround", [&] { gone.rotateAround(v, v, 1.0f); }},
-        {"lookAt", [&] { gone.lookAt(v); }},
-        {"lookAt", [&] { gone.lookAt(other); }},
-        {"transformPoint", [&] { (void)gone.transformPoint(v); }},
-        {"transformDirection", [&] { (void)gone.transformDirection(v); }},
-        {"transformVector", [&] { (void)gone.transformVector(v); }},
-        {"inverseTransformPoint", [&] { (void)gone.inverseTransformPoint(v); }},
-        {"inverseTransformDirection", [&] { (void)gone.inverseTransformDirection(v); }},
-        {"inverseTransformVector", [&] { (void)gone.inverseTransformVector(v); }},
-        {"hasChanged", [&] { (void)gone.hasChanged(); }},
-        {"setHasChanged", [&] { gone.setHasChanged(false); }},
-    };
-    for (const auto& [name, call] : calls) {
+    for (const auto& [name, call] : everyCall(gone, other)) {
         EXPECT_EQ(errorMessage(call, ErrorCode::StaleHandle),
                   std::string("Transform::") + name +
                       "(): stale handle (slot 2, generation 1): the node was destroyed");
@@ -240,6 +247,18 @@ TEST(TransformHandle, EveryCallChecksItsHandle) {
     EXPECT_EQ(errorMessage([&] { (void)tree.hierarchyOrder(gone); }, ErrorCode::StaleHandle),
               "TransformTree::hierarchyOrder(): stale handle (slot 2, generation 1): the node "
               "was destroyed");
+}
+
+// A null Transform has no tree either: every call must say so before it touches the tree (a
+// call through the null tree pointer aborts under UBSan instead).
+TEST(TransformHandle, EveryCallRefusesANullTransform) {
+    TransformTree tree;
+    Transform other = tree.create("Other");
+    Transform null;
+    for (const auto& [name, call] : everyCall(null, other)) {
+        EXPECT_EQ(errorMessage(call, ErrorCode::StaleHandle),
+                  std::string("Transform::") + name + "(): null transform");
+    }
 }
 
 }  // namespace

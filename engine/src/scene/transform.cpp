@@ -29,7 +29,8 @@ bool Transform::alive() const {
 }
 
 // Pitfall for every function here: check the handle (id()) before touching tree_, which may be
-// null; in tree_->array[id()] the left side is evaluated first.
+// null; in tree_->array[id()] the left side is evaluated first, and in tree_->f(id()) UBSan
+// sees a member call on a null pointer. So id() always goes into a variable first.
 const std::string& Transform::name() const {
     const std::uint32_t self = id("Transform::name()");
     return tree_->names_[self];
@@ -128,11 +129,13 @@ void Transform::setSiblingIndex(std::size_t index) {
 }
 
 void Transform::setAsFirstSibling() {
-    tree_->moveToSiblingEnd(id("Transform::setAsFirstSibling()"), true);
+    const std::uint32_t self = id("Transform::setAsFirstSibling()");
+    tree_->moveToSiblingEnd(self, true);
 }
 
 void Transform::setAsLastSibling() {
-    tree_->moveToSiblingEnd(id("Transform::setAsLastSibling()"), false);
+    const std::uint32_t self = id("Transform::setAsLastSibling()");
+    tree_->moveToSiblingEnd(self, false);
 }
 
 Transform Transform::find(std::string_view path) const {
@@ -175,7 +178,8 @@ void Transform::setParent(const Transform& parent, bool worldPositionStays) {
 
 void Transform::detachChildren() {
     constexpr const char* where = "Transform::detachChildren()";
-    tree_->detachChildren(id(where), where);
+    const std::uint32_t self = id(where);
+    tree_->detachChildren(self, where);
 }
 
 // --- Change tracking ------------------------------------------------------------------------
