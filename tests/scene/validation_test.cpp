@@ -137,6 +137,68 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
     EXPECT_EQ(tree.lastUpdateStats().recomputed, 0u);
 }
 
+// Enum values cast from bad integers are refused by the call they were given to, naming the node,
+// and move nothing (a bad Space used to count as Space::Self or Space::World).
+TEST(TransformValidation, BadEnumValuesAreRefusedByTheCall) {
+    TransformTree tree;
+    Transform wheel = tree.create("Wheel1");
+    tree.update();
+    tree.clearChanged();
+    const EulerConvention badOrder{static_cast<EulerOrder>(99), EulerFrame::Extrinsic};
+    const EulerConvention badFrame{EulerOrder::XYZ, static_cast<EulerFrame>(5)};
+    const Space badSpace = static_cast<Space>(7);
+    const glm::quat turn = quatXYZW(0.0f, 0.70710678f, 0.0f, 0.70710678f);
+    const std::string order = "EulerOrder value 99 for 'Wheel1' is not one of the 12 orders";
+    const std::string frame = "EulerFrame value 5 for 'Wheel1' is neither extrinsic nor intrinsic";
+    const std::string space = "Space value 7 for 'Wheel1' is neither Space::Self nor Space::World";
+    const struct {
+        std::function<void()> call;
+        std::string message;
+    } rows[] = {
+        {[&] {
+             wheel.setLocalEulerAngles({glm::vec3(1, 2, 3), badOrder});
+         },
+         "Transform::setLocalEulerAngles(): " + order},
+        {[&] {
+             wheel.setLocalEulerAngles(
+                 {glm::vec3(std::numeric_limits<float>::quiet_NaN(), 0, 0), badOrder});
+         },
+         "Transform::setLocalEulerAngles(): " + order},
+        {[&] {
+             wheel.setLocalEulerAngles({glm::vec3(1, 2, 3), badFrame});
+         },
+         "Transform::setLocalEulerAngles(): " + frame},
+        {[&] { (void)wheel.localEulerAngles(badOrder); },
+         "Transform::localEulerAngles(): " + order},
+        {[&] { (void)wheel.localEulerAngles(badFrame); },
+         "Transform::localEulerAngles(): " + frame},
+        {[&] { (void)wheel.eulerAngles(badOrder); }, "Transform::eulerAngles(): " + order},
+        {[&] {
+             wheel.setEulerAngles({glm::vec3(1, 2, 3), badOrder});
+         },
+         "Transform::setEulerAngles(): " + order},
+        {[&] {
+             wheel.rotate(EulerAngles<float>{glm::vec3(1, 2, 3), badFrame});
+         },
+         "Transform::rotate(): " + frame},
+        {[&] {
+             wheel.translate({1, 0, 0}, badSpace);
+         },
+         "Transform::translate(): " + space},
+        {[&] { wheel.rotate(turn, badSpace); }, "Transform::rotate(): " + space},
+        {[&] { wheel.rotate(glm::vec3(0, 1, 0), 1.0f, badSpace); },
+         "Transform::rotate(): " + space},
+        {[&] { wheel.rotate(unityEuler(glm::vec3(0, 90, 0)), badSpace); },
+         "Transform::rotate(): " + space},
+    };
+    for (const auto& row : rows) {
+        EXPECT_EQ(errorMessage(row.call, ErrorCode::InvalidArgument), row.message);
+        EXPECT_FALSE(wheel.hasChanged()) << row.message;
+    }
+    EXPECT_EQ(wheel.localPosition(), glm::vec3(0));
+    EXPECT_EQ(wheel.localRotation(), glm::quat(1, 0, 0, 0));
+}
+
 // Finite values whose product overflows float: reading gives the infinities, and the calls that
 // would compute from them say so instead of turning them into an identity or a "singular" matrix.
 TEST(TransformValidation, OverflowingChainsAreReported) {

@@ -24,6 +24,7 @@ void Transform::translate(const glm::vec3& translation, Space space) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     checks::requireFinite(where, translation, node);
+    checks::requireSpace(where, space, node);
     // Space::Self follows the node's rotation only: Unity's Translate ignores its scale.
     const glm::vec3 offset =
         space == Space::World ? translation : tree_->worldRotationOf(self) * translation;
@@ -51,6 +52,7 @@ void Transform::rotate(const glm::quat& rotation, Space space) {
     const std::uint32_t self = id(where);
     const auto node = [&] { return tree_->describe(self); };
     const glm::quat turn = checks::requireRotation(where, rotation, node);
+    checks::requireSpace(where, space, node);
     glm::quat& local = tree_->dense_[tree_->nodes_[self].dense].rotation;
     if (space == Space::Self) {
         local = glm::normalize(local * turn);

@@ -49,7 +49,9 @@ void Transform::setLocalRotation(const glm::quat& rotation) {
 }
 
 EulerAngles<float> Transform::localEulerAngles(EulerConvention convention) const {
-    const std::uint32_t self = id("Transform::localEulerAngles()");
+    constexpr const char* where = "Transform::localEulerAngles()";
+    const std::uint32_t self = id(where);
+    checks::requireConvention(where, convention, [&] { return tree_->describe(self); });
     return toEuler(tree_->dense_[tree_->nodes_[self].dense].rotation, convention);
 }
 
@@ -127,7 +129,9 @@ void Transform::setRotation(const glm::quat& rotation) {
 }
 
 EulerAngles<float> Transform::eulerAngles(EulerConvention convention) const {
-    const std::uint32_t self = id("Transform::eulerAngles()");
+    constexpr const char* where = "Transform::eulerAngles()";
+    const std::uint32_t self = id(where);
+    checks::requireConvention(where, convention, [&] { return tree_->describe(self); });
     return toEuler(tree_->worldRotationOf(self), convention);
 }
 

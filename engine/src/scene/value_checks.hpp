@@ -18,6 +18,7 @@
 #include "sg/core/error.hpp"
 #include "sg/math/euler.hpp"
 #include "sg/math/quaternion.hpp"
+#include "sg/scene/transform.hpp"
 
 namespace sg::checks {
 
@@ -61,8 +62,39 @@ void requireFinite(const char* where, const Value& value, Describe&& node) {
         throwNonFinite(where, format(value), node());
 }
 
+// An enum value cast from a bad integer. Caught here, the message names the call and the node;
+// left to the Euler maths it would name an internal function (eulerAxes()), and a Space would
+// silently count as one of the two.
+template <typename Describe>
+void requireConvention(const char* where, EulerConvention convention, Describe&& node) {
+    const auto order = static_cast<unsigned>(convention.order);
+    if (order >= kAllEulerOrders.size()) {
+        throw Error(ErrorCode::InvalidArgument, std::string(where) + ": EulerOrder value " +
+                                                    std::to_string(order) + " for " + node() +
+                                                    " is not one of the 12 orders");
+    }
+    if (convention.frame != EulerFrame::Extrinsic && convention.frame != EulerFrame::Intrinsic) {
+        throw Error(ErrorCode::InvalidArgument,
+                    std::string(where) + ": EulerFrame value " +
+                        std::to_string(static_cast<unsigned>(convention.frame)) + " for " + node() +
+                        " is neither extrinsic nor intrinsic");
+    }
+}
+
+template <typename Describe>
+void requireSpace(const char* where, Space space, Describe&& node) {
+    if (space != Space::Self && space != Space::World) {
+        throw Error(ErrorCode::InvalidArgument, std::string(where) + ": Space value " +
+                                                    std::to_string(static_cast<unsigned>(space)) +
+                                                    " for " + node() +
+                                                    " is neither Space::Self nor Space::World");
+    }
+}
+
+// The convention first: the message of a non-finite value prints its name.
 template <typename Describe>
 void requireFinite(const char* where, const EulerAngles<float>& angles, Describe&& node) {
+    requireConvention(where, angles.convention, node);
     if (!finite(angles.angles)) {
         throwNonFinite(where,
                        format(angles.angles) + " (radians, " +
