@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -319,6 +320,80 @@ TEST(TransformHierarchy, CycleBetweenNamesakesNamesTheSlots) {
     EXPECT_EQ(errorMessage([&] { outer.setParent(inner); }, ErrorCode::HierarchyCycle),
               "Transform::setParent(): would create a cycle: 'N' (slot 1) is an ancestor of 'N' "
               "(slot 2)");
+}
+
+// Unity's idiom: the loop body destroys or reparents the element it is on. Every element is
+// visited once, in order, whatever the body does with it.
+TEST(TransformHierarchy, LoopsMayDestroyOrReparentTheCurrentElement) {
+    const std::vector<std::string> children = {"A", "B", "C", "D", "E"};
+    const struct {
+        const char* what;
+        bool roots;  // over tree.roots() instead of the parent's children
+        std::function<void(TransformTree&, Transform, Transform)> body;  // tree, element, other
+        std::vector<std::string> visited;
+    } rows[] = {
+        {"destroy each child", false,
+         [](TransformTree& tree, Transform c, Transform) { tree.destroy(c); }, children},
+        {"reparent each child", false,
+         [](TransformTree&, Transform c, Transform other) { c.setParent(other); }, children},
+        {"make each child a root", false,
+         [](TransformTree&, Transform c, Transform) { c.setParent({}); }, children},
+        {"destroy each root",
+         true,
+         [](TransformTree& tree, Transform r, Transform) { tree.destroy(r); },
+         {"Parent", "Other"}},
+    };
+    for (const auto& row : rows) {
+        TransformTree tree;
+        Transform parent = tree.create("Parent");
+        for (const std::string& name : children)
+            tree.create(name, parent);
+        Transform other = tree.create("Other");
+        std::vector<std::string> visited;
+        for (Transform t : row.roots ? tree.roots() : parent.children()) {
+            visited.push_back(t.name());
+            row.body(tree, t, other);
+        }
+        EXPECT_EQ(visited, row.visited) << row.what;
+        if (!row.roots) {
+            EXPECT_EQ(parent.childCount(), 0u) << row.what;
+        }
+    }
+}
+
+// The element the loop goes to next must still be there: reaching a destroyed one, or one moved
+// under another parent, is an error rather than a walk through a free slot or a foreign list.
+TEST_F(CarFixture, LoopsRefuseANextElementThatWasDestroyedOrMoved) {
+    EXPECT_EQ(errorMessage(
+                  [&] {
+                      for (Transform c : car.children()) {
+                          if (c == body)
+                              tree.destroy(wheel1);
+                      }
+                  },
+                  ErrorCode::StaleHandle),
+              "ChildRange::iterator::operator++(): the next sibling (slot 3) was destroyed "
+              "during the loop");
+    EXPECT_EQ(errorMessage(
+                  [&] {
+                      for (Transform c : car.children()) {
+                          if (c == body)
+                              wheel2.setParent(plane);
+                      }
+                  },
+                  ErrorCode::InvalidArgument),
+              "ChildRange::iterator::operator++(): the next sibling, 'Wheel2', was moved to "
+              "another parent during the loop");
+    // The current element's handle stays the one the loop gave, even once its slot is reused.
+    std::vector<Transform> seen;
+    for (Transform c : car.children()) {
+        seen.push_back(c);
+        tree.destroy(c);
+        tree.create("Reborn");
+    }
+    ASSERT_EQ(seen.size(), 3u);  // Body, Wheel3 and Wheel4: Wheel1 and Wheel2 are gone
+    for (const Transform& t : seen)
+        EXPECT_FALSE(t.alive());
 }
 
 TEST(TransformHierarchy, DestroyUnlinksTheSubtree) {

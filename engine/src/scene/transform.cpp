@@ -103,7 +103,7 @@ Transform Transform::child(std::size_t index) const {
 
 ChildRange Transform::children() const {
     const std::uint32_t self = id("Transform::children()");
-    return ChildRange(tree_, tree_->nodes_[self].firstChild);
+    return ChildRange(tree_, self);
 }
 
 std::size_t Transform::siblingIndex() const {
@@ -200,12 +200,51 @@ void Transform::setHasChanged(bool changed) {
 
 // --- ChildRange -----------------------------------------------------------------------------
 
-Transform ChildRange::iterator::operator*() const {
-    return Transform(*tree_, {id_, tree_->nodes_[id_].generation});
+ChildRange::iterator ChildRange::begin() const {
+    // A moved-from tree has no slot 0 yet (TransformTree::rootCount()).
+    const bool empty = tree_->nodes_.empty();
+    return {tree_, parent_, empty ? TransformTree::kNone : tree_->nodes_[parent_].firstChild};
 }
 
+ChildRange::iterator::iterator(TransformTree* tree, std::uint32_t parent, std::uint32_t id)
+    : tree_(tree), parent_(parent), id_(id) {
+    arrive();
+}
+
+void ChildRange::iterator::arrive() {
+    if (id_ == TransformTree::kNone)
+        return;
+    const TransformTree::Node& node = tree_->nodes_[id_];
+    generation_ = node.generation;
+    next_ = node.nextSibling;
+    if (next_ != TransformTree::kNone)
+        nextGeneration_ = tree_->nodes_[next_].generation;
+}
+
+Transform ChildRange::iterator::operator*() const {
+    return Transform(*tree_, {id_, generation_});
+}
+
+// The next sibling was read on arrival at the current node, which may be gone by now; the next
+// one must still be there, under the same parent, or the loop would go on in a free slot or in
+// another node's children.
 ChildRange::iterator& ChildRange::iterator::operator++() {
-    id_ = tree_->nodes_[id_].nextSibling;
+    constexpr const char* where = "ChildRange::iterator::operator++()";
+    id_ = next_;
+    if (id_ != TransformTree::kNone) {
+        const TransformTree::Node& node = tree_->nodes_[id_];
+        if (node.generation != nextGeneration_ || node.dense == TransformTree::kNone) {
+            throw Error(ErrorCode::StaleHandle, std::string(where) + ": the next sibling (slot " +
+                                                    std::to_string(id_) +
+                                                    ") was destroyed during the loop");
+        }
+        if (node.parent != parent_) {
+            throw Error(ErrorCode::InvalidArgument,
+                        std::string(where) + ": the next sibling, " + tree_->describe(id_) +
+                            ", was moved to another parent during the loop");
+        }
+    }
+    arrive();
     return *this;
 }
 

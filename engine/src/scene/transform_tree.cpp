@@ -195,11 +195,11 @@ void TransformTree::reserve(std::size_t nodes) {
 // --- Roots and lookup ----------------------------------------------------------------------
 
 std::size_t TransformTree::rootCount() const {
-    return nodes_[kRootId].childCount;
+    return nodes_.empty() ? 0 : nodes_[kRootId].childCount;
 }
 
 ChildRange TransformTree::roots() {
-    return ChildRange(this, nodes_[kRootId].firstChild);
+    return ChildRange(this, kRootId);
 }
 
 Transform TransformTree::find(std::string_view path) {

@@ -181,8 +181,12 @@ class Transform {
     TransformHandle handle_;
 };
 
-// The children of a node (or the roots of a tree) in sibling order. Pitfall: reparenting or
-// destroying the current element while iterating invalidates the iteration.
+// The children of a node (or the roots of a tree) in sibling order. The iterator reads the next
+// sibling when it arrives on a node, so the loop body may destroy or reparent the current element
+// (Unity's idiom: `for (Transform c : node.children()) tree.destroy(c);`) and create children (a
+// new last child is visited). Pitfall: destroying or reparenting the element that comes next is
+// an error, StaleHandle (destroyed) or InvalidArgument (moved elsewhere), at the next step; so is
+// destroying the parent itself. Reordering the siblings while iterating may skip or repeat some.
 class ChildRange {
   public:
     class iterator {
@@ -197,22 +201,31 @@ class ChildRange {
             ++*this;
             return before;
         }
-        friend bool operator==(const iterator&, const iterator&) = default;
+        friend bool operator==(const iterator& a, const iterator& b) { return a.id_ == b.id_; }
 
       private:
         friend class ChildRange;
-        iterator(TransformTree* tree, std::uint32_t id) : tree_(tree), id_(id) {}
+        iterator(TransformTree* tree, std::uint32_t parent, std::uint32_t id);
+        void arrive();  // at id_: remembers it and its next sibling
+
         TransformTree* tree_ = nullptr;
+        std::uint32_t parent_ = 0;
         std::uint32_t id_ = 0xffffffffu;
+        std::uint32_t generation_ = 0;
+        std::uint32_t next_ = 0xffffffffu;
+        std::uint32_t nextGeneration_ = 0;
     };
 
-    ChildRange(TransformTree* tree, std::uint32_t firstId) : tree_(tree), first_(firstId) {}
-    iterator begin() const { return {tree_, first_}; }
-    iterator end() const { return {tree_, 0xffffffffu}; }
+    iterator begin() const;
+    iterator end() const { return {tree_, parent_, 0xffffffffu}; }
 
   private:
+    friend class Transform;
+    friend class TransformTree;
+    // The children of slot `parent` (0: the roots); begin() reads the first one.
+    ChildRange(TransformTree* tree, std::uint32_t parent) : tree_(tree), parent_(parent) {}
     TransformTree* tree_;
-    std::uint32_t first_;
+    std::uint32_t parent_;
 };
 
 }  // namespace sg
