@@ -17,8 +17,22 @@
 namespace sg {
 
 TransformTree::TransformTree() {
-    // Slot 0 and dense 0 are the hidden super-root: the parent of every root, world = identity.
-    // It makes roots ordinary children (sibling order, no special case in the update loop).
+    addSuperRoot();
+    setUpdateOptions(options_);
+}
+
+// Slot 0 and dense 0 are the hidden super-root: the parent of every root, world = identity.
+// It makes roots ordinary children (sibling order, no special case in the update loop). Room
+// first, so that an out-of-memory throw leaves a moved-from tree as it was.
+void TransformTree::addSuperRoot() {
+    nodes_.reserve(1);
+    names_.reserve(1);
+    dense_.reserve(1);
+    world_.reserve(1);
+    denseId_.reserve(1);
+    changed_.reserve(1);
+    appendPath_.reserve(1);
+    dirty_.grow(1);
     nodes_.emplace_back();
     nodes_[kRootId].dense = 0;
     names_.emplace_back();
@@ -26,15 +40,89 @@ TransformTree::TransformTree() {
     world_.push_back(affine::identity());
     denseId_.push_back(kRootId);
     changed_.push_back(false);
-    dirty_.grow(1);
     appendPath_.push_back(0);
     appendPathValid_ = true;
-    setUpdateOptions(options_);
 }
 
 TransformTree::~TransformTree() = default;
-TransformTree::TransformTree(TransformTree&&) noexcept = default;
-TransformTree& TransformTree::operator=(TransformTree&&) noexcept = default;
+
+// Without allocating (the moves are noexcept): the moved-from tree is left without even its
+// super-root, which its next create() adds.
+TransformTree::TransformTree(TransformTree&& other) noexcept {
+    takeNodes(other);
+}
+
+TransformTree& TransformTree::operator=(TransformTree&& other) noexcept {
+    if (this != &other) {
+        const std::uint32_t floor = maxGeneration_;
+        takeNodes(other);  // this tree's old helper threads stop here
+        raiseGenerations(floor);
+    }
+    return *this;
+}
+
+// Everything of `other` but its update options, which both keep; `other` is left empty, with
+// new slots to start above every generation it handed out.
+void TransformTree::takeNodes(TransformTree& other) noexcept {
+    nodes_ = std::exchange(other.nodes_, {});
+    names_ = std::exchange(other.names_, {});
+    freeHead_ = std::exchange(other.freeHead_, kNone);
+    liveCount_ = std::exchange(other.liveCount_, 0);
+    maxGeneration_ = other.maxGeneration_;
+    movedAt_ = std::exchange(other.movedAt_, other.maxGeneration_);
+    dense_ = std::exchange(other.dense_, {});
+    world_ = std::exchange(other.world_, {});
+    denseId_ = std::exchange(other.denseId_, {});
+    changed_ = std::exchange(other.changed_, {});
+    dirty_ = std::exchange(other.dirty_, {});
+    layoutStale_ = std::exchange(other.layoutStale_, false);
+    appendPathValid_ = std::exchange(other.appendPathValid_, false);
+    pendingSizes_ = std::exchange(other.pendingSizes_, false);
+    appendPath_ = std::exchange(other.appendPath_, {});
+    holes_ = std::exchange(other.holes_, 0);
+    workers_ = std::exchange(other.workers_, nullptr);
+    scratch_ = std::exchange(other.scratch_, {});
+    movedParts_ = std::exchange(other.movedParts_, {});
+    partStarts_ = std::exchange(other.partStarts_, {});
+    options_ = other.options_;
+    threadedMoves_ = other.threadedMoves_;
+    stats_ = std::exchange(other.stats_, {});
+}
+
+namespace {
+
+constexpr std::uint32_t kLastGeneration = 0xffffffffu;
+
+std::uint32_t raised(std::uint32_t generation, std::uint32_t by) {
+    return generation > kLastGeneration - by ? kLastGeneration : generation + by;
+}
+
+}  // namespace
+
+// After a move-assignment: every generation of the nodes just taken goes above `floor`, the
+// largest this tree had handed out before, so that no handle it gave can match one of them. A
+// live node stops at the last generation (it cannot be retired); a free slot that would pass it
+// is retired as destroySubtree() retires one, before the others are raised.
+void TransformTree::raiseGenerations(std::uint32_t floor) noexcept {
+    if (floor == 0)
+        return;
+    for (std::uint32_t* link = &freeHead_; *link != kNone;) {
+        Node& slot = nodes_[*link];
+        if (slot.generation > kLastGeneration - floor) {
+            *link = slot.nextSibling;
+            slot.generation = 0;
+            slot.nextSibling = kNone;
+        } else {
+            link = &slot.nextSibling;
+        }
+    }
+    for (std::size_t id = 1; id < nodes_.size(); ++id) {
+        if (nodes_[id].generation != 0)
+            nodes_[id].generation = raised(nodes_[id].generation, floor);
+    }
+    maxGeneration_ = raised(maxGeneration_, floor);
+    movedAt_ = raised(movedAt_, floor);
+}
 
 // --- Handles -------------------------------------------------------------------------------
 
@@ -60,9 +148,16 @@ bool tooManyHoles(std::size_t holes, std::size_t live) {
 void TransformTree::throwBadHandle(TransformHandle handle, const char* where) const {
     if (handle.isNull())
         throw Error(ErrorCode::StaleHandle, std::string(where) + ": null handle");
-    if (handle.index == kRootId || handle.index >= nodes_.size()) {
+    if (handle.index == kRootId)
         throwStale(where, "invalid", handle, "no such node was ever created");
+    // Every node this tree had when it last lost its nodes to a move has a generation up to
+    // movedAt_, and every later one a larger generation.
+    if (handle.generation <= movedAt_) {
+        throwStale(where, "stale", handle,
+                   "the node is gone: its TransformTree was moved from or assigned to");
     }
+    if (handle.index >= nodes_.size())
+        throwStale(where, "invalid", handle, "no such node was ever created");
     const Node& node = nodes_[handle.index];
     // A slot whose generation wrapped to 0 is retired (destroySubtree): every handle to it is
     // old, however large its generation.
@@ -124,6 +219,13 @@ Transform TransformTree::create(std::string_view name, const Transform& parent) 
         throw Error(ErrorCode::OutOfRange, "TransformTree::create(): the tree is full (" +
                                                std::to_string(nodes_.size()) + " slots)");
     }
+    if (freeHead_ == kNone && movedAt_ == kLastGeneration) {
+        throw Error(ErrorCode::OutOfRange,
+                    "TransformTree::create(): the tree has no generation left for a new slot (it "
+                    "was moved from or assigned to after handing out generation 4294967295)");
+    }
+    if (nodes_.empty())
+        addSuperRoot();
     // All that create() allocates, before its first change (for an out-of-memory throw).
     std::string ownName(name);
     reserveForCreate();
@@ -134,8 +236,9 @@ Transform TransformTree::create(std::string_view name, const Transform& parent) 
     } else {
         id = std::uint32_t(nodes_.size());
         names_.emplace_back();
-        nodes_.emplace_back();
+        nodes_.emplace_back().generation = movedAt_ + 1;
     }
+    maxGeneration_ = std::max(maxGeneration_, nodes_[id].generation);
     names_[id] = std::move(ownName);
     linkLast(id, parentId);
     appendDenseSlot(id, parentId);
@@ -205,13 +308,14 @@ ChildRange TransformTree::roots() {
 Transform TransformTree::find(std::string_view path) {
     if (!path.empty() && path.front() == '/')
         path.remove_prefix(1);
-    const std::uint32_t id = findPath(kRootId, path);
+    const std::uint32_t id = nodes_.empty() ? kNone : findPath(kRootId, path);
     return id == kNone ? Transform() : Transform(*this, {id, nodes_[id].generation});
 }
 
 HierarchyRange TransformTree::hierarchyOrder() {
     ensureLayout();
-    return HierarchyRange(this, 1, std::uint32_t(denseId_.size()));
+    const std::uint32_t end = std::max<std::uint32_t>(1, std::uint32_t(denseId_.size()));
+    return HierarchyRange(this, 1, end);
 }
 
 HierarchyRange TransformTree::hierarchyOrder(const Transform& subtreeRoot) {

@@ -79,9 +79,23 @@ class TransformTree {
     ~TransformTree();
     TransformTree(const TransformTree&) = delete;
     TransformTree& operator=(const TransformTree&) = delete;
-    // Pitfall: Transforms keep pointing at the moved-from tree.
-    TransformTree(TransformTree&&) noexcept;
-    TransformTree& operator=(TransformTree&&) noexcept;
+    // Moves. The moved-from tree is a valid empty tree (update options kept); its helper threads
+    // go with its nodes. Pitfall: Transforms hold a tree pointer, so they keep pointing at the
+    // moved-from tree, where they are stale (a Transform must not outlive its tree either).
+    // Handles (a slot and a generation) never match a node they were not handed out for:
+    //  - A moved-from tree keeps the largest generation it handed out, and its new slots start
+    //    above it (it never reuses the moved-away slots' numbers).
+    //  - Move-construction keeps the generations: raw handles of the source resolve in the new
+    //    tree, as a moved std::vector keeps its elements.
+    //  - Move-assignment raises every generation of the incoming nodes by the largest the
+    //    destination had handed out, so none of its old handles can match one of them; that
+    //    makes the source's raw handles stale in it too (find or get the nodes again). A
+    //    destination that never created a node raises nothing.
+    // Handles from before such a move say "the node is gone: its TransformTree was moved from or
+    // assigned to". A generation raised past 2^32 - 1 stops there for a live node and retires a
+    // free slot; a moved-from tree that had handed out 2^32 - 1 has no new slot to give.
+    TransformTree(TransformTree&& other) noexcept;
+    TransformTree& operator=(TransformTree&& other) noexcept;
 
     // --- Nodes. A new node has identity local TRS and becomes the last child of `parent` (a
     // null parent: the last root); hasChanged() starts true. destroy() removes the node and its
@@ -195,6 +209,12 @@ class TransformTree {
         std::size_t count_ = 0;
     };
 
+    // Moves (transform_tree.cpp). A tree without slot 0 (nodes_ empty) is a moved-from one: it
+    // acts as an empty tree, and its first create() adds the super-root.
+    void takeNodes(TransformTree& other) noexcept;
+    void raiseGenerations(std::uint32_t floor) noexcept;
+    void addSuperRoot();
+
     // Handles and messages (transform_tree.cpp). No handle resolves to the super-root.
     std::uint32_t resolve(TransformHandle handle, const char* where) const {
         if (handle.index != kRootId && handle.index < nodes_.size()) {
@@ -282,6 +302,11 @@ class TransformTree {
     std::vector<std::string> names_;
     std::uint32_t freeHead_ = kNone;
     std::size_t liveCount_ = 0;
+    // Generations, for handles across moves: the largest ever handed out (by this tree or to the
+    // nodes moved into it), and the one in force when the tree last lost its nodes to a move (0:
+    // never), which new slots start above. Both only grow.
+    std::uint32_t maxGeneration_ = 0;
+    std::uint32_t movedAt_ = 0;
 
     // Dense arrays, one entry per slot of the layout (dense 0 is the super-root, world identity).
     // A DenseNode holds what update() reads for a node: its local TRS and its place in the
