@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,36 @@ TEST(DocExamples, HandlesAndStaleness) {
                   ErrorCode::StaleHandle),
               "Transform::setLocalPosition(): stale handle (slot 1, generation 1): the node was "
               "destroyed and its slot reused by 'Fresh'");
+}
+
+TEST(DocExamples, HandlesAcrossMoves) {
+    sg::TransformTree tree;
+    sg::Transform wheel = tree.create("Wheel");
+    tree = sg::TransformTree();
+    sg::Transform camera = tree.create("Camera");
+    EXPECT_EQ(camera.handle(), (TransformHandle{1, 2}));
+    EXPECT_EQ(test::errorMessage([&] { (void)wheel.name(); }, ErrorCode::StaleHandle),
+              "Transform::name(): stale handle (slot 1, generation 1): the node is gone: its "
+              "TransformTree was moved from or assigned to");
+}
+
+TEST(DocExamples, WorldMatricesCanOverflow) {
+    sg::TransformTree tree;
+    sg::Transform parent = tree.create("P");
+    sg::Transform child = tree.create("C", parent);
+    const glm::quat turn45 = sg::quatXYZW(0.0f, 0.0f, 0.38268343f, 0.92387953f);
+    parent.setLocalScale({1e38f, 1e38f, 1e38f});
+    parent.setLocalRotation(turn45);
+    child.setLocalScale({10, 10, 10});
+    child.setLocalRotation(turn45);
+    const glm::mat4 world = child.localToWorldMatrix();
+    EXPECT_TRUE(std::isnan(world[0][0]));
+    EXPECT_TRUE(std::isinf(world[0][1]));
+    EXPECT_EQ(world[0][2], 0.0f);
+    EXPECT_EQ(tree.firstNonFiniteWorld(), child);
+    EXPECT_EQ(test::errorMessage([&] { (void)child.worldToLocalMatrix(); }, ErrorCode::NonFinite),
+              "Transform::worldToLocalMatrix(): the world matrix of 'C' is not finite (the chain "
+              "above it overflows)");
 }
 
 TEST(DocExamples, ManyEditsAtOnce) {

@@ -227,6 +227,32 @@ TEST(TransformValidation, OverflowingChainsAreReported) {
     EXPECT_EQ(child.localPosition(), glm::vec3(0));
 }
 
+// The auditor's case: every value finite, the world matrix of C not (its x column is (nan, inf,
+// 0)). Reads give it as it is; firstNonFiniteWorld() finds it, in hierarchy order.
+TEST(TransformValidation, FirstNonFiniteWorldFindsAnOverflowedChain) {
+    TransformTree tree;
+    Transform p = tree.create("P");
+    Transform c = tree.create("C", p);
+    Transform d = tree.create("D", c);
+    tree.create("Fine");
+    EXPECT_FALSE(tree.firstNonFiniteWorld());
+    const glm::quat turn45 = quatXYZW(0.0f, 0.0f, 0.38268343f, 0.92387953f);  // about +Z
+    p.setLocalScale({1e38f, 1e38f, 1e38f});
+    p.setLocalRotation(turn45);
+    EXPECT_FALSE(tree.firstNonFiniteWorld());  // 1e38 is a float
+    c.setLocalScale({10, 10, 10});
+    c.setLocalRotation(turn45);
+    EXPECT_EQ(tree.firstNonFiniteWorld(), c);  // before D, which inherits it
+    EXPECT_TRUE(std::isnan(c.localToWorldMatrix()[0][0]));
+    c.setLocalScale({1, 1, 1});
+    EXPECT_FALSE(tree.firstNonFiniteWorld());
+    tree.destroy(p);
+    EXPECT_FALSE(tree.firstNonFiniteWorld());
+    EXPECT_FALSE(d.alive());
+    TransformTree moved(std::move(tree));
+    EXPECT_FALSE(tree.firstNonFiniteWorld());
+}
+
 // Huge and tiny (but not too tiny) values are directions like any other.
 TEST(TransformValidation, HugeAndTinyRotationsAndAxesAreNormalized) {
     TransformTree tree;

@@ -331,6 +331,18 @@ void TransformTree::clearChanged() {
     std::fill(changed_.begin(), changed_.end(), false);
 }
 
+// After update() every cached matrix is current and the dense order is the preorder, so one pass
+// over them finds the first; reading each node's world instead could cost O(N x depth).
+Transform TransformTree::firstNonFiniteWorld() {
+    update();
+    for (std::uint32_t d = 1; d < denseId_.size(); ++d) {
+        const std::uint32_t id = denseId_[d];
+        if (id != kNone && !affine::finite(world_[d]))
+            return Transform(*this, {id, nodes_[id].generation});
+    }
+    return {};
+}
+
 std::size_t TransformTree::memoryBytes() const {
     std::size_t bytes =
         nodes_.capacity() * sizeof(Node) + names_.capacity() * sizeof(std::string) +

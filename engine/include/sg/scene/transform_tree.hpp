@@ -146,6 +146,11 @@ class TransformTree {
     const TransformUpdateStats& lastUpdateStats() const { return stats_; }
     // Clears hasChanged on every node (after update(), so pending changes count as seen).
     void clearChanged();
+    // The first node in hierarchy order whose world matrix is not finite, null when none is.
+    // Finite local values can overflow the product along a chain (a scale of 1e38 turned under
+    // a scale of 10 gives inf and NaN); no setter can see that coming, as any ancestor may cause
+    // it, so world reads return such a matrix as it is. Calls update() first: O(N).
+    Transform firstNonFiniteWorld();
     void setUpdateOptions(const TransformUpdateOptions& options);
     const TransformUpdateOptions& updateOptions() const { return options_; }
 
