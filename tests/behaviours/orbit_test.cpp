@@ -156,6 +156,24 @@ TEST(Orbit, NeedsATarget) {
               "objectToOrbit");
 }
 
+// The failed start() runs again on the next step: once the target is set, the Orbit circles it
+// at the radius it has then, instead of being updated with the radius start() never recorded
+// (0: the orbiter would snap onto the target).
+TEST(Orbit, AStartThatThrewRunsAgainOnceTheTargetIsSet) {
+    Scene scene;
+    Transform sun = scene.create("Sun");
+    Transform earth = scene.create("Earth");
+    earth.setLocalPosition({6, 0, 0});
+    Orbit& orbit = scene.addBehaviour<Orbit>(earth);
+    orbit.speed = 40.0f;
+    Input input;
+    EXPECT_EQ(errorMessage([&] { scene.step(0.25, input); }, ErrorCode::InvalidArgument),
+              "Orbit::start() on 'Earth' at time 0.25: 'Earth' has no objectToOrbit");
+    orbit.objectToOrbit.node = sun;
+    scene.step(0.25, input);  // 10 degrees: the first turn after a start() at time 0.5
+    EXPECT_TRUE(near(earth.position(), orbitOffset({6, 0, 0}, 10.0)));
+}
+
 TEST(Orbit, ADestroyedTargetIsAnError) {
     Scene scene;
     Transform sun = scene.create("Sun");

@@ -235,8 +235,11 @@ void Scene::runFrame(const FrameTime& frame, Input& input) {
         if (gone(slot) || slot->started || !slot->behaviour->enabled)
             continue;
         BehaviourContext context{*this, Transform(*tree_, slot->node), frame, input};
-        slot->started = true;  // before the call: a start() that throws is not retried
         runNamed(*slot->behaviour, "start", context, [&] { slot->behaviour->start(context); });
+        // Only now: a start() that threw left the behaviour half set up (an Orbit without its
+        // radius), so it must not be updated, and the next step tries start() again once the
+        // reported cause is fixed.
+        slot->started = true;
     }
     for (BehaviourSlot* slot : frameOrder_) {
         if (gone(slot) || !slot->started || !slot->behaviour->enabled)

@@ -4,7 +4,9 @@
 // A Scene owns its behaviours. Each frame it calls update() on every enabled behaviour in
 // hierarchy order (parents before children, siblings in order, a node's behaviours in the order
 // they were added), so a child's Orbit sees its target's new position in the same frame. start()
-// runs once, before the behaviour's first update().
+// runs before the behaviour's first update(), once it has returned: a start() that throws stops
+// the step, and the next step calls it again (the error was reported, and its cause, an Orbit's
+// missing target, may have been fixed since), where Unity would never start the behaviour.
 //
 // Parameters are named fields with a type; scene files set them by name, the inspector edits them
 // live, and `sg dump` can print them. A behaviour lists them in parameters(), pointing at its own
