@@ -27,11 +27,11 @@ void RotateFromTo::update(BehaviourContext& context) {
     const double blend =
         std::clamp(-std::expm1(-double(smooth) * context.frame.deltaTime), 0.0, 1.0);
     const glm::quat stored = context.transform.localRotation();
-    if (stored != written_)
+    if (written_.overwritten(stored))
         current_ = glm::dquat(stored);  // moved by someone else (or first frame)
     current_ = sg::slerp(current_, target, blend);
     context.transform.setLocalRotation(glm::quat(current_));
-    written_ = context.transform.localRotation();
+    written_.record(context.transform.localRotation());
 }
 
 }  // namespace sg

@@ -1,7 +1,5 @@
 #include "sg/behaviours/spinner.hpp"
 
-#include "sg/math/angle.hpp"
-
 namespace sg {
 
 std::vector<Parameter> Spinner::parameters() {
@@ -20,9 +18,8 @@ void Spinner::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (!isRotating)
         return;
-    // Whole turns taken out in double: a huge speed or step would make the float angle infinite.
-    const double angle = wrapSigned(radians(double(speed)) * context.frame.deltaTime);
-    context.transform.rotate(axis, float(angle), Space::Self);
+    turn_.turn("Spinner::update()", context.transform, axis,
+               double(speed) * context.frame.deltaTime);
 }
 
 }  // namespace sg

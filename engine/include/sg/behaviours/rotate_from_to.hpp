@@ -22,6 +22,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "sg/behaviours/accumulated_motion.hpp"
 #include "sg/behaviours/behaviour.hpp"
 
 namespace sg {
@@ -41,7 +42,7 @@ class RotateFromTo : public Behaviour {
 
   private:
     glm::dquat current_{1.0, 0.0, 0.0, 0.0};
-    glm::quat written_{0.0f, 0.0f, 0.0f, 0.0f};  // what the node held after our last write
+    LastWrite<glm::quat> written_;  // the node's local rotation after our last write
 };
 
 }  // namespace sg

@@ -7,6 +7,11 @@
 // flips an unused isRotating (false by default) on every frame Space is held: here isRotating
 // starts true, so spinners spin as in the lecture's scenes, and a Space press (not a hold) toggles
 // it.
+// The angle is totalled in double (SelfTurn), not rounded into the float rotation each frame:
+// alone on its node, the local rotation is start * R(axis, speed * t) to a float's rounding
+// whatever the steps (a float rotate() per frame ended 59 degrees off after 1e7 one-second steps
+// at 120 degrees/s). Whatever else turns the node in between, or a changed axis, becomes where it
+// goes on from, so it composes with other writers as rotate() would.
 #pragma once
 
 #include <string_view>
@@ -14,6 +19,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "sg/behaviours/accumulated_motion.hpp"
 #include "sg/behaviours/behaviour.hpp"
 
 namespace sg {
@@ -30,6 +36,9 @@ class Spinner : public Behaviour {
     std::string_view typeName() const override { return kTypeName; }
     std::vector<Parameter> parameters() override;
     void update(BehaviourContext& context) override;
+
+  private:
+    SelfTurn turn_;
 };
 
 }  // namespace sg

@@ -1,0 +1,36 @@
+#include "sg/behaviours/accumulated_motion.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/in_quotes.hpp"
+#include "scene/value_checks.hpp"
+#include "sg/math/angle.hpp"
+
+namespace sg {
+
+void SelfTurn::turn(const char* where, Transform& node, const glm::vec3& axis, double degrees) {
+    const glm::quat now = node.localRotation();
+    // The first call always starts a base, so an axis that is unchanged was checked before.
+    if (written_.overwritten(now) || axis != axis_) {
+        checks::requireAxis(where, axis, [&] { return inQuotes(node.path()); });
+        // In double: a huge or tiny axis normalizes without overflow or underflow.
+        unit_ = glm::normalize(glm::dvec3(axis));
+        base_ = now;
+        axis_ = axis;
+        degrees_ = 0.0;
+    }
+    degrees_ += degrees;
+    if (degrees_ < 0.0 || degrees_ >= 720.0) {  // fmod only on a wrap: it costs what the rest does
+        degrees_ = std::fmod(degrees_, 720.0);
+        if (degrees_ < 0.0)
+            degrees_ += 720.0;
+    }
+    // The product in double too, so that only the final rounding to float is left.
+    const glm::dquat turned = glm::dquat(base_) * glm::angleAxis(radians(degrees_), unit_);
+    node.setLocalRotation(glm::quat(turned));
+    written_.record(node.localRotation());
+}
+
+}  // namespace sg
