@@ -136,5 +136,64 @@ TEST(Mover, SpeedsAreParameters) {
     EXPECT_TRUE(near(cube.position(), {0, 0, 4}));
 }
 
+struct LongDriveCase {
+    const char* name;
+    const char* key;  // held from 0
+    double dt;
+    glm::dvec3 position;
+    glm::dquat rotation;
+};
+
+void PrintTo(const LongDriveCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class MoverLongDrive : public ::testing::TestWithParam<LongDriveCase> {};
+
+// 1000 s of one key: the distance and the angle are totalled in double, so the cube ends within
+// a float's rounding of speed * t whatever the step, where a float translate() per step ended
+// 5 units off at 50 Hz (and 339 units short of 100000 after 10000 s at 60 Hz).
+TEST_P(MoverLongDrive, EndsAtSpeedTimesTime) {
+    const LongDriveCase& c = GetParam();
+    Scene scene;
+    Transform cube = scene.create("Cube");
+    Mover& mover = scene.addBehaviour<Mover>(cube);
+    mover.turnSpeed = 137.0f;
+    test::run(scene, 1000.0, c.dt, std::string("0 down ") + c.key + "\n");
+    EXPECT_TRUE(near(cube.localPosition(), c.position, 1e-3));  // a float's step at 10000 is 1e-3
+    EXPECT_TRUE(sameRotation(cube.localRotation(), c.rotation, 4e-7));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mover, MoverLongDrive,
+    ::testing::Values(
+        LongDriveCase{"WAt60Hz", "W", 1.0 / 60.0, {0, 0, 10000}, kIdentity},
+        LongDriveCase{"WAt50Hz", "W", 0.02, {0, 0, 10000}, kIdentity},
+        LongDriveCase{"SAt50Hz", "S", 0.02, {0, 0, -10000}, kIdentity},
+        LongDriveCase{"DAt60Hz", "D", 1.0 / 60.0, {0, 0, 0}, aboutAxis(137000, {0, 1, 0})},
+        LongDriveCase{"AAt50Hz", "A", 0.02, {0, 0, 0}, aboutAxis(-137000, {0, 1, 0})}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// Whatever else moves the cube becomes where the drive goes on from: a position set between
+// steps, and a parent that moves, turns and scales (W moves world units along the cube's world
+// forward, whatever the parent's scale, as Unity's Translate does).
+TEST(Mover, DrivesOnFromWhereOthersPutIt) {
+    Scene scene;
+    Transform parent = scene.create("Parent");
+    Transform cube = scene.create("Cube", parent);
+    scene.addBehaviour<Mover>(cube);
+    Input input;  // W stays held from run to run
+    test::run(scene, 1.0, 1.0 / 60.0, "0 down W\n", &input);
+    cube.setLocalPosition({5, 0, 0});
+    test::run(scene, 2.0, 1.0 / 60.0, {}, &input);
+    EXPECT_TRUE(near(cube.position(), {5, 0, 10}));
+    parent.setLocalPosition({0, 3, 0});
+    parent.setLocalRotation(glm::quat(aboutAxis(90, {0, 1, 0})));  // forward: +X
+    parent.setLocalScale(glm::vec3(2.0f));
+    const glm::vec3 before = cube.position();
+    test::run(scene, 2.5, 1.0 / 60.0, {}, &input);
+    EXPECT_TRUE(near(cube.position(), glm::dvec3(before) + glm::dvec3(5, 0, 0)));
+}
+
 }  // namespace
 }  // namespace sg

@@ -51,8 +51,8 @@ const std::vector<OverflowCase> kCases = {
     // W drives 1e38 units a second: at t = 4 the position passes 3.4e38.
     {"MoverDrivesPastTheFloatRange",
      [](Scene& s, Transform& a) { s.addBehaviour<Mover>(a).speed = 1e38f; }, "0 down W", 10.0, 1.0,
-     "NonFinite: Mover::update() on 'a' at time 4: Transform::translate(): the new local "
-     "position (0, 0, inf) of 'a' is not finite (it overflows)"},
+     "NonFinite: Mover::update() on 'a' at time 4: Transform::setLocalPosition(): non-finite "
+     "value (0, 0, inf) for 'a'"},
     // sin(3 t) 3e38 (0, 2, 0): at t = 1/3, 0.84 * 6e38.
     {"BouncerSwingsPastTheFloatRange",
      [](Scene& s, Transform& a) {

@@ -210,7 +210,7 @@ sg_dump_test(missing_input 1 "nope.txt" ${SG_SCENES}/simple_car.json --input nop
 # Values that are finite in the file but overflow as the scene runs or composes: an error that
 # names the behaviour or node, exit 1, never a null in the output.
 sg_dump_test(mover_overflow 1
-             "sg dump: Mover::update\\(\\) on 'a' at time 4: Transform::translate\\(\\): the new local position \\(0, 0, inf\\) of 'a' is not finite"
+             "sg dump: Mover::update\\(\\) on 'a' at time 4: Transform::setLocalPosition\\(\\): non-finite value \\(0, 0, inf\\) for 'a'"
              mover_overflow.json --time 10 --dt 1 --input hold_w.txt)
 sg_dump_test(world_overflow 1
              "sg dump: world_overflow.json: /nodes/0/children/0: the world matrix of 'a/b' is not finite"

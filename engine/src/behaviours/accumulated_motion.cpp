@@ -33,4 +33,21 @@ void SelfTurn::turn(const char* where, Transform& node, const glm::vec3& axis, d
     written_.record(node.localRotation());
 }
 
+void ForwardDrive::drive(Transform& node, double distance) {
+    const glm::vec3 now = node.localPosition();
+    // What translate(forward, Space::Self) adds to the local position per world unit: the
+    // world step, which ignores the node's scale, seen through the parent's rotation and scale.
+    const Transform parent = node.parent();
+    const glm::vec3 direction =
+        parent ? parent.inverseTransformVector(node.forward()) : node.forward();
+    if (written_.overwritten(now) || direction != direction_) {
+        base_ = glm::dvec3(now);
+        direction_ = direction;
+        distance_ = 0.0;
+    }
+    distance_ += distance;
+    node.setLocalPosition(glm::vec3(base_ + distance_ * glm::dvec3(direction_)));
+    written_.record(node.localPosition());
+}
+
 }  // namespace sg

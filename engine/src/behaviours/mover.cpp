@@ -19,19 +19,18 @@ void Mover::update(BehaviourContext& context) {
     const Input& input = context.input;
     Transform& self = context.transform;
     const double dt = context.frame.deltaTime;
-    const float step = float(double(speed) * dt);
-    // Whole turns taken out in double: a huge turnSpeed or step would make the float infinite.
-    const float turn = float(wrapSigned(radians(double(turnSpeed)) * dt));
+    const double step = double(speed) * dt;
+    const double turnDegrees = double(turnSpeed) * dt;
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
 
     if (input.held(Key::W)) {
-        self.translate({0.0f, 0.0f, step}, Space::Self);
+        drive_.drive(self, step);
     } else if (input.held(Key::S)) {
-        self.translate({0.0f, 0.0f, -step}, Space::Self);
+        drive_.drive(self, -step);
     } else if (input.held(Key::A)) {
-        self.rotate(up, -turn, Space::Self);
+        turn_.turn("Mover::update()", self, up, -turnDegrees);
     } else if (input.held(Key::D)) {
-        self.rotate(up, turn, Space::Self);
+        turn_.turn("Mover::update()", self, up, turnDegrees);
     } else if (input.held(Key::L)) {
         if (const Transform camera = context.scene.mainCamera())
             self.lookAt(camera.position());
@@ -41,7 +40,8 @@ void Mover::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (isRotating) {
         if (const Transform camera = context.scene.mainCamera()) {
-            self.rotateAround(camera.position(), up, turn);
+            // Whole turns taken out in double: the float angle of a huge step would be infinite.
+            self.rotateAround(camera.position(), up, float(wrapSigned(radians(turnDegrees))));
         }
     }
 }

@@ -1,14 +1,15 @@
 // sg/behaviours/accumulated_motion.hpp: motions that a behaviour adds to its node a little every
-// frame (Spinner's turn), totalled in double. Yours may use them too.
+// frame (Spinner's turn, Mover's drive and turn), totalled in double. Yours may use them too.
 //
 // Adding a float step to a float rotation or position every frame rounds every frame, and the
 // roundings pile up with the number of frames: a Spinner at 120 degrees/s ended 59 degrees off
-// speed * t after 1e7 one-second steps. These keep the total since a base value in double and
-// write base * turn(total), so the node stays within a float's rounding of
+// speed * t after 1e7 one-second steps, and a Mover driving at 10 units/s was 339 units short
+// after 10000 s at 60 Hz. These keep the total since a base value in double and write
+// base * turn(total) or base + total * direction, so the node stays within a float's rounding of
 // the closed form however many steps it took. Each remembers what it wrote: when the node holds
 // something else at the next call (another behaviour, the user or the inspector changed it), that
 // becomes the new base, so the motion still adds to whatever else moves the node, step by step, as
-// Transform::rotate() would.
+// Transform::rotate() and translate() would.
 #pragma once
 
 #include <optional>
@@ -49,6 +50,22 @@ class SelfTurn {
     // written quaternion keeps its sign from frame to frame as rotate()'s products do.
     double degrees_ = 0.0;
     LastWrite<glm::quat> written_;  // the node's local rotation after the last turn
+};
+
+// Frame after frame of translate({0, 0, distance}, Space::Self): localPosition = base + total *
+// the step that one world unit along the node's forward is in its parent's space.
+class ForwardDrive {
+  public:
+    // Moves `node` `distance` (finite) world units more along its own +Z (back for negative).
+    // A changed forward (the node or its parent turned, the parent's scale changed) starts from
+    // the node's position as it is.
+    void drive(Transform& node, double distance);
+
+  private:
+    glm::dvec3 base_{0.0};
+    glm::vec3 direction_{0.0f};  // in the parent's space, for one world unit
+    double distance_ = 0.0;
+    LastWrite<glm::vec3> written_;  // the node's local position after the last drive
 };
 
 }  // namespace sg

@@ -75,9 +75,9 @@ struct Parameter {
 //     taken before the first update), but must not call Scene::step().
 //   - FrameTime is double; the Transform API is float. Compute long-running quantities (angles,
 //     phases) in double and convert at the end, or they drift after minutes of simulated time.
-//     The same goes for a node's rotation: a float rotate() each frame rounds each frame.
-//     SelfTurn (accumulated_motion.hpp) totals such a turn in double and still adds to what other
-//     code does to the node.
+//     The same goes for a node's rotation or position: a float rotate() or translate() each frame
+//     rounds each frame. SelfTurn and ForwardDrive (accumulated_motion.hpp) total such motions in
+//     double and still add to what other code does to the node.
 //   - A disabled behaviour is neither updated nor started; start() runs before the first update
 //     after it is enabled.
 //   - The Transform calls refuse non-finite results (a motion that overflows a float) with

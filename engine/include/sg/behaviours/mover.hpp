@@ -11,11 +11,15 @@
 // the main camera about the world up axis (rotateAround) at turnSpeed degrees per second.
 // The lecture toggles on every frame R is held and chains R into the else-ifs, so holding W
 // blocked the toggle; here a press toggles once, whatever else is held.
+// W/S and A/D total their distance and angle in double (ForwardDrive, SelfTurn), so a long drive
+// ends at speed * t from its start to a float's rounding, whatever the steps (a float translate()
+// per frame ended 339 units short of 100000 after 10000 s at 60 Hz).
 #pragma once
 
 #include <string_view>
 #include <vector>
 
+#include "sg/behaviours/accumulated_motion.hpp"
 #include "sg/behaviours/behaviour.hpp"
 
 namespace sg {
@@ -31,6 +35,10 @@ class Mover : public Behaviour {
     std::string_view typeName() const override { return kTypeName; }
     std::vector<Parameter> parameters() override;
     void update(BehaviourContext& context) override;
+
+  private:
+    ForwardDrive drive_;
+    SelfTurn turn_;
 };
 
 }  // namespace sg
