@@ -77,6 +77,57 @@ const std::vector<OverflowCase> kCases = {
      "", 1e308, 1e308,
      "OutOfRange: Orbit::update() on 'a' at time 1e+308: the turn of 'a' in this step (30 "
      "degrees/s x 1e+308 s) is beyond the range of a double"},
+    // A float parameter prints with float's digits, as a scene file gives it: 3e+38, not the
+    // 3.0000000054977558e+38 of the same value widened to double.
+    {"OrbitHugeSpeedPastTheDoubleRange",
+     [](Scene& s, Transform& a) {
+         a.setLocalPosition({1.0f, 0.0f, 0.0f});
+         Orbit& o = s.addBehaviour<Orbit>(a);
+         o.objectToOrbit.node = s.create("b");
+         o.speed = 3e38f;
+     },
+     "", 1e300, 1e295,
+     "OutOfRange: Orbit::update() on 'a' at time 1e+295: the turn of 'a' in this step (3e+38 "
+     "degrees/s x 1e+295 s) is beyond the range of a double"},
+    {"BouncerHugeSpeedPastTheDoubleRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Bouncer>(a).speed = 3e38f; }, "", 1e300, 1e295,
+     "OutOfRange: Bouncer::update() on 'a' at time 1e+295: the phase of 'a' (time 1e+295 s x "
+     "3e+38 radians/s) is beyond the range of a double"},
+    // Where a wrapped angle of infinity was NaN, and the Transform call reported "-nan".
+    {"SpinnerTurnPastTheDoubleRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Spinner>(a).speed = 3e38f; }, "", 1e300, 1e295,
+     "OutOfRange: Spinner::update() on 'a' at time 1e+295: the turn of 'a' in this step (3e+38 "
+     "degrees/s x 1e+295 s) is beyond the range of a double"},
+    {"MoverTurnPastTheDoubleRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Mover>(a).turnSpeed = -3e38f; }, "0 down D",
+     1e300, 1e295,
+     "OutOfRange: Mover::update() on 'a' at time 1e+295: the turn of 'a' in this step (-3e+38 "
+     "degrees/s x 1e+295 s) is beyond the range of a double"},
+    {"MoverCirclingPastTheDoubleRange",
+     [](Scene& s, Transform& a) {
+         Transform camera = s.create("camera");
+         s.cameras().set(camera.handle(), CameraComponent{});
+         Mover& m = s.addBehaviour<Mover>(a);
+         m.turnSpeed = 3e38f;
+         m.isRotating = true;
+     },
+     "", 1e300, 1e295,
+     "OutOfRange: Mover::update() on 'a' at time 1e+295: the turn of 'a' in this step (3e+38 "
+     "degrees/s x 1e+295 s) is beyond the range of a double"},
+    // A NaN position (infinity times the zero components of forward) before.
+    {"MoverMovePastTheDoubleRange",
+     [](Scene& s, Transform& a) { s.addBehaviour<Mover>(a).speed = 1e38f; }, "0 down S", 1e300,
+     1e295,
+     "OutOfRange: Mover::update() on 'a' at time 1e+295: the move of 'a' in this step (1e+38 "
+     "units/s x 1e+295 s) is beyond the range of a double"},
+    // An idle huge speed is no error: only the key that acts computes its step.
+    {"MoverIdleHugeSpeeds",
+     [](Scene& s, Transform& a) {
+         Mover& m = s.addBehaviour<Mover>(a);
+         m.speed = 3e38f;
+         m.turnSpeed = 3e38f;
+     },
+     "", 1e296, 1e295, "ok"},
     {"OrbitTooFarFromItsTarget",
      [](Scene& s, Transform& a) {
          Transform b = s.create("b");

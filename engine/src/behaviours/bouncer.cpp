@@ -4,9 +4,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "behaviours/step_range.hpp"
 #include "core/in_quotes.hpp"
 #include "scene/number_text.hpp"
-#include "sg/core/error.hpp"
 
 namespace sg {
 
@@ -27,10 +27,10 @@ void Bouncer::update(BehaviourContext& context) {
     // hour would be off by a visible fraction of the amplitude.
     const double phase = context.frame.time * double(speed);
     if (!std::isfinite(phase)) {  // sin(inf) would be a NaN position
-        throw Error(ErrorCode::OutOfRange,
-                    "Bouncer::update(): the phase of " + inQuotes(context.transform.path()) +
-                        " (time " + detail::numberText(context.frame.time) + " s x " +
-                        detail::numberText(speed) + " radians/s) is beyond the range of a double");
+        detail::throwBeyondDouble("Bouncer::update()",
+                                  "the phase of " + inQuotes(context.transform.path()) + " (time " +
+                                      detail::numberText(context.frame.time) + " s x " +
+                                      detail::floatText(speed) + " radians/s)");
     }
     const double offset = std::sin(phase) * double(distance);
     const glm::dvec3 position = glm::dvec3(startPosition_) + offset * glm::dvec3(direction);

@@ -2,6 +2,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "behaviours/step_range.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/scene/scene.hpp"
 
@@ -16,21 +17,27 @@ std::vector<Parameter> Mover::parameters() {
 }
 
 void Mover::update(BehaviourContext& context) {
+    constexpr const char* where = "Mover::update()";
     const Input& input = context.input;
     Transform& self = context.transform;
     const double dt = context.frame.deltaTime;
-    const double step = double(speed) * dt;
-    const double turnDegrees = double(turnSpeed) * dt;
+    // Computed only for the key that acts: an idle huge speed is no error.
+    const auto move = [&] {
+        return detail::stepAmount(where, "the move", self, speed, "units/s", dt);
+    };
+    const auto turn = [&] {
+        return detail::stepAmount(where, "the turn", self, turnSpeed, "degrees/s", dt);
+    };
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
 
     if (input.held(Key::W)) {
-        drive_.drive(self, step);
+        drive_.drive(self, move());
     } else if (input.held(Key::S)) {
-        drive_.drive(self, -step);
+        drive_.drive(self, -move());
     } else if (input.held(Key::A)) {
-        turn_.turn("Mover::update()", self, up, -turnDegrees);
+        turn_.turn(where, self, up, -turn());
     } else if (input.held(Key::D)) {
-        turn_.turn("Mover::update()", self, up, turnDegrees);
+        turn_.turn(where, self, up, turn());
     } else if (input.held(Key::L)) {
         if (const Transform camera = context.scene.mainCamera())
             self.lookAt(camera.position());
@@ -41,7 +48,7 @@ void Mover::update(BehaviourContext& context) {
     if (isRotating) {
         if (const Transform camera = context.scene.mainCamera()) {
             // Whole turns taken out in double: the float angle of a huge step would be infinite.
-            self.rotateAround(camera.position(), up, float(wrapSigned(radians(turnDegrees))));
+            self.rotateAround(camera.position(), up, float(wrapSigned(radians(turn()))));
         }
     }
 }

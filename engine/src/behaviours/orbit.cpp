@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "behaviours/step_range.hpp"
 #include "core/in_quotes.hpp"
-#include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/math/look_rotation.hpp"
@@ -67,14 +67,8 @@ void Orbit::update(BehaviourContext& context) {
                                                 " was destroyed");
     }
     requireCentreOutside(context.transform, objectToOrbit.node, "Orbit::update()");
-    const double stepDegrees = double(speed) * context.frame.deltaTime;
-    if (!std::isfinite(stepDegrees)) {
-        throw Error(ErrorCode::OutOfRange,
-                    "Orbit::update(): the turn of " + inQuotes(context.transform.path()) +
-                        " in this step (" + detail::numberText(speed) + " degrees/s x " +
-                        detail::numberText(context.frame.deltaTime) +
-                        " s) is beyond the range of a double");
-    }
+    const double stepDegrees = detail::stepAmount("Orbit::update()", "the turn", context.transform,
+                                                  speed, "degrees/s", context.frame.deltaTime);
     angle_ = std::fmod(angle_ + stepDegrees, 360.0);
     if (angle_ < 0.0)
         angle_ += 360.0;  // negative speeds orbit the other way

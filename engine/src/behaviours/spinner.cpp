@@ -1,5 +1,7 @@
 #include "sg/behaviours/spinner.hpp"
 
+#include "behaviours/step_range.hpp"
+
 namespace sg {
 
 std::vector<Parameter> Spinner::parameters() {
@@ -18,8 +20,9 @@ void Spinner::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (!isRotating)
         return;
-    turn_.turn("Spinner::update()", context.transform, axis,
-               double(speed) * context.frame.deltaTime);
+    const double degrees = detail::stepAmount("Spinner::update()", "the turn", context.transform,
+                                              speed, "degrees/s", context.frame.deltaTime);
+    turn_.turn("Spinner::update()", context.transform, axis, degrees);
 }
 
 }  // namespace sg

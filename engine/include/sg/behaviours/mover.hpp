@@ -13,7 +13,8 @@
 // blocked the toggle; here a press toggles once, whatever else is held.
 // W/S and A/D total their distance and angle in double (ForwardDrive, SelfTurn), so a long drive
 // ends at speed * t from its start to a float's rounding, whatever the steps (a float translate()
-// per frame ended 339 units short of 100000 after 10000 s at 60 Hz).
+// per frame ended 339 units short of 100000 after 10000 s at 60 Hz). A step whose move or turn
+// (speed x dt) is beyond the range of a double is OutOfRange.
 #pragma once
 
 #include <string_view>

@@ -11,7 +11,8 @@
 // alone on its node, the local rotation is start * R(axis, speed * t) to a float's rounding
 // whatever the steps (a float rotate() per frame ended 59 degrees off after 1e7 one-second steps
 // at 120 degrees/s). Whatever else turns the node in between, or a changed axis, becomes where it
-// goes on from, so it composes with other writers as rotate() would.
+// goes on from, so it composes with other writers as rotate() would. A turn of one step beyond
+// the range of a double (speed x dt) is OutOfRange.
 #pragma once
 
 #include <string_view>

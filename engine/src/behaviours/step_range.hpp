@@ -1,0 +1,37 @@
+// Private: the checks that keep a behaviour's motion inside the range of a double. A product of
+// finite parameters and times can still overflow (3e38 degrees/s for a step of 1e295 s), and its
+// infinity would come out as NaN after wrapping or multiplying by a zero component: the node's
+// setter would then report "-nan" instead of what overflowed.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "core/in_quotes.hpp"
+#include "scene/number_text.hpp"
+#include "sg/core/error.hpp"
+#include "sg/scene/transform.hpp"
+
+namespace sg::detail {
+
+// OutOfRange "<where>: <quantity> is beyond the range of a double".
+[[noreturn]] inline void throwBeyondDouble(const char* where, const std::string& quantity) {
+    throw Error(ErrorCode::OutOfRange,
+                std::string(where) + ": " + quantity + " is beyond the range of a double");
+}
+
+// speed * dt, the `motion` ("turn") of `node` in one step, or OutOfRange naming both factors:
+// "Orbit::update(): the turn of 'a' in this step (3e+38 degrees/s x 1e+295 s) is beyond ...".
+// `unit` is the speed's ("degrees/s"); floats print with float's digits, as the file gave them.
+inline double stepAmount(const char* where, const char* motion, const Transform& node, float speed,
+                         const char* unit, double dt) {
+    const double amount = double(speed) * dt;
+    if (!std::isfinite(amount)) {
+        throwBeyondDouble(where, std::string(motion) + " of " + inQuotes(node.path()) +
+                                     " in this step (" + floatText(speed) + " " + unit + " x " +
+                                     numberText(dt) + " s)");
+    }
+    return amount;
+}
+
+}  // namespace sg::detail
