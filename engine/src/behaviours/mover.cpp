@@ -2,6 +2,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "behaviours/step_range.hpp"
 #include "sg/math/angle.hpp"
 #include "sg/scene/scene.hpp"
 
@@ -16,22 +17,27 @@ std::vector<Parameter> Mover::parameters() {
 }
 
 void Mover::update(BehaviourContext& context) {
+    constexpr const char* where = "Mover::update()";
     const Input& input = context.input;
     Transform& self = context.transform;
     const double dt = context.frame.deltaTime;
-    const float step = float(double(speed) * dt);
-    // Whole turns taken out in double: a huge turnSpeed or step would make the float infinite.
-    const float turn = float(wrapSigned(radians(double(turnSpeed)) * dt));
+    // Computed only for the key that acts: an idle huge speed is no error.
+    const auto move = [&] {
+        return detail::stepAmount(where, "the move", self, speed, "units/s", dt);
+    };
+    const auto turn = [&] {
+        return detail::stepAmount(where, "the turn", self, turnSpeed, "degrees/s", dt);
+    };
     const glm::vec3 up(0.0f, 1.0f, 0.0f);
 
     if (input.held(Key::W)) {
-        self.translate({0.0f, 0.0f, step}, Space::Self);
+        drive_.drive(self, move());
     } else if (input.held(Key::S)) {
-        self.translate({0.0f, 0.0f, -step}, Space::Self);
+        drive_.drive(self, -move());
     } else if (input.held(Key::A)) {
-        self.rotate(up, -turn, Space::Self);
+        turn_.turn(where, self, up, -turn());
     } else if (input.held(Key::D)) {
-        self.rotate(up, turn, Space::Self);
+        turn_.turn(where, self, up, turn());
     } else if (input.held(Key::L)) {
         if (const Transform camera = context.scene.mainCamera())
             self.lookAt(camera.position());
@@ -41,7 +47,8 @@ void Mover::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (isRotating) {
         if (const Transform camera = context.scene.mainCamera()) {
-            self.rotateAround(camera.position(), up, turn);
+            // Whole turns taken out in double: the float angle of a huge step would be infinite.
+            self.rotateAround(camera.position(), up, float(wrapSigned(radians(turn()))));
         }
     }
 }

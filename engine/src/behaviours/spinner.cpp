@@ -1,6 +1,6 @@
 #include "sg/behaviours/spinner.hpp"
 
-#include "sg/math/angle.hpp"
+#include "behaviours/step_range.hpp"
 
 namespace sg {
 
@@ -20,9 +20,9 @@ void Spinner::update(BehaviourContext& context) {
         isRotating = !isRotating;
     if (!isRotating)
         return;
-    // Whole turns taken out in double: a huge speed or step would make the float angle infinite.
-    const double angle = wrapSigned(radians(double(speed)) * context.frame.deltaTime);
-    context.transform.rotate(axis, float(angle), Space::Self);
+    const double degrees = detail::stepAmount("Spinner::update()", "the turn", context.transform,
+                                              speed, "degrees/s", context.frame.deltaTime);
+    turn_.turn("Spinner::update()", context.transform, axis, degrees);
 }
 
 }  // namespace sg

@@ -4,7 +4,9 @@
 // A Scene owns its behaviours. Each frame it calls update() on every enabled behaviour in
 // hierarchy order (parents before children, siblings in order, a node's behaviours in the order
 // they were added), so a child's Orbit sees its target's new position in the same frame. start()
-// runs once, before the behaviour's first update().
+// runs before the behaviour's first update(), once it has returned: a start() that throws stops
+// the step, and the next step calls it again (the error was reported, and its cause, an Orbit's
+// missing target, may have been fixed since), where Unity would never start the behaviour.
 //
 // Parameters are named fields with a type; scene files set them by name, the inspector edits them
 // live, and `sg dump` can print them. A behaviour lists them in parameters(), pointing at its own
@@ -73,11 +75,15 @@ struct Parameter {
 //     taken before the first update), but must not call Scene::step().
 //   - FrameTime is double; the Transform API is float. Compute long-running quantities (angles,
 //     phases) in double and convert at the end, or they drift after minutes of simulated time.
+//     The same goes for a node's rotation or position: a float rotate() or translate() each frame
+//     rounds each frame. SelfTurn and ForwardDrive (accumulated_motion.hpp) total such motions in
+//     double and still add to what other code does to the node.
 //   - A disabled behaviour is neither updated nor started; start() runs before the first update
 //     after it is enabled.
 //   - The Transform calls refuse non-finite results (a motion that overflows a float) with
 //     NonFinite. Wrap angles in double (wrapSigned) so that a huge speed turns instead of
-//     overflowing.
+//     overflowing; a speed x dt beyond the range of a double wraps to NaN, which the built-in
+//     behaviours refuse first with OutOfRange ("... is beyond the range of a double").
 //   - The Scene puts "<Type>::update() on '<path>' at time <t>: " (or start()) in front of every
 //     sg::Error that start() or update() throws, keeping its code, so the message need not say
 //     which behaviour, node or time; a leading "<Type>::update(): " of its own is dropped.
