@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@
 
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/input_script.hpp"
+#include "sg/io/scene_file.hpp"
 #include "sg/io/scene_loader.hpp"
 #include "support/temp_folder.hpp"
 
@@ -146,6 +148,49 @@ TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
             expectSameWorlds(original, imported, path.stem().string() + "_baked", 1e-5f,
                              out.string() + " at " + std::to_string(t) + " s");
         }
+    }
+}
+
+// Bakes the scene `load` gives over [start, end] at `fps`, with the input script `keys`, writes
+// and imports it, and compares the import at every key with a straight run to that key (what
+// `sg dump --time` shows).
+void expectBakeReplaysAtEveryKey(const std::function<Scene()>& load, const std::string& keys,
+                                 double start, double end, double fps, const std::string& context) {
+    const InputScript script = InputScript::parse(keys);
+    Scene baked = load();
+    const BakedAnimation animation =
+        bakeAnimation(baked, {.start = start, .end = end, .fps = fps, .input = &script});
+    GltfExportOptions options;
+    options.animation = &animation;
+    const test::TempFolder dir;
+    const fs::path out = dir / "baked.glb";
+    exportGltf(baked, out, options);
+    Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
+    for (double t : animation.times) {
+        Scene original = load();
+        simulate(original, t, kDefaultTimeStep, &script);
+        simulate(imported, t);  // the animation's pose depends on the time only
+        expectSameWorlds(original, imported, "baked", 1e-5f,
+                         context + " at " + std::to_string(t) + " s");
+    }
+}
+
+Scene sceneOfText(const char* json) {
+    return parseSceneFile(json, "bake.json", BehaviourRegistry::withBuiltins());
+}
+
+// float(T1) < T1 for these ends: a clip that lasted float(T1) would wrap T1 itself back to the
+// pose at 0 when played looping.
+TEST(GltfRoundTrip, TheBakesEndShowsTheLastKey) {
+    const std::function<Scene()> bouncer = [] {
+        return sceneOfText(R"({"format": "sg-scene", "version": 1, "nodes": [{"name": "Cube",
+            "behaviours": [{"type": "Bouncer", "speed": 1, "distance": 1,
+                            "direction": [1, 0, 0]}]}]})");
+    };
+    for (double end : {2.3, 0.51, 2.8, 3.55}) {
+        ASSERT_LT(double(float(end)), end);
+        expectBakeReplaysAtEveryKey(bouncer, "", 0.0, end, 10.0,
+                                    "0:" + std::to_string(end) + " at 10 fps");
     }
 }
 

@@ -1,6 +1,7 @@
 // bakeAnimation(): behaviour motion sampled into key frames, and the glTF animation that
 // replays it (io/gltf_export_document.hpp).
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -171,6 +172,12 @@ Json animationJson(const BakedAnimation& animation, const NodeIndex& nodes, Buff
     if (animation.tracks.empty() || keys < 2)
         return nullptr;
     std::vector<float> times(animation.times.begin(), animation.times.end());
+    // A looping player (ours, GltfAnimation) wraps at the clip's duration, its last key time: if
+    // that rounded below the bake's end (float(2.3) < 2.3), playing the file at the end would
+    // show the first key, so it is rounded up instead. Rounding the end, not widening the
+    // player's wrap, leaves the playback of every other file as its key times say.
+    if (double(times.back()) < animation.times.back())
+        times.back() = std::nextafter(times.back(), std::numeric_limits<float>::infinity());
     for (std::size_t k = 1; k < keys; ++k) {
         if (!(times[k] > times[k - 1])) {
             throw Error(ErrorCode::InvalidArgument,
