@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -60,6 +62,54 @@ TEST_F(Simulation, ContinuesFromTheScenesTime) {
     EXPECT_EQ(recorder.frames[2].time, 0.75);
     EXPECT_EQ(recorder.frames[3].time, 1.0);
     EXPECT_EQ(recorder.frames[4].time, 1.2);
+}
+
+// The frame ends of one run to `end`, and of runs that stop at each of `stops` on the way.
+std::vector<double> frameEnds(double end, double dt, const std::vector<double>& stops) {
+    Scene scene;
+    std::vector<std::string> log;
+    auto& r = scene.addBehaviour<test::Recorder>(scene.create("Node"), log, "node");
+    for (double stop : stops)
+        simulate(scene, stop, dt);
+    simulate(scene, end, dt);
+    std::vector<double> ends;
+    for (const FrameTime& f : r.frames)
+        ends.push_back(f.time);
+    return ends;
+}
+
+// Steps count from time 0, not from where a run starts, so stopping and going on takes a
+// straight run's steps plus the stops; a stop within rounding of a boundary takes its place
+// (35 * 0.04 is 1.4000000000000001), leaving no sliver step.
+TEST(SimulationGrid, StoppingAnywhereKeepsTheStepsOfAStraightRun) {
+    struct Row {
+        double end, dt;
+        std::vector<double> stops;
+    };
+    std::vector<double> bakeKeys;  // 1/24 s against 1/60 s steps, as a bake at 24 fps stops
+    for (int k = 1; k < 12; ++k)
+        bakeKeys.push_back(k / 24.0);
+    std::vector<double> offsetKeys;  // every key between grid points
+    for (int k = 0; k < 15; ++k)
+        offsetKeys.push_back(0.01 + k / 30.0);
+    for (const Row& row : {
+             Row{0.5, 1.0 / 60.0, bakeKeys},
+             Row{0.51, 1.0 / 60.0, offsetKeys},
+             Row{1.0, 0.1, {0.25, 0.55, 0.56}},
+             Row{2.0, 0.04, {1.4, 1.5}},
+         }) {
+        std::vector<double> expected = frameEnds(row.end, row.dt, {});
+        for (double stop : row.stops) {
+            const auto near = std::find_if(expected.begin(), expected.end(),
+                                           [&](double t) { return std::abs(t - stop) <= 1e-12; });
+            if (near != expected.end())
+                *near = stop;
+            else
+                expected.insert(std::upper_bound(expected.begin(), expected.end(), stop), stop);
+        }
+        EXPECT_EQ(frameEnds(row.end, row.dt, row.stops), expected)
+            << "to " << row.end << " in steps of " << row.dt;
+    }
 }
 
 TEST_F(Simulation, RejectsBadArguments) {
@@ -139,8 +189,9 @@ TEST(SimulationInput, SplitRunsApplyEveryEventOnce) {
     simulate(scene, 1.25, 0.1, &script, &input);
     simulate(scene, 3.0, 0.1, &script, &input);
     EXPECT_EQ(presses, 2);
-    // The tap's frame, then [1, 1.1), [1.1, 1.2), [1.2, 1.25), [1.25, 1.35), [1.35, 1.45).
-    EXPECT_EQ(heldFrames, 1 + 5);
+    // The tap's frame, then [1, 1.1), [1.1, 1.2), [1.2, 1.25), [1.25, 1.3), [1.3, 1.4),
+    // [1.4, 1.5): the steps go on from 1.25 on the grid of 0.1.
+    EXPECT_EQ(heldFrames, 1 + 6);
 }
 
 }  // namespace

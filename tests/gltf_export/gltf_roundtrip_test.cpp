@@ -8,8 +8,8 @@
 //           an ulp or two (observed: bit-identical worlds but one node of simple_transform, off
 //           by 1.2e-7).
 //   baked   1e-5. At a key the animation holds the bake's own sample, but the bake simulates in
-//           runs that stop at every key while the reference runs straight through in 1/60 s steps,
-//           so behaviours that add up per step round differently; and key times are stored as
+//           runs that stop at every key, splitting the reference's 1/60 s step there in two, so
+//           behaviours that add up per step round differently; and key times are stored as
 //           32-bit floats, so the importer samples up to 1e-7 s off the key. Observed at most
 //           1.2e-6 (simple_car driving, after 4 s).
 #include <gtest/gtest.h>
@@ -177,6 +177,33 @@ void expectBakeReplaysAtEveryKey(const std::function<Scene()>& load, const std::
 
 Scene sceneOfText(const char* json) {
     return parseSceneFile(json, "bake.json", BehaviourRegistry::withBuiltins());
+}
+
+Scene loadMover() {
+    return sceneOfText(R"({"format": "sg-scene", "version": 1, "nodes": [
+        {"name": "Car", "behaviours": [{"type": "Mover", "speed": 10}]}]})");
+}
+
+// The bake stops at every key; keys off the 1/60 s step grid (1/24 s, 0.01 + 1/30 s) must not
+// shift the steps after them, or a key press lands in another step than in `sg dump`'s run.
+TEST(GltfRoundTrip, KeysOffTheStepGridKeepTheStepsOfAStraightRun) {
+    struct Row {
+        std::function<Scene()> load;
+        const char* keys;
+        double start, end, fps;
+    };
+    const std::function<Scene()> transform = [] {
+        return loadOriginal(fs::path(SG_SCENES_DIR) / "simple_transform.json");
+    };
+    for (const Row& row : {
+             Row{loadMover, "0.05 down W\n", 0.0, 0.5, 24.0},
+             Row{loadMover, "0.05 down W\n", 0.01, 0.51, 30.0},
+             Row{transform, "0.6 down W\n1.3 up W\n", 0.5, 2.9, 24.0},
+         }) {
+        expectBakeReplaysAtEveryKey(row.load, row.keys, row.start, row.end, row.fps,
+                                    std::to_string(row.start) + ":" + std::to_string(row.end) +
+                                        " at " + std::to_string(row.fps) + " fps");
+    }
 }
 
 // float(T1) < T1 for these ends: a clip that lasted float(T1) would wrap T1 itself back to the

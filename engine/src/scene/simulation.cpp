@@ -1,5 +1,6 @@
 #include "sg/scene/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,6 +17,24 @@ namespace sg {
 double snapStepBoundary(double boundary) {
     return boundary - 16.0 * std::numeric_limits<double>::epsilon() * std::abs(boundary);
 }
+
+namespace {
+
+// The index k of the first step boundary k * dt past `from`; one within rounding above `from`
+// counts as reached (snapStepBoundary()), so that no sliver step follows a stop just short of
+// it. The grid counts from time 0, not from `from`, so that a run stopped anywhere and resumed
+// takes the steps of one straight run, plus the stop. simulate()'s checks keep from / dt below
+// about 2^54, since dt is above the resolution of time there.
+std::uint64_t firstBoundaryAfter(double from, double dt) {
+    std::uint64_t k = static_cast<std::uint64_t>(std::max(0.0, std::floor(from / dt))) + 1;
+    while (k > 1 && snapStepBoundary(double(k - 1) * dt) > from)
+        --k;
+    while (snapStepBoundary(double(k) * dt) <= from)
+        ++k;
+    return k;
+}
+
+}  // namespace
 
 void simulate(Scene& scene, double endTime, double dt, const InputScript* script, Input* input) {
     const double start = scene.time();
@@ -43,9 +62,9 @@ void simulate(Scene& scene, double endTime, double dt, const InputScript* script
     // The last step ends exactly at endTime; one that would end within rounding of it is the
     // last one too, so no step shorter than rounding noise is ever taken.
     const double last = snapStepBoundary(endTime);
-    for (std::uint64_t i = 0; scene.time() < endTime; ++i) {
+    for (std::uint64_t k = firstBoundaryAfter(start, dt); scene.time() < endTime; ++k) {
         const double from = scene.time();
-        double to = start + double(i + 1) * dt;
+        double to = double(k) * dt;
         if (to >= last)
             to = endTime;
         if (script != nullptr)

@@ -66,8 +66,9 @@ struct BakedAnimation {
 inline constexpr std::size_t kMaxBakeKeys = 1'000'000;
 inline constexpr std::size_t kMaxBakeSamples = 10'000'000;  // keys x nodes (40 bytes each)
 
-// Simulates `scene` from its current time to options.end (steps of options.dt, landing on every
-// key time) and samples every node's local TRS at each key time. InvalidArgument for options out
+// Simulates `scene` from its current time to options.end (simulate()'s steps of options.dt,
+// counted from time 0, split at every key time, so that a key shows what `sg dump --time` shows)
+// and samples every node's local TRS at each key time. InvalidArgument for options out
 // of range (non-finite, start before the scene's time, end before start, fps <= 0, more than the
 // caps); Unsupported when a behaviour creates or destroys nodes during the bake.
 BakedAnimation bakeAnimation(Scene& scene, const GltfBakeOptions& options);
