@@ -63,9 +63,11 @@ glm::dquat localRotation(const json& n) {
                       r.at(2).get<double>());
 }
 
+// The angle of the turn from a to b, from its sine and cosine: 2 acos(|a . b|) alone has no
+// precision near 0, where a float quaternion's last ulp (6e-8 in the dot) reads as 0.03 degrees.
 double degreesBetween(const glm::dquat& a, const glm::dquat& b) {
-    const double d = std::min(1.0, std::abs(glm::dot(a, b)));
-    return glm::degrees(2.0 * std::acos(d));
+    const glm::dquat d = glm::conjugate(a) * b;
+    return glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(d.x, d.y, d.z)), std::abs(d.w)));
 }
 
 // Unity's Quaternion.Euler(x, y, z) in degrees.
