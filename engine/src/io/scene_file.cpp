@@ -110,7 +110,8 @@ class SceneBuilder {
     struct PendingReference {
         NodeReference* reference;
         JsonValue value;
-        Transform owner;  // the behaviour's node, where the parameter is outsideSubtree
+        Transform owner;   // the behaviour's node, where the parameter is outsideSubtree
+        Transform reader;  // the behaviour's node
     };
     struct Attached {
         Transform node;
@@ -431,7 +432,7 @@ class SceneBuilder {
                     static_assert(std::is_same_v<T, NodeReference>);
                     value.string();  // a path; checked for its type now, resolved at the end
                     references_.push_back(
-                        {target, value, parameter.outsideSubtree ? node : Transform()});
+                        {target, value, parameter.outsideSubtree ? node : Transform(), node});
                 }
             },
             parameter.value);
@@ -448,6 +449,37 @@ class SceneBuilder {
                                    ", the behaviour's own node, so it would move with it");
             }
             pending.reference->node = target;
+            warnIfMovedLater(pending, target);
+        }
+    }
+
+    // Scene::step() runs behaviours in hierarchy order, and a behaviour reads its reference where
+    // that node is when its own turn comes. A behaviour on the target, or on an ancestor of it,
+    // that comes later in that order moves the target after the read: the reader then follows
+    // where the target was one step before, an error of about the target's speed x dt.
+    void warnIfMovedLater(const PendingReference& pending, const Transform& target) {
+        if (options_.warnings == nullptr)
+            return;
+        if (hierarchyIndex_.empty()) {
+            std::size_t index = 0;
+            for (const Transform node : scene_.transforms().hierarchyOrder()) {
+                if (node)
+                    hierarchyIndex_[node.handle().index] = index++;
+            }
+        }
+        const std::size_t reads = hierarchyIndex_.at(pending.reader.handle().index);
+        for (Transform mover = target; mover; mover = mover.parent()) {
+            if (mover == pending.reader || hierarchyIndex_.at(mover.handle().index) < reads ||
+                scene_.behavioursOf(mover).empty()) {
+                continue;
+            }
+            options_.warnings->push_back(
+                pending.value.source() + ": " + json::displayPointer(pending.value.pointer()) +
+                ": " + inQuotes(target.path()) + " is moved by a behaviour of " +
+                inQuotes(mover.path()) +
+                ", which runs after this one in each frame (hierarchy order), so this one sees "
+                "it where it was a step before");
+            return;
         }
     }
 
@@ -455,6 +487,8 @@ class SceneBuilder {
     const BehaviourRegistry& registry_;
     const SceneFileOptions& options_;
     std::vector<PendingReference> references_;
+    // Slot index -> position in hierarchy order, made when the first reference needs it.
+    std::unordered_map<std::uint32_t, std::size_t> hierarchyIndex_;
     std::vector<Attached> attached_;
     // The JSON pointer of each node the file itself made, by slot index (models' nodes have none).
     std::unordered_map<std::uint32_t, std::string> nodePointers_;
