@@ -86,7 +86,11 @@ class Scene {
   public:
     Scene();
     ~Scene();
-    // Pitfall: a moved-from Scene may only be destroyed or assigned to.
+    // Moving keeps the nodes where they are (the tree is on the heap): Transforms and handles into
+    // a scene go on working in the Scene it was moved into. Pitfalls: a moved-from Scene may only
+    // be destroyed or assigned to; and assigning a Scene over another destroys the old one's
+    // nodes, so Transforms taken from it dangle as they do when a Scene is destroyed (take new
+    // ones from the new scene, e.g. by find()).
     Scene(Scene&&) noexcept;
     Scene& operator=(Scene&&) noexcept;
 
