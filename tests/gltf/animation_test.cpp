@@ -173,6 +173,12 @@ TEST(GltfAnimationBehaviour, ASplineThatOverflowsIsAnErrorNamingItsChannel) {
     EXPECT_TRUE(throwsError([&] { animation->apply(scene, 1.0); }, ErrorCode::NonFinite,
                             "GltfAnimation: clip 0 'Move', channel 0 (translation of 'test/Box'): "
                             "the sampled value (inf, 0, 0) is not finite (the curve overflows)"));
+    // The clip's name comes from the file: quoted as every name is, control bytes escaped.
+    animation->clips[0].name = "Mo\nve";
+    EXPECT_TRUE(throwsError([&] { animation->apply(scene, 1.0); }, ErrorCode::NonFinite,
+                            "GltfAnimation: clip 0 'Mo\\x0ave', channel 0 (translation of "
+                            "'test/Box'): the sampled value (inf, 0, 0) is not finite (the curve "
+                            "overflows)"));
 }
 
 TEST(GltfAnimationBehaviour, MorphWeightsAreAnimated) {

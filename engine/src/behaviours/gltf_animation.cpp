@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/in_quotes.hpp"
 #include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 #include "sg/math/quaternion.hpp"
@@ -42,11 +43,11 @@ Error overflowed(const AnimationClip& clip, std::size_t clipIndex, std::size_t c
     const AnimationChannel& channel = clip.channels[channelIndex];
     std::string values;
     for (float v : value)
-        values += (values.empty() ? "" : ", ") + detail::numberText(v);
+        values += (values.empty() ? "" : ", ") + detail::floatText(v);
     return Error(ErrorCode::NonFinite,
-                 "GltfAnimation: clip " + std::to_string(clipIndex) + " '" + clip.name +
-                     "', channel " + std::to_string(channelIndex) + " (" + pathName(channel.path) +
-                     " of '" + channel.node.path() + "'): the sampled value (" + values +
+                 "GltfAnimation: clip " + std::to_string(clipIndex) + " " + inQuotes(clip.name) +
+                     ", channel " + std::to_string(channelIndex) + " (" + pathName(channel.path) +
+                     " of " + inQuotes(channel.node.path()) + "): the sampled value (" + values +
                      ") is not finite (the curve overflows)");
 }
 
