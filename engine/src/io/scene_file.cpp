@@ -463,8 +463,12 @@ class SceneBuilder {
         if (hierarchyIndex_.empty()) {
             std::size_t index = 0;
             for (const Transform node : scene_.transforms().hierarchyOrder()) {
-                if (node)
-                    hierarchyIndex_[node.handle().index] = index++;
+                if (!node)
+                    continue;
+                const std::uint32_t slot = node.handle().index;
+                if (slot >= hierarchyIndex_.size())
+                    hierarchyIndex_.resize(std::size_t(slot) + 1);
+                hierarchyIndex_[slot] = index++;
             }
         }
         const std::size_t reads = hierarchyIndex_.at(pending.reader.handle().index);
@@ -487,8 +491,9 @@ class SceneBuilder {
     const BehaviourRegistry& registry_;
     const SceneFileOptions& options_;
     std::vector<PendingReference> references_;
-    // Slot index -> position in hierarchy order, made when the first reference needs it.
-    std::unordered_map<std::uint32_t, std::size_t> hierarchyIndex_;
+    // Position in hierarchy order by slot index (slots of a loaded scene are dense), made when
+    // the first reference needs it.
+    std::vector<std::size_t> hierarchyIndex_;
     std::vector<Attached> attached_;
     // The JSON pointer of each node the file itself made, by slot index (models' nodes have none).
     std::unordered_map<std::uint32_t, std::string> nodePointers_;
