@@ -23,17 +23,17 @@ constexpr std::string_view kHelp =
     R"(usage: sg dump SCENE.json [--time T] [--dt S] [--input SCRIPT.txt]
        sg dump MODEL.gltf|MODEL.glb [same options] [--scene S]
 
-Loads a scene file or a glTF 2.0 model (whose animations play as scene time passes), runs its behaviours from time 0 to T in steps of S seconds (the last step
-shortened to land exactly on T) and prints JSON: the time, and every node in hierarchy order
-(parents before children, siblings in file order) with its path, its local position, rotation
-(quaternion x, y, z, w) and scale, and its world matrix (16 numbers, column-major: the
-translation is numbers 13 to 15).
+Loads a scene file or a glTF 2.0 model (whose animations play as scene time passes), runs its
+behaviours from time 0 to T in steps of S seconds (the last step shortened to land exactly on
+T) and prints JSON: the time, and every node in hierarchy order (parents before children,
+siblings in file order) with its path, its local position, rotation (quaternion x, y, z, w) and
+scale, and its world matrix (16 numbers, column-major: the translation is numbers 13 to 15).
 
   --time T      seconds to simulate, T >= 0 (default 0: the scene as loaded)
   --dt S        time step in seconds, S > 0 (default 1/60); T / S may be at most 10000000
                 steps
-  --input FILE  key presses to replay (a file, not a folder), one a line: `<seconds> <down|up|tap> <KEY>`
-                (e.g. `0 down W`, `1 up W`, `0.5 tap Space`)
+  --input FILE  key presses to replay (a file, not a folder), one a line:
+                `<seconds> <down|up|tap> <KEY>` (e.g. `0 down W`, `1 up W`, `0.5 tap Space`)
   --scene S     glTF only (a usage error for a .json scene file): the scene to load, by
                 index or name (default: the file's default scene, else scene 0)
 

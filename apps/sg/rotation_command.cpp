@@ -64,7 +64,8 @@ null when the line was refused before its id had been read (a syntax error befor
 byte before or inside it, say).
 
 Example:
-  echo '{"id": 1, "from": "euler", "value": [45, 30, 60], "to": ["quat", "euler:XYZ:intrinsic"]}' | sg rotation
+  echo '{"id": 1, "from": "euler", "value": [45, 30, 60], "to": ["quat", "euler:XYZ:intrinsic"]}' \
+    | sg rotation
 )";
 
 // The longest request line, without its newline.

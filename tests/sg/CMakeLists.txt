@@ -25,6 +25,11 @@ function(sg_cli_test name status pattern)
 endfunction()
 
 sg_cli_test(usage 0 "^usage: sg <command>" help)
+add_test(NAME cli.help_width
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sg>
+                 "-DCOMMANDS=help|rotation|diff|dump|render|export|validate"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/help_width.cmake)
+set_tests_properties(cli.help_width PROPERTIES LABELS cli)
 sg_cli_test(no_command 2 "^usage: sg <command>")
 sg_cli_test(unknown_command 2 "^sg: unknown command 'frobnicate'\n\nusage: sg <command>"
             frobnicate)

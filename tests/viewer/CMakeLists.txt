@@ -88,6 +88,10 @@ sg_viewer_xvfb_test(missing_fails_when_required 1
 
 # --- Without a window: the command line.
 sg_viewer_test(help CHECKS --expect-output "usage: sgview \\[SCENE\\]" ARGS --help)
+add_test(NAME viewer.help_width
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sgview>
+                 -P ${PROJECT_SOURCE_DIR}/tests/sg/help_width.cmake)
+set_tests_properties(viewer.help_width PROPERTIES LABELS viewer)
 sg_viewer_test(usage_error CHECKS --expect-exit 2
                --expect-output "sgview: --frames wants a whole number 1..1000000, not '0' \\(see sgview --help\\)"
                ARGS --frames 0)
