@@ -15,3 +15,12 @@ add_test(NAME install.doc_excerpts.scenes_in_code
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DDOC=docs/scenes-in-code.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_excerpts_test.cmake)
 set_tests_properties(install.doc_excerpts.scenes_in_code PROPERTIES LABELS unit)
+# Every docs C++ block that shows its #include lines compiles with just those (syntax only).
+set(SG_SNIPPET_INCLUDES
+    "${CMAKE_SOURCE_DIR}/engine/include;$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>")
+add_test(NAME install.doc_snippets_compile
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=${SG_SNIPPET_INCLUDES}"
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_snippets_test.cmake)
+set_tests_properties(install.doc_snippets_compile PROPERTIES LABELS unit)
