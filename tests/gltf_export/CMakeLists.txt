@@ -41,10 +41,10 @@ sg_export_test(help 0 "usage: sg export SCENE -o OUT.glb\\|OUT.gltf \\[--bake T0
 add_test(NAME cli.export.listed COMMAND sg help)
 set_tests_properties(cli.export.listed PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
                      "export +write a scene as glTF 2.0")
-sg_export_test(glb 0 "^wrote solar.glb \\(9 nodes, [0-9]+ bytes\\)"
+sg_export_test(glb 0 "^sg export: wrote solar.glb \\(9 nodes, [0-9]+ bytes\\)"
                ${SG_EXPORT_SCENES}/simple_solar.json -o solar.glb)
 sg_export_test(gltf_baked 0
-               "^wrote baked/solar.gltf \\(9 nodes, 31 keys from 0 s to 1 s, 5 animated channels, [0-9]+ bytes\\)"
+               "^sg export: wrote baked/solar.gltf \\(9 nodes, 31 keys from 0 s to 1 s, 5 animated channels, [0-9]+ bytes\\)"
                ${SG_EXPORT_SCENES}/simple_solar.json --bake 0:1 --fps=30 -o baked/solar.gltf)
 # A morph-weights channel cannot be baked: the export says which one it leaves out.
 sg_export_test(weights_not_baked 0
