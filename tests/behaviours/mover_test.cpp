@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "behaviour_support.hpp"
 #include "sg/behaviours/mover.hpp"
@@ -193,6 +194,136 @@ TEST(Mover, DrivesOnFromWhereOthersPutIt) {
     const glm::vec3 before = cube.position();
     test::run(scene, 2.5, 1.0 / 60.0, {}, &input);
     EXPECT_TRUE(near(cube.position(), glm::dvec3(before) + glm::dvec3(5, 0, 0)));
+}
+
+// Circling the camera in closed form: the cube from `start` (facing +Z) turned by `degrees` about
+// world +Y through `centre`.
+struct CirclePose {
+    glm::dvec3 position;
+    glm::dquat rotation;
+};
+CirclePose circled(const glm::dvec3& start, const glm::dvec3& centre, double degrees) {
+    const glm::dquat turn = aboutAxis(degrees, {0, 1, 0});
+    return {centre + turn * (start - centre), turn};
+}
+
+struct LongCircleCase {
+    const char* name;
+    double seconds;
+    double dt;
+};
+
+void PrintTo(const LongCircleCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class MoverLongCircle : public ::testing::TestWithParam<LongCircleCase> {};
+
+// Hours of R: the angle is totalled in double and the pose written from it, so the cube stays
+// on its circle (radius 10 about the camera's vertical) at the closed-form angle, whatever the
+// step (7e-7 off it here). A float rotateAround() per step drifted off both, more than the
+// tolerances at every step: after 10000 s at 60 Hz 1.6e-3 off, 1.7e-4 outside the radius and
+// 1.2e-3 rad off the angle; after 1000 s at 30, 60 and 240 Hz 5e-5, 1.9e-4 and 2.4e-4 off.
+TEST_P(MoverLongCircle, StaysOnTheCircleAtSpeedTimesTime) {
+    const LongCircleCase& c = GetParam();
+    Scene scene;
+    Transform cube = scene.create("Cube");
+    Transform camera = scene.create("Main Camera");
+    camera.setLocalPosition({0, 1, -10});
+    scene.cameras().set(camera.handle(), {});
+    Mover& mover = scene.addBehaviour<Mover>(cube);
+    mover.turnSpeed = 137.0f;
+    test::run(scene, c.seconds, c.dt, "0 tap R\n");
+    const glm::dvec3 centre(0, 1, -10);
+    const CirclePose expected = circled({0, 0, 0}, centre, 137.0 * c.seconds);
+    const glm::dvec3 offset = glm::dvec3(cube.position()) - centre;
+    EXPECT_NEAR(glm::length(glm::dvec3(offset.x, 0, offset.z)), 10.0, 4e-6);  // float's rounding
+    EXPECT_NEAR(offset.y, -1.0, 1e-6);
+    EXPECT_TRUE(near(cube.position(), expected.position, 1e-5));
+    EXPECT_TRUE(sameRotation(cube.rotation(), expected.rotation, 4e-7));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mover, MoverLongCircle,
+    ::testing::Values(LongCircleCase{"TenThousandSecondsAt60Hz", 10000.0, 1.0 / 60.0},
+                      LongCircleCase{"AThousandSecondsAt30Hz", 1000.0, 1.0 / 30.0},
+                      LongCircleCase{"AThousandSecondsAt60Hz", 1000.0, 1.0 / 60.0},
+                      LongCircleCase{"AThousandSecondsAt240Hz", 1000.0, 1.0 / 240.0}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// The same hold of R at three steps ends in the same place, to a float's rounding (a float
+// rotateAround() per step ended 2.0e-4 and 2.3e-4 apart).
+TEST(Mover, CirclingDoesNotDependOnTheStep) {
+    std::vector<glm::vec3> ends;
+    for (const double dt : {1.0 / 30.0, 1.0 / 60.0, 1.0 / 240.0}) {
+        Scene scene;
+        Transform cube = scene.create("Cube");
+        Transform camera = scene.create("Main Camera");
+        camera.setLocalPosition({0, 1, -10});
+        scene.cameras().set(camera.handle(), {});
+        scene.addBehaviour<Mover>(cube).turnSpeed = 137.0f;
+        test::run(scene, 1000.0, dt, "0 tap R\n");
+        ends.push_back(cube.position());
+    }
+    EXPECT_TRUE(near(ends[0], glm::dvec3(ends[1]), 1e-5));
+    EXPECT_TRUE(near(ends[2], glm::dvec3(ends[1]), 1e-5));
+}
+
+// The lecture's frame, step by step in double: the key's move or turn, then RotateAround.
+CirclePose lectureFrames(char key, double seconds, double dt) {
+    const glm::dvec3 centre(0, 1, -10), up(0, 1, 0);
+    CirclePose pose{{0, 0, 0}, {1, 0, 0, 0}};
+    for (double t = 0; t < seconds - dt / 2; t += dt) {
+        if (key == 'W')
+            pose.position += 10.0 * dt * (pose.rotation * glm::dvec3(0, 0, 1));
+        if (key == 'D')
+            pose.rotation = pose.rotation * aboutAxis(90.0 * dt, up);
+        const glm::dquat turn = aboutAxis(90.0 * dt, up);
+        pose = {centre + turn * (pose.position - centre), turn * pose.rotation};
+    }
+    return pose;
+}
+
+// R with W or D held: every frame takes the key's step, then circles from where it left the
+// cube, as the lecture's Translate or Rotate and RotateAround do one after the other.
+TEST(Mover, RComposesWithWAndDFrameByFrame) {
+    for (const char key : {'W', 'D'}) {
+        Scene other;
+        Transform node = other.create("Cube");
+        Transform eye = other.create("Main Camera");
+        eye.setLocalPosition({0, 1, -10});
+        other.cameras().set(eye.handle(), {});
+        other.addBehaviour<Mover>(node);
+        test::run(other, 2.0, 1.0 / 60.0, std::string("0 down ") + key + "\n0 tap R\n");
+        const CirclePose expected = lectureFrames(key, 2.0, 1.0 / 60.0);
+        EXPECT_TRUE(near(node.position(), expected.position)) << key;
+        EXPECT_TRUE(sameRotation(node.rotation(), expected.rotation)) << key;
+    }
+}
+
+// Whatever else moves the cube, or the camera, is where the circling goes on from: a position
+// set between runs, a moved camera (a new centre), a parent that moves.
+TEST(Mover, CirclesOnFromWhereOthersPutIt) {
+    Scene scene;
+    Transform parent = scene.create("Parent");
+    Transform cube = scene.create("Cube", parent);
+    Transform camera = scene.create("Main Camera");
+    camera.setLocalPosition({0, 1, -10});
+    scene.cameras().set(camera.handle(), {});
+    scene.addBehaviour<Mover>(cube);
+    test::run(scene, 1.0, 1.0 / 60.0, "0 tap R\n");
+    EXPECT_TRUE(near(cube.position(), {10, 0, -10}));
+    cube.setLocalPosition({0, 0, 0});  // the rotation stays a quarter turn
+    test::run(scene, 2.0, 1.0 / 60.0);
+    EXPECT_TRUE(near(cube.position(), {10, 0, -10}));
+    EXPECT_TRUE(sameRotation(cube.rotation(), aboutAxis(180, {0, 1, 0})));
+    camera.setLocalPosition({10, 1, 0});  // now a quarter turn about (10, y, 0)
+    test::run(scene, 3.0, 1.0 / 60.0);
+    EXPECT_TRUE(near(cube.position(), {0, 0, 0}));
+    parent.setLocalPosition({0, 0, 5});  // carries the cube to (0, 0, 5): offset (-10, -1, 5)
+    test::run(scene, 4.0, 1.0 / 60.0);
+    EXPECT_TRUE(near(cube.position(), {15, 0, 10}));
+    EXPECT_TRUE(sameRotation(cube.rotation(), kIdentity));
 }
 
 }  // namespace

@@ -9,6 +9,20 @@
 #include "sg/math/angle.hpp"
 
 namespace sg {
+namespace {
+
+// Into [0, 720): a whole turn of the half-angle quaternion, so that the written quaternion keeps
+// its sign from frame to frame as the products of per-frame turns do.
+double wrapTurn(double degrees) {
+    if (degrees < 0.0 || degrees >= 720.0) {  // fmod only on a wrap: it costs what the rest does
+        degrees = std::fmod(degrees, 720.0);
+        if (degrees < 0.0)
+            degrees += 720.0;
+    }
+    return degrees;
+}
+
+}  // namespace
 
 void SelfTurn::turn(const char* where, Transform& node, const glm::vec3& axis, double degrees) {
     const glm::quat now = node.localRotation();
@@ -21,12 +35,7 @@ void SelfTurn::turn(const char* where, Transform& node, const glm::vec3& axis, d
         axis_ = axis;
         degrees_ = 0.0;
     }
-    degrees_ += degrees;
-    if (degrees_ < 0.0 || degrees_ >= 720.0) {  // fmod only on a wrap: it costs what the rest does
-        degrees_ = std::fmod(degrees_, 720.0);
-        if (degrees_ < 0.0)
-            degrees_ += 720.0;
-    }
+    degrees_ = wrapTurn(degrees_ + degrees);
     // The product in double too, so that only the final rounding to float is left.
     const glm::dquat turned = glm::dquat(base_) * glm::angleAxis(radians(degrees_), unit_);
     node.setLocalRotation(glm::quat(turned));
@@ -48,6 +57,28 @@ void ForwardDrive::drive(Transform& node, double distance) {
     distance_ += distance;
     node.setLocalPosition(glm::vec3(base_ + distance_ * glm::dvec3(direction_)));
     written_.record(node.localPosition());
+}
+
+void TurnAround::turn(const char* where, Transform& node, const glm::vec3& point,
+                      const glm::vec3& axis, double degrees) {
+    const Pose now{node.position(), node.rotation()};
+    if (written_.overwritten(now) || point != point_ || axis != axis_) {
+        const auto name = [&] { return inQuotes(node.path()); };
+        checks::requireFinite(where, point, name);
+        checks::requireAxis(where, axis, name);
+        unit_ = glm::normalize(glm::dvec3(axis));
+        basePosition_ = glm::dvec3(now.position);
+        baseRotation_ = glm::dquat(now.rotation);
+        point_ = point;
+        axis_ = axis;
+        degrees_ = 0.0;
+    }
+    degrees_ = wrapTurn(degrees_ + degrees);
+    const glm::dquat turned = glm::angleAxis(radians(degrees_), unit_);
+    const glm::dvec3 centre(point_);
+    node.setPositionAndRotation(glm::vec3(centre + turned * (basePosition_ - centre)),
+                                glm::quat(turned * baseRotation_));
+    written_.record({node.position(), node.rotation()});
 }
 
 }  // namespace sg

@@ -3,7 +3,6 @@
 #include <glm/vec3.hpp>
 
 #include "behaviours/step_range.hpp"
-#include "sg/math/angle.hpp"
 #include "sg/scene/scene.hpp"
 
 namespace sg {
@@ -46,10 +45,8 @@ void Mover::update(BehaviourContext& context) {
     if (input.pressed(Key::R))
         isRotating = !isRotating;
     if (isRotating) {
-        if (const Transform camera = context.scene.mainCamera()) {
-            // Whole turns taken out in double: the float angle of a huge step would be infinite.
-            self.rotateAround(camera.position(), up, float(wrapSigned(radians(turn()))));
-        }
+        if (const Transform camera = context.scene.mainCamera())
+            circle_.turn(where, self, camera.position(), up, turn());
     }
 }
 

@@ -11,10 +11,14 @@
 // the main camera about the world up axis (rotateAround) at turnSpeed degrees per second.
 // The lecture toggles on every frame R is held and chains R into the else-ifs, so holding W
 // blocked the toggle; here a press toggles once, whatever else is held.
-// W/S and A/D total their distance and angle in double (ForwardDrive, SelfTurn), so a long drive
-// ends at speed * t from its start to a float's rounding, whatever the steps (a float translate()
-// per frame ended 339 units short of 100000 after 10000 s at 60 Hz). A step whose move or turn
-// (speed x dt) is beyond the range of a double is OutOfRange.
+// W/S, A/D and the circling total their distance and angles in double (ForwardDrive, SelfTurn,
+// TurnAround), so a long drive ends at speed * t from its start to a float's rounding, whatever
+// the steps: a float translate() per frame ended 339 units short of 100000 after 10000 s at
+// 60 Hz, and a float rotateAround() per frame, circling at 137 degrees/s for 10000 s at 60 Hz,
+// ended 1.6e-3 off the closed form, 1.7e-4 outside its radius of 10 and 1.2e-3 rad off its
+// angle, in a way that changed with the step. Each key's step still starts from whatever the
+// other keys, or anything else, did to the node the frame before, as the lecture's calls do.
+// A step whose move or turn (speed x dt) is beyond the range of a double is OutOfRange.
 #pragma once
 
 #include <string_view>
@@ -40,6 +44,7 @@ class Mover : public Behaviour {
   private:
     ForwardDrive drive_;
     SelfTurn turn_;
+    TurnAround circle_;
 };
 
 }  // namespace sg
