@@ -195,6 +195,7 @@ void TransformTree::relayout() {
     appendPathValid_ = false;
     appendPath_.clear();
     holes_ = 0;
+    ++layoutChanges_;  // every node may have a new dense index
     checkLayout();
 }
 

@@ -144,6 +144,7 @@ void TransformTree::moveToSiblingEnd(std::uint32_t id, bool first) {
     unlink(id);
     linkBefore(id, parent, first ? nodes_[parent].firstChild : kNone);
     layoutStale_ = true;
+    ++layoutChanges_;
 }
 
 // index < the parent's childCount. Sibling order is preorder order, so a real move marks the
@@ -155,6 +156,7 @@ void TransformTree::moveToSiblingIndex(std::uint32_t id, std::size_t index) {
     unlink(id);
     linkBefore(id, parent, index == nodes_[parent].childCount ? kNone : childAt(parent, index));
     layoutStale_ = true;
+    ++layoutChanges_;
 }
 
 namespace {
@@ -215,6 +217,7 @@ void TransformTree::reparent(std::uint32_t id, std::uint32_t parent, bool keepWo
     unlink(id);
     linkLast(id, parent);
     layoutStale_ = true;
+    ++layoutChanges_;
     if (keepWorld) {
         const std::uint32_t d = nodes_[id].dense;
         dense_[d].position = pose.position;
@@ -253,8 +256,10 @@ void TransformTree::detachChildren(std::uint32_t id, const char* where) {
         local.scale = pose.scale;
         markMoved(child);
     }
-    if (!poses.empty())
+    if (!poses.empty()) {
         layoutStale_ = true;
+        ++layoutChanges_;
+    }
 }
 
 }  // namespace sg

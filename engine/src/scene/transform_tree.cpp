@@ -87,6 +87,9 @@ void TransformTree::takeNodes(TransformTree& other) noexcept {
     options_ = other.options_;
     threadedMoves_ = other.threadedMoves_;
     stats_ = std::exchange(other.stats_, {});
+    // Ranges over either tree's old nodes are stale now: the moved-from one has none left.
+    ++layoutChanges_;
+    ++other.layoutChanges_;
 }
 
 namespace {
@@ -243,6 +246,7 @@ Transform TransformTree::create(std::string_view name, const Transform& parent) 
     linkLast(id, parentId);
     appendDenseSlot(id, parentId);
     ++liveCount_;
+    ++layoutChanges_;
     return Transform(*this, {id, nodes_[id].generation});
 }
 
@@ -250,6 +254,7 @@ void TransformTree::destroy(const Transform& node) {
     const std::uint32_t id = resolve(node, "TransformTree::destroy()");
     unlink(id);
     destroySubtree(id);
+    ++layoutChanges_;
     if (tooManyHoles(holes_, liveCount_))
         layoutStale_ = true;
 }
@@ -310,6 +315,13 @@ Transform TransformTree::find(std::string_view path) {
         path.remove_prefix(1);
     const std::uint32_t id = nodes_.empty() ? kNone : findPath(kRootId, path);
     return id == kNone ? Transform() : Transform(*this, {id, nodes_[id].generation});
+}
+
+void HierarchyRange::throwRelaidOut() {
+    throw Error(ErrorCode::InvalidArgument,
+                "HierarchyRange::iterator: the TransformTree was relaid out during the loop (a "
+                "node was created, destroyed, reparented or reordered after hierarchyOrder()); "
+                "collect the nodes first, then change the tree");
 }
 
 HierarchyRange TransformTree::hierarchyOrder() {

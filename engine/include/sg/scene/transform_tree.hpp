@@ -130,10 +130,17 @@ class TransformTree {
 
     // --- Hierarchy order: parents before children, siblings in order (depth-first preorder),
     // over the whole forest or one subtree. Calling it may relayout (O(N)); iterating is a linear
-    // walk over dense arrays. Pitfall: structural edits (create, destroy, setParent,
-    // setSiblingIndex) invalidate the range; collect handles first if behaviours make them.
+    // walk over dense arrays. A structural edit (create, destroy, setParent, detachChildren,
+    // setSiblingIndex and the other sibling moves) reorders those arrays, at once or at the next
+    // relayout, so the range's next step or dereference after one throws InvalidArgument, where
+    // it would walk stale indices and skip or repeat nodes: collect the nodes first (into a
+    // std::vector<Transform>), then edit. Moving nodes (setLocalPosition, rotate, ...), world
+    // reads and update() do not change the layout and are fine inside the loop.
     HierarchyRange hierarchyOrder();
     HierarchyRange hierarchyOrder(const Transform& subtreeRoot);
+    // Counts the structural edits and relayouts, the changes that make a HierarchyRange stale:
+    // a walk over the tree compares it before and after each step (as HierarchyRange does).
+    std::uint64_t layoutChanges() const { return layoutChanges_; }
 
     // --- World matrices. update() makes every cached world matrix current and sets hasChanged
     // on the nodes whose matrix was recomputed. updateAll() recomputes every matrix regardless
@@ -338,6 +345,9 @@ class TransformTree {
     // lists the dense indices of the last preorder node and its ancestors, whose subtree sizes
     // grow as nodes are appended (pendingSizes_) until the next ensureLayout().
     bool layoutStale_ = false;
+    // What layoutChanges() returns: every structural edit counts, not only those that mark the
+    // layout stale, so that whether a loop may edit does not hang on where a new node lands.
+    std::uint64_t layoutChanges_ = 0;
     bool appendPathValid_ = false;
     bool pendingSizes_ = false;
     std::vector<std::uint32_t> appendPath_;
@@ -361,10 +371,12 @@ class HierarchyRange {
         using difference_type = std::ptrdiff_t;
         iterator() = default;
         Transform operator*() const {
+            checkLayout();
             const std::uint32_t id = tree_->denseId_[dense_];
             return Transform(*tree_, {id, tree_->nodes_[id].generation});
         }
         iterator& operator++() {
+            checkLayout();
             ++dense_;
             skipHoles();
             return *this;
@@ -381,9 +393,15 @@ class HierarchyRange {
       private:
         friend class HierarchyRange;
 
-        iterator(TransformTree* tree, std::uint32_t dense, std::uint32_t end)
-            : tree_(tree), dense_(dense), end_(end) {
+        iterator(TransformTree* tree, std::uint32_t dense, std::uint32_t end, std::uint64_t layout)
+            : tree_(tree), dense_(dense), end_(end), layout_(layout) {
+            checkLayout();
             skipHoles();
+        }
+        // One compare per step: the indices are only good for the layout the range was made in.
+        void checkLayout() const {
+            if (tree_->layoutChanges_ != layout_)
+                throwRelaidOut();
         }
         // A hole is the first slot of a destroyed subtree: skip the whole range at once. (Holes
         // lie inside the range, so this never passes end_; the min() only makes sure.)
@@ -395,18 +413,22 @@ class HierarchyRange {
         TransformTree* tree_ = nullptr;
         std::uint32_t dense_ = 0;
         std::uint32_t end_ = 0;
+        std::uint64_t layout_ = 0;  // the tree's layoutChanges() when the range was made
     };
 
-    iterator begin() const { return {tree_, begin_, end_}; }
-    iterator end() const { return {tree_, end_, end_}; }
+    // Both throw, as the iterator does, once the tree has been edited since hierarchyOrder().
+    iterator begin() const { return {tree_, begin_, end_, layout_}; }
+    iterator end() const { return {tree_, end_, end_, layout_}; }
 
   private:
     friend class TransformTree;
     HierarchyRange(TransformTree* tree, std::uint32_t begin, std::uint32_t end)
-        : tree_(tree), begin_(begin), end_(end) {}
+        : tree_(tree), begin_(begin), end_(end), layout_(tree->layoutChanges_) {}
+    [[noreturn]] static void throwRelaidOut();
     TransformTree* tree_;
     std::uint32_t begin_;
     std::uint32_t end_;
+    std::uint64_t layout_;
 };
 
 inline std::uint32_t Transform::id(const char* where) const {
