@@ -105,10 +105,11 @@ TEST(Orbit, SimpleSolarMoonOrbitsTheMovingEarth) {
     }
 }
 
-// A Moon that is not the Earth's child, listed after it: hierarchy order runs the Earth's Orbit
-// first, so the Moon circles the Earth's position of the same frame. Listed before the Earth, it
-// would lag one frame behind (which the second half shows, to keep the first half honest).
+// A Moon that is not the Earth's child circles the Earth's position of the same frame, listed
+// after the Earth or before it: the frame runs the Earth's Orbit first either way, so both give
+// the same positions to the bit (in hierarchy order the early Moon would trail by a frame).
 TEST(Orbit, SeesItsTargetsPositionOfTheSameFrame) {
+    glm::vec3 moonAt[2];
     for (const bool moonFirst : {false, true}) {
         Scene scene;
         Transform sun = scene.create("Sun");
@@ -122,13 +123,10 @@ TEST(Orbit, SeesItsTargetsPositionOfTheSameFrame) {
         addOrbit(scene, moon, earth, 90.0f);
         simulate(scene, 1.0, 1.0 / 60.0);
         const glm::dvec3 expected = orbitOffset({6, 0, 0}, 40.0) + orbitOffset({2, 0, 0}, 90.0);
-        const double error = glm::length(glm::dvec3(moon.position()) - expected);
-        if (moonFirst) {
-            EXPECT_GT(error, 0.05) << "one frame of the Earth's motion, 6 * 40 deg / 60";
-        } else {
-            EXPECT_LT(error, 1e-4);
-        }
+        EXPECT_LT(glm::length(glm::dvec3(moon.position()) - expected), 1e-4) << moonFirst;
+        moonAt[moonFirst] = moon.position();
     }
+    EXPECT_EQ(moonAt[0], moonAt[1]);
 }
 
 // The angle accumulates in double and wraps: after 10 simulated hours it is still speed * t.

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 
 #include "core/in_quotes.hpp"
+#include "scene/frame_order.hpp"
 #include "scene/number_text.hpp"
 #include "sg/core/error.hpp"
 
@@ -76,6 +79,9 @@ void runNamed(const Behaviour& behaviour, const char* call, const BehaviourConte
 struct Scene::BehaviourSlot {
     TransformHandle node;
     std::unique_ptr<Behaviour> behaviour;
+    // Its reference parameters, taken once: a behaviour's parameter list never changes, and
+    // asking for it every frame would allocate.
+    std::vector<NodeReference*> references;
     bool started = false;
     bool destroyed = false;  // its node was destroyed during the frame; it awaits freeing
 };
@@ -115,6 +121,8 @@ void Scene::dropBehavioursOf(TransformHandle node) {
     if (slots == nullptr)
         return;
     behaviourCount_ -= slots->size();
+    for (const auto& slot : *slots)
+        referencingCount_ -= slot->references.empty() ? 0 : 1;
     if (inFrame_) {
         for (auto& slot : *slots) {
             slot->destroyed = true;
@@ -177,18 +185,26 @@ Behaviour& Scene::addBehaviour(const Transform& node, std::unique_ptr<Behaviour>
                     std::string(where) + ": null behaviour for " + inQuotes(node.path()));
     }
     const TransformHandle handle = node.handle();
+    auto slot = std::make_unique<BehaviourSlot>();
+    slot->node = handle;
+    for (const Parameter& parameter : behaviour->parameters()) {
+        if (NodeReference* const* reference = std::get_if<NodeReference*>(&parameter.value))
+            slot->references.push_back(*reference);
+    }
+    if (!slot->references.empty() && !referenceOrder_)
+        referenceOrder_ = std::make_unique<FrameOrder>();
     if (mayHaveBehaviours_.size() <= handle.index)
         mayHaveBehaviours_.resize(handle.index + 1);
     SlotList* slots = behaviours_.find(handle);
     if (slots == nullptr)
         slots = &behaviours_.set(handle, {});
-    auto slot = std::make_unique<BehaviourSlot>();
-    slot->node = handle;
     slot->behaviour = std::move(behaviour);
     Behaviour& added = *slot->behaviour;
+    const bool referencing = !slot->references.empty();
     slots->push_back(std::move(slot));
     mayHaveBehaviours_[handle.index] = true;
     ++behaviourCount_;
+    referencingCount_ += referencing ? 1 : 0;
     return added;
 }
 
@@ -204,7 +220,7 @@ std::vector<Behaviour*> Scene::behavioursOf(const Transform& node) {
 
 // --- Frame loop --------------------------------------------------------------------------------
 
-void Scene::collectFrameOrder() {
+void Scene::collectHierarchyOrder() {
     frameOrder_.clear();
     if (behaviourCount_ == 0)
         return;
@@ -228,6 +244,52 @@ void Scene::collectFrameOrder() {
     }
     for (const TransformHandle handle : dead)
         dropBehavioursOf(handle);
+}
+
+// Hands the hierarchy order and the references' targets to referenceOrder_, which orders them.
+void Scene::computeReferenceOrder() {
+    FrameOrder& order = *referenceOrder_;
+    order.clear();
+    for (const BehaviourSlot* slot : frameOrder_) {
+        order.addBehaviour(slot->node);
+        for (const NodeReference* reference : slot->references)
+            order.addReference(reference->node);
+    }
+    order.compute(*tree_);
+}
+
+void Scene::collectFrameOrder() {
+    collectHierarchyOrder();
+    if (referencingCount_ == 0)
+        return;  // nothing reads another node: hierarchy order as it is, at no cost
+    computeReferenceOrder();
+    const std::span<const std::uint32_t> order = referenceOrder_->order();
+    if (order.empty())
+        return;
+    reordered_.clear();
+    for (const std::uint32_t index : order)
+        reordered_.push_back(frameOrder_[index]);
+    frameOrder_.swap(reordered_);
+}
+
+std::vector<Scene::LateReference> Scene::lateReferences() {
+    if (inFrame_) {
+        throw Error(ErrorCode::InvalidArgument,
+                    "Scene::lateReferences(): called from a behaviour during a frame");
+    }
+    std::vector<LateReference> out;
+    collectHierarchyOrder();
+    if (referencingCount_ != 0) {
+        computeReferenceOrder();
+        for (const FrameOrder::Late& late : referenceOrder_->lateReferences()) {
+            const BehaviourSlot& reader = *frameOrder_[late.reader];
+            out.push_back({reader.behaviour.get(), reader.references[late.referenceOfReader],
+                           Transform(*tree_, reader.node),
+                           Transform(*tree_, frameOrder_[late.mover]->node)});
+        }
+    }
+    frameOrder_.clear();
+    return out;
 }
 
 void Scene::runFrame(const FrameTime& frame, Input& input) {
@@ -293,6 +355,7 @@ void Scene::runFrameTo(double time, Input& input, const char* where) {
         ~FrameGuard() {
             scene.inFrame_ = false;
             scene.frameOrder_.clear();
+            scene.reordered_.clear();
             scene.destroyedThisFrame_.clear();
         }
     } guard(*this);

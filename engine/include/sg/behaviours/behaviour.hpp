@@ -3,7 +3,9 @@
 //
 // A Scene owns its behaviours. Each frame it calls update() on every enabled behaviour in
 // hierarchy order (parents before children, siblings in order, a node's behaviours in the order
-// they were added), so a child's Orbit sees its target's new position in the same frame. start()
+// they were added), except that a behaviour with a NodeReference parameter runs after the
+// behaviours on the referenced node and its ancestors (Scene::step()), so an Orbit sees its
+// target's new position in the same frame wherever the two are in the hierarchy. start()
 // runs before the behaviour's first update(), once it has returned: a start() that throws stops
 // the step, and the next step calls it again (the error was reported, and its cause, an Orbit's
 // missing target, may have been fixed since), where Unity would never start the behaviour.

@@ -6,8 +6,10 @@
 // NodeReference) valid.
 //
 // Frame loop: step(dt, input) advances time by dt, runs start() on behaviours that have not
-// started, then update() on every enabled behaviour in hierarchy order, then updates the world
-// matrices and ends the input frame. Deterministic: the same steps and input give the same scene.
+// started, then update() on every enabled behaviour, in the frame order (hierarchy order, with a
+// behaviour that references a node moved after the behaviours that move it: see step()), then
+// updates the world matrices and ends the input frame. Deterministic: the same steps and input
+// give the same scene.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +32,8 @@
 #include "sg/scene/transform_tree.hpp"
 
 namespace sg {
+
+class FrameOrder;  // src/scene/frame_order.hpp
 
 // Colours in scenes are sRGB, as colour pickers and Unity's inspector show them; renderers
 // convert them to linear before lighting.
@@ -156,6 +160,18 @@ class Scene {
     // that has not started, all of them before any update() (as Unity), so a Start() that reads
     // another node sees it as it was before the frame; update() runs on every enabled, started
     // behaviour; the world matrices are updated; input.endFrame().
+    // Both passes take the behaviours in the frame order: hierarchy order (parents before
+    // children, siblings in order, a node's behaviours in the order added), except that a
+    // behaviour with a NodeReference parameter runs after every other behaviour on the referenced
+    // node or on its ancestors (those move it), so it reads the node where this frame puts it.
+    // Readers move no further than that (the stable topological order closest to hierarchy
+    // order), so a scene whose references all point back keeps hierarchy order. References on a
+    // cycle (A follows B, B follows A, directly or through ancestors) cannot all be satisfied:
+    // when every behaviour left waits, the first in hierarchy order of those that wait on nothing
+    // outside their cycle runs as if its wait were over, and sees its target a step late
+    // (lateReferences() lists those). The order is made anew each step, from the hierarchy,
+    // behaviours and references as they are then (src/scene/frame_order.hpp); without references
+    // it costs nothing beyond the hierarchy walk.
     // step() advances by deltaTime (finite, >= 0); stepTo() to exactly `time` (finite, not before
     // time()), which is what simulate() uses so that step ends never accumulate rounding.
     // InvalidArgument for other values and for a call from inside a behaviour. If a behaviour
@@ -165,12 +181,30 @@ class Scene {
     void stepTo(double time, Input& input);
     double time() const { return time_; }
 
+    // A reference that the frame order cannot satisfy, because it lies on a cycle (A follows B
+    // while B follows A, directly or through their ancestors): `reader`, on `readerNode`, reads
+    // the node of `reference` before a behaviour of `mover`, which moves that node, has run, and
+    // so sees it where it was a step before.
+    struct LateReference {
+        Behaviour* reader = nullptr;
+        const NodeReference* reference = nullptr;
+        Transform readerNode;
+        Transform mover;  // the node of the behaviour that moves the referenced node later
+    };
+    // Every such reference of the order the next step() would use, by reader in hierarchy order;
+    // empty without cycles. Costs what ordering a frame costs, plus O(behaviours). Drops the
+    // behaviours of nodes destroyed through transforms() as step() would. InvalidArgument from
+    // inside a behaviour.
+    std::vector<LateReference> lateReferences();
+
   private:
     struct BehaviourSlot;
     using SlotList = std::vector<std::unique_ptr<BehaviourSlot>>;
 
     void checkOwnNode(const Transform& node, const char* where) const;
     [[noreturn]] static void throwStoreChangedDuringWalk();
+    void collectHierarchyOrder();
+    void computeReferenceOrder();
     void collectFrameOrder();
     void dropBehavioursOf(TransformHandle node);
     void runFrame(const FrameTime& frame, Input& input);
@@ -187,9 +221,14 @@ class Scene {
     ComponentStore<SlotList> behaviours_;
     std::vector<bool> mayHaveBehaviours_;
     std::size_t behaviourCount_ = 0;
+    // Behaviours with reference parameters, and the ordering they need (made for the first one).
+    std::size_t referencingCount_ = 0;
+    std::unique_ptr<FrameOrder> referenceOrder_;
     // Per frame: the snapshot of the order, and behaviours destroyed during the frame, which
-    // live until it ends so that the snapshot never points at freed memory.
+    // live until it ends so that the snapshot never points at freed memory. reordered_ is where
+    // the reference order is built.
     std::vector<BehaviourSlot*> frameOrder_;
+    std::vector<BehaviourSlot*> reordered_;
     std::vector<std::unique_ptr<BehaviourSlot>> destroyedThisFrame_;
     bool inFrame_ = false;
     double time_ = 0.0;
