@@ -229,11 +229,14 @@ sg_scene_data_test(validate spinner_zero_axis 1
 sg_scene_data_test(validate orbit_without_target 1
                    "error: orbit_without_target.json: /nodes/0/behaviours/0/objectToOrbit: missing \\(required\\): Orbit needs its node to orbit around"
                    orbit_without_target.json)
-# An Orbit that runs before its target's mover in each frame lags a step: warned, for each
-# such reference and no other (the file's 'Late' runs after the mover), and the file loads.
-sg_scene_data_test(validate orbit_lag 0
-                   "^warning: orbit_lag.json: /nodes/0/behaviours/0/objectToOrbit: 'T' is moved by a behaviour of 'T', which runs after this one in each frame \\(hierarchy order\\), so this one sees it where it was a step before\nwarning: orbit_lag.json: /nodes/1/behaviours/0/objectToOrbit: 'T/Kid' is moved by a behaviour of 'T', [^\n]*\nok\n$"
-                   orbit_lag.json)
+# An Orbit listed before the Bouncer it follows runs after it in each frame: no lag, no warning
+# (dump_cli_test.cpp checks that its positions are those of the scene in the other order).
+sg_scene_data_test(validate orbit_lag 0 "^ok\n$" orbit_lag.json)
+# References that form cycles: warned for each reference the order leaves a step late (one per
+# cycle, named with the nodes), and for no other (E follows a cycle without being on one).
+sg_scene_data_test(validate orbit_cycle 0
+                   "^warning: orbit_cycle.json: /nodes/1/behaviours/0/objectToOrbit: 'B' is moved by a behaviour of 'B', which follows 'A' in turn \\(the references form a cycle, which no order of the frame satisfies\\), so this one sees it where it was a step before\nwarning: orbit_cycle.json: /nodes/3/behaviours/0/objectToOrbit: 'D/Kid' is moved by a behaviour of 'D', which follows 'C' in turn [^\n]*\nok\n$"
+                   orbit_cycle.json)
 # A scene file named without a folder looks for its models in the current folder.
 sg_scene_data_test(validate missing_model_here 1
                    "error: missing_model.json: /nodes/0/model: 'nope.gltf': no such file"

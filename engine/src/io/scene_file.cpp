@@ -102,6 +102,7 @@ class SceneBuilder {
                 readAttachment(item);
         }
         resolveReferences();
+        warnAboutCycles();
         scene_.transforms().update();
         checkWorldMatrices(root.source());
     }
@@ -110,8 +111,7 @@ class SceneBuilder {
     struct PendingReference {
         NodeReference* reference;
         JsonValue value;
-        Transform owner;   // the behaviour's node, where the parameter is outsideSubtree
-        Transform reader;  // the behaviour's node
+        Transform owner;  // the behaviour's node, where the parameter is outsideSubtree
     };
     struct Attached {
         Transform node;
@@ -432,7 +432,7 @@ class SceneBuilder {
                     static_assert(std::is_same_v<T, NodeReference>);
                     value.string();  // a path; checked for its type now, resolved at the end
                     references_.push_back(
-                        {target, value, parameter.outsideSubtree ? node : Transform(), node});
+                        {target, value, parameter.outsideSubtree ? node : Transform()});
                 }
             },
             parameter.value);
@@ -449,41 +449,38 @@ class SceneBuilder {
                                    ", the behaviour's own node, so it would move with it");
             }
             pending.reference->node = target;
-            warnIfMovedLater(pending, target);
         }
     }
 
-    // Scene::step() runs behaviours in hierarchy order, and a behaviour reads its reference where
-    // that node is when its own turn comes. A behaviour on the target, or on an ancestor of it,
-    // that comes later in that order moves the target after the read: the reader then follows
-    // where the target was one step before, an error of about the target's speed x dt.
-    void warnIfMovedLater(const PendingReference& pending, const Transform& target) {
-        if (options_.warnings == nullptr)
+    // Scene::step() runs a behaviour that reads a node after every behaviour that moves that
+    // node, except where references form a cycle (A follows B while B follows A, directly or
+    // through their ancestors): there one of them reads the other before it moves, one step late.
+    // Warned for each reference the order leaves so, in file order.
+    void warnAboutCycles() {
+        if (options_.warnings == nullptr || references_.empty())
             return;
-        if (hierarchyIndex_.empty()) {
-            std::size_t index = 0;
-            for (const Transform node : scene_.transforms().hierarchyOrder()) {
-                if (!node)
-                    continue;
-                const std::uint32_t slot = node.handle().index;
-                if (slot >= hierarchyIndex_.size())
-                    hierarchyIndex_.resize(std::size_t(slot) + 1);
-                hierarchyIndex_[slot] = index++;
-            }
+        const std::vector<Scene::LateReference> late = scene_.lateReferences();
+        if (late.empty())
+            return;
+        std::unordered_map<const NodeReference*, std::size_t> pendingOf;
+        for (std::size_t i = 0; i < references_.size(); ++i)
+            pendingOf.emplace(references_[i].reference, i);
+        std::vector<std::pair<std::size_t, const Scene::LateReference*>> found;
+        for (const Scene::LateReference& reference : late) {
+            if (const auto it = pendingOf.find(reference.reference); it != pendingOf.end())
+                found.emplace_back(it->second, &reference);
         }
-        const std::size_t reads = hierarchyIndex_.at(pending.reader.handle().index);
-        for (Transform mover = target; mover; mover = mover.parent()) {
-            if (mover == pending.reader || hierarchyIndex_.at(mover.handle().index) < reads ||
-                scene_.behavioursOf(mover).empty()) {
-                continue;
-            }
+        std::sort(found.begin(), found.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& [index, reference] : found) {
+            const PendingReference& pending = references_[index];
             options_.warnings->push_back(
                 pending.value.source() + ": " + json::displayPointer(pending.value.pointer()) +
-                ": " + inQuotes(target.path()) + " is moved by a behaviour of " +
-                inQuotes(mover.path()) +
-                ", which runs after this one in each frame (hierarchy order), so this one sees "
-                "it where it was a step before");
-            return;
+                ": " + inQuotes(reference->reference->node.path()) +
+                " is moved by a behaviour of " + inQuotes(reference->mover.path()) +
+                ", which follows " + inQuotes(reference->readerNode.path()) +
+                " in turn (the references form a cycle, which no order of the frame satisfies), "
+                "so this one sees it where it was a step before");
         }
     }
 
@@ -491,9 +488,6 @@ class SceneBuilder {
     const BehaviourRegistry& registry_;
     const SceneFileOptions& options_;
     std::vector<PendingReference> references_;
-    // Position in hierarchy order by slot index (slots of a loaded scene are dense), made when
-    // the first reference needs it.
-    std::vector<std::size_t> hierarchyIndex_;
     std::vector<Attached> attached_;
     // The JSON pointer of each node the file itself made, by slot index (models' nodes have none).
     std::unordered_map<std::uint32_t, std::string> nodePointers_;

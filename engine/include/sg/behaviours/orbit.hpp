@@ -7,10 +7,11 @@
 // which is the circle through the start position, in the plane perpendicular to the up axis of
 // lookRotation(d) (world +Y for a horizontal d), turning counter-clockwise seen from above at
 // speed degrees per second. Only the position changes; the node keeps its rotation.
-// The target's position is read when the orbit's turn comes: hierarchy order runs the
-// behaviours of a target before it (an ancestor, an earlier sibling's subtree) first, so the orbit
-// follows it in the same frame; a target moved later in the frame is followed a step behind
-// (scene files warn of it: docs/scene-format.md, "References").
+// The target's position is read when the orbit's turn comes, and objectToOrbit being a
+// NodeReference, the frame runs the behaviours on the target and its ancestors before it,
+// wherever the two sit in the hierarchy (Scene::step()), so the orbit follows it in the same
+// frame. Only on a cycle of references (two Orbits that circle each other) does one of them see
+// its target a step behind (scene files warn of it: docs/scene-format.md, "References").
 // `angle` accumulates speed * dt in double and wraps at 360, as the lecture's float does but
 // without its drift: after 10 hours at 60 Hz it is within 1e-8 degrees of speed * t.
 // A null target is an InvalidArgument from start(); a destroyed one, StaleHandle from update()
