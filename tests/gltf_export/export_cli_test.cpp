@@ -87,26 +87,31 @@ TEST(SgExport, StaticExportDumpsLikeTheOriginal) {
     }
 }
 
+// orbit_lag.json lists Orbits before the Bouncer they follow: the bake samples the scene as it
+// steps, so it must run the behaviours in the order `sg dump` does (both go through
+// Scene::step), or the baked Orbits would trail.
 TEST(SgExport, BakedExportDumpsLikeTheOriginalAtTheKeys) {
     struct Case {
-        const char* file;
+        std::string scene;  // quoted path
         std::string input;  // extra arguments for both sg export and sg dump
     };
     const std::string data = std::string(SG_EXPORT_TEST_DATA);
-    for (const Case& c : {Case{"simple_solar.json", ""},
-                          Case{"simple_car.json", " --input " + quoted(data + "/drive.txt")},
-                          Case{"simple_cube3d.json",
-                               " --input " + quoted(std::string(SG_TEST_DATA) + "/space_tap.txt")},
-                          Case{"simple_transform.json", ""}}) {
-        const std::string stem = std::filesystem::path(c.file).stem().string() + "_baked";
+    const std::string scenes = std::string(SG_TEST_DATA);
+    for (const Case& c :
+         {Case{scene("simple_solar.json"), ""},
+          Case{scene("simple_car.json"), " --input " + quoted(data + "/drive.txt")},
+          Case{scene("simple_cube3d.json"), " --input " + quoted(scenes + "/space_tap.txt")},
+          Case{scene("simple_transform.json"), ""}, Case{quoted(scenes + "/orbit_lag.json"), ""}}) {
+        const std::string file = c.scene.substr(1, c.scene.size() - 2);
+        const std::string stem = std::filesystem::path(file).stem().string() + "_baked";
         const std::string out = output(stem + ".glb");
-        const Outcome exported = run("export " + scene(c.file) + " --bake 0:4 --fps 30" + c.input +
-                                     " -o " + quoted(out));
+        const Outcome exported =
+            run("export " + c.scene + " --bake 0:4 --fps 30" + c.input + " -o " + quoted(out));
         ASSERT_EQ(exported.status, 0) << exported.out;
         for (const char* t : {"0", "0.5", "1", "2.5", "3.9"}) {
-            SCOPED_TRACE(std::string(c.file) + " at " + t + " s");
-            expectSameDumps(scene(c.file) + " --time " + t + c.input, quoted(out) + " --time " + t,
-                            stem, 1e-5);
+            SCOPED_TRACE(file + " at " + t + " s");
+            expectSameDumps(c.scene + " --time " + t + c.input, quoted(out) + " --time " + t, stem,
+                            1e-5);
         }
     }
 }

@@ -163,6 +163,25 @@ TEST(SgDump, RotateFromToApproachesTo) {
               json::parse("[0, 0, 0, 1]"));
 }
 
+// Orbits listed before the Bouncer they follow (one follows the Bouncer's node's child) run after
+// it in each frame: every node where the scene with the Bouncer first has it, to the bit, at
+// every time (in hierarchy order the early ones would trail by a step).
+TEST(SgDump, OrbitsFollowABouncerListedAfterThemInTheSameFrame) {
+    for (const char* t : {"0.1", "0.5", "1", "2.35"}) {
+        SCOPED_TRACE(std::string("at ") + t + " s");
+        const json reversed = dumped(data("orbit_lag.json") + " --time " + t);
+        const json forward = dumped(data("orbit_lag_forward.json") + " --time " + t);
+        ASSERT_EQ(reversed.at("nodes").size(), 5u);
+        for (const json& n : reversed.at("nodes")) {
+            const std::string path = n.at("path").get<std::string>();
+            EXPECT_EQ(n.at("world"), node(forward, path).at("world")) << path;
+        }
+        const glm::dvec3 early = worldPosition(node(reversed, "Early"));
+        const glm::dvec3 bouncer = worldPosition(node(reversed, "T"));
+        EXPECT_NEAR(glm::length(early - bouncer), 5.0, 1e-4) << "Early keeps its radius";
+    }
+}
+
 TEST(SgDump, LoadErrorsExitOne) {
     const Outcome bad = dump(data("bad_reference.json"));
     EXPECT_EQ(bad.status, 1);
