@@ -144,8 +144,9 @@ class Scene {
     glm::vec3 background{0.19f, 0.3f, 0.47f};  // sRGB clear colour (Unity's default skybox blue)
 
     // --- Behaviours. Added behaviours run from the next step(); a node's behaviours run in the
-    // order they were added. addBehaviour refuses a null behaviour and a node of another scene
-    // (InvalidArgument) and a null or destroyed node (StaleHandle).
+    // order they were added (but for one that references that node: step()). addBehaviour reads
+    // the behaviour's parameters() once, for its references; it refuses a null behaviour and a node
+    // of another scene (InvalidArgument) and a null or destroyed node (StaleHandle).
     Behaviour& addBehaviour(const Transform& node, std::unique_ptr<Behaviour> behaviour);
     template <typename B, typename... Args>
     B& addBehaviour(const Transform& node, Args&&... args) {
