@@ -25,7 +25,8 @@
 //                     share it), then O(size of the moved subtrees) + O(N / 4096).
 //   setLocal*, setPosition, ...
 //                     O(1) to record; O(d) for world-space setters (they read the parent's world).
-// A Scene iterates hierarchyOrder() to run behaviours parents-first; renderers read worldAffine().
+// A Scene collects its behaviours in hierarchyOrder() (parents first) before reordering those that
+// follow another node; renderers read worldAffine().
 #pragma once
 
 #include <algorithm>
