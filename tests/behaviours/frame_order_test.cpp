@@ -151,7 +151,11 @@ INSTANTIATE_TEST_SUITE_P(
                   {"E e->A", "A a->B", "B b->A", "C c->D/Kid", "D d->C", "D/Kid"},
                   "a e b c d"},
         // Kahn's order: 'x', ready from the start, runs before the cycle that waits on itself.
-        OrderCase{"CycleOfThree", {"A a->C", "B b->A", "C c->B", "X x"}, "x a b c"}),
+        OrderCase{"CycleOfThree", {"A a->C", "B b->A", "C c->B", "X x"}, "x a b c"},
+        // The cycle a-g waits, through G's ancestor P, on the cycle x-y: x-y is broken first, and
+        // then 'a' reads G late only for g, not for x too.
+        OrderCase{
+            "CycleDownstreamOfAnother", {"A a->P/G", "P x->Y", "P/G g->A", "Y y->P"}, "x y a g"}),
     [](const ::testing::TestParamInfo<OrderCase>& info) { return std::string(info.param.name); });
 
 // --- Positions: the same motion whatever order the nodes come in --------------------------------
@@ -337,6 +341,18 @@ TEST(SceneFrameOrder, LateReferencesAreThoseOfTheBrokenCycles) {
     EXPECT_TRUE(acyclic.scene.lateReferences().empty());
     Sketch none({"A a", "B b"});
     EXPECT_TRUE(none.scene.lateReferences().empty());
+}
+
+// A cycle that waits on another through an ancestor's mover is broken after that one, so its
+// late reference is late for its own cycle's mover only, which is the one named.
+TEST(SceneFrameOrder, ACycleWaitingOnAnotherIsBrokenAfterIt) {
+    Sketch s({"A a->P/G", "P x->Y", "P/G g->A", "Y y->P"});
+    const std::vector<Scene::LateReference> late = s.scene.lateReferences();
+    ASSERT_EQ(late.size(), 2u);
+    EXPECT_EQ(late[0].readerNode, s.scene.find("A"));
+    EXPECT_EQ(late[0].mover, s.scene.find("P/G"));
+    EXPECT_EQ(late[1].readerNode, s.scene.find("P"));
+    EXPECT_EQ(late[1].mover, s.scene.find("Y"));
 }
 
 TEST(SceneFrameOrder, LateReferencesRefusesACallFromABehaviour) {

@@ -277,11 +277,8 @@ void FrameOrder::done(std::uint32_t vertex) {
         const std::uint32_t count = successorCount(u);
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t w = successor(u, i);
-            if (cycleMode_ && w < n && component_[u] != component_[w] && --outside_[w] == 0 &&
-                !isDone_[w]) {
-                candidates_.push_back(w);
-                std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
-            }
+            if (cycleMode_ && component_[u] != component_[w] && --outside_[component_[w]] == 0)
+                addCandidates(component_[w]);
             if (--waiting_[w] != 0 || isDone_[w])
                 continue;
             if (w < n) {
@@ -295,34 +292,56 @@ void FrameOrder::done(std::uint32_t vertex) {
     }
 }
 
-// Counts, for each behaviour left, what it waits on outside its own cycle. The behaviours that
-// wait on nothing outside are the candidates to break a cycle at: running one early breaks only
-// references inside its cycle.
+// Counts, for each cycle (strongly connected component), what its vertices wait on outside it.
+// A cycle that waits on nothing outside is one to break, at any of its behaviours: running one
+// early breaks only references inside that cycle. Counted per behaviour instead, a behaviour that
+// waits inside its cycle on a group vertex would pass, though that vertex still waits on an
+// ancestor's mover outside (on another cycle, say): it would read its target before that mover.
 void FrameOrder::startCycleMode() {
-    findCycles();
+    const std::uint32_t components = findCycles();
     const std::size_t n = nodes_.size();
-    outside_.assign(n, 0);
+    outside_.assign(components, 0);
     for (std::uint32_t u = 0; u < waiting_.size(); ++u) {
         if (isDone_[u])
             continue;
         const std::uint32_t count = successorCount(u);
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t w = successor(u, i);
-            if (w < n && component_[u] != component_[w])
-                ++outside_[w];
+            if (component_[u] != component_[w])
+                ++outside_[component_[w]];
         }
     }
+    // Each component's behaviours, ascending, by a counting sort.
+    componentBegin_.assign(std::size_t(components) + 1, 0);
+    for (std::uint32_t b = 0; b < n; ++b)
+        ++componentBegin_[component_[b] + 1];
+    for (std::uint32_t c = 0; c < components; ++c)
+        componentBegin_[c + 1] += componentBegin_[c];
+    componentMembers_.resize(n);
+    fill_ = componentBegin_;
+    for (std::uint32_t b = 0; b < n; ++b)
+        componentMembers_[fill_[component_[b]]++] = b;
     candidates_.clear();
     for (std::uint32_t b = 0; b < n; ++b) {
-        if (!isDone_[b] && outside_[b] == 0)
+        if (!isDone_[b] && outside_[component_[b]] == 0)
             candidates_.push_back(b);  // ascending: already a min-heap
     }
     cycleMode_ = true;
 }
 
+void FrameOrder::addCandidates(std::uint32_t component) {
+    for (std::uint32_t k = componentBegin_[component]; k < componentBegin_[component + 1]; ++k) {
+        const std::uint32_t b = componentMembers_[k];
+        if (!isDone_[b]) {
+            candidates_.push_back(b);
+            std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
+        }
+    }
+}
+
 // Tarjan's strongly connected components, with an explicit stack. A vertex that has an index but
-// no component yet is on Tarjan's stack.
-void FrameOrder::findCycles() {
+// no component yet is on Tarjan's stack. Returns the number of components.
+std::uint32_t FrameOrder::findCycles() {
     const std::uint32_t vertices = std::uint32_t(waiting_.size());
     component_.assign(vertices, kNone);
     tarjanIndex_.assign(vertices, kNone);
@@ -368,6 +387,7 @@ void FrameOrder::findCycles() {
             }
         }
     }
+    return components;
 }
 
 std::vector<FrameOrder::Late> FrameOrder::lateReferences() {

@@ -83,7 +83,8 @@ class FrameOrder {
     void sort();
     void done(std::uint32_t vertex);
     void startCycleMode();
-    void findCycles();
+    void addCandidates(std::uint32_t component);
+    std::uint32_t findCycles();
     std::uint32_t successorCount(std::uint32_t vertex) const;
     std::uint32_t successor(std::uint32_t vertex, std::uint32_t i) const;
 
@@ -115,10 +116,12 @@ class FrameOrder {
     std::vector<bool> isDone_;            // per vertex
     std::vector<std::uint32_t> ready_;    // min-heap of behaviours that became ready
     std::vector<std::uint32_t> firing_;   // group vertices whose predecessors are all done
-    // Cycle mode: strongly connected components, predecessors in other components not yet done,
-    // and a min-heap of behaviours that wait only on their own component.
+    // Cycle mode: strongly connected components, per component its behaviours and the edges into
+    // it from other components whose source is not yet done, and a min-heap of the behaviours of
+    // components that wait on nothing outside.
     bool cycleMode_ = false;
     std::vector<std::uint32_t> component_;
+    std::vector<std::uint32_t> componentBegin_, componentMembers_, fill_;
     std::vector<std::uint32_t> outside_;
     std::vector<std::uint32_t> candidates_;
     std::vector<std::uint32_t> tarjanIndex_, tarjanLow_, tarjanStack_;
