@@ -41,7 +41,8 @@ endfunction()
 
 # A case's TIMEOUT, for the suites with a case that fails by hanging: 120 s, where the slowest
 # such case takes about a second (tests/scene/update_workers_test.cpp, StopsWhileSpinning;
-# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime), and its hang would last a day or
+# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime; tests/behaviours/frame_order_test.cpp,
+# ManyReadersOfTheirOwnNodeTakeLinearTime), and its hang would last a day or
 # some ten minutes.
 set(SG_CASE_TIMEOUT 120)
 
@@ -58,7 +59,8 @@ endfunction()
 foreach(area core math geometry scene behaviours io render)
     file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     set(timeout "")
-    if(area STREQUAL "scene")  # UpdateWorkers.StopsWhileSpinning
+    # UpdateWorkers.StopsWhileSpinning; SceneFrameOrder.ManyReadersOfTheirOwnNodeTakeLinearTime
+    if(area STREQUAL "scene" OR area STREQUAL "behaviours")
         set(timeout TIMEOUT ${SG_CASE_TIMEOUT})
     endif()
     if(area_tests)

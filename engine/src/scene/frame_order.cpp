@@ -124,7 +124,9 @@ void FrameOrder::compute(TransformTree& tree) {
 // The vertices a reference's reader waits on. Outside the reader's subtree: the target's group
 // vertex. Inside it, the reader itself is one of the movers, and its own edge is left out: it
 // waits on the behaviours of the groups from the target's up to its own node's, its node's other
-// behaviours, and the group vertex above its node.
+// behaviours, and the group vertex above its node. Those other behaviours are the two chain
+// vertices around the reader, not an edge each: k behaviours on a node that all read it would
+// otherwise be k * k edges (10000 of them took 6 s and 1.2 GB a frame).
 template <typename Visit>
 void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
     const std::size_t n = nodes_.size();
@@ -137,10 +139,11 @@ void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
         for (std::uint32_t b = groupBegin_[g]; b < groupBegin_[g + 1]; ++b)
             visit(b);
     }
-    for (std::uint32_t b = groupBegin_[own]; b < groupBegin_[own + 1]; ++b) {
-        if (b != reference.reader)
-            visit(b);
-    }
+    const std::uint32_t j = reference.reader - groupBegin_[own];
+    if (j > 0)
+        visit(chainVertex(own, j, false));
+    if (reference.reader + 1 < groupBegin_[own + 1])
+        visit(chainVertex(own, j + 1, true));
     const std::uint32_t above = parentGroup(own);
     if (above != kNone)
         visit(std::uint32_t(n + doneIndex_[above]));
@@ -169,7 +172,38 @@ void FrameOrder::buildGraph() {
         }
     }
 
+    // Chain vertices, for the nodes of readers that read their own subtree: prefix j is "the
+    // node's first j behaviours are done", suffix j "its behaviours from the j-th on are".
+    chainBase_.assign(groups, kNone);
+    chainVertices_ = 0;
+    for (const Reference& reference : references_) {
+        if (reference.group == kNone || !reference.ownSubtree)
+            continue;
+        const std::uint32_t own = groupOf_[reference.reader];
+        const std::uint32_t k = groupBegin_[own + 1] - groupBegin_[own];
+        if (k > 1 && chainBase_[own] == kNone) {
+            chainBase_[own] = chainVertices_;
+            chainVertices_ += 2 * (k - 1);
+        }
+    }
+
     edges_.clear();
+    for (std::uint32_t g = 0; g < groups; ++g) {
+        if (chainBase_[g] == kNone)
+            continue;
+        const std::uint32_t first = groupBegin_[g];
+        const std::uint32_t k = groupBegin_[g + 1] - first;
+        for (std::uint32_t j = 1; j < k; ++j) {
+            edges_.emplace_back(first + j - 1, chainVertex(g, j, false));
+            if (j > 1)
+                edges_.emplace_back(chainVertex(g, j - 1, false), chainVertex(g, j, false));
+        }
+        for (std::uint32_t j = k - 1; j >= 1; --j) {
+            edges_.emplace_back(first + j, chainVertex(g, j, true));
+            if (j + 1 < k)
+                edges_.emplace_back(chainVertex(g, j + 1, true), chainVertex(g, j, true));
+        }
+    }
     for (const std::uint32_t g : doneGroup_) {
         const std::uint32_t parent = parentGroup(g);
         if (parent != kNone)
@@ -183,7 +217,7 @@ void FrameOrder::buildGraph() {
             reference, [&](std::uint32_t from) { edges_.emplace_back(from, reference.reader); });
     }
 
-    const std::size_t vertices = n + doneGroup_.size();
+    const std::size_t vertices = n + doneGroup_.size() + chainVertices_;
     // Counting sort by source: edgeBegin_[v] counts up to the end of v's edges, then each edge,
     // taken back to front, moves its source's mark down to the slot it fills. So each vertex's
     // successors keep the order they were listed in, and edgeBegin_[v] ends at v's first.
@@ -203,6 +237,12 @@ void FrameOrder::buildGraph() {
         if (done != kNone)
             ++waiting_[n + done];
     }
+}
+
+std::uint32_t FrameOrder::chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const {
+    const std::uint32_t k = groupBegin_[group + 1] - groupBegin_[group];
+    return std::uint32_t(nodes_.size() + doneGroup_.size() + chainBase_[group] +
+                         (suffix ? k - 1 : 0) + j - 1);
 }
 
 std::uint32_t FrameOrder::successorCount(std::uint32_t vertex) const {
@@ -400,7 +440,7 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
         position[order_[k]] = k;
     // For each group vertex, the behaviour it waits on that runs last. Groups come in hierarchy
     // order, so a group's parent group is done before it.
-    std::vector<std::uint32_t> lastMover(doneGroup_.size());
+    std::vector<std::uint32_t> lastMover(doneGroup_.size() + chainVertices_);
     for (std::uint32_t d = 0; d < doneGroup_.size(); ++d) {
         const std::uint32_t g = doneGroup_[d];
         std::uint32_t last = groupBegin_[g];
@@ -412,6 +452,23 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
         if (parent != kNone && position[lastMover[doneIndex_[parent]]] > position[last])
             last = lastMover[doneIndex_[parent]];
         lastMover[d] = last;
+    }
+    const auto later = [&](std::uint32_t a, std::uint32_t b) {
+        return position[a] > position[b] ? a : b;
+    };
+    for (std::uint32_t g = 0; g + 1 < groupBegin_.size(); ++g) {
+        if (chainBase_[g] == kNone)
+            continue;
+        const std::uint32_t first = groupBegin_[g];
+        const std::uint32_t k = groupBegin_[g + 1] - first;
+        for (std::uint32_t j = 1, last = first; j < k; ++j) {
+            last = later(last, first + j - 1);
+            lastMover[chainVertex(g, j, false) - n] = last;
+        }
+        for (std::uint32_t j = k - 1, last = first + k - 1; j >= 1; --j) {
+            last = later(last, first + j);
+            lastMover[chainVertex(g, j, true) - n] = last;
+        }
     }
     std::uint32_t ordinal = 0;
     for (std::size_t r = 0; r < references_.size(); ++r) {

@@ -17,7 +17,8 @@
 // Cost, for n behaviours, G nodes that have behaviours and r references: O(n + G + r) when
 // hierarchy order already satisfies every reference, plus the walks up from each referenced node
 // to its nearest ancestor with behaviours (each node walked at most once per compute()). Sorting
-// adds O((n + r) log n) and O(path) for a reference into the reader's own subtree; a cycle adds
+// adds O((n + r) log n), and for a reference into the reader's own subtree O(the behaviours on the
+// nodes between the target and the reader's, not counting the reader's node); a cycle adds
 // one O(graph) pass to find the cycles. Nothing recurses (a million-deep chain is fine), and the
 // buffers are kept from one compute() to the next, so a frame allocates only when it outgrows them.
 #pragma once
@@ -85,6 +86,7 @@ class FrameOrder {
     void startCycleMode();
     void addCandidates(std::uint32_t component);
     std::uint32_t findCycles();
+    std::uint32_t chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const;
     std::uint32_t successorCount(std::uint32_t vertex) const;
     std::uint32_t successor(std::uint32_t vertex, std::uint32_t i) const;
 
@@ -110,6 +112,10 @@ class FrameOrder {
     // listed by source in edgeBegin_/edgeTarget_.
     std::vector<std::uint32_t> doneIndex_;  // per group, kNone: no vertex
     std::vector<std::uint32_t> doneGroup_;  // per group vertex
+    // Then, per group whose node has a reader of its own subtree and k > 1 behaviours, 2 (k - 1)
+    // chain vertices from n + doneGroup_.size() + chainBase_[g]: prefixes 1..k-1, suffixes 1..k-1.
+    std::vector<std::uint32_t> chainBase_;  // per group, kNone: none
+    std::uint32_t chainVertices_ = 0;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
     std::vector<std::uint32_t> edgeBegin_, edgeTarget_;
     std::vector<std::uint32_t> waiting_;  // per vertex: predecessors not yet done
