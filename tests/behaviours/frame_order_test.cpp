@@ -151,7 +151,11 @@ INSTANTIATE_TEST_SUITE_P(
                   {"E e->A", "A a->B", "B b->A", "C c->D/Kid", "D d->C", "D/Kid"},
                   "a e b c d"},
         // Kahn's order: 'x', ready from the start, runs before the cycle that waits on itself.
-        OrderCase{"CycleOfThree", {"A a->C", "B b->A", "C c->B", "X x"}, "x a b c"}),
+        OrderCase{"CycleOfThree", {"A a->C", "B b->A", "C c->B", "X x"}, "x a b c"},
+        // The cycle a-g waits, through G's ancestor P, on the cycle x-y: x-y is broken first, and
+        // then 'a' reads G late only for g, not for x too.
+        OrderCase{
+            "CycleDownstreamOfAnother", {"A a->P/G", "P x->Y", "P/G g->A", "Y y->P"}, "x y a g"}),
     [](const ::testing::TestParamInfo<OrderCase>& info) { return std::string(info.param.name); });
 
 // --- Positions: the same motion whatever order the nodes come in --------------------------------
@@ -339,6 +343,18 @@ TEST(SceneFrameOrder, LateReferencesAreThoseOfTheBrokenCycles) {
     EXPECT_TRUE(none.scene.lateReferences().empty());
 }
 
+// A cycle that waits on another through an ancestor's mover is broken after that one, so its
+// late reference is late for its own cycle's mover only, which is the one named.
+TEST(SceneFrameOrder, ACycleWaitingOnAnotherIsBrokenAfterIt) {
+    Sketch s({"A a->P/G", "P x->Y", "P/G g->A", "Y y->P"});
+    const std::vector<Scene::LateReference> late = s.scene.lateReferences();
+    ASSERT_EQ(late.size(), 2u);
+    EXPECT_EQ(late[0].readerNode, s.scene.find("A"));
+    EXPECT_EQ(late[0].mover, s.scene.find("P/G"));
+    EXPECT_EQ(late[1].readerNode, s.scene.find("P"));
+    EXPECT_EQ(late[1].mover, s.scene.find("Y"));
+}
+
 TEST(SceneFrameOrder, LateReferencesRefusesACallFromABehaviour) {
     Sketch s({"A a"});
     Recorder& a = *static_cast<Recorder*>(s.scene.behavioursOf(s.scene.find("A"))[0]);
@@ -376,6 +392,35 @@ TEST(SceneFrameOrder, ABigCycleIsBrokenOnceTheSameWayEveryFrame) {
     log.clear();
     scene.step(0.1, input);
     EXPECT_EQ(log, first);
+}
+
+// Many behaviours on one node that all read that node: each waits on all the others, one cycle
+// broken at each in turn: hierarchy order, every reader but the last late. No clock is
+// read: with an edge per pair of them (10000 readers: 10^8 edges) the 20 frames took over two
+// minutes and 1.2 GB, which the ctest TIMEOUT of this test (tests/CMakeLists.txt,
+// SG_CASE_TIMEOUT) fails; now they take milliseconds.
+TEST(SceneFrameOrder, ManyReadersOfTheirOwnNodeTakeLinearTime) {
+    constexpr int kReaders = 10000;
+    Scene scene;
+    std::vector<std::string> log;
+    const Transform node = scene.create("N");
+    for (int i = 0; i < kReaders; ++i)
+        scene.addBehaviour<Follower>(node, log, std::to_string(i)).target.node = node;
+    scene.addBehaviour<Recorder>(scene.create("Kid", node), log, "kid");
+    const std::vector<Scene::LateReference> late = scene.lateReferences();
+    ASSERT_EQ(late.size(), std::size_t(kReaders - 1));
+    EXPECT_EQ(late.front().mover, node);
+    Input input;
+    for (int frame = 0; frame < 20; ++frame) {
+        log.clear();
+        scene.step(0.1, input);
+        // The first frame's start() calls, then every frame's update() calls.
+        ASSERT_EQ(log.size(), std::size_t((frame == 0 ? 2 : 1) * (kReaders + 1)));
+        const std::size_t updates = frame == 0 ? kReaders + 1 : 0;
+        EXPECT_EQ(log[updates], "update kid");  // ready from the start, unlike the readers
+        for (int i = 0; i < kReaders; ++i)
+            ASSERT_EQ(log[updates + 1 + i], "update " + std::to_string(i));
+    }
 }
 
 // --- Depth ---------------------------------------------------------------------------------------

@@ -124,7 +124,9 @@ void FrameOrder::compute(TransformTree& tree) {
 // The vertices a reference's reader waits on. Outside the reader's subtree: the target's group
 // vertex. Inside it, the reader itself is one of the movers, and its own edge is left out: it
 // waits on the behaviours of the groups from the target's up to its own node's, its node's other
-// behaviours, and the group vertex above its node.
+// behaviours, and the group vertex above its node. Those other behaviours are the two chain
+// vertices around the reader, not an edge each: k behaviours on a node that all read it would
+// otherwise be k * k edges (10000 of them took 6 s and 1.2 GB a frame).
 template <typename Visit>
 void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
     const std::size_t n = nodes_.size();
@@ -137,10 +139,11 @@ void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
         for (std::uint32_t b = groupBegin_[g]; b < groupBegin_[g + 1]; ++b)
             visit(b);
     }
-    for (std::uint32_t b = groupBegin_[own]; b < groupBegin_[own + 1]; ++b) {
-        if (b != reference.reader)
-            visit(b);
-    }
+    const std::uint32_t j = reference.reader - groupBegin_[own];
+    if (j > 0)
+        visit(chainVertex(own, j, false));
+    if (reference.reader + 1 < groupBegin_[own + 1])
+        visit(chainVertex(own, j + 1, true));
     const std::uint32_t above = parentGroup(own);
     if (above != kNone)
         visit(std::uint32_t(n + doneIndex_[above]));
@@ -169,7 +172,38 @@ void FrameOrder::buildGraph() {
         }
     }
 
+    // Chain vertices, for the nodes of readers that read their own subtree: prefix j is "the
+    // node's first j behaviours are done", suffix j "its behaviours from the j-th on are".
+    chainBase_.assign(groups, kNone);
+    chainVertices_ = 0;
+    for (const Reference& reference : references_) {
+        if (reference.group == kNone || !reference.ownSubtree)
+            continue;
+        const std::uint32_t own = groupOf_[reference.reader];
+        const std::uint32_t k = groupBegin_[own + 1] - groupBegin_[own];
+        if (k > 1 && chainBase_[own] == kNone) {
+            chainBase_[own] = chainVertices_;
+            chainVertices_ += 2 * (k - 1);
+        }
+    }
+
     edges_.clear();
+    for (std::uint32_t g = 0; g < groups; ++g) {
+        if (chainBase_[g] == kNone)
+            continue;
+        const std::uint32_t first = groupBegin_[g];
+        const std::uint32_t k = groupBegin_[g + 1] - first;
+        for (std::uint32_t j = 1; j < k; ++j) {
+            edges_.emplace_back(first + j - 1, chainVertex(g, j, false));
+            if (j > 1)
+                edges_.emplace_back(chainVertex(g, j - 1, false), chainVertex(g, j, false));
+        }
+        for (std::uint32_t j = k - 1; j >= 1; --j) {
+            edges_.emplace_back(first + j, chainVertex(g, j, true));
+            if (j + 1 < k)
+                edges_.emplace_back(chainVertex(g, j + 1, true), chainVertex(g, j, true));
+        }
+    }
     for (const std::uint32_t g : doneGroup_) {
         const std::uint32_t parent = parentGroup(g);
         if (parent != kNone)
@@ -183,7 +217,7 @@ void FrameOrder::buildGraph() {
             reference, [&](std::uint32_t from) { edges_.emplace_back(from, reference.reader); });
     }
 
-    const std::size_t vertices = n + doneGroup_.size();
+    const std::size_t vertices = n + doneGroup_.size() + chainVertices_;
     // Counting sort by source: edgeBegin_[v] counts up to the end of v's edges, then each edge,
     // taken back to front, moves its source's mark down to the slot it fills. So each vertex's
     // successors keep the order they were listed in, and edgeBegin_[v] ends at v's first.
@@ -203,6 +237,12 @@ void FrameOrder::buildGraph() {
         if (done != kNone)
             ++waiting_[n + done];
     }
+}
+
+std::uint32_t FrameOrder::chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const {
+    const std::uint32_t k = groupBegin_[group + 1] - groupBegin_[group];
+    return std::uint32_t(nodes_.size() + doneGroup_.size() + chainBase_[group] +
+                         (suffix ? k - 1 : 0) + j - 1);
 }
 
 std::uint32_t FrameOrder::successorCount(std::uint32_t vertex) const {
@@ -277,11 +317,8 @@ void FrameOrder::done(std::uint32_t vertex) {
         const std::uint32_t count = successorCount(u);
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t w = successor(u, i);
-            if (cycleMode_ && w < n && component_[u] != component_[w] && --outside_[w] == 0 &&
-                !isDone_[w]) {
-                candidates_.push_back(w);
-                std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
-            }
+            if (cycleMode_ && component_[u] != component_[w] && --outside_[component_[w]] == 0)
+                addCandidates(component_[w]);
             if (--waiting_[w] != 0 || isDone_[w])
                 continue;
             if (w < n) {
@@ -295,34 +332,56 @@ void FrameOrder::done(std::uint32_t vertex) {
     }
 }
 
-// Counts, for each behaviour left, what it waits on outside its own cycle. The behaviours that
-// wait on nothing outside are the candidates to break a cycle at: running one early breaks only
-// references inside its cycle.
+// Counts, for each cycle (strongly connected component), what its vertices wait on outside it.
+// A cycle that waits on nothing outside is one to break, at any of its behaviours: running one
+// early breaks only references inside that cycle. Counted per behaviour instead, a behaviour that
+// waits inside its cycle on a group vertex would pass, though that vertex still waits on an
+// ancestor's mover outside (on another cycle, say): it would read its target before that mover.
 void FrameOrder::startCycleMode() {
-    findCycles();
+    const std::uint32_t components = findCycles();
     const std::size_t n = nodes_.size();
-    outside_.assign(n, 0);
+    outside_.assign(components, 0);
     for (std::uint32_t u = 0; u < waiting_.size(); ++u) {
         if (isDone_[u])
             continue;
         const std::uint32_t count = successorCount(u);
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t w = successor(u, i);
-            if (w < n && component_[u] != component_[w])
-                ++outside_[w];
+            if (component_[u] != component_[w])
+                ++outside_[component_[w]];
         }
     }
+    // Each component's behaviours, ascending, by a counting sort.
+    componentBegin_.assign(std::size_t(components) + 1, 0);
+    for (std::uint32_t b = 0; b < n; ++b)
+        ++componentBegin_[component_[b] + 1];
+    for (std::uint32_t c = 0; c < components; ++c)
+        componentBegin_[c + 1] += componentBegin_[c];
+    componentMembers_.resize(n);
+    fill_ = componentBegin_;
+    for (std::uint32_t b = 0; b < n; ++b)
+        componentMembers_[fill_[component_[b]]++] = b;
     candidates_.clear();
     for (std::uint32_t b = 0; b < n; ++b) {
-        if (!isDone_[b] && outside_[b] == 0)
+        if (!isDone_[b] && outside_[component_[b]] == 0)
             candidates_.push_back(b);  // ascending: already a min-heap
     }
     cycleMode_ = true;
 }
 
+void FrameOrder::addCandidates(std::uint32_t component) {
+    for (std::uint32_t k = componentBegin_[component]; k < componentBegin_[component + 1]; ++k) {
+        const std::uint32_t b = componentMembers_[k];
+        if (!isDone_[b]) {
+            candidates_.push_back(b);
+            std::push_heap(candidates_.begin(), candidates_.end(), std::greater<>());
+        }
+    }
+}
+
 // Tarjan's strongly connected components, with an explicit stack. A vertex that has an index but
-// no component yet is on Tarjan's stack.
-void FrameOrder::findCycles() {
+// no component yet is on Tarjan's stack. Returns the number of components.
+std::uint32_t FrameOrder::findCycles() {
     const std::uint32_t vertices = std::uint32_t(waiting_.size());
     component_.assign(vertices, kNone);
     tarjanIndex_.assign(vertices, kNone);
@@ -368,6 +427,7 @@ void FrameOrder::findCycles() {
             }
         }
     }
+    return components;
 }
 
 std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
@@ -380,7 +440,7 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
         position[order_[k]] = k;
     // For each group vertex, the behaviour it waits on that runs last. Groups come in hierarchy
     // order, so a group's parent group is done before it.
-    std::vector<std::uint32_t> lastMover(doneGroup_.size());
+    std::vector<std::uint32_t> lastMover(doneGroup_.size() + chainVertices_);
     for (std::uint32_t d = 0; d < doneGroup_.size(); ++d) {
         const std::uint32_t g = doneGroup_[d];
         std::uint32_t last = groupBegin_[g];
@@ -392,6 +452,23 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
         if (parent != kNone && position[lastMover[doneIndex_[parent]]] > position[last])
             last = lastMover[doneIndex_[parent]];
         lastMover[d] = last;
+    }
+    const auto later = [&](std::uint32_t a, std::uint32_t b) {
+        return position[a] > position[b] ? a : b;
+    };
+    for (std::uint32_t g = 0; g + 1 < groupBegin_.size(); ++g) {
+        if (chainBase_[g] == kNone)
+            continue;
+        const std::uint32_t first = groupBegin_[g];
+        const std::uint32_t k = groupBegin_[g + 1] - first;
+        for (std::uint32_t j = 1, last = first; j < k; ++j) {
+            last = later(last, first + j - 1);
+            lastMover[chainVertex(g, j, false) - n] = last;
+        }
+        for (std::uint32_t j = k - 1, last = first + k - 1; j >= 1; --j) {
+            last = later(last, first + j);
+            lastMover[chainVertex(g, j, true) - n] = last;
+        }
     }
     std::uint32_t ordinal = 0;
     for (std::size_t r = 0; r < references_.size(); ++r) {
