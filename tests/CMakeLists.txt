@@ -41,9 +41,9 @@ endfunction()
 
 # A case's TIMEOUT, for the suites with a case that fails by hanging: 120 s, where the slowest
 # such case takes about a second (tests/scene/update_workers_test.cpp, StopsWhileSpinning;
-# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime; tests/behaviours/frame_order_test.cpp,
-# ManyReadersOfTheirOwnNodeTakeLinearTime), and its hang would last a day or
-# some ten minutes.
+# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime;
+# tests/behaviours/frame_order_test.cpp, ManyReadersOfTheirOwnNodeTakeLinearTime), and its hang
+# would last a day or some ten minutes.
 set(SG_CASE_TIMEOUT 120)
 
 # sg_add_test_suite(NAME [TIMEOUT seconds] SOURCES...)
