@@ -24,6 +24,13 @@ endif()
 # Warnings and sanitizers apply to our own targets only, through this interface target.
 add_library(sg_build_flags INTERFACE)
 target_compile_options(sg_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict misfires on "text" + std::string&& once -O3 inlines it ("accessing
+# 9223372036854775810 or more bytes ... may overlap": GCC bug 105329, fixed in 13): 27 such false
+# warnings in a Release build of ours. Off for GCC 12 only, so newer compilers still check.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(sg_build_flags INTERFACE -Wno-restrict)
+endif()
 if(SG_WERROR)
     target_compile_options(sg_build_flags INTERFACE -Werror)
 endif()
