@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <ostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -420,6 +422,155 @@ TEST(SceneFrameOrder, ManyReadersOfTheirOwnNodeTakeLinearTime) {
         EXPECT_EQ(log[updates], "update kid");  // ready from the start, unlike the readers
         for (int i = 0; i < kReaders; ++i)
             ASSERT_EQ(log[updates + 1 + i], "update " + std::to_string(i));
+    }
+}
+
+// --- Random scenes against the rule itself ---------------------------------------------------
+
+// Small random scenes (up to 7 nodes in random trees, up to 10 behaviours, each a Recorder or a
+// Follower of up to two random nodes, its own subtree included), each checked against the rule
+// written out directly, not against the sorter's own bookkeeping:
+// - every reference that lateReferences() does not list runs after every behaviour it waits on
+//   (the other behaviours on its target and on the target's ancestors);
+// - every listed one is on a cycle: some behaviour it waits on that runs later waits, through
+//   the same rule, on its reader, and that later behaviour's node is the mover named;
+// - with no cycle nothing is listed, and the order is the one Kahn's algorithm gives when it
+//   always takes the first ready behaviour in hierarchy order.
+// A random checker of this kind found a cycle broken before the cycle it waited on (the test
+// ACycleWaitingOnAnotherIsBrokenAfterIt); the seed is fixed, so a failure repeats.
+TEST(SceneFrameOrder, RandomScenesKeepTheRule) {
+    std::mt19937 random(20261224);
+    const auto below = [&](int n) { return int(random() % unsigned(n)); };
+    for (int round = 0; round < 3000; ++round) {
+        SCOPED_TRACE("round " + std::to_string(round));
+        Scene scene;
+        std::vector<std::string> log;
+        std::vector<Transform> nodes;
+        const int nodeCount = 1 + below(7);
+        for (int i = 0; i < nodeCount; ++i) {
+            const int parent = below(i + 1) - 1;  // -1: a root
+            nodes.push_back(scene.create("N" + std::to_string(i),
+                                         parent < 0 ? Transform() : nodes[std::size_t(parent)]));
+        }
+        struct Made {
+            Behaviour* behaviour;
+            Transform node;
+            std::vector<Transform> targets;
+        };
+        std::vector<Made> made;
+        const int behaviourCount = 1 + below(10);
+        for (int i = 0; i < behaviourCount; ++i) {
+            const Transform node = nodes[std::size_t(below(nodeCount))];
+            const std::string label = std::to_string(i);
+            if (below(3) == 0) {
+                made.push_back({&scene.addBehaviour<Recorder>(node, log, label), node, {}});
+                continue;
+            }
+            Follower& f = scene.addBehaviour<Follower>(node, log, label);
+            f.target.node = nodes[std::size_t(below(nodeCount))];
+            if (below(4) == 0)
+                f.second.node = nodes[std::size_t(below(nodeCount))];
+            std::vector<Transform> targets{f.target.node};
+            if (f.second.node)
+                targets.push_back(f.second.node);
+            made.push_back({&f, node, targets});
+        }
+        // Hierarchy order of the behaviours: nodes in preorder, each node's in the order added.
+        std::vector<std::size_t> hierarchy;  // indices into made
+        for (const Transform node : scene.transforms().hierarchyOrder()) {
+            for (const Behaviour* b : scene.behavioursOf(node)) {
+                for (std::size_t m = 0; m < made.size(); ++m) {
+                    if (made[m].behaviour == b)
+                        hierarchy.push_back(m);
+                }
+            }
+        }
+        ASSERT_EQ(hierarchy.size(), made.size());
+        std::vector<std::size_t> rank(made.size());
+        for (std::size_t k = 0; k < hierarchy.size(); ++k)
+            rank[hierarchy[k]] = k;
+        // waits[r][t]: what reference t of behaviour r waits on.
+        const auto movers = [&](std::size_t reader, const Transform& target) {
+            std::vector<std::size_t> out;
+            for (std::size_t m = 0; m < made.size(); ++m) {
+                if (m != reader && (made[m].node == target || target.isChildOf(made[m].node)))
+                    out.push_back(m);
+            }
+            return out;
+        };
+        std::vector<std::vector<std::vector<std::size_t>>> waits(made.size());
+        std::vector<std::vector<bool>> edge(made.size(), std::vector<bool>(made.size(), false));
+        for (std::size_t r = 0; r < made.size(); ++r) {
+            for (const Transform& target : made[r].targets) {
+                waits[r].push_back(movers(r, target));
+                for (const std::size_t m : waits[r].back())
+                    edge[m][r] = true;  // m before r
+            }
+        }
+        // reach[a][b]: b waits, directly or not, on a.
+        std::vector<std::vector<bool>> reach = edge;
+        for (std::size_t k = 0; k < made.size(); ++k)
+            for (std::size_t a = 0; a < made.size(); ++a)
+                for (std::size_t b = 0; b < made.size(); ++b)
+                    if (reach[a][k] && reach[k][b])
+                        reach[a][b] = true;
+        bool cyclic = false;
+        for (std::size_t a = 0; a < made.size(); ++a)
+            cyclic = cyclic || reach[a][a];
+
+        const std::vector<Scene::LateReference> late = scene.lateReferences();
+        Input input;
+        scene.step(0.1, input);  // the start() pass, then the update() pass
+        log.clear();
+        scene.step(0.1, input);
+        ASSERT_EQ(log.size(), made.size());
+        std::vector<std::size_t> position(made.size());
+        std::vector<std::size_t> ran;
+        for (std::size_t k = 0; k < log.size(); ++k) {
+            const std::size_t m = std::stoul(log[k].substr(std::string("update ").size()));
+            position[m] = k;
+            ran.push_back(m);
+        }
+        for (std::size_t r = 0; r < made.size(); ++r) {
+            for (std::size_t t = 0; t < waits[r].size(); ++t) {
+                const NodeReference* reference =
+                    t == 0 ? &static_cast<Follower*>(made[r].behaviour)->target
+                           : &static_cast<Follower*>(made[r].behaviour)->second;
+                const auto listed = std::find_if(late.begin(), late.end(), [&](const auto& l) {
+                    return l.reader == made[r].behaviour && l.reference == reference;
+                });
+                std::size_t lastMover = r;
+                for (const std::size_t m : waits[r][t]) {
+                    if (position[m] > position[lastMover])
+                        lastMover = m;
+                }
+                if (listed == late.end()) {
+                    EXPECT_EQ(lastMover, r) << "behaviour " << r << " reads before " << lastMover;
+                    continue;
+                }
+                ASSERT_NE(lastMover, r) << "behaviour " << r << " listed late but is not";
+                EXPECT_TRUE(reach[r][lastMover]) << "behaviour " << r << " late off any cycle";
+                EXPECT_EQ(listed->mover, made[lastMover].node);
+            }
+        }
+        if (!cyclic) {
+            EXPECT_TRUE(late.empty());
+            std::vector<std::size_t> expected;
+            std::vector<bool> done(made.size(), false);
+            while (expected.size() < made.size()) {
+                for (const std::size_t m : hierarchy) {
+                    bool ready = !done[m];
+                    for (std::size_t w = 0; ready && w < made.size(); ++w)
+                        ready = !(edge[w][m] && !done[w]);
+                    if (ready) {
+                        done[m] = true;
+                        expected.push_back(m);
+                        break;
+                    }
+                }
+            }
+            EXPECT_EQ(ran, expected);
+        }
     }
 }
 
