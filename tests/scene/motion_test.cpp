@@ -1,5 +1,6 @@
-// Translate, Rotate, RotateAround and LookAt in each Space, under a rotated, non-uniformly
-// scaled parent so that frames and scales really differ; expectations from GLM.
+// Translate, Rotate, RotateAround, LookAt and the direction setters in each Space, under a
+// rotated, non-uniformly scaled parent so that frames and scales really differ; expectations from
+// GLM.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 
 #include "scene/scene_reference.hpp"
 #include "sg/math/angle.hpp"
+#include "sg/math/look_rotation.hpp"
 #include "sg/scene/transform_tree.hpp"
 
 namespace sg {
@@ -194,6 +196,77 @@ TEST_F(MotionFixture, LookAtATransform) {
     far.setLocalPosition({0, 0, -100});
     node.lookAt(far);
     EXPECT_TRUE(near(node.forward(), glm::normalize(glm::dvec3(0, 0, -100) - position()), 1e-5));
+}
+
+// Unity's forward/up/right setters set the world rotation outright: the parent's and the node's
+// own turns are gone, and only the given axis is pinned (forward also keeps up near world +Y).
+TEST_F(MotionFixture, DirectionSettersSetTheWorldRotation) {
+    const glm::dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+    struct Row {
+        const char* what;
+        std::function<void(const glm::vec3&)> set;
+        glm::vec3 direction;
+        glm::dquat expected;  // the world rotation
+    };
+    const std::vector<Row> rows = {
+        {"forward, sideways",
+         [&](const glm::vec3& d) { node.setForward(d); },
+         {1, 0, 0},
+         glm::angleAxis(glm::half_pi<double>(), y)},
+        {"forward, any",
+         [&](const glm::vec3& d) { node.setForward(d); },
+         {-4, 2, 8},
+         lookRotation(glm::dvec3(-4, 2, 8))},
+        {"forward, tiny",
+         [&](const glm::vec3& d) { node.setForward(d); },
+         {0, 0, -1e-30f},
+         glm::angleAxis(glm::pi<double>(), y)},
+        {"forward, straight up: smallest turn from +Z",
+         [&](const glm::vec3& d) { node.setForward(d); },
+         {0, 5, 0},
+         glm::angleAxis(-glm::half_pi<double>(), x)},
+        {"up, onto +X",
+         [&](const glm::vec3& d) { node.setUp(d); },
+         {1, 0, 0},
+         glm::angleAxis(-glm::half_pi<double>(), z)},
+        {"up, onto +Y: no turn at all",
+         [&](const glm::vec3& d) { node.setUp(d); },
+         {0, 3, 0},
+         glm::dquat(1, 0, 0, 0)},
+        {"up, opposite: half a turn",
+         [&](const glm::vec3& d) { node.setUp(d); },
+         {0, -1, 0},
+         fromToRotation(y, -y)},
+        {"right, huge",
+         [&](const glm::vec3& d) { node.setRight(d); },
+         {0, 0, 1e30f},
+         glm::angleAxis(-glm::half_pi<double>(), y)},
+        {"right, any",
+         [&](const glm::vec3& d) { node.setRight(d); },
+         {2, -1, 2},
+         fromToRotation(x, glm::dvec3(2, -1, 2))},
+    };
+    for (const Row& row : rows) {
+        SetUp();  // the turned node under its turned parent again
+        const glm::dvec3 before = position();
+        tree.update();
+        tree.clearChanged();
+        row.set(row.direction);
+        // As matrices: q and -q agree, and 1e-6 is some ten float roundings of a unit entry.
+        EXPECT_TRUE(near(glm::mat4_cast(node.rotation()), glm::mat4_cast(row.expected), 1e-6))
+            << row.what;
+        EXPECT_TRUE(near(node.position(), before, 1e-6)) << row.what;
+        EXPECT_TRUE(near(node.localToWorldMatrix(), test::referenceWorld(node))) << row.what;
+        EXPECT_TRUE(node.hasChanged()) << row.what;
+    }
+    // The axis set points along the direction.
+    node.setForward({-4, 2, 8});
+    EXPECT_TRUE(near(node.forward(), glm::normalize(glm::dvec3(-4, 2, 8)), 1e-6));
+    EXPECT_NEAR(node.right().y, 0.0f, 1e-6f);  // no roll: right stays level
+    node.setUp({1, 1, 0});
+    EXPECT_TRUE(near(node.up(), glm::normalize(glm::dvec3(1, 1, 0)), 1e-6));
+    node.setRight({0, -2, 0});
+    EXPECT_TRUE(near(node.right(), -y, 1e-6));
 }
 
 TEST_F(MotionFixture, PointDirectionAndVectorConversions) {

@@ -119,6 +119,14 @@ TEST(TransformValidation, NonFiniteAndZeroInputsAreRefused) {
          "Transform::lookAt(): non-finite value (nan, 0, 0)" + node},
         {[&] { wheel.lookAt(Transform()); }, ErrorCode::StaleHandle,
          "Transform::lookAt(): null target" + node},
+        {[&] { wheel.setForward(glm::vec3(0)); }, ErrorCode::ZeroVector,
+         "Transform::setForward(): zero-length direction (0, 0, 0)" + node},
+        {[&] { wheel.setUp(bad); }, ErrorCode::NonFinite,
+         "Transform::setUp(): non-finite value (nan, 0, 0)" + node},
+        {[&] {
+             wheel.setRight({0, -inf, 0});
+         },
+         ErrorCode::NonFinite, "Transform::setRight(): non-finite value (0, -inf, 0)" + node},
         {[&] { wheel.setLocalRotation(quatXYZW(1e-20f, 0.0f, 0.0f, 0.0f)); }, ErrorCode::ZeroVector,
          "Transform::setLocalRotation(): quaternion too short to normalize (|q|^2 below 1.2e-38) "
          "(1e-20, 0, 0, 0)" +

@@ -1,4 +1,5 @@
-// Transform: Unity's motion helpers, Translate, Rotate, RotateAround and LookAt.
+// Transform: Unity's motion helpers, Translate, Rotate, RotateAround and LookAt, and the
+// direction setters (transform.forward = d).
 //
 // Each one computes the new world position or rotation and stores the local value that gives it
 // under the current parent, so they behave the same at any depth and under any parent.
@@ -113,6 +114,28 @@ void Transform::lookAt(const glm::vec3& worldPoint, const glm::vec3& worldUp) {
         glm::quat(lookRotation(glm::dvec3(worldPoint) - glm::dvec3(position), glm::dvec3(worldUp)));
     tree_->dense_[tree_->nodes_[self].dense].rotation = tree_->localRotationFor(self, rotation);
     tree_->markMoved(self);
+}
+
+void Transform::setRight(const glm::vec3& direction) {
+    setAxisDirection("Transform::setRight()", 0, direction);
+}
+
+void Transform::setUp(const glm::vec3& direction) {
+    setAxisDirection("Transform::setUp()", 1, direction);
+}
+
+void Transform::setForward(const glm::vec3& direction) {
+    setAxisDirection("Transform::setForward()", 2, direction);
+}
+
+void Transform::setAxisDirection(const char* where, int axis, const glm::vec3& direction) {
+    const std::uint32_t self = id(where);
+    const glm::dvec3 unit(checks::requireAxis(
+        where, direction, [&] { return tree_->describe(self); }, "direction"));
+    // In double, as lookAt().
+    glm::dvec3 from(0.0);
+    from[axis] = 1.0;
+    setRotation(glm::quat(axis == 2 ? lookRotation(unit) : fromToRotation(from, unit)));
 }
 
 void Transform::lookAt(const Transform& target, const glm::vec3& worldUp) {

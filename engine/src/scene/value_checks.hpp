@@ -121,13 +121,15 @@ glm::quat requireRotation(const char* where, const glm::quat& q, Describe&& node
     return unit;
 }
 
-// A unit axis, for any finite axis but zero (tiny and huge ones included), or ZeroVector.
+// A unit axis (or direction: `noun` names it in the message), for any finite one but zero (tiny
+// and huge ones included), or ZeroVector.
 template <typename Describe>
-glm::vec3 requireAxis(const char* where, const glm::vec3& axis, Describe&& node) {
+glm::vec3 requireAxis(const char* where, const glm::vec3& axis, Describe&& node,
+                      const char* noun = "axis") {
     requireFinite(where, axis, node);
     if (axis == glm::vec3(0.0f)) {
-        throw Error(ErrorCode::ZeroVector,
-                    std::string(where) + ": zero-length axis " + format(axis) + " for " + node());
+        throw Error(ErrorCode::ZeroVector, std::string(where) + ": zero-length " + noun + " " +
+                                               format(axis) + " for " + node());
     }
     const float squared = glm::dot(axis, axis);
     if (squared >= std::numeric_limits<float>::min() &&

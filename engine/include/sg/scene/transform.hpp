@@ -132,6 +132,15 @@ class Transform {
     glm::vec3 right() const;    // local +X
     glm::vec3 up() const;       // local +Y
     glm::vec3 forward() const;  // local +Z
+    // Unity's setters of the three (transform.forward = d): each sets the world rotation, so the
+    // node's earlier rotation is dropped, roll included. setForward(d) is
+    // setRotation(lookRotation(d)): +Z onto d, +Y as close to world +Y as it can (the smallest
+    // turn from +Z when d is vertical). setUp(d) and setRight(d) are the smallest turn of +Y (+X)
+    // onto d, fromToRotation(), whatever roll about d that gives. d may have any finite length
+    // but zero (ZeroVector).
+    void setRight(const glm::vec3& direction);
+    void setUp(const glm::vec3& direction);
+    void setForward(const glm::vec3& direction);
 
     // --- Motion (Unity's Translate, Rotate, RotateAround, LookAt).
     // translate: Space::Self moves along the node's own axes, unaffected by its scale;
@@ -176,6 +185,7 @@ class Transform {
     // Checks the handle, returns the slot (inline, in transform_tree.hpp: every call pays it).
     inline std::uint32_t id(const char* where) const;
     [[noreturn]] static void throwNull(const char* where);
+    void setAxisDirection(const char* where, int axis, const glm::vec3& direction);
 
     TransformTree* tree_ = nullptr;
     TransformHandle handle_;
