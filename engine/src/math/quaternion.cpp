@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 
 #include "math/stable_length.hpp"
 #include "sg/math/angle.hpp"
@@ -262,6 +263,19 @@ glm::qua<T> slerp(const glm::qua<T>& a, const glm::qua<T>& b, T t) {
 }
 
 template <typename T>
+glm::qua<T> rotateTowards(const glm::qua<T>& from, const glm::qua<T>& to, T maxAngle) {
+    const T angle = sg::angleBetween(from, to);
+    if (maxAngle >= angle)
+        return nearerSign(to, from);
+    if (std::isnan(maxAngle) || angle == T(0))
+        return from;
+    // The rotation angle along slerp's path is t times the whole: t = maxAngle / angle, and going
+    // away (t < 0) ends where the angle from `to` reaches pi.
+    const T turn = std::max(maxAngle, angle - std::numbers::pi_v<T>);
+    return sg::slerp(from, to, turn / angle);
+}
+
+template <typename T>
 glm::qua<T> squad(const glm::qua<T>& q1, const glm::qua<T>& q2, const glm::qua<T>& a1,
                   const glm::qua<T>& a2, T t) {
     return slerpLong(slerpLong(q1, q2, t), slerpLong(a1, a2, t), T(2) * t * (T(1) - t));
@@ -322,6 +336,7 @@ glm::qua<T> squadSpline(std::span<const glm::qua<T>> keys, T t) {
     template glm::qua<T> lerp<T>(const glm::qua<T>&, const glm::qua<T>&, T);                  \
     template glm::qua<T> slerp<T>(const glm::qua<T>&, const glm::qua<T>&, T);                 \
     template glm::qua<T> slerpLong<T>(const glm::qua<T>&, const glm::qua<T>&, T);             \
+    template glm::qua<T> rotateTowards<T>(const glm::qua<T>&, const glm::qua<T>&, T);         \
     template glm::qua<T> squad<T>(const glm::qua<T>&, const glm::qua<T>&, const glm::qua<T>&, \
                                   const glm::qua<T>&, T);                                     \
     template glm::qua<T> squadInnerPoint<T>(const glm::qua<T>&, const glm::qua<T>&,           \

@@ -72,6 +72,15 @@ glm::qua<T> lerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
 // the same path. A t outside [0, 1] goes on along the same great circle, at unit length.
 template <typename T>
 glm::qua<T> slerp(const glm::qua<T>& a, const glm::qua<T>& b, T t);
+// Turns orientation `from` towards `to` by at most `maxAngle` radians, along slerp's path (the
+// shorter way), so at a constant angular speed: rotateTowards(q, target, speed * dt) each frame
+// arrives after angleBetween / speed seconds, where the lecture's slerp(q, target, k dt) slows
+// down as it nears and never quite arrives. Unity's Quaternion.RotateTowards, in radians. Within
+// maxAngle it returns `to` itself, signed as slerp's t = 1 (nearer `from`). A negative maxAngle
+// turns away from `to`, stopping half a turn from it; from == to then stays put (no way is away).
+// maxAngle +inf gives `to`, NaN gives `from`. Both inputs unit.
+template <typename T>
+glm::qua<T> rotateTowards(const glm::qua<T>& from, const glm::qua<T>& to, T maxAngle);
 // Like slerp but keeps the path from a to b as given, even the long way (used by squad): more than
 // a quarter circle apart in 4D it runs in two halves meeting at the arc's midpoint, which stays
 // accurate up to b = -a. For b = -a exactly there is no unique great circle: the path then goes
