@@ -9,13 +9,14 @@
 
 #include "hierarchy_rows.hpp"
 #include "panels.hpp"
+#include "sg/behaviours/behaviour.hpp"
 #include "ui_fields.hpp"
 
 namespace sg::viewer {
 
 namespace {
 
-// What hangs on a node, in a few letters after its name.
+// What hangs on a node, after its name: its components and its behaviours' types.
 std::string badges(Scene& scene, const Transform& node) {
     std::string text;
     const TransformHandle h = node.handle();
@@ -25,8 +26,14 @@ std::string badges(Scene& scene, const Transform& node) {
         text += " [camera]";
     if (scene.lights().find(h) != nullptr)
         text += " [light]";
-    if (!scene.behavioursOf(node).empty())
-        text += " [" + std::to_string(scene.behavioursOf(node).size()) + " behaviour(s)]";
+    const char* separator = " [";
+    for (const Behaviour* behaviour : scene.behavioursOf(node)) {
+        text += separator;
+        text += behaviour->typeName();
+        separator = ", ";
+    }
+    if (*separator == ',')
+        text += ']';
     return text;
 }
 
@@ -52,6 +59,12 @@ void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, int 
     ImGui::SetNextItemOpen(!collapsed.contains(h), ImGuiCond_Always);
     const std::string label = depthPrefix(row.depth, maxIndentSteps) + n.name() + badges(scene, n);
     ImGui::TreeNodeEx("node", flags, "%s", label.c_str());
+    // A row cut off at the panel's edge shows in full under the mouse.
+    if (ImGui::IsItemHovered() &&
+        ImGui::GetTreeNodeToLabelSpacing() + ImGui::CalcTextSize(label.c_str()).x >
+            ImGui::GetItemRectSize().x) {
+        ImGui::SetTooltip("%s", label.c_str());
+    }
     if (ImGui::IsItemToggledOpen()) {
         if (!collapsed.erase(h))
             collapsed.insert(h);

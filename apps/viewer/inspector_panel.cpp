@@ -103,13 +103,14 @@ void gimbalWarning(const EulerAngles<float>& euler) {
 
 void rotationSection(ViewerSession& session, InspectorState& state, Transform& node) {
     const glm::quat rotation = node.localRotation();
-    ImGui::TextUnformatted("Rotation (local)");
+    ImGui::TextUnformatted("Rotation (local, degrees)");
     conventionPicker(state.convention);
     const auto axes = eulerAxes(state.convention.order);
     glm::vec3 degrees =
         tidy(state.euler.displayedDegrees(node.handle(), rotation, state.convention));
-    const std::string label = std::string("Euler ") + axisName(axes[0]) + ", " + axisName(axes[1]) +
-                              ", " + axisName(axes[2]) + " (deg)";
+    // Short labels: the panel leaves them some 13 characters before they are cut off.
+    const std::string label =
+        std::string("Euler ") + axisName(axes[0]) + axisName(axes[1]) + axisName(axes[2]);
     if (dragFloats(label.c_str(), &degrees.x, 3, 0.5f, 0.0f, 0.0f, "%.2f")) {
         tryEdit(
             session,
@@ -122,7 +123,7 @@ void rotationSection(ViewerSession& session, InspectorState& state, Transform& n
 
     glm::quat q = node.localRotation();
     float xyzw[4] = {q.x, q.y, q.z, q.w};
-    if (dragFloats("quat x, y, z, w", xyzw, 4, 0.005f, -1.0f, 1.0f, "%.4f")) {
+    if (dragFloats("quat xyzw", xyzw, 4, 0.005f, -1.0f, 1.0f, "%.4f")) {
         bool degenerate = false;
         const glm::quat edited =
             sg::normalize(quatXYZW(xyzw[0], xyzw[1], xyzw[2], xyzw[3]), &degenerate);
@@ -135,7 +136,7 @@ void rotationSection(ViewerSession& session, InspectorState& state, Transform& n
     AxisAngle<float> axisAngle = toAxisAngle(node.localRotation());
     float angleDegrees = glm::degrees(axisAngle.angle);
     bool changed = dragFloats("axis", &axisAngle.axis.x, 3, 0.01f, -1.0f, 1.0f, "%.3f");
-    changed |= dragFloats("angle (deg)", &angleDegrees, 1, 0.5f, -360.0f, 360.0f, "%.2f");
+    changed |= dragFloats("angle", &angleDegrees, 1, 0.5f, -360.0f, 360.0f, "%.2f");
     if (changed) {
         bool degenerate = false;
         const glm::quat before = node.localRotation();
@@ -173,7 +174,8 @@ void transformSection(ViewerSession& session, InspectorState& state, Transform& 
     }
     const glm::vec3 unity = tidy(unityEulerDegrees(node.rotation()));
     const glm::quat w = node.rotation();
-    ImGui::TextDisabled("world rotation: quat (%.3f, %.3f, %.3f, %.3f)", w.x, w.y, w.z, w.w);
+    ImGui::TextDisabled("world rotation:");
+    ImGui::TextDisabled("  quat xyzw (%.3f, %.3f, %.3f, %.3f)", w.x, w.y, w.z, w.w);
     ImGui::TextDisabled("  Unity eulerAngles (%.1f, %.1f, %.1f)", unity.x, unity.y, unity.z);
 }
 
