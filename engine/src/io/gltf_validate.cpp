@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/in_quotes.hpp"
+#include "io/gltf_node_graph.hpp"
 #include "io/gltf_node_trs.hpp"
 #include "sg/io/gltf_import.hpp"
 
@@ -112,93 +113,34 @@ void validateNode(const tinygltf::Model& model, std::size_t i, bool animated,
     }
 }
 
-// Every node at most kMaxGltfNodeDepth levels deep (roots at 1), in one pass up each chain that
-// stops where the depth is known; each link to a node one level too deep is reported (so a long
-// chain is reported once). Nodes on a cycle (collecting only) get some depth, never a loop.
-void checkDepth(const std::vector<int>& parent, const std::vector<std::size_t>& link,
-                const Context& context) {
-    const std::size_t n = parent.size();
-    std::vector<std::size_t> depth(n, 0);  // 0: not known yet
-    std::vector<char> walked(n, 0);
-    std::vector<std::size_t> walk;
-    for (std::size_t start = 0; start < n; ++start) {
-        walk.clear();
-        for (std::size_t at = start; depth[at] == 0 && !walked[at];) {
-            walked[at] = 1;
-            walk.push_back(at);
-            if (parent[at] < 0)
-                break;
-            at = std::size_t(parent[at]);
-        }
-        for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
-            const int up = parent[*it];
-            depth[*it] = up < 0 ? 1 : depth[std::size_t(up)] + 1;
-            if (depth[*it] == kMaxGltfNodeDepth + 1) {
-                context.check([&] {
-                    context.fail(ptr("nodes", up, "children", link[*it]),
-                                 "node " + str(*it) + " is at depth " + str(depth[*it]) +
-                                     ", deeper than the " + str(kMaxGltfNodeDepth) +
-                                     " levels a model may have");
-                });
-            }
-        }
-    }
-}
-
-// Children links in range, no node with two parents, no cycles, scene roots that are roots.
-// Returns each node's parent (-1 for none) by the links that passed.
+// Children links in range, no node with two parents, no cycles, scene roots that are roots
+// (gltf_node_graph.hpp, the rules the check before tinygltf follows too). Returns each node's
+// parent (-1 for none) by the links that passed.
 std::vector<int> validateGraph(const tinygltf::Model& model, const Context& context) {
     const std::size_t n = model.nodes.size();
-    std::vector<int> parent(n, -1);
-    std::vector<std::size_t> link(n, 0);  // the position in the parent's children list
+    NodeLinks links(n);
     for (std::size_t i = 0; i < n; ++i) {
         const std::vector<int>& children = model.nodes[i].children;
         for (std::size_t k = 0; k < children.size(); ++k) {
             // Collecting, a link that fails is left out: parent stays a forest or cycles.
             context.check([&] {
-                const std::string at = ptr("nodes", i, "children", k);
-                checkIndex(children[k], n, at, "node", context, false);
-                const std::size_t child = std::size_t(children[k]);
-                if (child == i)
-                    context.fail(at, "node " + str(i) + " is its own child");
-                if (parent[child] >= 0) {
-                    context.fail(at, "node " + str(child) + " already has parent " +
-                                         std::to_string(parent[child]));
-                }
-                parent[child] = int(i);
-                link[child] = k;
+                if (const std::string problem = linkProblem(links, i, children[k]);
+                    !problem.empty())
+                    context.fail(ptr("nodes", i, "children", k), problem);
+                addLink(links, i, k, std::size_t(children[k]));
             });
         }
     }
-    // Each node has at most one parent, so a cycle is a walk up that comes back to itself.
-    std::vector<char> state(n, 0);  // 0 unseen, 1 on the current walk, 2 known acyclic
-    std::vector<std::size_t> walk;
-    for (std::size_t start = 0; start < n; ++start) {
-        walk.clear();
-        std::size_t at = start;
-        bool cycle = false;
-        while (state[at] != 2) {
-            if (state[at] == 1) {
-                cycle = true;
-                break;
-            }
-            state[at] = 1;
-            walk.push_back(at);
-            if (parent[at] < 0)
-                break;
-            at = std::size_t(parent[at]);
-        }
-        for (std::size_t visited : walk)
-            state[visited] = 2;  // each cycle is reported once, by the walk that finds it
-        if (cycle) {
-            context.check([&] {
-                context.fail(
-                    ptr("nodes", parent[at], "children", link[at]),
-                    "node " + str(at) + " is its own ancestor (the children form a cycle)");
-            });
-        }
+    const std::vector<int>& parent = links.parent;
+    for (const std::size_t at : cycleEnds(parent)) {
+        context.check([&] {
+            context.fail(ptr("nodes", parent[at], "children", links.link[at]),
+                         "node " + str(at) + " is its own ancestor (the children form a cycle)");
+        });
     }
-    checkDepth(parent, link, context);
+    // Checked before tinygltf too, but only where no link failed and there is no cycle: those come
+    // first, as they always have, and a cycle's nodes get some depth (collecting) here.
+    checkDepth(links, context);
     context.check(
         [&] { checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context); });
     for (std::size_t s = 0; s < model.scenes.size(); ++s) {
@@ -218,7 +160,7 @@ std::vector<int> validateGraph(const tinygltf::Model& model, const Context& cont
             });
         }
     }
-    return parent;
+    return std::move(links.parent);
 }
 
 // The element types each attribute may have (any component type except 32-bit ints, as
