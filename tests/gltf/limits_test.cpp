@@ -141,25 +141,94 @@ TEST(GltfLimits, ImagePixelBudgetIsCheckedFromTheHeaders) {
               "this one, which exceeds the model's budget of 268435456 pixels");
 }
 
-// A chain of nodes one level deeper than kMaxGltfNodeDepth: refused at the link that goes too
-// deep, once, and quickly (no path of every node is built).
-TEST(GltfLimits, HierarchyDepthIsCapped) {
+// A chain of `n` nodes under one root, each the single child of the one before.
+GltfBuilder chain(int n) {
     GltfBuilder b;
-    const int n = int(kMaxGltfNodeDepth) + 200;
     for (int i = 0; i < n; ++i)
         b.addNode(i + 1 < n ? json{{"children", {i + 1}}} : json::object());
     b.addRoot(0);
-    const std::string text = b.gltf();
-    EXPECT_EQ(firstError(text),
-              "test.gltf: /nodes/255/children/0: node 256 is at depth 257, deeper than the 256 "
-              "levels a model may have");
+    return b;
+}
+
+const char* const kTooDeep =
+    "test.gltf: /nodes/255/children/0: node 256 is at depth 257, deeper than the 256 levels a "
+    "model may have";
+
+// A chain of nodes deeper than kMaxGltfNodeDepth: refused at the link that goes too deep, once,
+// and quickly (no path of every node is built). The chain at the limit loads.
+TEST(GltfLimits, HierarchyDepthIsCapped) {
+    const std::string text = chain(int(kMaxGltfNodeDepth) + 200).gltf();
+    EXPECT_EQ(firstError(text), kTooDeep);
     EXPECT_EQ(validateText(text).errors.size(), 1u);
 
-    GltfBuilder ok;
-    for (int i = 0; i < int(kMaxGltfNodeDepth); ++i)
-        ok.addNode(i + 1 < int(kMaxGltfNodeDepth) ? json{{"children", {i + 1}}} : json::object());
-    ok.addRoot(0);
-    EXPECT_EQ(loadError(ok.gltf()), "");
+    const std::string atTheLimit = chain(int(kMaxGltfNodeDepth)).gltf();
+    EXPECT_EQ(loadError(atTheLimit), "");
+    EXPECT_EQ(validateText(atTheLimit).errors, std::vector<std::string>{});
+    // Below the limit by branches as well: two chains of 255 under one root.
+    GltfBuilder branches = chain(int(kMaxGltfNodeDepth));
+    const int second = int(kMaxGltfNodeDepth);
+    for (int i = 0; i + 1 < int(kMaxGltfNodeDepth); ++i)
+        branches.addNode(i + 2 < int(kMaxGltfNodeDepth) ? json{{"children", {second + i + 1}}}
+                                                        : json::object());
+    branches.doc["nodes"][0]["children"].push_back(second);
+    EXPECT_EQ(validateText(branches.gltf()).errors, std::vector<std::string>{});
+}
+
+// The depth is checked before tinygltf parses the file (a million nested nodes are refused in
+// the time the JSON takes to read): so it is reported with the other checks made before
+// tinygltf, and the validator's, past tinygltf, are not reached.
+TEST(GltfLimits, HierarchyDepthIsCheckedBeforeTinygltf) {
+    GltfBuilder b = chain(int(kMaxGltfNodeDepth) + 1);
+    b.doc["nodes"][3]["mesh"] = 5;  // a validator error: not reached
+    EXPECT_EQ(firstError(b.gltf()), kTooDeep);
+    EXPECT_EQ(validateText(b.gltf()).errors, std::vector<std::string>{kTooDeep});
+    b.doc["nodes"][3]["mesh"] = "5";  // an error before tinygltf: reported first, then the depth
+    EXPECT_EQ(validateText(b.gltf()).errors,
+              (std::vector<std::string>{
+                  "test.gltf: /nodes/3/mesh: expected an index (a whole number), got a string",
+                  kTooDeep}));
+}
+
+// A hierarchy whose links are not sound is the validator's to report, as it always has been:
+// the bad link or the cycle first (after each node's own checks), then the depth of what the
+// links that passed make. Every other message is the validator's own, unchanged.
+TEST(GltfLimits, HierarchyDepthComesAfterTheLinks) {
+    const int n = int(kMaxGltfNodeDepth) + 44;
+    GltfBuilder missing = chain(n);
+    missing.doc["nodes"][10]["children"].push_back(n);
+    missing.doc["nodes"][2]["mesh"] = 5;
+    EXPECT_EQ(
+        validateText(missing.gltf()).errors,
+        (std::vector<std::string>{
+            "test.gltf: /nodes/2/mesh: mesh 5 does not exist (there are 0)",
+            "test.gltf: /nodes/10/children/1: node 300 does not exist (there are 300)", kTooDeep}));
+    EXPECT_EQ(loadError(missing.gltf()), validateText(missing.gltf()).errors.front());
+
+    // Node 5 is node 299's first parent, so the link from node 298 is the one refused.
+    GltfBuilder twoParents = chain(n);
+    twoParents.doc["nodes"][5]["children"].push_back(n - 1);
+    EXPECT_EQ(validateText(twoParents.gltf()).errors,
+              (std::vector<std::string>{
+                  "test.gltf: /nodes/298/children/0: node 299 already has parent 5", kTooDeep}));
+
+    GltfBuilder ownChild = chain(n);
+    ownChild.doc["nodes"][0]["children"].push_back(0);
+    EXPECT_EQ(firstError(ownChild.gltf()),
+              "test.gltf: /nodes/0/children/1: node 0 is its own child");
+
+    // The last node's child is the first: one cycle of every node, and no root.
+    GltfBuilder cycle = chain(n);
+    cycle.doc["nodes"][n - 1]["children"] = {0};
+    EXPECT_EQ(firstError(cycle.gltf()),
+              "test.gltf: /nodes/299/children/0: node 0 is its own ancestor (the children form a "
+              "cycle)");
+    // A chain too deep below a cycle (nodes 300 and 301, 300 the chain's parent): the cycle.
+    GltfBuilder below = chain(n);
+    below.addNode({{"children", {n + 1, 0}}});
+    below.addNode({{"children", {n}}});
+    EXPECT_EQ(firstError(below.gltf()),
+              "test.gltf: /nodes/301/children/0: node 300 is its own ancestor (the children form "
+              "a cycle)");
 }
 
 struct VertexCase {

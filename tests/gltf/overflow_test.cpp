@@ -167,25 +167,35 @@ TEST(GltfOverflow, EachOverflowIsReportedWhereItStarts) {
 }
 
 // The graph is walked without recursion: a chain far deeper than any stack would hold frames for
-// is reported (too deep, and where its world overflows). (A million nodes work as well, in 1 GB
-// and 8 s, nearly all of them tinygltf's: too much for every test run.)
+// is reported, before tinygltf (too deep) or, where the links are not sound, by the validator
+// (the bad link, too deep, and where its world overflows). (A million nodes work as well: 2.5 s
+// and 0.28 GB to the depth's error before tinygltf, 11 s and 1 GB to the validator's, nearly all
+// of them tinygltf's: too much for every test run.)
 TEST(GltfOverflow, AVeryDeepChainIsWalkedIteratively) {
     constexpr int kNodes = 250'000;
-    std::string text = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[)";
-    text.reserve(std::size_t(kNodes) * 24);
-    for (int i = 0; i < kNodes; ++i) {
-        const bool big = i == 0 || i == kNodes - 1;
-        text += big ? R"({"translation":[3e38,0,0])" : "{";
-        if (i + 1 < kNodes)
-            text += std::string(big ? "," : "") + R"("children":[)" + std::to_string(i + 1) + "]";
-        text += i + 1 < kNodes ? "}," : "}";
-    }
-    text += "]}";
-    const GltfReport report = overflowReport(text);
-    EXPECT_EQ(report.errors,
+    const auto chain = [](const std::string& extraChild) {
+        std::string text = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[)";
+        text.reserve(std::size_t(kNodes) * 24);
+        for (int i = 0; i < kNodes; ++i) {
+            const bool big = i == 0 || i == kNodes - 1;
+            text += big ? R"({"translation":[3e38,0,0])" : "{";
+            if (i + 1 < kNodes) {
+                text += std::string(big ? "," : "") + R"("children":[)" + std::to_string(i + 1) +
+                        (i == 1 ? extraChild : "") + "]";
+            }
+            text += i + 1 < kNodes ? "}," : "}";
+        }
+        return text + "]}";
+    };
+    const std::string tooDeep =
+        "test.gltf: /nodes/255/children/0: node 256 is at depth 257, deeper than the 256 levels a "
+        "model may have";
+    EXPECT_EQ(overflowReport(chain("")).errors, std::vector<std::string>{tooDeep});
+    // Node 1's second child does not exist: the validator walks the chain.
+    EXPECT_EQ(overflowReport(chain(",250000")).errors,
               (std::vector<std::string>{
-                  "test.gltf: /nodes/255/children/0: node 256 is at depth 257, deeper than the "
-                  "256 levels a model may have",
+                  "test.gltf: /nodes/1/children/1: node 250000 does not exist (there are 250000)",
+                  tooDeep,
                   "test.gltf: /nodes/249999: its world matrix overflows 32-bit floats "
                   "(translation (inf, 0, 0)): the translations and scales of the node and its "
                   "ancestors are too large together"}));

@@ -46,7 +46,8 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
 
 // gltf_precheck.cpp: what tinygltf would refuse without naming a place (required properties and
 // their JSON types, and the like), or would silently misread, checked on the JSON before it sees
-// it, each object on its own (Context::check). `binary`: the file is a GLB.
+// it, each object on its own (Context::check); then the node hierarchy's depth, when its links
+// are sound (gltf_node_graph.hpp). `binary`: the file is a GLB.
 void checkBeforeTinygltf(const json::Json& document, bool binary, const Context& context);
 
 // gltf_precheck_types.cpp: the JSON type of every optional property of `object` that the

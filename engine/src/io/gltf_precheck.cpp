@@ -4,12 +4,15 @@
 // in a list of node indices cuts the list short; a non-array "nodes" is no nodes), checked on the
 // JSON before tinygltf sees it, so that the error has its JSON pointer. The optional properties,
 // which tinygltf drops without a word when their JSON type is wrong, are checked by one table
-// (gltf_precheck_types.cpp) on each object after the checks here.
+// (gltf_precheck_types.cpp) on each object after the checks here. Last, the depth of the node
+// hierarchy (gltf_node_graph.hpp), which would otherwise cost a whole parse of a file of a
+// million nested nodes before it is refused.
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
 
+#include "io/gltf_node_graph.hpp"
 #include "io/gltf_parse.hpp"
 
 namespace sg::gltf {
@@ -63,6 +66,7 @@ class Precheck {
         each("samplers", [](const Json&, const std::string&) {});
         each("cameras", [&](const Json& o, const std::string& at) { camera(o, at); });
         lights();
+        context_.check([&] { nodeDepth(); });
     }
 
   private:
@@ -412,6 +416,36 @@ class Precheck {
                 checkPropertyTypes(light, "light", at, context_);
             });
         }
+    }
+
+    // The hierarchy's depth, from the children lists tinygltf will read, so that a chain of a
+    // million nodes is refused before tinygltf builds a million Nodes. Only where every link
+    // passes and there is no cycle: otherwise the validator reports those (after tinygltf, with
+    // the node's own checks before them) and the depth, as it always has.
+    void nodeDepth() const {
+        const auto nodes = document_.find("nodes");
+        if (nodes == document_.end() || !nodes->is_array())
+            return;
+        NodeLinks links(nodes->size());
+        for (std::size_t i = 0; i < nodes->size(); ++i) {
+            const Json& node = (*nodes)[i];
+            const Json* children = node.is_object() ? optional(node, "children") : nullptr;
+            if (children == nullptr)
+                continue;
+            if (!children->is_array())
+                return;  // reported by indices()
+            for (std::size_t k = 0; k < children->size(); ++k) {
+                const Json& child = (*children)[k];
+                if (!child.is_number_integer() ||
+                    (child.is_number_unsigned() &&
+                     child.get<std::uint64_t>() > std::uint64_t(INT64_MAX)) ||
+                    !linkProblem(links, i, child.get<std::int64_t>()).empty())
+                    return;  // reported by index(), or by the validator
+                addLink(links, i, k, child.get<std::size_t>());
+            }
+        }
+        if (cycleEnds(links.parent).empty())
+            checkDepth(links, context_);
     }
 
     const Json& document_;

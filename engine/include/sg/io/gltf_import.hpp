@@ -54,7 +54,8 @@ inline constexpr std::size_t kMaxGltfDecodedBytes = std::size_t(1) << 30;
 // Pixels of all the images a model's materials use, decoded to RGBA8 (1 GiB), checked from the
 // images' headers before any is decoded.
 inline constexpr std::size_t kMaxGltfImagePixels = std::size_t(1) << 28;
-// Levels of the node hierarchy (a scene root is level 1); a deeper node is refused.
+// Levels of the node hierarchy (a scene root is level 1); a deeper node is refused, on the JSON
+// before tinygltf parses the file when the children links are sound (else by the validator).
 inline constexpr std::size_t kMaxGltfNodeDepth = 256;
 
 struct GltfImportOptions {
