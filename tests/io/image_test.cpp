@@ -1,6 +1,10 @@
 // Images in memory and as PNG files: round trips, and every way a PNG can be bad.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -164,6 +168,46 @@ TEST_F(ImageFileTest, UnwritablePathIsAnIoError) {
     EXPECT_TRUE(throwsError(
         [&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
         "writePng(): cannot create '" + path.string() + "': No such file or directory"));
+}
+
+// A write that fails half way (here a file size limit; a full disk alike) used to leave the
+// truncated PNG under the output name, with exit status 1 but a broken file for the next step.
+TEST_F(ImageFileTest, FailedWriteLeavesNoTruncatedFile) {
+    Image noise = sg::makeImage(64, 64);  // incompressible: about 16 KB of PNG
+    std::uint32_t state = 12345;
+    for (std::uint8_t& byte : noise.pixels) {
+        state = state * 1664525u + 1013904223u;
+        byte = std::uint8_t(state >> 24);
+    }
+    const auto path = dir / "noise.png";
+    sg::writePng(path, gradient(3, 2));  // an older, good file
+    rlimit old{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = old;
+    small.rlim_cur = 4096;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    std::string message;
+    try {
+        sg::writePng(path, noise);
+    } catch (const sg::Error& e) {
+        message = e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, previous);
+    EXPECT_EQ(message,
+              "writePng(): cannot write '" + path.string() + ".sg-png-tmp': File too large");
+    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-png-tmp"));
+    const Image kept = sg::readPng(path);
+    EXPECT_EQ(kept.pixels, gradient(3, 2).pixels);
+}
+
+TEST_F(ImageFileTest, WritingOverAFolderIsAnIoError) {
+    const auto path = dir / "folder.png";
+    std::filesystem::create_directory(path);
+    EXPECT_TRUE(throwsError([&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
+                            "writePng(): cannot write '" + path.string() + "': Is a directory"));
+    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-png-tmp"));
 }
 
 TEST_F(ImageFileTest, NotAPngIsAParseError) {
