@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <system_error>
 
@@ -167,6 +168,16 @@ void checkPngOutput(std::string_view option, std::string_view file) {
         throw Error(ErrorCode::InvalidArgument, std::string(option) + " '" + std::string(file) +
                                                     "' must end in .png (sg writes PNG only)");
     }
+}
+
+void checkOutputIsNotInput(std::string_view option, const std::string& output,
+                           const std::string& input, std::string_view role) {
+    std::error_code error;  // no such file yet, say: then it is no input
+    if (!std::filesystem::equivalent(output, input, error))
+        return;
+    throw Error(ErrorCode::InvalidArgument, std::string(option) + " '" + output + "' is " +
+                                                std::string(role) + " ('" + input +
+                                                "'): writing it would destroy the input");
 }
 
 }  // namespace sg::tool

@@ -93,6 +93,13 @@ void checkSceneChoice(std::string_view sceneChoice, std::string_view file);
 // any case. `option` names the option ("-o").
 void checkPngOutput(std::string_view option, std::string_view file);
 
+// Throws "-o 'in.gltf' is the scene file ('in.gltf'): writing it would destroy the input" when
+// `output` names the existing file `input` (by the same name or another, or through a link):
+// loading finishes before writing starts, so nothing would stop the output from replacing it.
+// `role` says what the input is ("the scene file").
+void checkOutputIsNotInput(std::string_view option, const std::string& output,
+                           const std::string& input, std::string_view role);
+
 // The subcommands' common opening. True when --help or -h is among the arguments: `help` has
 // then been printed to stdout and the command should return 0.
 bool printHelpIfAsked(Arguments args, std::string_view help);

@@ -42,7 +42,7 @@ at T0, T0 + 1/N, ... T1 (and at T1 if it is not on that grid); the nodes and pat
 become one animation of LINEAR channels, and the static pose is the one at T0.
 
   -o, --output FILE  the file to write (.glb or .gltf, chosen by the extension); folders on the
-                     way are created
+                     way are created. Never SCENE itself, even through a link (a usage error)
   --bake T0:T1       sample behaviour motion from T0 to T1 seconds, 0 <= T0 <= T1; at most
                      1000000 keys ((T1 - T0) x N + 1) and 10000000 samples (keys x nodes)
   --fps N            keys per second for --bake, N > 0 (default 30)
@@ -127,6 +127,7 @@ Options parseArguments(Arguments args) {
     if (!isGltfPath(options.output))
         usage("-o '" + options.output + "' must end in .glb or .gltf");
     checkSceneChoice(options.sceneChoice, options.scene);
+    checkOutputIsNotInput("-o", options.output, options.scene, "the scene file");
     if (options.bake) {
         checkStepCount(options.bake->end, options.dt.value_or(kDefaultTimeStep));
         // The key cap depends on the options alone, so it is a usage error, as render's

@@ -1,7 +1,8 @@
 // sg end to end on what users' files are and hold: a file that is no regular file (a named
 // pipe, a folder) is refused at once by every command that reads one, where a pipe used to block
 // until a writer came; bytes of a file that could cut or garble a message (NUL, ESC, ill-formed
-// UTF-8) are shown as \xHH; and an error of a behaviour names the behaviour, node and time.
+// UTF-8) are shown as \xHH; an export is never written over its own input; and an error of a
+// behaviour names the behaviour, node and time.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -43,6 +44,8 @@ const fs::path& folder() {
         write("escape_key.json",
               R"({"format":"sg-scene","version":1,"nodes":[{"name":"A","\u001b[2J":1}]})");
         write("nul_keys.txt", "0" + nul + " down W\n");
+        write("model.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"name":"A"}]})");
+        fs::create_symlink("model.gltf", dir / "link.gltf");
         write(
             "orbit_singular.json",
             R"({"format":"sg-scene","version":1,"nodes":[{"name":"A","scale":0},)"
@@ -84,6 +87,13 @@ const std::vector<FileCase> kFileCases = {
     {"ExportPipeGltf", "export pipe.gltf -o x.glb", 1, "sg export: 'pipe.gltf': not a regular file (a named pipe)\n"},
     {"DiffPipeExpected", "diff pipe.png " + kImage, 2, "sg diff: 'pipe.png': not a regular file (a named pipe)\n"},
     {"DiffPipeActual", "diff " + kImage + " pipe.png", 2, "sg diff: 'pipe.png': not a regular file (a named pipe)\n"},
+    // An export over its own input: refused before the input is loaded (it used to be replaced).
+    {"ExportOverItsInput", "export model.gltf -o model.gltf", 2,
+     "sg export: -o 'model.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
+    {"ExportOverItsInputByALink", "export model.gltf -o link.gltf", 2,
+     "sg export: -o 'link.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
+    {"ExportOverItsInputByAnotherName", "export model.gltf -o ./model.gltf", 2,
+     "sg export: -o './model.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
     // NUL bytes: reported where they are, never taken for the end of the file.
     {"NulAfterTheDocument", "validate nul_after.json", 1,
      "error: nul_after.json: (root): invalid JSON at line 1, column 45: NUL byte, which JSON does not allow (in a string, write \\u0000)\n"},
