@@ -52,6 +52,13 @@ std::string_view ArgumentReader::value() {
     return text;
 }
 
+void ArgumentReader::noValue() const {
+    if (inlineValue_) {
+        throw Error(ErrorCode::InvalidArgument,
+                    std::string(name_) + " takes no value ('" + std::string(*inlineValue_) + "')");
+    }
+}
+
 void ArgumentReader::rejectOption() const {
     throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(name_) + "'");
 }

@@ -42,6 +42,9 @@ class ArgumentReader {
     // "--time needs a value" when there is none, and "--time given twice ('1', then '2')" for
     // a second value of one option (-o and --output are one).
     std::string_view value();
+    // For an option that takes no value (a switch): throws "--stats takes no value ('no')" when
+    // it was written --stats=no, which would otherwise pass for a plain --stats.
+    void noValue() const;
     // Throws "unknown option '--fast'".
     [[noreturn]] void rejectOption() const;
     // The current argument as the one positional `what` ("scene file") a command takes: into

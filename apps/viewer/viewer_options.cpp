@@ -3,6 +3,7 @@
 #include <charconv>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "arguments.hpp"  // apps/sg: the option syntax every tool of this project shares
 #include "sg/core/error.hpp"
@@ -41,8 +42,10 @@ Scripted runs, for tests and batch pictures (no interaction; the window is not s
                    n * dt up to (n + 1) * dt, which is scene time while playing at speed 1.
                    Viewer keys (P, 1-4, Z, ...) act as in the window; the others reach the scene.
   --screenshot FILE
-                   write the last frame, panels included, to this PNG
-  --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints
+                   write the last frame, panels included, to this PNG (a name ending in .png,
+                   any case)
+  --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints.
+                   Neither output may be SCENE itself, even through a link
 
 Exit status: 0 done (interactive: the window was closed), 1 the scene, script or window
 failed, 2 usage error. Interactively, a SCENE that does not open is printed on stderr and the
@@ -108,8 +111,10 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
         } else if (in.is("--select")) {
             options.select = nonEmpty(in, "a node path");
         } else if (in.is("--no-ui")) {
+            in.noValue();
             options.noUi = true;
         } else if (in.is("--stats")) {
+            in.noValue();
             options.stats = true;
         } else if (in.is("--frames")) {
             const std::string_view text = in.value();
@@ -124,6 +129,7 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
             options.script = nonEmpty(in, "a file");
         } else if (in.is("--screenshot")) {
             options.screenshot = nonEmpty(in, "a file");
+            tool::checkPngOutput("--screenshot", *options.screenshot);
         } else if (in.is("--dump")) {
             options.dump = nonEmpty(in, "a file");
         } else if (in.isOption()) {
@@ -132,8 +138,16 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
             in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
-    if (!options.help)
+    if (!options.help) {
         checkCombination(options);
+        // A scripted run's outputs are written after its last frame, over whatever is there:
+        // the scene file itself would be lost.
+        for (const auto& [option, output] :
+             {std::pair{"--dump", &options.dump}, std::pair{"--screenshot", &options.screenshot}}) {
+            if (*output && haveScene)
+                tool::checkOutputIsNotInput(option, **output, options.scene, "the scene file");
+        }
+    }
     return options;
 }
 

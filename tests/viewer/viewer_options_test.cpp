@@ -1,10 +1,14 @@
 // sgview's command line: defaults, scripted runs, and the usage errors main() exits 2 on.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "sg/core/error.hpp"
+#include "support/temp_folder.hpp"
 #include "viewer_options.hpp"
 
 namespace sg::viewer {
@@ -71,6 +75,37 @@ TEST(ViewerOptions, UsageErrors) {
               "--frames given twice ('1', then '3')");
     EXPECT_EQ(usageError({"--camera", ""}),
               "--camera needs a camera's path or name, or 'orbit', not ''");
+}
+
+// Switches take no value: --stats=no used to pass for --stats, and --no-ui=0 for --no-ui.
+TEST(ViewerOptions, SwitchesTakeNoValue) {
+    EXPECT_EQ(usageError({"--stats=no"}), "--stats takes no value ('no')");
+    EXPECT_EQ(usageError({"--no-ui=0"}), "--no-ui takes no value ('0')");
+    EXPECT_EQ(usageError({"--no-ui="}), "--no-ui takes no value ('')");
+}
+
+// sg render refuses an -o that is no .png; --screenshot used to write PNG bytes into shot.jpg.
+TEST(ViewerOptions, ScreenshotIsAPng) {
+    EXPECT_EQ(usageError({"--frames", "1", "--screenshot", "shot.jpg"}),
+              "--screenshot 'shot.jpg' must end in .png (sg writes PNG only)");
+    EXPECT_EQ(parse({"--frames", "1", "--screenshot", "SHOT.PNG"}).screenshot, "SHOT.PNG");
+}
+
+// A scripted run's --dump over its own scene file used to replace the scene with the dump.
+TEST(ViewerOptions, OutputsAreNotTheScene) {
+    const sg::test::TempFolder dir("viewer_options");
+    const std::string scene = (dir / "scene.json").string();
+    std::ofstream(scene) << "{}";
+    const std::string link = (dir / "link.json").string();
+    std::filesystem::create_symlink(scene, link);
+    EXPECT_EQ(usageError({scene, "--frames", "1", "--dump", scene}),
+              "--dump '" + scene + "' is the scene file ('" + scene +
+                  "'): writing it would destroy the input");
+    EXPECT_EQ(usageError({scene, "--frames", "1", "--dump", link}),
+              "--dump '" + link + "' is the scene file ('" + scene +
+                  "'): writing it would destroy the input");
+    const std::string other = (dir / "out.json").string();
+    EXPECT_EQ(parse({scene, "--frames", "1", "--dump", other}).dump, other);
 }
 
 }  // namespace
