@@ -25,6 +25,7 @@
 #include "sg/render/gl_functions.hpp"
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
+#include "text_file.hpp"
 #include "view_mouse.hpp"
 #include "view_target.hpp"
 #include "viewer_session.hpp"
@@ -44,20 +45,6 @@ constexpr long long kWarmupFrames = 5;
 
 double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-void writeTextFile(const fs::path& path, const std::string& text) {
-    if (path.has_parent_path()) {
-        std::error_code ec;
-        fs::create_directories(path.parent_path(), ec);
-    }
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    const bool ok =
-        file != nullptr && std::fwrite(text.data(), 1, text.size(), file) == text.size();
-    if (file != nullptr && std::fclose(file) != 0)
-        throw Error(ErrorCode::IoError, "writeTextFile(): cannot write '" + path.string() + "'");
-    if (!ok)
-        throw Error(ErrorCode::IoError, "writeTextFile(): cannot write '" + path.string() + "'");
 }
 
 // SIGINT (Ctrl+C in the terminal) or SIGTERM asks an interactive run to close its window, as
