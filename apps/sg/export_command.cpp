@@ -126,6 +126,10 @@ Options parseArguments(Arguments args) {
         usage("give the output file with -o");
     if (!isGltfPath(options.output))
         usage("-o '" + options.output + "' must end in .glb or .gltf");
+    // ".glb" alone (or "dir/.gltf") is a hidden file's name, with no extension to choose by.
+    if (std::filesystem::path(options.output).extension().empty())
+        usage("-o '" + options.output +
+              "' has a name but no extension; write NAME.glb or NAME.gltf");
     checkSceneChoice(options.sceneChoice, options.scene);
     checkOutputIsNotInput("-o", options.output, options.scene, "the scene file");
     if (options.bake) {

@@ -55,6 +55,10 @@ sg_export_test(two_scenes 2 "too many arguments \\('b.json'\\): give one scene f
                a.json b.json -o x.glb)
 sg_export_test(no_output 2 "give the output file with -o" a.json)
 sg_export_test(bad_output 2 "-o 'x.obj' must end in .glb or .gltf" a.json -o x.obj)
+# A hidden file's name: refused with the other usage errors, not after the scene is loaded.
+sg_export_test(no_extension 2
+               "^sg export: -o 'out/.glb' has a name but no extension; write NAME.glb or NAME.gltf \\(see sg export --help\\)\n$"
+               a.json -o out/.glb)
 sg_export_test(bad_bake 2 "--bake wants T0:T1 in seconds \\(e.g. 0:2\\), not '2'" a.json --bake 2
                -o x.glb)
 sg_export_test(bad_bake_time 2 "--bake wants a number of seconds >= 0, not 'soon'" a.json
