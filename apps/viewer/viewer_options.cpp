@@ -45,7 +45,7 @@ Scripted runs, for tests and batch pictures (no interaction; the window is not s
                    write the last frame, panels included, to this PNG (a name ending in .png,
                    any case)
   --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints.
-                   Neither output may be SCENE itself, even through a link
+                   Neither output may be SCENE or the --script file, even through a link
 
 Exit status: 0 done (interactive: the window was closed), 1 the scene, script or window
 failed, 2 usage error. Interactively, a SCENE that does not open is printed on stderr and the
@@ -135,17 +135,24 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
         } else if (in.isOption()) {
             in.rejectOption();
         } else {
+            // An empty SCENE (sgview "$SCENE", unset) used to open the default scene instead.
+            if (in.name().empty())
+                usage("the scene file name is empty ('')");
             in.takeOnly(options.scene, haveScene, "scene file");
         }
     }
     if (!options.help) {
         checkCombination(options);
         // A scripted run's outputs are written after its last frame, over whatever is there:
-        // the scene file itself would be lost.
+        // the scene file or the key script itself would be lost.
         for (const auto& [option, output] :
              {std::pair{"--dump", &options.dump}, std::pair{"--screenshot", &options.screenshot}}) {
-            if (*output && haveScene)
+            if (!*output)
+                continue;
+            if (haveScene)
                 tool::checkOutputIsNotInput(option, **output, options.scene, "the scene file");
+            if (options.script)
+                tool::checkOutputIsNotInput(option, **output, *options.script, "--script");
         }
     }
     return options;

@@ -73,6 +73,7 @@ TEST(ViewerOptions, UsageErrors) {
     EXPECT_EQ(usageError({"--frames"}), "--frames needs a value");
     EXPECT_EQ(usageError({"--frames", "1", "--frames", "3"}),
               "--frames given twice ('1', then '3')");
+    EXPECT_EQ(usageError({"", "--frames", "1"}), "the scene file name is empty ('')");
     EXPECT_EQ(usageError({"--camera", ""}),
               "--camera needs a camera's path or name, or 'orbit', not ''");
 }
@@ -91,7 +92,7 @@ TEST(ViewerOptions, ScreenshotIsAPng) {
     EXPECT_EQ(parse({"--frames", "1", "--screenshot", "SHOT.PNG"}).screenshot, "SHOT.PNG");
 }
 
-// A scripted run's --dump over its own scene file used to replace the scene with the dump.
+// A scripted run's --dump over its own scene file (or key script) used to replace it.
 TEST(ViewerOptions, OutputsAreNotTheScene) {
     const sg::test::TempFolder dir("viewer_options");
     const std::string scene = (dir / "scene.json").string();
@@ -104,6 +105,11 @@ TEST(ViewerOptions, OutputsAreNotTheScene) {
     EXPECT_EQ(usageError({scene, "--frames", "1", "--dump", link}),
               "--dump '" + link + "' is the scene file ('" + scene +
                   "'): writing it would destroy the input");
+    const std::string keys = (dir / "keys.txt").string();
+    std::ofstream(keys) << "0 tap P\n";
+    EXPECT_EQ(
+        usageError({scene, "--frames", "1", "--script", keys, "--dump", keys}),
+        "--dump '" + keys + "' is --script ('" + keys + "'): writing it would destroy the input");
     const std::string other = (dir / "out.json").string();
     EXPECT_EQ(parse({scene, "--frames", "1", "--dump", other}).dump, other);
 }
