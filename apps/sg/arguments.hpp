@@ -42,6 +42,9 @@ class ArgumentReader {
     // "--time needs a value" when there is none, and "--time given twice ('1', then '2')" for
     // a second value of one option (-o and --output are one).
     std::string_view value();
+    // For an option that takes no value (a switch): throws "--stats takes no value ('no')" when
+    // it was written --stats=no, which would otherwise pass for a plain --stats.
+    void noValue() const;
     // Throws "unknown option '--fast'".
     [[noreturn]] void rejectOption() const;
     // The current argument as the one positional `what` ("scene file") a command takes: into
@@ -92,6 +95,13 @@ void checkSceneChoice(std::string_view sceneChoice, std::string_view file);
 // Throws "-o 'out.jpg' must end in .png (sg writes PNG only)" unless the name ends in .png in
 // any case. `option` names the option ("-o").
 void checkPngOutput(std::string_view option, std::string_view file);
+
+// Throws "-o 'in.gltf' is the scene file ('in.gltf'): writing it would destroy the input" when
+// `output` names the existing file `input` (by the same name or another, or through a link):
+// loading finishes before writing starts, so nothing would stop the output from replacing it.
+// `role` says what the input is ("the scene file").
+void checkOutputIsNotInput(std::string_view option, const std::string& output,
+                           const std::string& input, std::string_view role);
 
 // The subcommands' common opening. True when --help or -h is among the arguments: `help` has
 // then been printed to stdout and the command should return 0.
