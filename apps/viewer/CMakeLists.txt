@@ -22,7 +22,6 @@ add_library(sg_viewer_core STATIC
     orbit_camera.cpp
     overlay_geometry.cpp
     picking.cpp
-    text_file.cpp
     time_control.cpp
     viewer_options.cpp
     viewer_session.cpp

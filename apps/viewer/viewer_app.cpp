@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 
 #include <imgui.h>
@@ -22,10 +23,10 @@
 #include "sg/core/error.hpp"
 #include "sg/io/input_script.hpp"
 #include "sg/io/scene_dump.hpp"
+#include "sg/io/whole_file.hpp"
 #include "sg/render/gl_functions.hpp"
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
-#include "text_file.hpp"
 #include "view_mouse.hpp"
 #include "view_target.hpp"
 #include "viewer_session.hpp"
@@ -270,7 +271,9 @@ class App {
         if (options_.dump) {
             if (!session_.hasScene())
                 throw Error(ErrorCode::NotFound, "--dump: no scene is open");
-            writeTextFile(*options_.dump, dumpSceneJson(session_.scene()));
+            const std::string json = dumpSceneJson(session_.scene());
+            writeWholeFile(*options_.dump, std::as_bytes(std::span(json)), "--dump",
+                           MissingFolders::Create);
             std::printf("sgview: wrote %s (t = %g s)\n", options_.dump->c_str(),
                         session_.scene().time());
         }

@@ -497,7 +497,7 @@ TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
     std::ifstream in(dir / "sub" / "car.GLB", std::ios::binary);
     const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
     EXPECT_EQ(bytes, encodeGltf(scene, GltfContainer::Binary));
-    EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "car.GLB.sg-export-tmp"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "car.GLB.sg-tmp"));
 
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, dir / "car.obj"); },
                                   ErrorCode::Unsupported,

@@ -195,9 +195,8 @@ TEST_F(ImageFileTest, FailedWriteLeavesNoTruncatedFile) {
     }
     setrlimit(RLIMIT_FSIZE, &old);
     std::signal(SIGXFSZ, previous);
-    EXPECT_EQ(message,
-              "writePng(): cannot write '" + path.string() + ".sg-png-tmp': File too large");
-    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-png-tmp"));
+    EXPECT_EQ(message, "writePng(): cannot write '" + path.string() + "': File too large");
+    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
     const Image kept = sg::readPng(path);
     EXPECT_EQ(kept.pixels, gradient(3, 2).pixels);
 }
@@ -207,7 +206,7 @@ TEST_F(ImageFileTest, WritingOverAFolderIsAnIoError) {
     std::filesystem::create_directory(path);
     EXPECT_TRUE(throwsError([&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
                             "writePng(): cannot write '" + path.string() + "': Is a directory"));
-    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-png-tmp"));
+    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
 }
 
 TEST_F(ImageFileTest, NotAPngIsAParseError) {

@@ -5,17 +5,14 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
-#include <memory>
+#include <span>
 #include <string>
-#include <system_error>
 
 #include "io/gltf_export_document.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/whole_file.hpp"
 
 namespace sg {
 namespace {
@@ -156,45 +153,6 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return ext;
 }
 
-struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
-void writeFile(const std::filesystem::path& out, const std::vector<std::uint8_t>& bytes,
-               const std::string& where) {
-    const auto fail = [&](const std::string& what, int error) {
-        throw Error(ErrorCode::IoError, where + ": " + what + ": " + std::strerror(error));
-    };
-    if (out.has_parent_path()) {
-        std::error_code ec;
-        std::filesystem::create_directories(out.parent_path(), ec);
-        if (ec)
-            throw Error(ErrorCode::IoError, where + ": cannot create the folder '" +
-                                                out.parent_path().string() + "': " + ec.message());
-    }
-    std::filesystem::path temporary = out;
-    temporary += ".sg-export-tmp";
-    std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temporary.c_str(), "wb"));
-    if (!file)
-        fail("cannot create '" + temporary.string() + "'", errno);
-    if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
-        const int error = errno;
-        file.reset();
-        std::remove(temporary.c_str());
-        fail("cannot write '" + temporary.string() + "'", error);
-    }
-    if (std::fclose(file.release()) != 0) {
-        const int error = errno;
-        std::remove(temporary.c_str());
-        fail("cannot write '" + temporary.string() + "'", error);
-    }
-    if (std::rename(temporary.c_str(), out.c_str()) != 0) {
-        const int error = errno;
-        std::remove(temporary.c_str());
-        fail("cannot rename '" + temporary.string() + "' to '" + out.string() + "'", error);
-    }
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> encodeGltf(const Scene& scene, GltfContainer container,
@@ -212,7 +170,8 @@ void exportGltf(const Scene& scene, const std::filesystem::path& out,
                                                 "' (expected .gltf or .glb)");
     }
     const GltfContainer container = ext == ".glb" ? GltfContainer::Binary : GltfContainer::Json;
-    writeFile(out, encode(scene, container, options, where), where);
+    const std::vector<std::uint8_t> bytes = encode(scene, container, options, where);
+    writeWholeFile(out, std::as_bytes(std::span(bytes)), where, MissingFolders::Create);
 }
 
 }  // namespace sg

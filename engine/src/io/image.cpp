@@ -8,6 +8,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "io/png_decode.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/regular_file.hpp"
+#include "sg/io/whole_file.hpp"
 
 namespace sg {
 
@@ -269,31 +271,10 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
     return out;
 }
 
-// Written to "<path>.sg-png-tmp" and renamed over `path` only when complete: a write that fails
-// (a full disk, a file size limit) leaves no truncated PNG behind, and an older file at `path`
-// stays as it was.
 void writePng(const std::filesystem::path& path, const Image& image) {
     checkImage(image, "writePng(): " + quoted(path));
     const std::vector<std::uint8_t> bytes = encodePng(image);
-    std::filesystem::path temporary = path;
-    temporary += ".sg-png-tmp";
-    File file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) {
-        throw Error(ErrorCode::IoError,
-                    "writePng(): cannot create " + quoted(path) + ": " + systemReason());
-    }
-    const auto fail = [&](const std::string& what) {
-        const std::string reason = systemReason();
-        file.reset();
-        std::remove(temporary.c_str());
-        throw Error(ErrorCode::IoError, "writePng(): " + what + ": " + reason);
-    };
-    if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
-        fail("cannot write " + quoted(temporary));
-    if (std::fclose(file.release()) != 0)
-        fail("cannot write " + quoted(temporary));
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-        fail("cannot write " + quoted(path));
+    writeWholeFile(path, std::as_bytes(std::span(bytes)), "writePng()");
 }
 
 }  // namespace sg

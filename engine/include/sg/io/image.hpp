@@ -51,7 +51,7 @@ void flipRows(Image& image);
 // length or order wrong, data that does not inflate, a palette index past the palette) or over
 // the caps throw ParseError naming the path and the reason; unreadable or unwritable files throw
 // IoError. A palette of fewer than 256 entries costs a second decode (to find such indices).
-// writePng() writes "<path>.sg-png-tmp" and renames it to `path` when it is complete, so a failed
+// writePng() writes the file whole or not at all (sg/io/whole_file.hpp): a failed
 // write (a full disk, say) leaves no truncated PNG, and whatever was at `path` before stays.
 Image readPng(const std::filesystem::path& path);
 void writePng(const std::filesystem::path& path, const Image& image);
