@@ -41,9 +41,9 @@ endfunction()
 
 # A case's TIMEOUT, for the suites with a case that fails by hanging: 120 s, where the slowest
 # such case takes about a second (tests/scene/update_workers_test.cpp, StopsWhileSpinning;
-# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime;
-# tests/behaviours/frame_order_test.cpp, ManyReadersOfTheirOwnNodeTakeLinearTime), and its hang
-# would last a day or some ten minutes.
+# tests/sg/rotation_request_test.cpp, ManyKeysTakeLinearTime), and its hang would last a day or
+# some ten minutes. (The frame order's cost is counted instead: an edge per pair of readers
+# fails an assertion of tests/behaviours/frame_order_cost_test.cpp.)
 set(SG_CASE_TIMEOUT 120)
 
 # sg_add_test_suite(NAME [TIMEOUT seconds] SOURCES...)
@@ -59,8 +59,8 @@ endfunction()
 foreach(area core math geometry scene behaviours io render)
     file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     set(timeout "")
-    # UpdateWorkers.StopsWhileSpinning; SceneFrameOrder.ManyReadersOfTheirOwnNodeTakeLinearTime
-    if(area STREQUAL "scene" OR area STREQUAL "behaviours")
+    # UpdateWorkers.StopsWhileSpinning
+    if(area STREQUAL "scene")
         set(timeout TIMEOUT ${SG_CASE_TIMEOUT})
     endif()
     if(area_tests)
@@ -86,8 +86,10 @@ target_compile_definitions(io_tests PRIVATE SG_SCENES_DIR="${PROJECT_SOURCE_DIR}
 target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 # Renders headless with OSMesa (llvmpipe): needs no GPU or display. Some tests reach the
 # renderer's private headers (render/...) and compare the embedded shaders with shaders/.
-# tests/scene/update_workers_test.cpp tests a private class (scene/update_workers.hpp).
+# tests/scene/update_workers_test.cpp tests a private class (scene/update_workers.hpp), and
+# tests/behaviours/frame_order_cost_test.cpp another (scene/frame_order.hpp).
 target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_include_directories(behaviours_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(render_tests PRIVATE sg::platform_osmesa)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(render_tests PRIVATE SG_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

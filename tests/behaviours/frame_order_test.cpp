@@ -395,35 +395,6 @@ TEST(SceneFrameOrder, ABigCycleIsBrokenOnceTheSameWayEveryFrame) {
     EXPECT_EQ(log, first);
 }
 
-// Many behaviours on one node that all read that node: each waits on all the others, one cycle
-// broken at each in turn: hierarchy order, every reader but the last late. No clock is
-// read: with an edge per pair of them (10000 readers: 10^8 edges) the 20 frames took over two
-// minutes and 1.2 GB, which the ctest TIMEOUT of this test (tests/CMakeLists.txt,
-// SG_CASE_TIMEOUT) fails; now they take milliseconds.
-TEST(SceneFrameOrder, ManyReadersOfTheirOwnNodeTakeLinearTime) {
-    constexpr int kReaders = 10000;
-    Scene scene;
-    std::vector<std::string> log;
-    const Transform node = scene.create("N");
-    for (int i = 0; i < kReaders; ++i)
-        scene.addBehaviour<Follower>(node, log, std::to_string(i)).target.node = node;
-    scene.addBehaviour<Recorder>(scene.create("Kid", node), log, "kid");
-    const std::vector<Scene::LateReference> late = scene.lateReferences();
-    ASSERT_EQ(late.size(), std::size_t(kReaders - 1));
-    EXPECT_EQ(late.front().mover, node);
-    Input input;
-    for (int frame = 0; frame < 20; ++frame) {
-        log.clear();
-        scene.step(0.1, input);
-        // The first frame's start() calls, then every frame's update() calls.
-        ASSERT_EQ(log.size(), std::size_t((frame == 0 ? 2 : 1) * (kReaders + 1)));
-        const std::size_t updates = frame == 0 ? kReaders + 1 : 0;
-        EXPECT_EQ(log[updates], "update kid");  // ready from the start, unlike the readers
-        for (int i = 0; i < kReaders; ++i)
-            ASSERT_EQ(log[updates + 1 + i], "update " + std::to_string(i));
-    }
-}
-
 // --- Depth ---------------------------------------------------------------------------------------
 
 // A reader before a million-deep chain whose top has the mover: the walk up from the referenced

@@ -72,6 +72,7 @@ bool FrameOrder::satisfiedInHierarchyOrder(const Reference& reference) const {
 void FrameOrder::compute(TransformTree& tree) {
     tree_ = &tree;
     order_.clear();
+    graphSize_ = 0;
     brokeCycle_ = false;
     cycleMode_ = false;
     const std::size_t n = nodes_.size();
@@ -232,11 +233,15 @@ void FrameOrder::buildGraph() {
     edgeTarget_.resize(edges_.size());
     for (auto e = edges_.rbegin(); e != edges_.rend(); ++e)
         edgeTarget_[--edgeBegin_[e->first]] = e->second;
+    std::size_t toGroups = 0;
     for (std::size_t b = 0; b < n; ++b) {
         const std::uint32_t done = doneIndex_[groupOf_[b]];
-        if (done != kNone)
+        if (done != kNone) {
             ++waiting_[n + done];
+            ++toGroups;
+        }
     }
+    graphSize_ = vertices + edges_.size() + toGroups;
 }
 
 std::uint32_t FrameOrder::chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const {

@@ -23,6 +23,7 @@
 // buffers are kept from one compute() to the next, so a frame allocates only when it outgrows them.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -61,6 +62,9 @@ class FrameOrder {
     // Positions in hierarchy order of the behaviours in the order to run them; empty when that is
     // hierarchy order itself.
     std::span<const std::uint32_t> order() const { return order_; }
+    // The vertices and edges of the graph the last compute() sorted (0: it did not sort), which
+    // the cost tests bound (tests/behaviours/frame_order_cost_test.cpp).
+    std::size_t graphSize() const { return graphSize_; }
     // The references the last compute() could not satisfy: none unless it broke a cycle. By
     // reader, then reference, in hierarchy order.
     std::vector<Late> lateReferences();
@@ -135,6 +139,7 @@ class FrameOrder {
 
     std::vector<std::uint32_t> order_;
     bool brokeCycle_ = false;
+    std::size_t graphSize_ = 0;
 };
 
 }  // namespace sg

@@ -1,0 +1,108 @@
+// What the frame order costs (src/scene/frame_order.hpp, "Cost"): the graph it sorts stays linear
+// in the behaviours and references where an edge per pair of readers of one node would not,
+// counted, not timed, so that a quadratic graph fails an assertion rather than a timeout; and
+// the orders of those scenes at that size.
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "behaviour_support.hpp"
+#include "scene/frame_order.hpp"
+#include "sg/scene/scene.hpp"
+#include "sg/scene/transform_tree.hpp"
+
+namespace sg {
+namespace {
+
+using test::Recorder;
+
+// The graph's vertices and edges per behaviour and reference, at most, in the scenes below: they
+// come to about 4.5 (each behaviour a vertex, the reader node's two chain vertices per behaviour
+// and the edges into them, and a reader's edges from the chain vertices around it).
+constexpr std::size_t kPerItem = 8;
+
+struct Graph {
+    std::size_t behaviours = 0, references = 0, size = 0;
+    bool bounded() const { return size <= kPerItem * (behaviours + references); }
+};
+
+void PrintTo(const Graph& g, std::ostream* os) {
+    *os << g.size << " for " << g.behaviours << " behaviours and " << g.references << " references";
+}
+
+// A node with `readers` behaviours that read it, and a child with one more behaviour: each reader
+// waits on all the other readers.
+Graph ownNode(int readers) {
+    TransformTree tree;
+    const Transform node = tree.create("N");
+    const Transform kid = tree.create("Kid", node);
+    FrameOrder order;
+    for (int i = 0; i < readers; ++i) {
+        order.addBehaviour(node.handle());
+        order.addReference(node);
+    }
+    order.addBehaviour(kid.handle());
+    order.compute(tree);
+    return {order.behaviourCount(), std::size_t(readers), order.graphSize()};
+}
+
+// With an edge per pair of readers this was quadratic (10000 readers: 10^8 edges, 6 s and 1.2 GB
+// a frame).
+TEST(FrameOrderCost, ReadersOfTheirOwnNodeMakeALinearGraph) {
+    for (const int readers : {2, 10, 100, 1000, 3000}) {
+        const Graph g = ownNode(readers);
+        EXPECT_GT(g.size, 0u) << readers << " readers: the scene needs a sort";
+        EXPECT_TRUE(g.bounded()) << readers << " readers: " << ::testing::PrintToString(g);
+    }
+}
+
+// Logs as Recorder does, and reads one node through a reference parameter.
+class CostFollower : public Behaviour {
+  public:
+    CostFollower(std::vector<std::string>& log, std::string label)
+        : log_(log), label_(std::move(label)) {}
+    NodeReference target;
+    std::string_view typeName() const override { return "CostFollower"; }
+    std::vector<Parameter> parameters() override { return {{"target", &target, "a node"}}; }
+    void start(BehaviourContext&) override { log_.push_back("start " + label_); }
+    void update(BehaviourContext&) override { log_.push_back("update " + label_); }
+
+  private:
+    std::vector<std::string>& log_;
+    std::string label_;
+};
+
+// Many behaviours on one node that all read that node: each waits on all the others, one cycle
+// broken at each in turn: hierarchy order, every reader but the last late; the child's behaviour,
+// ready from the start, first.
+TEST(SceneFrameOrder, ManyReadersOfTheirOwnNodeRunInHierarchyOrder) {
+    constexpr int kReaders = 10000;
+    Scene scene;
+    std::vector<std::string> log;
+    const Transform node = scene.create("N");
+    for (int i = 0; i < kReaders; ++i)
+        scene.addBehaviour<CostFollower>(node, log, std::to_string(i)).target.node = node;
+    scene.addBehaviour<Recorder>(scene.create("Kid", node), log, "kid");
+    const std::vector<Scene::LateReference> late = scene.lateReferences();
+    ASSERT_EQ(late.size(), std::size_t(kReaders - 1));
+    EXPECT_EQ(late.front().mover, node);
+    Input input;
+    for (int frame = 0; frame < 3; ++frame) {
+        log.clear();
+        scene.step(0.1, input);
+        // The first frame's start() calls, then every frame's update() calls.
+        ASSERT_EQ(log.size(), std::size_t((frame == 0 ? 2 : 1) * (kReaders + 1)));
+        const std::size_t updates = frame == 0 ? kReaders + 1 : 0;
+        EXPECT_EQ(log[updates], "update kid");
+        for (int i = 0; i < kReaders; ++i)
+            ASSERT_EQ(log[updates + 1 + i], "update " + std::to_string(i));
+    }
+}
+
+}  // namespace
+}  // namespace sg
