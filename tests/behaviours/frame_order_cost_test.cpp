@@ -1,5 +1,5 @@
 // What the frame order costs (src/scene/frame_order.hpp, "Cost"): the graph it sorts stays linear
-// in the behaviours and references where an edge per pair of readers of one node would not,
+// in the behaviours and references where an edge per pair or per behaviour on a path would not,
 // counted, not timed, so that a quadratic graph fails an assertion rather than a timeout; and
 // the orders of those scenes at that size.
 
@@ -22,8 +22,9 @@ namespace {
 using test::Recorder;
 
 // The graph's vertices and edges per behaviour and reference, at most, in the scenes below: they
-// come to about 4.5 (each behaviour a vertex, the reader node's two chain vertices per behaviour
-// and the edges into them, and a reader's edges from the chain vertices around it).
+// come to 3 to 5 (each behaviour a vertex, the reader node's two chain vertices per behaviour and
+// the edges into them, a path vertex and two edges per node of the chain, and a reader's edges
+// from the chain vertices around it and from its path vertex).
 constexpr std::size_t kPerItem = 8;
 
 struct Graph {
@@ -51,6 +52,25 @@ Graph ownNode(int readers) {
     return {order.behaviourCount(), std::size_t(readers), order.graphSize()};
 }
 
+// A chain `depth` deep with a behaviour on every node, and `readers` more behaviours on its top,
+// reading nodes of the chain below: the bottom (`anyDepth` false) or each a different depth.
+Graph ownSubtree(int depth, int readers, bool anyDepth) {
+    TransformTree tree;
+    std::vector<Transform> chain{tree.create("Top")};
+    for (int i = 1; i < depth; ++i)
+        chain.push_back(tree.create("", chain.back()));
+    FrameOrder order;
+    order.addBehaviour(chain[0].handle());
+    for (int i = 0; i < readers; ++i) {
+        order.addBehaviour(chain[0].handle());
+        order.addReference(anyDepth ? chain[std::size_t(1 + i % (depth - 1))] : chain.back());
+    }
+    for (int i = 1; i < depth; ++i)
+        order.addBehaviour(chain[std::size_t(i)].handle());
+    order.compute(tree);
+    return {order.behaviourCount(), std::size_t(readers), order.graphSize()};
+}
+
 // With an edge per pair of readers this was quadratic (10000 readers: 10^8 edges, 6 s and 1.2 GB
 // a frame).
 TEST(FrameOrderCost, ReadersOfTheirOwnNodeMakeALinearGraph) {
@@ -58,6 +78,23 @@ TEST(FrameOrderCost, ReadersOfTheirOwnNodeMakeALinearGraph) {
         const Graph g = ownNode(readers);
         EXPECT_GT(g.size, 0u) << readers << " readers: the scene needs a sort";
         EXPECT_TRUE(g.bounded()) << readers << " readers: " << ::testing::PrintToString(g);
+    }
+}
+
+// With an edge per behaviour on the path from the target up to the reader's node this was
+// quadratic (1000 readers of the bottom of a 1000-deep chain: 10^6 edges, 7 ms a frame; 10000
+// of a 10000-deep one: 10^8 edges, 2.2 s and 1.2 GB). Readers on different nodes of one chain,
+// each reading below it, still cost a path each (frame_order.hpp, "Cost"): not tested here.
+TEST(FrameOrderCost, ReadersOfTheirOwnSubtreeMakeALinearGraph) {
+    for (const auto& [depth, readers] : std::vector<std::pair<int, int>>{
+             {2, 1}, {10, 10}, {100, 100}, {1000, 1000}, {300, 3000}}) {
+        for (const bool anyDepth : {false, true}) {
+            const Graph g = ownSubtree(depth, readers, anyDepth);
+            EXPECT_GT(g.size, 0u) << depth << " deep: the scene needs a sort";
+            EXPECT_TRUE(g.bounded()) << readers << " readers of a " << depth << "-deep chain"
+                                     << (anyDepth ? " at every depth" : " at its bottom") << ": "
+                                     << ::testing::PrintToString(g);
+        }
     }
 }
 
@@ -102,6 +139,35 @@ TEST(SceneFrameOrder, ManyReadersOfTheirOwnNodeRunInHierarchyOrder) {
         for (int i = 0; i < kReaders; ++i)
             ASSERT_EQ(log[updates + 1 + i], "update " + std::to_string(i));
     }
+}
+
+// Many readers on the top of a deep chain, reading its bottom: they wait on the whole chain, and
+// on one another (each on the top's other behaviours): the chain first, then the readers in
+// hierarchy order, every one but the last late for the top.
+TEST(SceneFrameOrder, ManyReadersOfTheBottomOfTheirChainRunAfterIt) {
+    constexpr int kDepth = 2000, kReaders = 2000;
+    Scene scene;
+    std::vector<std::string> log;
+    std::vector<Transform> chain{scene.create("Top")};
+    for (int i = 1; i < kDepth; ++i)
+        chain.push_back(scene.create("", chain.back()));
+    for (int i = 0; i < kReaders; ++i)
+        scene.addBehaviour<CostFollower>(chain[0], log, "r" + std::to_string(i)).target.node =
+            chain.back();
+    for (int i = 0; i < kDepth; ++i)
+        scene.addBehaviour<Recorder>(chain[std::size_t(i)], log, "c" + std::to_string(i));
+    const std::vector<Scene::LateReference> late = scene.lateReferences();
+    ASSERT_EQ(late.size(), std::size_t(kReaders - 1));
+    EXPECT_EQ(late.front().mover, chain[0]);
+    Input input;
+    scene.step(0.1, input);
+    log.clear();
+    scene.step(0.1, input);
+    ASSERT_EQ(log.size(), std::size_t(kDepth + kReaders));
+    for (int i = 0; i < kDepth; ++i)
+        ASSERT_EQ(log[std::size_t(i)], "update c" + std::to_string(i));
+    for (int i = 0; i < kReaders; ++i)
+        ASSERT_EQ(log[std::size_t(kDepth + i)], "update r" + std::to_string(i));
 }
 
 }  // namespace

@@ -17,10 +17,17 @@
 // Cost, for n behaviours, G nodes that have behaviours and r references: O(n + G + r) when
 // hierarchy order already satisfies every reference, plus the walks up from each referenced node
 // to its nearest ancestor with behaviours (each node walked at most once per compute()). Sorting
-// adds O((n + r) log n), and for a reference into the reader's own subtree O(the behaviours on the
-// nodes between the target and the reader's, not counting the reader's node); a cycle adds
-// one O(graph) pass to find the cycles. Nothing recurses (a million-deep chain is fine), and the
-// buffers are kept from one compute() to the next, so a frame allocates only when it outgrows them.
+// adds O((n + r) log n). A reference into the reader's own subtree waits on the behaviours of
+// the nodes from its target up to the reader's node. Where the paths of several references of
+// one reader node meet, the rest of the way up is linked once, a vertex per node, that they
+// share, and before that each path is an edge per behaviour on it, on no other path of that
+// node: so each node with behaviours is linked at most once per reader node, not once per
+// reader, and those references add O(n + G) per reader node at most. 1000 readers on the top of
+// a 1000-deep chain, reading its bottom, link the chain once, not 1000 times; readers on 1000
+// different nodes of one chain, each reading its bottom, still link it once per node, which is
+// quadratic. A cycle adds one O(graph) pass to find the cycles. Nothing recurses (a million-deep
+// chain is fine), and the buffers are kept from one compute() to the next, so a frame allocates
+// only when it outgrows them.
 #pragma once
 
 #include <cstddef>
@@ -77,6 +84,10 @@ class FrameOrder {
         Transform target;
         std::uint32_t group = kNone;  // nearest node at or above the target with behaviours
         bool ownSubtree = false;      // the target is the reader's node or below it
+        // Own subtree: it waits on the behaviours of the groups pathRun_[runBegin, runEnd), its
+        // own part of the way up, then on path vertex `path` (kNone: none), the shared part.
+        std::uint32_t runBegin = 0, runEnd = 0;
+        std::uint32_t path = kNone;
     };
 
     std::uint32_t groupOfNode(const Transform& node);
@@ -91,6 +102,8 @@ class FrameOrder {
     void addCandidates(std::uint32_t component);
     std::uint32_t findCycles();
     std::uint32_t chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const;
+    std::uint32_t pathVertex(std::uint32_t path) const;
+    void buildPaths();
     std::uint32_t successorCount(std::uint32_t vertex) const;
     std::uint32_t successor(std::uint32_t vertex, std::uint32_t i) const;
 
@@ -120,6 +133,17 @@ class FrameOrder {
     // chain vertices from n + doneGroup_.size() + chainBase_[g]: prefixes 1..k-1, suffixes 1..k-1.
     std::vector<std::uint32_t> chainBase_;  // per group, kNone: none
     std::uint32_t chainVertices_ = 0;
+    // Then the path vertices, for the groups that several paths into one reader node O's subtree
+    // share, from n + doneGroup_.size() + chainVertices_: path vertex p, of group pathGroup_[p]
+    // below O, is "the behaviours of that group and of the groups above it up to O (O excluded)
+    // are done": it waits on its group's behaviours and on pathUp_[p], the one of the group above
+    // (kNone: O is that group), which comes before it. Per group, for the reader node pathOwner_
+    // whose climb passed it: pathClimber_, the reference that did, pathLinked_, whether it has a
+    // path vertex, and pathAt_, that vertex, or else its place in pathRun_, the groups climbed.
+    std::vector<std::uint32_t> pathGroup_, pathUp_, pathRun_;
+    std::vector<std::uint32_t> pathOwner_, pathClimber_, pathAt_;  // per group
+    std::vector<bool> pathLinked_;                                 // per group
+    std::vector<std::uint32_t> pathClimb_;                         // buildPaths()' walk
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
     std::vector<std::uint32_t> edgeBegin_, edgeTarget_;
     std::vector<std::uint32_t> waiting_;  // per vertex: predecessors not yet done
