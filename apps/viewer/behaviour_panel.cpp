@@ -84,8 +84,11 @@ void drawBehaviourParameters(ViewerSession& session, const Transform& node) {
             ImGui::SetTooltip("enabled");
         ImGui::SameLine();
         if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            // Parameter names run longer than the Transform's labels ("objectToOrbit").
+            ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.0f);
             for (const Parameter& parameter : behaviour.parameters())
                 parameterField(session, parameter, node);
+            ImGui::PopItemWidth();
             ImGui::TreePop();
         }
         ImGui::PopID();
