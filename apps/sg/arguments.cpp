@@ -68,6 +68,9 @@ void ArgumentReader::takeOnly(std::string& file, bool& taken, std::string_view w
         throw Error(ErrorCode::InvalidArgument, "too many arguments ('" + std::string(name_) +
                                                     "'): give one " + std::string(what));
     }
+    if (name_.empty())  // `sg dump "$SCENE"` with SCENE unset: say so, not "extension ''"
+        throw Error(ErrorCode::InvalidArgument,
+                    "an empty argument where the " + std::string(what) + " should be");
     file = std::string(name_);
     taken = true;
 }

@@ -1,8 +1,8 @@
 // sg end to end on what users' files are and hold: a file that is no regular file (a named
 // pipe, a folder) is refused at once by every command that reads one, where a pipe used to block
 // until a writer came; bytes of a file that could cut or garble a message (NUL, ESC, ill-formed
-// UTF-8) are shown as \xHH; an export is never written over its own input; and an error of a
-// behaviour names the behaviour, node and time.
+// UTF-8) are shown as \xHH; an export is never written over its own input; an empty file name
+// is a usage error; and an error of a behaviour names the behaviour, node and time.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -94,6 +94,16 @@ const std::vector<FileCase> kFileCases = {
      "sg export: -o 'link.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
     {"ExportOverItsInputByAnotherName", "export model.gltf -o ./model.gltf", 2,
      "sg export: -o './model.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
+    // An empty file argument (a variable left unset): a usage error that says so, where it
+    // used to be a load failure of "extension ''".
+    {"DumpEmptyScene", "dump ''", 2,
+     "sg dump: an empty argument where the scene file should be (see sg dump --help)\n"},
+    {"RenderEmptyScene", "render '' -o x.png", 2,
+     "sg render: an empty argument where the scene file should be (see sg render --help)\n"},
+    {"ExportEmptyScene", "export '' -o x.glb", 2,
+     "sg export: an empty argument where the scene file should be (see sg export --help)\n"},
+    {"ValidateEmptyFile", "validate ''", 2,
+     "sg validate: an empty argument where the file should be (see sg validate --help)\n"},
     // NUL bytes: reported where they are, never taken for the end of the file.
     {"NulAfterTheDocument", "validate nul_after.json", 1,
      "error: nul_after.json: (root): invalid JSON at line 1, column 45: NUL byte, which JSON does not allow (in a string, write \\u0000)\n"},
