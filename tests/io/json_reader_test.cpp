@@ -31,5 +31,23 @@ TEST(JsonReader, CountsArraysAndObjectsAgainstTheirLimit) {
     EXPECT_EQ(readError(R"({"a": [{}, {}]})", {1000, 10}), "");  // no limit by default
 }
 
+// Values of every kind are counted as they are read (a container as it opens), the document's
+// own included: a number is 2 bytes of text ("0,") and far more to hold.
+TEST(JsonReader, CountsEveryValueAgainstTheLimit) {
+    json::DocumentLimits four{1000, 10};
+    four.maxValues = 4;
+    EXPECT_EQ(readError(R"([1, "a", null])", four), "");
+    EXPECT_EQ(readError(R"({"a": {"b": true, "c": 2}})", four), "");
+    EXPECT_EQ(readError(R"({"a": {"b": true, "c": 2, "d": 3}})", four),
+              "t.json: /a/d: more values (numbers, strings, booleans, nulls, arrays and objects) "
+              "than the limit of 4");
+    EXPECT_EQ(readError(R"([1, [true], null])", four),
+              "t.json: /2: more values (numbers, strings, booleans, nulls, arrays and objects) "
+              "than the limit of 4");
+    EXPECT_EQ(readError(R"([1, 2, [], {}])", four),
+              "t.json: /3: more values (numbers, strings, booleans, nulls, arrays and objects) "
+              "than the limit of 4");
+}
+
 }  // namespace
 }  // namespace sg

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/in_quotes.hpp"
+#include "io/gltf_extras_values.hpp"
 #include "io/relative_path.hpp"
 #include "io/uri_decode.hpp"
 #include "sg/io/gltf_import.hpp"
@@ -378,9 +379,12 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
     // parser of extras, which recurses per level, sees the text.
     json::Json document = json::parseJsonDocument(
-        text, context.source, {kMaxGltfFileBytes, kMaxGltfJsonDepth, kMaxGltfJsonContainers});
+        text, context.source,
+        {kMaxGltfFileBytes, kMaxGltfJsonDepth, kMaxGltfJsonContainers, kMaxGltfJsonValues});
     if (!document.is_object())
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
+    // Before any other check, which would be of a document tinygltf cannot be given anyway.
+    checkExtrasValues(document, kMaxGltfExtrasValues, context);
     ExternalFiles files;
     checkUri(document, "buffers", files, context);
     checkUri(document, "images", files, context);

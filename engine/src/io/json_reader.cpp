@@ -83,6 +83,7 @@ class DocumentBuilder {
           source_(source),
           maxDepth_(limits.maxDepth),
           maxContainers_(limits.maxContainers),
+          maxValues_(limits.maxValues),
           nul_(firstNulOutsideStrings(text)) {}
 
     // The document, once sax_parse() has returned: a NUL after it is an error too (the parser
@@ -168,6 +169,7 @@ class DocumentBuilder {
     }
 
     bool add(Json value) {
+        countValue();
         insert(std::move(value));
         return true;
     }
@@ -183,12 +185,25 @@ class DocumentBuilder {
                  "more arrays and objects than the limit of " + std::to_string(maxContainers_));
         }
         ++containers_;
+        countValue();
         Json& value = insert(std::move(empty));
         Container& opened = stack_.emplace_back();
         opened.value = &value;
         opened.object = object;
         opened.pointer = std::move(pointer);
         return true;
+    }
+
+    // Every value, as it is read (a container as it opens), before it is inserted: the pointer
+    // is made only for the message.
+    void countValue() {
+        if (values_ == maxValues_) {
+            fail(source_, elementPointer(),
+                 "more values (numbers, strings, booleans, nulls, arrays and objects) than the "
+                 "limit of " +
+                     std::to_string(maxValues_));
+        }
+        ++values_;
     }
 
     bool close() {
@@ -201,6 +216,8 @@ class DocumentBuilder {
     std::size_t maxDepth_;
     std::size_t maxContainers_;
     std::size_t containers_ = 0;
+    std::size_t maxValues_;
+    std::size_t values_ = 0;
     std::optional<std::size_t> nul_;  // the first NUL outside a string, where the parse stops
     Json root_;
     std::vector<Container> stack_;

@@ -28,6 +28,9 @@ struct DocumentLimits {
     std::size_t maxBytes = 0;
     std::size_t maxDepth = 0;  // nesting of arrays and objects; the top-level value is depth 1
     std::size_t maxContainers = SIZE_MAX;  // arrays and objects in all, the top-level one included
+    // Values of every kind in all (numbers, strings, booleans and nulls, arrays and objects, the
+    // top-level one included): a number is 2 bytes of text ("0,") and far more to hold.
+    std::size_t maxValues = SIZE_MAX;
 };
 
 // True when the double narrows to a finite float: below halfway between the largest float and
@@ -45,9 +48,9 @@ std::string displayPointer(const std::string& pointer);
 
 // Throws ParseError "<source>: <pointer>: <what>" for text over the size limit, invalid JSON
 // (with line and column; a NUL byte anywhere included), nesting deeper than the limit, more
-// arrays and objects than the limit, a
-// duplicate key, or a number too large for a double. Keys and words from the text are quoted
-// through sg::printable(), pointers too (a key may hold any character, escaped as \u0000).
+// arrays and objects than the limit, more values than the limit, a duplicate key, or a number too
+// large for a double. Keys and words from the text are quoted through sg::printable(), pointers too
+// (a key may hold any character, escaped as \u0000).
 Json parseJsonDocument(std::string_view text, const std::string& source,
                        const DocumentLimits& limits);
 

@@ -42,6 +42,21 @@ inline constexpr std::size_t kMaxGltfJsonDepth = 64;
 // a model loads in about 4.5 GB at most; a million nodes fit (2.5 containers a node in a
 // balanced tree), a million meshes of one primitive each (6 a node) do not.
 inline constexpr std::size_t kMaxGltfJsonContainers = std::size_t(1) << 22;
+// JSON values of every kind in all (numbers, strings, booleans, nulls, arrays and objects,
+// checked while the text is parsed), which the file's size does not bound either: `0,` is 2
+// bytes and costs some 70 bytes to load as an array's element, up to 300 as an object's member
+// (an empty string; our parsed document and tinygltf's both hold it: measured on 5,000,000 of
+// each), so a 1 GiB file could ask for 40 GB or more. At this cap the values take about 5 GB at
+// most (8.5 GB if 2^22 of them are containers at their worst, above); a million named nodes
+// with translation, rotation and scale (16 values a node, 2.2 GB) fit, with a mesh too they do
+// not.
+inline constexpr std::size_t kMaxGltfJsonValues = std::size_t(1) << 24;
+// Of those, the values under an "extras" or "extensions" key at any level (checked on the parsed
+// document), which tinygltf also keeps as tinygltf::Value (some 150 bytes each, with a copy of
+// an object's key): 220 bytes each to load as an array's number, 510 as an object's member (an
+// empty string; measured on 5,000,000 and 4,000,000). At this cap they take about 2.1 GB at
+// most, and the values in all 6 GB (the rest at 300 bytes).
+inline constexpr std::size_t kMaxGltfExtrasValues = std::size_t(1) << 22;
 // Elements of an accessor with no bufferView (all zeros plus sparse values), which no byte in the
 // file backs, so the count alone could ask for any amount of memory.
 inline constexpr std::size_t kMaxGltfUnbackedElements = std::size_t(1) << 24;
