@@ -1,12 +1,16 @@
 // What a small glTF could otherwise make the importer hold without bound, before tinygltf sees
-// it: the values tinygltf keeps as tinygltf::Value (extras and extensions).
+// it: the values tinygltf keeps as tinygltf::Value (extras and extensions), and the bytes read
+// through the URIs of buffers and images, each reference on its own (a file named by many).
 // The values of every kind in all are the JSON reader's limit (tests/io/json_reader_test.cpp).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "gltf_test_support.hpp"
 #include "io/gltf_extras_values.hpp"
+#include "support/temp_folder.hpp"
 
 namespace sg::test {
 namespace {
@@ -50,6 +54,59 @@ TEST(GltfJsonLimits, ValueCapsAreTheDocumentedOnes) {
     EXPECT_EQ(kMaxGltfJsonValues, std::size_t(1) << 24);
     EXPECT_EQ(kMaxGltfExtrasValues, std::size_t(1) << 22);
     EXPECT_GT(kMaxGltfJsonValues, kMaxGltfJsonContainers);
+    EXPECT_EQ(kMaxGltfUriBytes, std::uint64_t(2) * kMaxGltfFileBytes);
+}
+
+// A folder holding `model.gltf` (`text`) and a 1 GiB `big.bin` of zeros, sparse: the URIs'
+// total is checked from the files' sizes before anything is read, so the test reads nothing.
+std::filesystem::path modelNextToBigFile(const TempFolder& dir, const std::string& text) {
+    std::ofstream(dir / "big.bin").put('\0');
+    std::filesystem::resize_file(dir / "big.bin", kMaxGltfFileBytes);
+    std::ofstream(dir / "model.gltf") << text;
+    return dir / "model.gltf";
+}
+
+std::string importError(const std::filesystem::path& path) {
+    try {
+        importGltf(path);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Each URI counts what it reads, a file named twice twice and a data URI its decoded bytes; the
+// one that goes past the total is refused, in the order tinygltf would read them (buffers, then
+// images), and not each after it too.
+TEST(GltfJsonLimits, UriBytesCountEachReference) {
+    const TempFolder dir;
+    const std::string big = R"({"uri": "big.bin", "byteLength": 1073741824})";
+    const std::filesystem::path buffers = modelNextToBigFile(
+        dir,
+        R"({"asset": {"version": "2.0"}, "buffers": [)" + big +
+            R"(, {"uri": "data:application/octet-stream;base64,AAAAAA==", "byteLength": 4}, )" +
+            big + R"(], "images": [{"uri": "big.bin"}]})");
+    const std::string message =
+        buffers.string() +
+        ": /buffers/2/uri: 'big.bin' (1073741824 bytes) brings the bytes read through "
+        "the URIs of buffers and images to 2147483652, more than the limit of 2147483648 (a file "
+        "is read once for each URI that names it)";
+    EXPECT_EQ(importError(buffers), message);
+    EXPECT_EQ(validateGltf(buffers).errors, std::vector<std::string>{message});
+}
+
+TEST(GltfJsonLimits, ImageUrisCountAfterTheBuffers) {
+    const TempFolder dir;
+    const std::string big = R"({"uri": "big.bin", "byteLength": 1073741824})";
+    const std::filesystem::path images =
+        modelNextToBigFile(dir, R"({"asset": {"version": "2.0"}, "buffers": [)" + big + ", " + big +
+                                    R"(], "images": [{"uri": "data:image/png;base64,AAAA"}]})");
+    EXPECT_EQ(validateGltf(images).errors,
+              std::vector<std::string>{
+                  images.string() +
+                  ": /images/0/uri: the data URI (3 bytes decoded) brings the bytes "
+                  "read through the URIs of buffers and images to 2147483651, more than the "
+                  "limit of 2147483648 (a file is read once for each URI that names it)"});
 }
 
 }  // namespace

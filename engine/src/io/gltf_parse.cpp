@@ -39,6 +39,7 @@ struct GlbChunks {
 // only these: tinygltf also looks in the current folder, and decodes '+' as a space.
 struct ExternalFiles {
     std::unordered_map<std::string, std::filesystem::path> byRequest;
+    std::uint64_t uriBytes = 0;  // what the URIs checked so far read in all (kMaxGltfUriBytes)
 };
 
 std::string tinygltfRequest(const std::string& folder, const std::string& uri) {
@@ -129,10 +130,29 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
     return chunks;
 }
 
+// Adds the `size` bytes that `uri` reads to what the URIs read in all, which must stay within
+// kMaxGltfUriBytes: the URI that goes past it is refused (collecting, not each one after it).
+// No overflow: each is at most kMaxGltfFileBytes, and there are fewer than kMaxGltfJsonValues.
+void countUriBytes(std::uint64_t size, const std::string& pointer, const std::string& uri,
+                   ExternalFiles& files, const Context& context) {
+    const bool within = files.uriBytes <= kMaxGltfUriBytes;
+    files.uriBytes += size;
+    if (within && files.uriBytes > kMaxGltfUriBytes) {
+        const std::string what = uri.starts_with("data:")
+                                     ? "the data URI (" + str(size) + " bytes decoded)"
+                                     : inQuotes(uri) + " (" + str(size) + " bytes)";
+        context.fail(pointer, what + " brings the bytes read through the URIs of buffers and " +
+                                  "images to " + str(files.uriBytes) + ", more than the limit of " +
+                                  str(kMaxGltfUriBytes) +
+                                  " (a file is read once for each URI that names it)");
+    }
+}
+
 // Where tinygltf would read a file: a data: URI it decodes (base64 with a media type it knows;
 // it reads any other as a file name), or a relative path to a regular file inside the model's
 // folder (symbolic links included), no larger than the cap. A buffer's file must be `byteLength`
-// bytes (when that is a number; tinygltf wants exactly that many).
+// bytes (when that is a number; tinygltf wants exactly that many). Each adds what it reads to the
+// URIs' total.
 void checkOneUri(const std::string& uri, const std::string& object, const json::Json* byteLength,
                  ExternalFiles& files, const Context& context) {
     const std::string pointer = object + "/uri";
@@ -144,8 +164,10 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
                                       "application/octet-stream, application/gltf-buffer, "
                                       "image/png, image/jpeg, image/bmp, image/gif or text/plain");
         }
-        if (!isBase64(std::string_view(uri).substr(uri.find(',') + 1)))
+        const std::string_view digits = std::string_view(uri).substr(uri.find(',') + 1);
+        if (!isBase64(digits))
             context.fail(pointer, "malformed base64 data URI");
+        countUriBytes(base64Bytes(digits), pointer, uri, files, context);
         return;
     }
     const auto fail = [&](const std::string& what) {
@@ -189,6 +211,7 @@ void checkOneUri(const std::string& uri, const std::string& object, const json::
         fail("tinygltf would read it as '" + io::tinygltfDecoded(uri) +
              "', the name another URI of the file has; rename one of the two files");
     }
+    countUriBytes(size, pointer, uri, files, context);
 }
 
 // Every URI of one array ("buffers", "images"), each on its own.
@@ -333,6 +356,11 @@ bool isBase64(std::string_view digits) {
     }
     // Padded: whole groups of four. Unpadded: a last group of 2 or 3 digits, never 1.
     return padding > 0 ? digits.size() % 4 == 0 : end % 4 != 1;
+}
+
+std::uint64_t base64Bytes(std::string_view digits) {
+    const std::size_t end = std::min(digits.find('='), digits.size());  // up to the padding
+    return end / 4 * 3 + (end % 4 == 0 ? 0 : end % 4 - 1);
 }
 
 std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const char* function) {

@@ -41,6 +41,8 @@ std::vector<std::uint8_t> readWholeFile(const std::filesystem::path& path, const
 // Whether `digits` (a data URI's text after the comma) is well-formed base64: the 64 digits, then
 // at most two '=' of padding, with no digit count that leaves one lone digit.
 bool isBase64(std::string_view digits);
+// The bytes well-formed base64 `digits` decode to.
+std::uint64_t base64Bytes(std::string_view digits);
 
 ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context);
 

@@ -186,11 +186,8 @@ class Precheck {
             return;
         const std::size_t comma = text.find(',');
         if (comma == std::string::npos || !isBase64(std::string_view(text).substr(comma + 1)))
-            return;              // checkUri() has named it
-        std::size_t digits = 0;  // base64 digits, up to the padding
-        for (std::size_t c = comma + 1; c < text.size() && text[c] != '='; ++c)
-            ++digits;
-        const std::uint64_t size = digits / 4 * 3 + (digits % 4 == 0 ? 0 : digits % 4 - 1);
+            return;  // checkUri() has named it
+        const std::uint64_t size = base64Bytes(std::string_view(text).substr(comma + 1));
         if (size != length) {
             fail(at + "/byteLength", "byteLength " + str(length) + " is not the " + str(size) +
                                          " bytes of the data URI");

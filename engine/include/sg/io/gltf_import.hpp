@@ -57,6 +57,15 @@ inline constexpr std::size_t kMaxGltfJsonValues = std::size_t(1) << 24;
 // empty string; measured on 5,000,000 and 4,000,000). At this cap they take about 2.1 GB at
 // most, and the values in all 6 GB (the rest at 300 bytes).
 inline constexpr std::size_t kMaxGltfExtrasValues = std::size_t(1) << 22;
+// The bytes read for buffers and images through their URIs in all, each URI on its own (a file
+// that several URIs name is read once for each; a data URI counts its decoded bytes): the file
+// cap bounds one file, not a thousand references to it. What the import can use of them is
+// bounded already, by kMaxGltfDecodedBytes for buffers (decoding takes at least as many bytes as
+// it reads) and kMaxGltfImagePixels for images (1 GiB of RGBA8, more than PNG or JPEG bytes of
+// those pixels take), so past 2 GiB in all a model reads more than it can use (save buffer
+// bytes no accessor reads and images no material uses); tinygltf holds them all while it
+// parses (some 1.2 bytes a byte read, measured).
+inline constexpr std::uint64_t kMaxGltfUriBytes = std::uint64_t(1) << 31;
 // Elements of an accessor with no bufferView (all zeros plus sparse values), which no byte in the
 // file backs, so the count alone could ask for any amount of memory.
 inline constexpr std::size_t kMaxGltfUnbackedElements = std::size_t(1) << 24;
