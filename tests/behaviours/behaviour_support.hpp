@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #define GLM_ENABLE_EXPERIMENTAL
@@ -88,6 +89,25 @@ class Recorder : public Behaviour {
     }
     std::vector<FrameTime> frames;
     std::function<void(BehaviourContext&)> action;
+
+  private:
+    std::vector<std::string>& log_;
+    std::string label_;
+};
+
+// Logs as Recorder does, and reads up to two nodes through reference parameters (which is what
+// the order looks at; it never reads them itself).
+class Follower : public Behaviour {
+  public:
+    Follower(std::vector<std::string>& log, std::string label)
+        : log_(log), label_(std::move(label)) {}
+    NodeReference target, second;
+    std::string_view typeName() const override { return "Follower"; }
+    std::vector<Parameter> parameters() override {
+        return {{"target", &target, "a node it follows"}, {"second", &second, "another"}};
+    }
+    void start(BehaviourContext&) override { log_.push_back("start " + label_); }
+    void update(BehaviourContext&) override { log_.push_back("update " + label_); }
 
   private:
     std::vector<std::string>& log_;

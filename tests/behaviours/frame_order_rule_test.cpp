@@ -18,24 +18,8 @@
 namespace sg {
 namespace {
 
+using test::Follower;
 using test::Recorder;
-
-// Logs "update <label>", and reads up to two nodes through reference parameters.
-class RuleFollower : public Behaviour {
-  public:
-    RuleFollower(std::vector<std::string>& log, std::string label)
-        : log_(log), label_(std::move(label)) {}
-    NodeReference target, second;
-    std::string_view typeName() const override { return "RuleFollower"; }
-    std::vector<Parameter> parameters() override {
-        return {{"target", &target, "a node it follows"}, {"second", &second, "another"}};
-    }
-    void update(BehaviourContext&) override { log_.push_back("update " + label_); }
-
-  private:
-    std::vector<std::string>& log_;
-    std::string label_;
-};
 
 struct SceneShape {
     int maxNodes;
@@ -94,7 +78,7 @@ void checkRandomScenes(std::uint32_t seed, int rounds, const SceneShape& shape) 
                 made.push_back({&scene.addBehaviour<Recorder>(node, log, label), node, {}});
                 continue;
             }
-            RuleFollower& f = scene.addBehaviour<RuleFollower>(node, log, label);
+            Follower& f = scene.addBehaviour<Follower>(node, log, label);
             f.target.node = pickTarget(node);
             if (below(4) == 0)
                 f.second.node = pickTarget(node);
@@ -202,8 +186,8 @@ void checkRandomScenes(std::uint32_t seed, int rounds, const SceneShape& shape) 
         for (std::size_t r = 0; r < count; ++r) {
             for (std::size_t t = 0; t < waits[r].size(); ++t) {
                 const NodeReference* reference =
-                    t == 0 ? &static_cast<RuleFollower*>(made[r].behaviour)->target
-                           : &static_cast<RuleFollower*>(made[r].behaviour)->second;
+                    t == 0 ? &static_cast<Follower*>(made[r].behaviour)->target
+                           : &static_cast<Follower*>(made[r].behaviour)->second;
                 const auto listed = std::find_if(late.begin(), late.end(), [&](const auto& l) {
                     return l.reader == made[r].behaviour && l.reference == reference;
                 });

@@ -23,26 +23,8 @@
 namespace sg {
 namespace {
 
+using test::Follower;
 using test::Recorder;
-
-// Logs as Recorder does, and reads up to two nodes through reference parameters (which is what
-// the order looks at; it never reads them itself).
-class Follower : public Behaviour {
-  public:
-    Follower(std::vector<std::string>& log, std::string label)
-        : log_(log), label_(std::move(label)) {}
-    NodeReference target, second;
-    std::string_view typeName() const override { return "Follower"; }
-    std::vector<Parameter> parameters() override {
-        return {{"target", &target, "a node it follows"}, {"second", &second, "another"}};
-    }
-    void start(BehaviourContext&) override { log_.push_back("start " + label_); }
-    void update(BehaviourContext&) override { log_.push_back("update " + label_); }
-
-  private:
-    std::vector<std::string>& log_;
-    std::string label_;
-};
 
 // A scene written as lines "Path label label->Target label->T1,T2 ...": each line creates the
 // node at Path (its parent, the path up to the last '/', made by an earlier line) and gives it,

@@ -1,10 +1,6 @@
 // Images in memory and as PNG files: round trips, and every way a PNG can be bad.
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
-#include <csignal>
-
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +10,7 @@
 
 #include "sg/io/image.hpp"
 #include "support/expect_error.hpp"
+#include "support/file_size_limit.hpp"
 #include "support/temp_folder.hpp"
 
 namespace {
@@ -181,20 +178,14 @@ TEST_F(ImageFileTest, FailedWriteLeavesNoTruncatedFile) {
     }
     const auto path = dir / "noise.png";
     sg::writePng(path, gradient(3, 2));  // an older, good file
-    rlimit old{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
-    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit small = old;
-    small.rlim_cur = 4096;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
     std::string message;
-    try {
-        sg::writePng(path, noise);
-    } catch (const sg::Error& e) {
-        message = e.what();
-    }
-    setrlimit(RLIMIT_FSIZE, &old);
-    std::signal(SIGXFSZ, previous);
+    sg::test::withFileSizeLimit(4096, [&] {
+        try {
+            sg::writePng(path, noise);
+        } catch (const sg::Error& e) {
+            message = e.what();
+        }
+    });
     EXPECT_EQ(message, "writePng(): cannot write '" + path.string() + "': File too large");
     EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
     const Image kept = sg::readPng(path);

@@ -5,9 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,6 +12,7 @@
 #include <string>
 
 #include "sg/core/error.hpp"
+#include "support/file_size_limit.hpp"
 #include "support/temp_folder.hpp"
 
 namespace sg {
@@ -73,15 +71,8 @@ TEST(WholeFile, FailedWriteLeavesNoTruncatedFile) {
     const test::TempFolder dir("whole_file");
     const auto path = dir / "dump.json";
     write(path, "old");
-    rlimit old{};
-    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
-    const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit small = old;
-    small.rlim_cur = 1024;
-    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-    const std::string message = errorOf(path, std::string(100000, 'x'));
-    setrlimit(RLIMIT_FSIZE, &old);
-    std::signal(SIGXFSZ, previous);
+    std::string message;
+    test::withFileSizeLimit(1024, [&] { message = errorOf(path, std::string(100000, 'x')); });
     EXPECT_EQ(message, "test(): cannot write '" + path.string() + "': File too large");
     EXPECT_EQ(read(path), "old");
     EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
