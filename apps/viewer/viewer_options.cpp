@@ -135,9 +135,8 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
         } else if (in.isOption()) {
             in.rejectOption();
         } else {
-            // An empty SCENE (sgview "$SCENE", unset) used to open the default scene instead.
-            if (in.name().empty())
-                usage("the scene file name is empty ('')");
+            // An empty SCENE (sgview "$SCENE", unset) is refused there; it used to open the
+            // default scene.
             in.takeOnly(options.scene, haveScene, "scene file");
         }
     }

@@ -73,7 +73,8 @@ TEST(ViewerOptions, UsageErrors) {
     EXPECT_EQ(usageError({"--frames"}), "--frames needs a value");
     EXPECT_EQ(usageError({"--frames", "1", "--frames", "3"}),
               "--frames given twice ('1', then '3')");
-    EXPECT_EQ(usageError({"", "--frames", "1"}), "the scene file name is empty ('')");
+    EXPECT_EQ(usageError({"", "--frames", "1"}),
+              "an empty argument where the scene file should be");
     EXPECT_EQ(usageError({"--camera", ""}),
               "--camera needs a camera's path or name, or 'orbit', not ''");
 }
