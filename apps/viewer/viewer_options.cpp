@@ -103,6 +103,7 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
     ArgumentReader in(args);
     while (in.next()) {
         if (in.is("--help") || in.is("-h")) {
+            in.noValue();  // --help=x, like --no-ui=x, is a usage error rather than help
             options.help = true;
         } else if (in.is("--size")) {
             options.size = parseWindowSize(in.value());

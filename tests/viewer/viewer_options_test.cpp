@@ -79,11 +79,14 @@ TEST(ViewerOptions, UsageErrors) {
               "--camera needs a camera's path or name, or 'orbit', not ''");
 }
 
-// Switches take no value: --stats=no used to pass for --stats, and --no-ui=0 for --no-ui.
+// Switches take no value: --stats=no used to pass for --stats, --no-ui=0 for --no-ui and
+// --help=x for --help.
 TEST(ViewerOptions, SwitchesTakeNoValue) {
     EXPECT_EQ(usageError({"--stats=no"}), "--stats takes no value ('no')");
     EXPECT_EQ(usageError({"--no-ui=0"}), "--no-ui takes no value ('0')");
     EXPECT_EQ(usageError({"--no-ui="}), "--no-ui takes no value ('')");
+    EXPECT_EQ(usageError({"--help=x"}), "--help takes no value ('x')");
+    EXPECT_EQ(usageError({"--help="}), "--help takes no value ('')");
 }
 
 // sg render refuses an -o that is no .png; --screenshot used to write PNG bytes into shot.jpg.
