@@ -60,6 +60,10 @@ void ArgumentReader::noValue() const {
 }
 
 void ArgumentReader::rejectOption() const {
+    // printHelpIfAsked() answers a plain --help; --help=x is refused as any switch's value is,
+    // not as an unknown option.
+    if (name_ == "--help")
+        noValue();
     throw Error(ErrorCode::InvalidArgument, "unknown option '" + std::string(name_) + "'");
 }
 

@@ -45,7 +45,7 @@ class ArgumentReader {
     // For an option that takes no value (a switch): throws "--stats takes no value ('no')" when
     // it was written --stats=no, which would otherwise pass for a plain --stats.
     void noValue() const;
-    // Throws "unknown option '--fast'".
+    // Throws "unknown option '--fast'", or "--help takes no value ('x')" for --help=x.
     [[noreturn]] void rejectOption() const;
     // The current argument as the one positional `what` ("scene file") a command takes: into
     // `file`, with `taken` set; a second one throws "too many arguments ('b.json'): give one

@@ -211,6 +211,9 @@ sg_dump_test(input_error_escaped 1 "escape_keys.txt:2: unknown key '\\\\x1b\\[31
              ${SG_SCENES}/simple_solar.json --input ${SG_CLI_DATA}/escape_keys.txt)
 sg_dump_test(missing_value 2 "--input needs a value" a.json --input)
 sg_dump_test(unknown_option 2 "unknown option '--fast'" a.json --fast)
+# --help=x is no request for help: a usage error, as for a switch (it was "unknown option").
+sg_dump_test(help_with_value 2 "^sg dump: --help takes no value \\('x'\\) \\(see sg dump --help\\)\n$"
+             a.json --help=x)
 sg_dump_test(missing_file 1 "sg dump: loadSceneFile\\(\\): cannot open 'nope.json': No such file"
              nope.json)
 sg_dump_test(bad_reference 1 "sg dump: bad_reference.json: /nodes/0/children/1/behaviours/0/objectToOrbit: no node at path 'SimpleSolar/Sunn'"
