@@ -52,8 +52,10 @@ is past the end of its palette is refused, naming the pixel.
 
 Exit status: 0 the images match, 1 they differ, 2 usage or file error (stdout included).
 
-Example:
-  sg diff golden/cube.png out/cube.png --tolerance 2 --max-fraction 0.001 -o cube_diff.png
+Example (a render against its golden image in tests/golden/):
+  sg render assets/scenes/simple_solar.json --time 1.5 --size 320x240 -o small.png
+  sg diff tests/golden/simple_solar_1.5s.png small.png --tolerance 3 --max-fraction 0.0005 \
+      -o diff.png
 )";
 
 struct Options {

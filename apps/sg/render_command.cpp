@@ -75,9 +75,9 @@ failed, 2 usage error.
 
 Examples:
   sg render assets/scenes/simple_solar.json --time 2 -o solar.png
-  sg render model.glb --scene 1 --time 0.5 --size 640x480 -o model.png
-  sg render assets/scenes/simple_cube3d.json --input fold.txt --frames 0:120 --fps 30 \
-      -o frames/cube_%04d.png
+  sg render assets/scenes/models/robot.gltf --scene Robot --size 640x480 -o robot.png
+  sg render assets/scenes/simple_cube3d.json --input tests/golden/cube3d_fold_unfold.txt \
+      --frames 0:120 --fps 30 -o frames/cube_%04d.png
 )";
 
 struct Size {

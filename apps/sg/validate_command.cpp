@@ -49,7 +49,7 @@ Exit status: 0 the file loads (warnings allowed), 1 it does not or stdout could 
 written, 2 usage error.
 
 Example:
-  sg validate model.glb
+  sg validate assets/scenes/models/robot.gltf
 )";
 
 struct Options {
