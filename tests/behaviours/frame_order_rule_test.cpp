@@ -230,6 +230,18 @@ TEST(SceneFrameOrder, RandomScenesReadingTheirOwnSubtreeKeepTheRule) {
     checkRandomScenes(20260101, 1500, {12, 16, 70, 80});
 }
 
+// Longer chains, a few branches, readers mostly of their own subtree on many of their nodes: the
+// paths from a target up to its reader's node go over heavy paths and light edges, and their
+// intervals straddle the midpoints of blocks of every level up to 5 (frame_order_paths.cpp).
+TEST(SceneFrameOrder, RandomLongChainsReadingTheirOwnSubtreeKeepTheRule) {
+    checkRandomScenes(20260103, 300, {48, 48, 85, 85});
+}
+
+// Bushier trees, the same readers: more light edges, so paths of several heavy paths.
+TEST(SceneFrameOrder, RandomBranchingTreesReadingTheirOwnSubtreeKeepTheRule) {
+    checkRandomScenes(20260104, 300, {40, 40, 40, 85});
+}
+
 // Few nodes, many behaviours: most nodes hold several readers of their own subtree.
 TEST(SceneFrameOrder, CrowdedRandomScenesReadingTheirOwnSubtreeKeepTheRule) {
     checkRandomScenes(20260102, 1000, {4, 20, 50, 85});

@@ -128,10 +128,9 @@ void FrameOrder::compute(TransformTree& tree) {
 // behaviours, and the group vertex above its node. Those other behaviours are the two chain
 // vertices around the reader, not an edge each: k behaviours on a node that all read it would
 // otherwise be k * k edges (10000 of them took 6 s and 1.2 GB a frame). And the groups up to its
-// node are an edge per behaviour only up to where another path of its node meets its own, and
-// from there one path vertex (buildPaths()): 1000 readers on the top of a 1000-deep chain,
-// reading its bottom, were otherwise 10^6 edges (7 ms a frame), 10000 on a 10000-deep one 10^8
-// (2.2 s and 1.2 GB).
+// node are a few path vertices (frame_order_paths.cpp), not an edge per behaviour: 1000 readers
+// on the top of a 1000-deep chain, reading its bottom, were otherwise 10^6 edges (7 ms a frame),
+// 10000 on a 10000-deep one 10^8 (2.2 s and 1.2 GB).
 template <typename Visit>
 void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
     const std::size_t n = nodes_.size();
@@ -140,13 +139,12 @@ void FrameOrder::forEachPredecessor(const Reference& reference, Visit&& visit) {
         return;
     }
     const std::uint32_t own = groupOf_[reference.reader];
-    for (std::uint32_t i = reference.runBegin; i < reference.runEnd; ++i) {
-        const std::uint32_t g = pathRun_[i];
-        for (std::uint32_t b = groupBegin_[g]; b < groupBegin_[g + 1]; ++b)
-            visit(b);
+    for (std::uint32_t i = reference.rangeBegin; i < reference.rangeEnd; ++i) {
+        const auto [first, second] = rangeVertices(pathRanges_[i]);
+        visit(first);
+        if (second != kNone)
+            visit(second);
     }
-    if (reference.path != kNone)
-        visit(pathVertex(reference.path));
     const std::uint32_t j = reference.reader - groupBegin_[own];
     if (j > 0)
         visit(chainVertex(own, j, false));
@@ -220,13 +218,7 @@ void FrameOrder::buildGraph() {
             edges_.emplace_back(std::uint32_t(n + doneIndex_[parent]),
                                 std::uint32_t(n + doneIndex_[g]));
     }
-    for (std::uint32_t p = 0; p < pathGroup_.size(); ++p) {
-        const std::uint32_t g = pathGroup_[p];
-        for (std::uint32_t b = groupBegin_[g]; b < groupBegin_[g + 1]; ++b)
-            edges_.emplace_back(b, pathVertex(p));
-        if (pathUp_[p] != kNone)
-            edges_.emplace_back(pathVertex(pathUp_[p]), pathVertex(p));
-    }
+    addPathEdges();
     for (const Reference& reference : references_) {
         if (reference.group == kNone)
             continue;
@@ -234,7 +226,7 @@ void FrameOrder::buildGraph() {
             reference, [&](std::uint32_t from) { edges_.emplace_back(from, reference.reader); });
     }
 
-    const std::size_t vertices = n + doneGroup_.size() + chainVertices_ + pathGroup_.size();
+    const std::size_t vertices = n + doneGroup_.size() + chainVertices_ + pathVertices_;
     // Counting sort by source: edgeBegin_[v] counts up to the end of v's edges, then each edge,
     // taken back to front, moves its source's mark down to the slot it fills. So each vertex's
     // successors keep the order they were listed in, and edgeBegin_[v] ends at v's first.
@@ -258,68 +250,6 @@ void FrameOrder::buildGraph() {
         }
     }
     graphSize_ = vertices + edges_.size() + toGroups;
-}
-
-// The paths of the references into their reader's own subtree. Each climbs from its target's
-// group towards its reader's node until it reaches the node or a group that an earlier climb of
-// the same node passed: the groups it climbed are its own, on no other path of that node, and it
-// waits on their behaviours, an edge each as before. From the group it stopped at up, its path is
-// shared: those groups get path vertices, once (a climb's vertices are numbered top down, so each
-// comes after the one above it), and it waits on that group's. Where that group was still the
-// earlier climb's own, the earlier reference's own groups end there and it waits on the same
-// vertex. So every group of a node's paths is climbed once and linked once, and a node whose
-// readers' paths do not meet costs what it did without path vertices. (References come by
-// reader, in hierarchy order, so those of one reader node come together.)
-void FrameOrder::buildPaths() {
-    const std::size_t groups = groupBegin_.size() - 1;
-    pathGroup_.clear();
-    pathUp_.clear();
-    pathRun_.clear();
-    pathOwner_.assign(groups, kNone);
-    pathLinked_.resize(groups);
-    pathAt_.resize(groups);
-    pathClimber_.resize(groups);
-    for (std::uint32_t r = 0; r < references_.size(); ++r) {
-        Reference& reference = references_[r];
-        reference.path = kNone;
-        reference.runBegin = reference.runEnd = std::uint32_t(pathRun_.size());
-        if (reference.group == kNone || !reference.ownSubtree)
-            continue;
-        const std::uint32_t own = groupOf_[reference.reader];
-        std::uint32_t g = reference.group;
-        for (; g != own && g != kNone && pathOwner_[g] != own; g = parentGroup(g)) {
-            pathOwner_[g] = own;
-            pathLinked_[g] = false;
-            pathClimber_[g] = r;
-            pathAt_[g] = std::uint32_t(pathRun_.size());  // until linked: its place in the run
-            pathRun_.push_back(g);
-        }
-        reference.runEnd = std::uint32_t(pathRun_.size());
-        if (g == own || g == kNone)
-            continue;
-        if (!pathLinked_[g]) {  // an earlier climb's own group: shared from here up
-            Reference& earlier = references_[pathClimber_[g]];
-            earlier.runEnd = pathAt_[g];
-            std::uint32_t above = kNone;
-            pathClimb_.clear();
-            for (std::uint32_t h = g; h != own && h != kNone; h = parentGroup(h)) {
-                if (pathLinked_[h]) {
-                    above = pathAt_[h];
-                    break;
-                }
-                pathClimb_.push_back(h);
-            }
-            for (auto h = pathClimb_.rbegin(); h != pathClimb_.rend(); ++h) {
-                pathLinked_[*h] = true;
-                pathAt_[*h] = std::uint32_t(pathGroup_.size());
-                pathGroup_.push_back(*h);
-                pathUp_.push_back(above);
-                above = pathAt_[*h];
-            }
-            earlier.path = pathAt_[g];
-        }
-        reference.path = pathAt_[g];
-    }
 }
 
 std::uint32_t FrameOrder::chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const {
@@ -527,7 +457,7 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
         position[order_[k]] = k;
     // For each group vertex, the behaviour it waits on that runs last. Groups come in hierarchy
     // order, so a group's parent group is done before it.
-    std::vector<std::uint32_t> lastMover(doneGroup_.size() + chainVertices_ + pathGroup_.size());
+    std::vector<std::uint32_t> lastMover(doneGroup_.size() + chainVertices_ + pathVertices_);
     for (std::uint32_t d = 0; d < doneGroup_.size(); ++d) {
         const std::uint32_t g = doneGroup_[d];
         std::uint32_t last = groupBegin_[g];
@@ -557,16 +487,7 @@ std::vector<FrameOrder::Late> FrameOrder::lateReferences() {
             lastMover[chainVertex(g, j, true) - n] = last;
         }
     }
-    // Path vertices: each comes after the one above it.
-    for (std::uint32_t p = 0; p < pathGroup_.size(); ++p) {
-        const std::uint32_t g = pathGroup_[p];
-        std::uint32_t last = groupBegin_[g];
-        for (std::uint32_t b = groupBegin_[g]; b < groupBegin_[g + 1]; ++b)
-            last = later(last, b);
-        if (pathUp_[p] != kNone)
-            last = later(last, lastMover[pathVertex(pathUp_[p]) - n]);
-        lastMover[pathVertex(p) - n] = last;
-    }
+    pathLastMovers(lastMover, position);
     std::uint32_t ordinal = 0;
     for (std::size_t r = 0; r < references_.size(); ++r) {
         const Reference& reference = references_[r];

@@ -18,16 +18,17 @@
 // hierarchy order already satisfies every reference, plus the walks up from each referenced node
 // to its nearest ancestor with behaviours (each node walked at most once per compute()). Sorting
 // adds O((n + r) log n). A reference into the reader's own subtree waits on the behaviours of
-// the nodes from its target up to the reader's node. Where the paths of several references of
-// one reader node meet, the rest of the way up is linked once, a vertex per node, that they
-// share, and before that each path is an edge per behaviour on it, on no other path of that
-// node: so each node with behaviours is linked at most once per reader node, not once per
-// reader, and those references add O(n + G) per reader node at most. 1000 readers on the top of
-// a 1000-deep chain, reading its bottom, link the chain once, not 1000 times; readers on 1000
-// different nodes of one chain, each reading its bottom, still link it once per node, which is
-// quadratic. A cycle adds one O(graph) pass to find the cycles. Nothing recurses (a million-deep
-// chain is fine), and the buffers are kept from one compute() to the next, so a frame allocates
-// only when it outgrows them.
+// the nodes from its target up to the reader's node, its path: a vertical path of the tree of
+// nodes with behaviours. Readers on many nodes of one deep chain, each reading far below, have
+// paths that overlap but are never the same, so linking each path node by node was quadratic
+// there (before: a reader of the bottom on each node of a 10,000-deep chain, 10^8 edges). The
+// nodes on paths are laid out instead on a line of heavy paths, where a path is O(log G)
+// intervals, each waited on through two vertices of a disjoint sparse table that is built only
+// as far as some interval needs it (frame_order_paths.cpp): O((n + G + r) log G) at worst (paths
+// of every length all over a deep chain), O(n + G + r) where a chain's readers all read its
+// bottom or read as far below as one another. A cycle adds one O(graph) pass to find the cycles.
+// Nothing recurses (a million-deep chain is fine), and the buffers are kept from one compute() to
+// the next, so a frame allocates only when it outgrows them.
 #pragma once
 
 #include <cstddef>
@@ -84,10 +85,8 @@ class FrameOrder {
         Transform target;
         std::uint32_t group = kNone;  // nearest node at or above the target with behaviours
         bool ownSubtree = false;      // the target is the reader's node or below it
-        // Own subtree: it waits on the behaviours of the groups pathRun_[runBegin, runEnd), its
-        // own part of the way up, then on path vertex `path` (kNone: none), the shared part.
-        std::uint32_t runBegin = 0, runEnd = 0;
-        std::uint32_t path = kNone;
+        // Own subtree: its path is the line intervals pathRanges_[rangeBegin, rangeEnd).
+        std::uint32_t rangeBegin = 0, rangeEnd = 0;
     };
 
     std::uint32_t groupOfNode(const Transform& node);
@@ -104,6 +103,12 @@ class FrameOrder {
     std::uint32_t chainVertex(std::uint32_t group, std::uint32_t j, bool suffix) const;
     std::uint32_t pathVertex(std::uint32_t path) const;
     void buildPaths();
+    void addRange(std::uint32_t first, std::uint32_t last);
+    std::pair<std::uint32_t, std::uint32_t> rangeVertices(
+        std::pair<std::uint32_t, std::uint32_t> range) const;
+    void addPathEdges();
+    void pathLastMovers(std::vector<std::uint32_t>& lastMover,
+                        const std::vector<std::uint32_t>& position) const;
     std::uint32_t successorCount(std::uint32_t vertex) const;
     std::uint32_t successor(std::uint32_t vertex, std::uint32_t i) const;
 
@@ -133,17 +138,22 @@ class FrameOrder {
     // chain vertices from n + doneGroup_.size() + chainBase_[g]: prefixes 1..k-1, suffixes 1..k-1.
     std::vector<std::uint32_t> chainBase_;  // per group, kNone: none
     std::uint32_t chainVertices_ = 0;
-    // Then the path vertices, for the groups that several paths into one reader node O's subtree
-    // share, from n + doneGroup_.size() + chainVertices_: path vertex p, of group pathGroup_[p]
-    // below O, is "the behaviours of that group and of the groups above it up to O (O excluded)
-    // are done": it waits on its group's behaviours and on pathUp_[p], the one of the group above
-    // (kNone: O is that group), which comes before it. Per group, for the reader node pathOwner_
-    // whose climb passed it: pathClimber_, the reference that did, pathLinked_, whether it has a
-    // path vertex, and pathAt_, that vertex, or else its place in pathRun_, the groups climbed.
-    std::vector<std::uint32_t> pathGroup_, pathUp_, pathRun_;
-    std::vector<std::uint32_t> pathOwner_, pathClimber_, pathAt_;  // per group
-    std::vector<bool> pathLinked_;                                 // per group
-    std::vector<std::uint32_t> pathClimb_;                         // buildPaths()' walk
+    // Then the path vertices (frame_order_paths.cpp), from n + doneGroup_.size() + chainVertices_.
+    // The groups on some path, with all the groups above them, make a forest, laid out on a line
+    // of heavy paths, each top down: pathLine_[x] is the group at position x, pathPos_[g] the
+    // position of group g, pathHead_[g] the top of its heavy path (pathSize_ and pathHeavy_, its
+    // subtree's size and its heavy child, help lay it out). The line's intervals come from a
+    // disjoint sparse table: the block of size 2^(k+1) with midpoint m (k: m's lowest set bit) has
+    // the vertices "positions x..m-1 are done", x from m - 1 down to pathLeftFrom_[m], numbered
+    // from pathLeftBase_[m], and "positions m..x are done", x from m up to pathRightTo_[m],
+    // numbered from pathRightBase_[m] (kNone: no such vertices).
+    std::vector<bool> pathMarked_;  // per group: on the forest
+    std::vector<std::uint32_t> pathSize_, pathHeavy_, pathHead_, pathPos_;  // per group
+    std::vector<std::uint32_t> pathLine_;                                   // per position
+    std::vector<std::uint32_t> pathLeftFrom_, pathRightTo_;                 // per midpoint
+    std::vector<std::uint32_t> pathLeftBase_, pathRightBase_;               // per midpoint
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pathRanges_;       // first, last
+    std::uint32_t pathVertices_ = 0;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
     std::vector<std::uint32_t> edgeBegin_, edgeTarget_;
     std::vector<std::uint32_t> waiting_;  // per vertex: predecessors not yet done
