@@ -24,9 +24,9 @@ namespace {
 using test::Recorder;
 
 // The graph's vertices and edges per behaviour and reference, at most, in the scenes below: they
-// come to 3 to 5 (each behaviour a vertex, the reader node's two chain vertices per behaviour and
-// the edges into them, a path vertex and two edges per node of the chain, and a reader's edges
-// from the chain vertices around it and from its path vertex).
+// come to 3 to 6 (each behaviour a vertex, the reader node's two chain vertices per behaviour and
+// the edges into them, one or two interval vertices and two edges per node of the chain, and a
+// reader's edges from the chain vertices around it and from its interval's two vertices).
 constexpr std::size_t kPerItem = 8;
 
 struct Graph {
