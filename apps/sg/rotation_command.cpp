@@ -28,6 +28,10 @@ not be read (a folder, say) or stdout not written, 2 usage error.
 Limits, each an error for that line: a line longer than 1048576 bytes (1 MiB, not counting its
 newline), arrays and objects nested more than 64 deep (the line's object counts as one), a NUL
 byte, a key given twice in one object, and a key not listed below (keys are case-sensitive).
+An angle ("euler" angles, the "axis_angle" angle, a "rotvec"'s length) may be at most 1e9
+degrees, or 17453292.519943297 radians: a double holds a typed angle only to the spacing of
+doubles there, 1.2e-7 degrees at 1e9 and 2 degrees at 1e16, so beyond it the digits that set the
+rotation are lost (1e300 degrees would give the identity; 10^300 is 640 past a whole turn).
 
 Request:
   {"id": any, "from": FORM, "value": VALUE, "to": [TARGET, ...],
@@ -70,7 +74,8 @@ Example:
 
 // The longest request line, without its newline.
 constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;
-static_assert(kMaxLineBytes == 1048576 && kMaxRequestDepth == 64, "kHelp states both caps");
+static_assert(kMaxLineBytes == 1048576 && kMaxRequestDepth == 64 && kMaxAngleDegrees == 1e9,
+              "kHelp states these caps");
 
 }  // namespace
 

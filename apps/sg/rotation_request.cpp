@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
@@ -39,6 +40,45 @@ struct RequestError {
 }
 
 enum class Unit { Degrees, Radians };
+
+// An input angle (or a rotation vector's length) beyond kMaxAngleDegrees is refused. A double holds
+// a typed angle to within half the spacing of doubles there, and only that part of it below a turn
+// sets the rotation: at 1e9 degrees doubles are 1.2e-7 degrees apart, at 1e16 degrees 2, and
+// 1e300 degrees would give the identity although 10^300 is 640 degrees past a whole number of
+// turns. The answer would look as exact as any other, so it is an error, not a guess.
+static_assert(kMaxAngleDegrees == 1e9, "kMaxAngleText states it");
+constexpr const char* kMaxAngleText = "1e9 degrees";
+constexpr double kMaxAngleRadians = radians(kMaxAngleDegrees);  // 17453292.519943297
+
+// The shortest text that reads back as `value` (std::to_chars), without nlohmann's ".0".
+std::string numberText(double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+// "beyond 1e9 degrees" or "beyond 17453292.519943297 radians (1e9 degrees)", in the messages.
+std::string angleLimitText(Unit unit) {
+    if (unit == Unit::Degrees)
+        return std::string("beyond ") + kMaxAngleText;
+    return "beyond " + numberText(kMaxAngleRadians) + " radians (" + kMaxAngleText + ")";
+}
+
+// `what` (e.g. "angle 1e+300 degrees") is too large: the error for `where`.
+[[noreturn]] void failTooLarge(const std::string& where, const std::string& what, Unit unit) {
+    fail(where + ": " + what + " is " + angleLimitText(unit) +
+         ", too large to be meaningful (see sg rotation --help)");
+}
+
+double checkedAngle(double angle, Unit unit, const std::string& where) {
+    const double limit = unit == Unit::Degrees ? kMaxAngleDegrees : kMaxAngleRadians;
+    if (std::abs(angle) > limit) {
+        failTooLarge(
+            where, "angle " + numberText(angle) + (unit == Unit::Degrees ? " degrees" : " radians"),
+            unit);
+    }
+    return angle;
+}
 
 double toRadians(double angle, Unit unit) {
     return unit == Unit::Degrees ? reducedRadians(angle) : angle;
@@ -132,6 +172,8 @@ Quat parseEuler(const Json& request, const Json& value) {
     const Unit unit = parseUnit(stringField(request, "unit", "deg"), "field 'unit'");
     const auto a = numberArray<3>(value, "field 'value'");
     EulerAngles<double> euler;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        checkedAngle(a[i], unit, "field 'value'[" + std::to_string(i) + "]");
     euler.angles = {toRadians(a[0], unit), toRadians(a[1], unit), toRadians(a[2], unit)};
     euler.convention = {order, frame};
     return toQuat(euler);
@@ -174,8 +216,10 @@ Quat parseAxisAngle(const Json& request, const Json& value) {
     if (angle == nullptr)
         fail("field 'value.angle': missing");
     const Unit unit = parseUnit(stringField(request, "unit", "deg"), "field 'unit'");
+    const double degreesOrRadians =
+        checkedAngle(finiteNumber(*angle, "field 'value.angle'"), unit, "field 'value.angle'");
     AxisAngle<double> axisAngle{vec3(numberArray<3>(*axis, "field 'value.axis'")),
-                                toRadians(finiteNumber(*angle, "field 'value.angle'"), unit)};
+                                toRadians(degreesOrRadians, unit)};
     bool degenerate = false;
     const Quat q = toQuat(axisAngle, &degenerate);
     if (degenerate)
@@ -184,7 +228,13 @@ Quat parseAxisAngle(const Json& request, const Json& value) {
 }
 
 Quat parseRotationVector(const Json& value) {
-    return toQuat(RotationVector<double>{vec3(numberArray<3>(value, "field 'value'"))});
+    const glm::dvec3 v = vec3(numberArray<3>(value, "field 'value'"));
+    const double length = std::hypot(v.x, v.y, v.z);  // no overflow for components up to 1e308
+    if (length > kMaxAngleRadians) {
+        failTooLarge("field 'value'", "rotation vector of length " + numberText(length),
+                     Unit::Radians);
+    }
+    return toQuat(RotationVector<double>{v});
 }
 
 // Order and frame belong to Euler input, a unit to Euler and axis/angle input; elsewhere they

@@ -7,6 +7,10 @@
 
 namespace sg::tool {
 
+// The largest input angle, in degrees (in radians, radians(1e9) = 17453292.519943297): beyond
+// it a double holds the typed angle too coarsely to fix the rotation (rotation_request.cpp).
+inline constexpr double kMaxAngleDegrees = 1e9;
+
 struct RotationResponse {
     std::string json;  // one line, no newline
     bool failed = false;

@@ -74,16 +74,21 @@ TEST(RotationRequest, DefaultsAreExtrinsicZxyDegrees) {
     expectVec3(r["euler"], {10, 20, 30}, 1e-10);
 }
 
-// Degrees are reduced modulo 720 before they become radians, exactly: 7.2e17 is a whole number
-// of turns and 1e20 is 640 degrees past one (10**20 % 720 == 640), as axis/angle too.
-TEST(RotationRequest, HugeAnglesInDegreesKeepTheirExactRotation) {
-    expectQuat(answer(R"({"from": "euler", "value": [7.2e17, 0, 0], "to": ["quat"]})")["quat"],
+// Degrees are reduced modulo 720 before they become radians, exactly, up to the limit of 1e9
+// degrees: 7.2e8 is a whole number of turns and 1e9 is 640 degrees past one (10**9 % 720 ==
+// 640), as axis/angle too. (Beyond, RotationRequestError's HugeAngle cases.)
+TEST(RotationRequest, AnglesUpToTheLimitKeepTheirExactRotation) {
+    expectQuat(answer(R"({"from": "euler", "value": [7.2e8, 0, 0], "to": ["quat"]})")["quat"],
                glm::dquat(1, 0, 0, 0));
-    expectVec3(answer(R"({"from": "euler", "value": [1e20, 0, 0], "to": ["euler"]})")["euler"],
-               {-80, 0, 0}, 1e-10);  // 640 = 720 - 80
-    expectQuat(answer(R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1e20},
+    expectVec3(answer(R"({"from": "euler", "value": [1e9, 0, -1e9], "to": ["euler"]})")["euler"],
+               {-80, 0, 80}, 1e-10);  // 640 = 720 - 80
+    expectQuat(answer(R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1e9},
         "to": ["quat"]})")["quat"],
                about(640, Z));
+    // The limit in radians, and a rotation vector as long.
+    const json r = answer(R"({"from": "rotvec", "value": [0, 0, 17453292.519943297],
+        "to": ["quat"]})");
+    expectQuat(r["quat"], glm::angleAxis(17453292.519943297, Z));
 }
 
 TEST(RotationRequest, IntrinsicTurnsAboutMovingAxes) {
@@ -221,6 +226,25 @@ const ErrorCase kErrorCases[] = {
     {"OrderWithAxisAngle",
      R"({"from": "axis_angle", "order": "ZXY", "unit": "rad", "value": {"axis": [0, 0, 1], "angle": 1}, "to": ["quat"]})",
      "field 'order': from 'axis_angle' takes no order"},
+    // Angles beyond 1e9 degrees have lost the digits that set the rotation (--help).
+    {"HugeAngle", R"({"from": "euler", "value": [0, 1e300, 0], "to": ["quat"]})",
+     "field 'value'[1]: angle 1e+300 degrees is beyond 1e9 degrees, too large to be meaningful "
+     "(see sg rotation --help)"},
+    {"HugeAngleJustPastTheLimit", R"({"from": "euler", "value": [-1000000000.5, 0, 0], "to": []})",
+     "field 'value'[0]: angle -1000000000.5 degrees is beyond 1e9 degrees, too large to be "
+     "meaningful (see sg rotation --help)"},
+    {"HugeAngleInRadians",
+     R"({"from": "euler", "unit": "rad", "value": [0, 0, 17453292.52], "to": ["quat"]})",
+     "field 'value'[2]: angle 17453292.52 radians is beyond 17453292.519943297 radians (1e9 "
+     "degrees), too large to be meaningful (see sg rotation --help)"},
+    {"HugeAxisAngle",
+     R"({"from": "axis_angle", "value": {"axis": [0, 0, 1], "angle": 1e20}, "to": ["quat"]})",
+     "field 'value.angle': angle 1e+20 degrees is beyond 1e9 degrees, too large to be "
+     "meaningful (see sg rotation --help)"},
+    // Its length: no component alone is beyond the limit.
+    {"HugeRotationVector", R"({"from": "rotvec", "value": [1.5e7, 1.5e7, 0], "to": ["quat"]})",
+     "field 'value': rotation vector of length 21213203.43559643 is beyond 17453292.519943297 "
+     "radians (1e9 degrees), too large to be meaningful (see sg rotation --help)"},
     {"ZeroQuaternion", R"({"from": "quat", "value": [0, 0, 0, 0], "to": ["quat"]})",
      "field 'value': zero-length quaternion (x*x + y*y + z*z + w*w below "
      "2.2250738585072014e-308)"},
