@@ -47,6 +47,12 @@ std::string worldOverflow(const std::string& pointer, const std::string& path) {
     return pointer + what;
 }
 
+std::string worldUnderflow(const std::string& pointer, const std::string& path) {
+    return pointer + ": the world matrix of '" + path +
+           "' is singular: its scale, with those of its ancestors, goes below the range of 32-bit "
+           "floats, although none of them is zero";
+}
+
 // clang-format off
 const std::vector<Case> kCases = {
     // Behaviour parameters, checked as they load rather than when the behaviour first runs.
@@ -72,6 +78,19 @@ const std::vector<Case> kCases = {
     {"ScaledByAnAttachment", withNodes(R"([{"name": "a", "children": [{"name": "b", "position": [1e30, 0, 0]}]}])",
                                        R"(, "attach": [{"path": "a", "scale": [1e10, 1, 1]}])"),
      worldOverflow("/nodes/0/children/0", "a/b")},
+    // Scales that are not zero but whose product underflows a float: the node would fail the
+    // first frame that moves a node below it, blaming a zero scale. A zero scale loads.
+    {"TinyScaleUnderTinyScale", withNodes(R"([{"name": "a", "scale": 1e-25, "children": [{"name": "b", "scale": 1e-25, "children": [{"name": "c", "behaviours": [{"type": "Bouncer"}]}]}]}])"),
+     worldUnderflow("/nodes/0/children/0", "a/b")},
+    {"DenormalWorldScale", withNodes(R"([{"name": "a", "scale": [1, 1e-20, 1], "children": [{"name": "b", "scale": [1, 1e-20, 1]}]}])"),
+     worldUnderflow("/nodes/0/children/0", "a/b")},
+    {"TinyScaleByAnAttachment", withNodes(R"([{"name": "a", "scale": 1e-30, "children": [{"name": "b"}]}])",
+                                          R"(, "attach": [{"path": "a/b", "scale": [1, 1, 1e-30]}])"),
+     worldUnderflow("/nodes/0/children/0", "a/b")},
+    {"ZeroScaleAboveTinyScalesLoads", withNodes(R"([{"name": "a", "scale": [0, 1, 1], "children": [{"name": "b", "scale": 1e-30, "children": [{"name": "c", "scale": 1e-30}]}]}])"),
+     "loaded without an error"},
+    {"SmallScalesWithinTheRangeLoad", withNodes(R"([{"name": "a", "scale": 1e-19, "children": [{"name": "b", "scale": 1e-19}]}])"),
+     "loaded without an error"},
     // Huge matrices: columns longer than the float range (4.2e38) make a scale the Transform
     // refuses; its message comes with the file and the matrix's pointer.
     {"MatrixHugeButInRange", withNodes(R"([{"name": "a", "matrix": [3e38,0,0,0, 0,3e38,0,0, 0,0,3e38,0, 0,0,0,1]}])"),

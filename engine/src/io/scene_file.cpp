@@ -17,11 +17,14 @@
 #include <system_error>
 #include <type_traits>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include "core/in_quotes.hpp"
 #include "io/json_reader.hpp"
@@ -39,6 +42,24 @@ namespace {
 
 using json::JsonObject;
 using json::JsonValue;
+
+// Whether the 3x3 part of a world matrix is one the Transform setters can invert, as they do to
+// move a node below it (TransformTree::inverseWorldOf): a non-zero determinant in double and an
+// inverse within float's range, which a scale below 2.9e-39 (1 / FLT_MAX) is not.
+bool invertibleLinearPart(const glm::mat4& world) {
+    const glm::dmat3 linear{glm::dmat4(world)};
+    const double det = glm::determinant(linear);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+        return false;
+    const glm::dmat3 inverse = glm::inverse(linear);
+    for (int column = 0; column < 3; ++column) {
+        for (int row = 0; row < 3; ++row) {
+            if (!std::isfinite(float(inverse[column][row])))
+                return false;
+        }
+    }
+    return true;
+}
 
 constexpr std::string_view kFormat = "sg-scene";
 constexpr int kVersion = 1;
@@ -197,9 +218,13 @@ class SceneBuilder {
     }
 
     // Every value is finite, but a world matrix is a product of them: large scales and
-    // positions along a path can overflow it. The first such node in hierarchy order is the
-    // error (its parent's matrix is finite, so its own values are what overflow); a node of a
-    // model is reported at the "model" of the scene file's node above it.
+    // positions along a path can overflow it, and small scales underflow it (1e-25 under 1e-25
+    // rounds to a zero matrix in float). The first such node in hierarchy order is the error (its
+    // parent's matrix is fine, so its own values are what overflow); a node of a model is
+    // reported at the "model" of the scene file's node above it. A zero scale in the file is no
+    // error (it hides a subtree, as in Unity), but one that rounding made is: the scene would
+    // load and then fail on the first frame that moves a node below it, with a message blaming
+    // a zero scale that the file does not have.
     void checkWorldMatrices(const std::string& source) {
         for (Transform node : scene_.transforms().hierarchyOrder()) {
             const glm::mat4 m = node.localToWorldMatrix();
@@ -208,21 +233,46 @@ class SceneBuilder {
                 for (int row = 0; row < 4; ++row)
                     finite = finite && std::isfinite(m[column][row]);
             }
-            if (finite)
-                continue;
-            std::string at = "/model";
-            Transform owner = node;
-            auto it = nodePointers_.find(owner.handle().index);
-            for (; it == nodePointers_.end(); it = nodePointers_.find(owner.handle().index))
-                owner = owner.parent();
-            if (owner == node)
-                at.clear();
-            throw Error(ErrorCode::ParseError,
-                        source + ": " + json::displayPointer(it->second + at) +
-                            ": the world matrix of " + inQuotes(node.path()) +
-                            " is not finite: its position and scale, with those of its "
-                            "ancestors, go beyond the range of 32-bit floats");
+            if (!finite) {
+                failAtNode(source, node,
+                           " is not finite: its position and scale, with those of its ancestors, "
+                           "go beyond the range of 32-bit floats");
+            }
+            if (!invertibleLinearPart(m) && !zeroScaleAtOrAbove(node)) {
+                failAtNode(source, node,
+                           " is singular: its scale, with those of its ancestors, goes below the "
+                           "range of 32-bit floats, although none of them is zero");
+            }
         }
+    }
+
+    // Whether a zero scale in the file hides `node` (its own or an ancestor's). Walked up only for
+    // nodes with a singular matrix, and remembered for them: a subtree under a zero scale is
+    // singular throughout, and each of its nodes stops the walk at its parent.
+    bool zeroScaleAtOrAbove(const Transform& node) {
+        for (Transform n = node; n; n = n.parent()) {
+            const glm::vec3 scale = n.localScale();
+            if (underZeroScale_.contains(n.handle().index) || scale.x == 0.0f || scale.y == 0.0f ||
+                scale.z == 0.0f) {
+                underZeroScale_.insert(node.handle().index);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    [[noreturn]] void failAtNode(const std::string& source, Transform node,
+                                 const std::string& what) {
+        std::string at = "/model";
+        Transform owner = node;
+        auto it = nodePointers_.find(owner.handle().index);
+        for (; it == nodePointers_.end(); it = nodePointers_.find(owner.handle().index))
+            owner = owner.parent();
+        if (owner == node)
+            at.clear();
+        throw Error(ErrorCode::ParseError, source + ": " + json::displayPointer(it->second + at) +
+                                               ": the world matrix of " + inQuotes(node.path()) +
+                                               what);
     }
 
     void readNode(JsonObject& node, const std::string& name, const Transform& parent) {
@@ -490,6 +540,7 @@ class SceneBuilder {
     std::vector<PendingReference> references_;
     std::vector<Attached> attached_;
     // The JSON pointer of each node the file itself made, by slot index (models' nodes have none).
+    std::unordered_set<std::uint32_t> underZeroScale_;  // zeroScaleAtOrAbove()'s, by handle index
     std::unordered_map<std::uint32_t, std::string> nodePointers_;
 };
 
