@@ -23,6 +23,7 @@
 #include "sg/io/scene_file.hpp"
 #include "sg/math/srgb.hpp"
 #include "support/expect_error.hpp"
+#include "support/folder_entries.hpp"
 #include "support/temp_folder.hpp"
 
 namespace sg {
@@ -497,7 +498,7 @@ TEST(GltfWriter, ExportGltfPicksTheContainerByExtensionAndReportsFileErrors) {
     std::ifstream in(dir / "sub" / "car.GLB", std::ios::binary);
     const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
     EXPECT_EQ(bytes, encodeGltf(scene, GltfContainer::Binary));
-    EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "car.GLB.sg-tmp"));
+    EXPECT_EQ(test::folderEntries(dir / "sub"), std::vector<std::string>{"car.GLB"});
 
     EXPECT_TRUE(test::throwsError([&] { exportGltf(scene, dir / "car.obj"); },
                                   ErrorCode::Unsupported,

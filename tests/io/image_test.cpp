@@ -7,10 +7,12 @@
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "sg/io/image.hpp"
 #include "support/expect_error.hpp"
 #include "support/file_size_limit.hpp"
+#include "support/folder_entries.hpp"
 #include "support/temp_folder.hpp"
 
 namespace {
@@ -187,7 +189,8 @@ TEST_F(ImageFileTest, FailedWriteLeavesNoTruncatedFile) {
         }
     });
     EXPECT_EQ(message, "writePng(): cannot write '" + path.string() + "': File too large");
-    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
+    EXPECT_EQ(sg::test::folderEntries(path.parent_path()),
+              std::vector<std::string>{path.filename().string()});
     const Image kept = sg::readPng(path);
     EXPECT_EQ(kept.pixels, gradient(3, 2).pixels);
 }
@@ -197,7 +200,8 @@ TEST_F(ImageFileTest, WritingOverAFolderIsAnIoError) {
     std::filesystem::create_directory(path);
     EXPECT_TRUE(throwsError([&] { sg::writePng(path, gradient(2, 2)); }, ErrorCode::IoError,
                             "writePng(): cannot write '" + path.string() + "': Is a directory"));
-    EXPECT_FALSE(std::filesystem::exists(path.string() + ".sg-tmp"));
+    EXPECT_EQ(sg::test::folderEntries(path.parent_path()),
+              std::vector<std::string>{path.filename().string()});
 }
 
 TEST_F(ImageFileTest, NotAPngIsAParseError) {
