@@ -40,7 +40,8 @@ struct Context {
     std::string source;                   // the file's name, as messages start
     std::filesystem::path baseDirectory;  // empty: external files are refused
     std::vector<std::string>* warnings = nullptr;
-    ErrorLog* errors = nullptr;  // set: collecting mode
+    ErrorLog* errors = nullptr;                           // set: collecting mode
+    std::vector<std::filesystem::path>* files = nullptr;  // GltfImportOptions::files
 
     // ParseError "<source>: <pointer>: <what>" (the empty pointer prints as "(root)").
     [[noreturn]] void fail(const std::string& pointer, std::string_view what,

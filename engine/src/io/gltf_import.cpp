@@ -35,6 +35,7 @@ gltf::Context makeContext(std::string source, std::filesystem::path baseDirector
     context.source = std::move(source);
     context.baseDirectory = std::move(baseDirectory);
     context.warnings = options.warnings;
+    context.files = options.files;
     return context;
 }
 
@@ -78,6 +79,8 @@ Scene importGltfFromMemory(std::span<const std::uint8_t> bytes, std::string_view
 }
 
 Scene importGltf(const std::filesystem::path& path, const GltfImportOptions& options) {
+    if (options.files != nullptr)
+        options.files->push_back(path);
     const std::vector<std::uint8_t> bytes = gltf::readWholeFile(path, "importGltf");
     Scene scene;
     const Transform root = scene.create(rootName(path.string()));
@@ -144,6 +147,8 @@ void importGltfInto(Scene& scene, const Transform& parent, const std::filesystem
         throw Error(ErrorCode::InvalidArgument,
                     "importGltfInto(): the parent is not a live node of the scene");
     }
+    if (options.files != nullptr)
+        options.files->push_back(path);
     const std::vector<std::uint8_t> bytes = gltf::readWholeFile(path, "importGltfInto");
     importInto(scene, parent, bytes, makeContext(path.string(), folderOf(path), options), options,
                Into::AnotherScene);

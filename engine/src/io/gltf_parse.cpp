@@ -40,6 +40,7 @@ struct GlbChunks {
 struct ExternalFiles {
     std::unordered_map<std::string, std::filesystem::path> byRequest;
     std::uint64_t uriBytes = 0;  // what the URIs checked so far read in all (kMaxGltfUriBytes)
+    std::vector<std::filesystem::path>* read = nullptr;  // Context::files: each file tinygltf reads
 };
 
 std::string tinygltfRequest(const std::string& folder, const std::string& uri) {
@@ -306,6 +307,9 @@ bool readFile(std::vector<unsigned char>* out, std::string* err, const std::stri
         *err += "'" + path + "' is not a file the URIs were checked to name";
         return false;
     }
+    const auto* external = static_cast<const ExternalFiles*>(files);
+    if (external->read != nullptr)
+        external->read->push_back(found->second);
     try {
         *out = readWholeFile(found->second, "parseGltf");
         return true;
@@ -414,6 +418,7 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     // Before any other check, which would be of a document tinygltf cannot be given anyway.
     checkExtrasValues(document, kMaxGltfExtrasValues, context);
     ExternalFiles files;
+    files.read = context.files;
     checkUri(document, "buffers", files, context);
     checkUri(document, "images", files, context);
     checkBeforeTinygltf(document, binary, context);

@@ -506,8 +506,10 @@ Scene parseSceneFile(std::string_view json, std::string_view sourceName,
 }
 
 Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
-                    std::vector<std::string>* warnings) {
+                    std::vector<std::string>* warnings, std::vector<std::filesystem::path>* files) {
     const std::string name = path.string();
+    if (files != nullptr)
+        files->push_back(path);
     requireRegularFile(path, "loadSceneFile()");
     std::ifstream file(path, std::ios::binary);
     if (!file) {
@@ -533,6 +535,7 @@ Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& 
     SceneFileOptions options;
     options.modelFolder = path.parent_path();
     options.warnings = warnings;
+    options.files = files;
     return parseSceneFile(text, name, registry, options);
 }
 

@@ -75,6 +75,7 @@ std::vector<std::string> importModel(Scene& scene, const Transform& node, const 
         gltf.scene = readSceneChoice(*sceneChoice);
     const std::filesystem::path file = resolveModelPath(model, options);
     gltf.warnings = options.warnings;
+    gltf.files = options.files;
     const std::size_t before = node.childCount();
     try {
         importGltfInto(scene, node, file, gltf);

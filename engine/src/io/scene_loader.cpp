@@ -50,12 +50,13 @@ Scene loadScene(const std::filesystem::path& path, const BehaviourRegistry& regi
                         "loadScene(): '" + path.string() +
                             "' is a scene file; a scene choice applies to glTF files only");
         }
-        return loadSceneFile(path, registry, options.warnings);
+        return loadSceneFile(path, registry, options.warnings, options.files);
     }
     if (isGltf(extension)) {
         GltfImportOptions gltf;
         gltf.scene = options.scene;
         gltf.warnings = options.warnings;
+        gltf.files = options.files;
         return importGltf(path, gltf);
     }
     throw Error(ErrorCode::Unsupported,

@@ -85,6 +85,10 @@ inline constexpr std::size_t kMaxGltfNodeDepth = 256;
 struct GltfImportOptions {
     GltfSceneChoice scene;                         // default: the file's "scene", else scene 0
     std::vector<std::string>* warnings = nullptr;  // appended to, "<file>: <pointer>: <what>"
+    // Appended to, as each is opened: the file (not for the FromMemory form) and the external
+    // files its buffers and images name, as they were looked up (the file's folder / the URI),
+    // so that a tool can refuse to write its output over one of them. Also on a failed import.
+    std::vector<std::filesystem::path>* files = nullptr;
 };
 
 // A fresh scene with one root named after the file (its stem), holding the chosen scene's roots.

@@ -36,6 +36,9 @@ struct SceneFileOptions {
     // Appended to (the glTF importer's warnings, "<gltf file>: <pointer>: <what>") as each model
     // loads, so warnings of the models before a failure are kept; dropped when null.
     std::vector<std::string>* warnings = nullptr;
+    // Appended to (GltfImportOptions::files) as each model loads: the model's file and the
+    // external files it reads; dropped when null.
+    std::vector<std::filesystem::path>* files = nullptr;
 };
 
 // `sourceName` is the file name messages start with. Behaviour types are looked up in
@@ -44,8 +47,10 @@ Scene parseSceneFile(std::string_view json, std::string_view sourceName,
                      const BehaviourRegistry& registry, const SceneFileOptions& options = {});
 // Messages name the file as `path` spells it; models are resolved in the file's folder.
 // IoError when the file cannot be read, or is no regular file (sg/io/regular_file.hpp: a named
-// pipe is refused before it is opened, which would wait for a writer).
+// pipe is refused before it is opened, which would wait for a writer). `files`, when set, is
+// appended `path` and then what SceneFileOptions::files lists.
 Scene loadSceneFile(const std::filesystem::path& path, const BehaviourRegistry& registry,
-                    std::vector<std::string>* warnings = nullptr);
+                    std::vector<std::string>* warnings = nullptr,
+                    std::vector<std::filesystem::path>* files = nullptr);
 
 }  // namespace sg

@@ -36,6 +36,11 @@ GltfSceneChoice parseGltfSceneChoice(std::string_view text);
 struct SceneLoadOptions {
     GltfSceneChoice scene;
     std::vector<std::string>* warnings = nullptr;  // appended to, one message each
+    // Appended to, as each is opened, every file the load reads: `path` first, then a scene
+    // file's models, and every glTF file's external buffers and images (a file named twice is
+    // listed twice). What a tool must not write its output over (apps/sg/arguments.hpp,
+    // checkOutputIsNoneOf). Kept as far as it got when the load fails.
+    std::vector<std::filesystem::path>* files = nullptr;
 };
 
 // ParseError (with the file and JSON pointer) for a malformed file, IoError for one that cannot
