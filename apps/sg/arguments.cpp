@@ -183,11 +183,14 @@ void checkPngOutput(std::string_view option, std::string_view file) {
 void checkOutputIsNotInput(std::string_view option, const std::string& output,
                            const std::string& input, std::string_view role) {
     std::error_code error;  // no such file yet, say: then it is no input
-    if (!std::filesystem::equivalent(output, input, error))
-        return;
-    throw Error(ErrorCode::InvalidArgument, std::string(option) + " '" + output + "' is " +
-                                                std::string(role) + " ('" + input +
-                                                "'): writing it would destroy the input");
+    if (std::filesystem::equivalent(output, input, error))
+        refuseOutputOverInput(option, output, input, role);
+}
+
+void refuseOutputOverInput(std::string_view option, const std::string& output,
+                           const std::string& input, std::string_view role) {
+    throw UsageError(std::string(option) + " '" + output + "' is " + std::string(role) + " ('" +
+                     input + "'): writing it would destroy the input");
 }
 
 }  // namespace sg::tool

@@ -96,12 +96,23 @@ void checkSceneChoice(std::string_view sceneChoice, std::string_view file);
 // any case. `option` names the option ("-o").
 void checkPngOutput(std::string_view option, std::string_view file);
 
-// Throws "-o 'in.gltf' is the scene file ('in.gltf'): writing it would destroy the input" when
-// `output` names the existing file `input` (by the same name or another, or through a link):
-// loading finishes before writing starts, so nothing would stop the output from replacing it.
-// `role` says what the input is ("the scene file").
+// A usage mistake: thrown by the checks here, and by those a command can make only once it has
+// loaded its scene (input_files.hpp), which runSubcommand() reports as parseOrReport() does, with
+// kExitUsage.
+class UsageError : public Error {
+  public:
+    explicit UsageError(const std::string& message) : Error(ErrorCode::InvalidArgument, message) {}
+};
+
+// Throws UsageError "-o 'in.gltf' is the scene file ('in.gltf'): writing it would destroy the
+// input" when `output` names the existing file `input` (by the same name or another, or through
+// a link): loading finishes before writing starts, so nothing would stop the output from
+// replacing it. `role` says what the input is ("the scene file", "--input", "EXPECTED").
 void checkOutputIsNotInput(std::string_view option, const std::string& output,
                            const std::string& input, std::string_view role);
+// The error itself, for a check that has found the output to be the input.
+[[noreturn]] void refuseOutputOverInput(std::string_view option, const std::string& output,
+                                        const std::string& input, std::string_view role);
 
 // The subcommands' common opening. True when --help or -h is among the arguments: `help` has
 // then been printed to stdout and the command should return 0.
@@ -128,7 +139,8 @@ inline constexpr int kExitUsage = 2;
 
 // A subcommand's frame: --help prints `help` and gives 0; a usage error is reported as
 // parseOrReport() does and gives 2; otherwise run(options) gives the status, and an sg::Error it
-// throws is printed as "sg <command>: <message>" and gives `failed`.
+// throws is printed as "sg <command>: <message>" and gives `failed` (a UsageError is a usage
+// error: reported as parseOrReport() does, and 2).
 template <typename Parse, typename Run>
 int runSubcommand(std::string_view command, Arguments args, std::string_view help, Parse&& parse,
                   Run&& run, int failed = kExitFailed) {
@@ -139,6 +151,10 @@ int runSubcommand(std::string_view command, Arguments args, std::string_view hel
         return kExitUsage;
     try {
         return run(*parsed);
+    } catch (const UsageError& e) {
+        reportError(command,
+                    std::string(e.what()) + " (see sg " + std::string(command) + " --help)");
+        return kExitUsage;
     } catch (const Error& e) {
         reportError(command, e.what());
         return failed;

@@ -13,11 +13,12 @@
 namespace sg::tool {
 
 Scene loadCommandScene(std::string_view command, const std::string& path,
-                       std::string_view gltfScene) {
+                       std::string_view gltfScene, std::vector<std::filesystem::path>* files) {
     std::vector<std::string> warnings;
     SceneLoadOptions load;
     load.scene = parseGltfSceneChoice(gltfScene);
     load.warnings = &warnings;
+    load.files = files;
     requireRegularFile(path, "");
     Scene scene = loadScene(path, BehaviourRegistry::withBuiltins(), load);
     for (const std::string& warning : warnings) {

@@ -1,12 +1,9 @@
 // sg diff: compares two PNG images, for golden-image tests and for people looking at them.
 #include <charconv>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
-#include <utility>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -104,6 +101,13 @@ Options parseArguments(Arguments args) {
     if (positional != 2) {
         throw Error(ErrorCode::InvalidArgument, "give two images, EXPECTED.png and ACTUAL.png");
     }
+    // A diff image written over EXPECTED or ACTUAL (by the same name, or through a link) would
+    // destroy an image just compared, a golden perhaps. (A named pipe among them is refused
+    // later, before it is opened; stat() here does not block on one.)
+    if (options.output) {
+        checkOutputIsNotInput("-o", *options.output, options.expected, "EXPECTED");
+        checkOutputIsNotInput("-o", *options.output, options.actual, "ACTUAL");
+    }
     if (options.diff.maxDifference < options.diff.tolerance) {
         throw Error(ErrorCode::InvalidArgument,
                     "--max-difference " + std::to_string(options.diff.maxDifference) +
@@ -111,22 +115,6 @@ Options parseArguments(Arguments args) {
                         " (it takes tolerance..255)");
     }
     return options;
-}
-
-// A diff image written over EXPECTED or ACTUAL (by the same name, or through a link) would
-// destroy an image just compared, a golden perhaps.
-void refuseOutputOverAnInput(const Options& options) {
-    if (!options.output)
-        return;
-    for (const auto& [input, role] :
-         {std::pair{&options.expected, "EXPECTED"}, std::pair{&options.actual, "ACTUAL"}}) {
-        std::error_code error;  // no such file yet, say: then it is no input
-        if (std::filesystem::equivalent(*options.output, *input, error)) {
-            throw Error(ErrorCode::InvalidArgument, "-o '" + *options.output + "' is " + role +
-                                                        " ('" + *input +
-                                                        "'): the diff image would overwrite it");
-        }
-    }
 }
 
 }  // namespace
@@ -138,7 +126,6 @@ int runDiff(Arguments args) {
             // Before either is opened: a named pipe would block readPng() until a writer came.
             requireRegularFile(options.expected, "");
             requireRegularFile(options.actual, "");
-            refuseOutputOverAnInput(options);
             const Image expected = readPng(options.expected);
             const Image actual = readPng(options.actual);
             const ImageDiffResult result = compareImages(expected, actual, options.diff);

@@ -12,6 +12,7 @@
 #include "arguments.hpp"
 #include "command_scene.hpp"
 #include "commands.hpp"
+#include "input_files.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/input_script.hpp"
@@ -42,7 +43,9 @@ at T0, T0 + 1/N, ... T1 (and at T1 if it is not on that grid); the nodes and pat
 become one animation of LINEAR channels, and the static pose is the one at T0.
 
   -o, --output FILE  the file to write (.glb or .gltf, chosen by the extension); folders on the
-                     way are created. Never SCENE itself, even through a link (a usage error)
+                     way are created. Never SCENE itself, nor a file loading it reads (a
+                     model, a buffer or image file) or the --input file, even through a link:
+                     a usage error (those past SCENE found once it has loaded, before the bake)
   --bake T0:T1       sample behaviour motion from T0 to T1 seconds, 0 <= T0 <= T1; at most
                      1000000 keys ((T1 - T0) x N + 1) and 10000000 samples (keys x nodes)
   --fps N            keys per second for --bake, N > 0 (default 30)
@@ -168,7 +171,17 @@ std::size_t channelCount(const BakedAnimation& animation) {
 
 int runExport(Arguments args) {
     return runSubcommand("export", args, kHelp, parseArguments, [](const Options& options) {
-        Scene scene = loadCommandScene("export", options.scene, options.sceneChoice);
+        // The scene file itself was checked before loading; the files it read (a model, which
+        // could be a .gltf or .glb, and their buffers) are known only now, before anything is
+        // baked or written. The export writes one file, buffers and images inside it, so -o is
+        // the only name to check.
+        std::vector<std::filesystem::path> files;
+        Scene scene = loadCommandScene("export", options.scene, options.sceneChoice, &files);
+        InputFiles inputs;
+        inputs.add(files, "a file the scene reads");
+        if (options.input)
+            inputs.add(*options.input, "--input");
+        inputs.check("-o", options.output);
         std::optional<BakedAnimation> animation;
         if (options.bake) {
             const std::optional<InputScript> script = loadInputScript(options.input);

@@ -15,6 +15,7 @@
 #include "command_scene.hpp"
 #include "commands.hpp"
 #include "frame_pattern.hpp"
+#include "input_files.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/image.hpp"
 #include "sg/io/input_script.hpp"
@@ -60,7 +61,10 @@ metallic-roughness model under the scene's lights (docs/rendering.md).
                   index or name (default: the file's default scene, else scene 0)
   -o, --output FILE
                   the PNG to write, a name ending in .png (any case; anything else is a
-                  usage error); folders on the way are created
+                  usage error); folders on the way are created. Never a file the command
+                  reads: SCENE, its models and their textures and buffers, the --input file
+                  (by any name, or through a link: a usage error, found once the scene has
+                  loaded and before anything is drawn; for --frames, every frame's name)
   --frames A:B    a sequence instead: frames A to B (A <= B, both included, at most 1000000
                   frames), frame n showing time n / F. One simulation runs through them
                   all, from frame to frame. The -o name then needs the frame number as %d
@@ -233,9 +237,32 @@ class Progress {
     bool shown_;
 };
 
-// Everything but the argument parsing; throws sg::Error for every failure.
+// Every name the command will write (each frame's, for a sequence) against the scene file, the
+// files loading it read (a model's textures and buffers) and the --input script. The scene's
+// files are known only once it has loaded; this runs before anything is drawn or written, so a
+// mistaken -o costs no render and replaces nothing.
+void refuseOutputsOverInputs(const Options& options,
+                             const std::vector<std::filesystem::path>& files) {
+    InputFiles inputs;
+    inputs.add(options.scene, "the scene file");
+    inputs.add(files, "a file the scene reads");
+    if (options.input)
+        inputs.add(*options.input, "--input");
+    if (!options.frames) {
+        inputs.check("-o", options.output);
+        return;
+    }
+    const FramePattern pattern = FramePattern::parse(options.output);
+    for (long long n = options.frames->first; n <= options.frames->last; ++n)
+        inputs.check("-o", pattern.format(n));
+}
+
+// Everything but the argument parsing; throws sg::Error for every failure (UsageError for an
+// output over an input).
 void render(const Options& options) {
-    Scene scene = loadCommandScene("render", options.scene, options.gltfScene);
+    std::vector<std::filesystem::path> files;
+    Scene scene = loadCommandScene("render", options.scene, options.gltfScene, &files);
+    refuseOutputsOverInputs(options, files);
     const std::optional<InputScript> script = loadInputScript(options.input);
     const InputScript* events = script ? &*script : nullptr;
     const render::SceneView view{options.camera, options.size.width, options.size.height};

@@ -117,10 +117,10 @@ add_test(NAME cli.diff.link_input
          COMMAND ${CMAKE_COMMAND} -E create_symlink ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png
                  ${CMAKE_CURRENT_BINARY_DIR}/diff_input_link.png)
 sg_diff_test(output_over_expected 2
-             "-o '[^']*diff_input.png' is EXPECTED \\('[^']*diff_input.png'\\): the diff image would overwrite it"
+             "^sg diff: -o '[^']*diff_input.png' is EXPECTED \\('[^']*diff_input.png'\\): writing it would destroy the input \\(see sg diff --help\\)\n$"
              ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png four_differ.png
              -o ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png)
-sg_diff_test(output_over_actual_by_link 2 "is ACTUAL .*: the diff image would overwrite it"
+sg_diff_test(output_over_actual_by_link 2 "is ACTUAL \\('[^']*diff_input.png'\\): writing it would destroy the input"
              four_differ.png ${CMAKE_CURRENT_BINARY_DIR}/diff_input.png
              -o ${CMAKE_CURRENT_BINARY_DIR}/diff_input_link.png)
 sg_diff_test(inputs_untouched 0 "images match: 0 of 64" base.png

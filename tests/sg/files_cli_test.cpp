@@ -1,12 +1,14 @@
 // sg end to end on what users' files are and hold: a file that is no regular file (a named
 // pipe, a folder) is refused at once by every command that reads one, where a pipe used to block
 // until a writer came; bytes of a file that could cut or garble a message (NUL, ESC, ill-formed
-// UTF-8) are shown as \xHH; an export is never written over its own input; an empty file name
-// is a usage error; and an error of a behaviour names the behaviour, node and time.
+// UTF-8) are shown as \xHH; no output is written over a file the command reads (its scene, a
+// model's texture or buffer, its key script, an image it compares); an empty file name is a
+// usage error; and an error of a behaviour names the behaviour, node and time.
 #include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 
 #include "support/run_command.hpp"
 #include "support/temp_folder.hpp"
+#include "support/textured_model.hpp"
 
 namespace {
 
@@ -46,6 +49,13 @@ const fs::path& folder() {
         write("nul_keys.txt", "0" + nul + " down W\n");
         write("model.gltf", R"({"asset":{"version":"2.0"},"nodes":[{"name":"A"}]})");
         fs::create_symlink("model.gltf", dir / "link.gltf");
+        sg::test::writeTexturedModel(dir, fs::path(SG_DIFF_DIR) / "base.png");
+        fs::create_symlink("tex.png", dir / "link_tex.png");
+        fs::create_symlink("tex.png", dir / "frame_3.png");
+        fs::create_symlink("tri.bin", dir / "buffer_link.glb");
+        fs::create_symlink("textured.gltf", dir / "gltf_link.png");
+        write("keys.png", "0 tap W\n");
+        write("keys.glb", "0 tap W\n");
         write(
             "orbit_singular.json",
             R"({"format":"sg-scene","version":1,"nodes":[{"name":"A","scale":0},)"
@@ -94,6 +104,30 @@ const std::vector<FileCase> kFileCases = {
      "sg export: -o 'link.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
     {"ExportOverItsInputByAnotherName", "export model.gltf -o ./model.gltf", 2,
      "sg export: -o './model.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
+    // Nor over any other file the command reads, which for a scene is known once it has loaded
+    // (a model's textures and buffers): refused then, before anything is drawn or written.
+    {"RenderATexturedModel", "render textured_scene.json --size 8x8 -o out.png", 0,
+     "sg render: wrote out.png (8x8, the framing camera, t = 0 s)\n"},
+    {"RenderOverATexture", "render textured.gltf --size 8x8 -o tex.png", 2,
+     "sg render: -o 'tex.png' is a file the scene reads ('tex.png'): writing it would destroy the input (see sg render --help)\n"},
+    {"RenderOverAModelsTextureByALink", "render textured_scene.json --size 8x8 -o link_tex.png", 2,
+     "sg render: -o 'link_tex.png' is a file the scene reads ('tex.png'): writing it would destroy the input (see sg render --help)\n"},
+    {"RenderFrameOverATexture", "render textured.gltf --frames 0:5 --size 8x8 -o frame_%d.png", 2,
+     "sg render: -o 'frame_3.png' is a file the scene reads ('tex.png'): writing it would destroy the input (see sg render --help)\n"},
+    {"RenderOverItsSceneByALink", "render textured.gltf --size 8x8 -o gltf_link.png", 2,
+     "sg render: -o 'gltf_link.png' is the scene file ('textured.gltf'): writing it would destroy the input (see sg render --help)\n"},
+    {"RenderOverItsKeyScript", "render textured.gltf --input keys.png --size 8x8 -o keys.png", 2,
+     "sg render: -o 'keys.png' is --input ('keys.png'): writing it would destroy the input (see sg render --help)\n"},
+    {"ExportOverAModel", "export textured_scene.json -o textured.gltf", 2,
+     "sg export: -o 'textured.gltf' is a file the scene reads ('textured.gltf'): writing it would destroy the input (see sg export --help)\n"},
+    {"ExportOverABuffer", "export textured.gltf -o buffer_link.glb", 2,
+     "sg export: -o 'buffer_link.glb' is a file the scene reads ('tri.bin'): writing it would destroy the input (see sg export --help)\n"},
+    {"ExportOverItsKeyScript", "export textured.gltf --bake 0:1 --input keys.glb -o keys.glb", 2,
+     "sg export: -o 'keys.glb' is --input ('keys.glb'): writing it would destroy the input (see sg export --help)\n"},
+    {"DiffOverExpected", "diff tex.png " + kImage + " -o tex.png", 2,
+     "sg diff: -o 'tex.png' is EXPECTED ('tex.png'): writing it would destroy the input (see sg diff --help)\n"},
+    {"DiffOverActualByALink", "diff " + kImage + " tex.png -o link_tex.png", 2,
+     "sg diff: -o 'link_tex.png' is ACTUAL ('tex.png'): writing it would destroy the input (see sg diff --help)\n"},
     // An empty file argument (a variable left unset): a usage error that says so, where it
     // used to be a load failure of "extension ''".
     {"DumpEmptyScene", "dump ''", 2,
@@ -134,6 +168,25 @@ TEST_P(SgFiles, RefuseOrReportAtOnce) {
     const sg::test::CommandOutcome run = sg::test::runCommand(command);
     EXPECT_EQ(run.status, c.status) << run.out;
     EXPECT_EQ(run.out, c.out);
+}
+
+// By an absolute name, and for a sequence whose first frames are free: refused before the first
+// frame is drawn, so none is written, and the texture is the one it was.
+TEST(SgFilesOutputs, NoFrameWrittenBeforeTheOneOverATexture) {
+    const std::string pattern = (folder() / "frame_%d.png").string();
+    const sg::test::CommandOutcome run = sg::test::runCommand(
+        "cd '" + folder().string() + "' && timeout 20 '" + SG_TOOL +
+        "' render textured_scene.json --frames 0:5 --size 8x8 -o '" + pattern + "' 2>&1");
+    EXPECT_EQ(run.status, 2) << run.out;
+    EXPECT_EQ(run.out, "sg render: -o '" + (folder() / "frame_3.png").string() +
+                           "' is a file the scene reads ('tex.png'): writing it would destroy the "
+                           "input (see sg render --help)\n");
+    EXPECT_FALSE(fs::exists(folder() / "frame_0.png"));
+    const auto bytes = [](const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(bytes(folder() / "tex.png"), bytes(fs::path(SG_DIFF_DIR) / "base.png"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Sg, SgFiles, ::testing::ValuesIn(kFileCases),
