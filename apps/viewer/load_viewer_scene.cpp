@@ -8,10 +8,12 @@ namespace sg::viewer {
 LoadedScene loadViewerScene(const std::filesystem::path& path) {
     static const BehaviourRegistry registry = BehaviourRegistry::withBuiltins();
     std::vector<std::string> warnings;
+    std::vector<std::filesystem::path> files;
     SceneLoadOptions options;
     options.warnings = &warnings;
+    options.files = &files;
     Scene scene = loadScene(path, registry, options);
-    return {std::move(scene), std::move(warnings)};
+    return {std::move(scene), std::move(warnings), std::move(files)};
 }
 
 }  // namespace sg::viewer

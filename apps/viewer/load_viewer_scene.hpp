@@ -18,6 +18,9 @@ namespace sg::viewer {
 struct LoadedScene {
     Scene scene;
     std::vector<std::string> warnings;  // things the loader skipped, one message each
+    // Every file the load read (sg::SceneLoadOptions::files), which a scripted run's outputs
+    // must not replace.
+    std::vector<std::filesystem::path> files;
 };
 
 // Behaviours come from BehaviourRegistry::withBuiltins(). Throws what sg::loadScene throws:

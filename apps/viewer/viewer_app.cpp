@@ -40,6 +40,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kOk = 0;
 constexpr int kFailed = 1;
+constexpr int kUsage = 2;
 // Frames left out of --stats: the first ones build the font atlas, compile the UI's shaders and
 // warm the caches, which says nothing about the cost of a frame.
 constexpr long long kWarmupFrames = 5;
@@ -81,6 +82,9 @@ class App {
                                           : session_.open(scene);
         if (!opened && options_.scripted())
             throw Error(ErrorCode::IoError, session_.message().text);
+        // Known only now that the scene has loaded, and said before any window opens.
+        if (options_.scripted())
+            checkOutputsAreNotRead(options_, session_.filesRead());
         if (!opened) {
             // The window still opens, with the error in its status bar (and keys 1-4 or a
             // dropped file to go on with), but the terminal hears of it too, and the exit
@@ -266,6 +270,8 @@ class App {
     }
 
     void finishScriptedRun(const gl::Functions& gl, const glm::ivec2& size) {
+        // Again, for the scenes the script opened since (keys 1-4, Home).
+        checkOutputsAreNotRead(options_, session_.filesRead());
         if (options_.screenshot)
             takeScreenshot(gl, size, fs::path(*options_.screenshot));
         if (options_.dump) {
@@ -332,6 +338,10 @@ int runViewer(const ViewerOptions& options, const AssetSearch& search) {
         App app(options, findAssetsDir(search));
         return app.run();
     } catch (const Error& e) {
+        if (isUsageError(e)) {  // as main() reports those of the command line
+            std::fprintf(stderr, "sgview: %s (see sgview --help)\n", e.what());
+            return kUsage;
+        }
         std::fprintf(stderr, "sgview: %s\n", e.what());
         return kFailed;
     }

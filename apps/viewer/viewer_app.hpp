@@ -12,8 +12,8 @@
 
 namespace sg::viewer {
 
-// The process exit status: 0 done, 1 failed (the message is on stderr). Usage errors are
-// main()'s.
+// The process exit status: 0 done, 1 failed (the message is on stderr), 2 a usage error found
+// once the scene has loaded (checkOutputsAreNotRead()); the others are main()'s.
 int runViewer(const ViewerOptions& options, const AssetSearch& search);
 
 }  // namespace sg::viewer

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "arguments.hpp"  // apps/sg: the option syntax every tool of this project shares
+#include "input_files.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/image.hpp"
 
@@ -45,7 +46,8 @@ Scripted runs, for tests and batch pictures (no interaction; the window is not s
                    write the last frame, panels included, to this PNG (a name ending in .png,
                    any case)
   --dump FILE      write the scene after the last frame as JSON, in the form `sg dump` prints.
-                   Neither output may be SCENE or the --script file, even through a link
+                   Neither output may be SCENE, the --script file or a file the scene reads
+                   (a model's textures and buffers), even through a link
 
 Exit status: 0 done (interactive: the window was closed), 1 the scene, script or window
 failed, 2 usage error. Interactively, a SCENE that does not open is printed on stderr and the
@@ -155,6 +157,21 @@ ViewerOptions parseViewerOptions(std::span<const std::string_view> args) {
         }
     }
     return options;
+}
+
+void checkOutputsAreNotRead(const ViewerOptions& options,
+                            const std::vector<std::filesystem::path>& files) {
+    tool::InputFiles inputs;
+    inputs.add(files, "a file the scene reads");
+    for (const auto& [option, output] :
+         {std::pair{"--dump", &options.dump}, std::pair{"--screenshot", &options.screenshot}}) {
+        if (*output)
+            inputs.check(option, **output);
+    }
+}
+
+bool isUsageError(const Error& error) {
+    return dynamic_cast<const tool::UsageError*>(&error) != nullptr;
 }
 
 }  // namespace sg::viewer

@@ -6,10 +6,14 @@
 // a message for "sgview: <message> (see sgview --help)"; main() exits 2 on them.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "sg/core/error.hpp"
 
 namespace sg::viewer {
 
@@ -41,6 +45,17 @@ struct ViewerOptions {
 inline constexpr long long kMaxScriptedFrames = 1'000'000;
 
 ViewerOptions parseViewerOptions(std::span<const std::string_view> args);
+
+// The check parseViewerOptions() cannot make: that neither --dump nor --screenshot names one of
+// `files`, what the scenes of the run read (LoadedScene::files: a model's textures and
+// buffers), which are known only once a scene has loaded. Throws a usage error (isUsageError())
+// "--screenshot 'tex.png' is a file the scene reads ('models/tex.png'): writing it would
+// destroy the input".
+void checkOutputsAreNotRead(const ViewerOptions& options,
+                            const std::vector<std::filesystem::path>& files);
+// Whether `error` is a usage mistake (from checkOutputsAreNotRead()), to be reported as main()
+// reports those of parseViewerOptions(), exit 2.
+bool isUsageError(const Error& error);
 
 // "WIDTHxHEIGHT", each side 1..kMaxImageDimension, within the pixel cap.
 WindowSize parseWindowSize(std::string_view text);

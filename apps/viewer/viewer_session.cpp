@@ -67,6 +67,10 @@ bool ViewerSession::load(const fs::path& path, bool keepView) {
     const std::string selectedPath = keepView && selected() ? selected_.path() : std::string();
     scene_ = std::make_unique<Scene>(std::move(loaded.scene));
     scenePath_ = path;
+    for (fs::path& file : loaded.files) {
+        if (std::find(filesRead_.begin(), filesRead_.end(), file) == filesRead_.end())
+            filesRead_.push_back(std::move(file));
+    }
     ++generation_;
     input_ = Input();
     time_.restart(scene_->time());

@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -65,6 +66,9 @@ class ViewerSession {
     const std::filesystem::path& scenePath() const { return scenePath_; }
     // Changes with every load, so that UI state tied to a scene (caches, demo sliders) resets.
     std::uint64_t sceneGeneration() const { return generation_; }
+    // Every file the scenes opened so far read (LoadedScene::files), each once: what a scripted
+    // run's outputs must not replace, whichever scene its script went on to open.
+    const std::vector<std::filesystem::path>& filesRead() const { return filesRead_; }
 
     // --- Keys. A key bound to a viewer command runs it when it goes down; any other key goes
     // to the scene's Input. Releases always reach the Input, so no key stays held.
@@ -133,6 +137,7 @@ class ViewerSession {
     std::filesystem::path assetsDir_;
     std::unique_ptr<Scene> scene_;
     std::filesystem::path scenePath_;
+    std::vector<std::filesystem::path> filesRead_;
     std::uint64_t generation_ = 0;
     Input input_;
     TimeControl time_;

@@ -26,6 +26,15 @@ target_include_directories(viewer_tests PRIVATE ${GLFW3_INCLUDE_DIRS})  # key co
 target_include_directories(viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
 target_compile_definitions(viewer_tests PRIVATE SG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sg_gtest(viewer_tests LABEL unit PREFIX viewer.)
+# sgview's outputs over the files its scene reads, end to end: refused before any window opens,
+# so these need no display.
+add_executable(viewer_cli_tests viewer_cli_test.cpp)
+target_link_libraries(viewer_cli_tests PRIVATE GTest::gtest GTest::gtest_main sg_build_flags)
+target_include_directories(viewer_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
+target_compile_definitions(viewer_cli_tests PRIVATE SG_VIEWER="$<TARGET_FILE:sgview>"
+                           SG_DIFF_DIR="${PROJECT_SOURCE_DIR}/tests/data/diff")
+add_dependencies(viewer_cli_tests sgview)
+sg_gtest(viewer_cli_tests LABEL viewer PREFIX viewer.)
 
 set(SG_VIEWER_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(SG_VIEWER_OUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_output)

@@ -115,5 +115,29 @@ TEST(ViewerOptions, OutputsAreNotTheScene) {
     EXPECT_EQ(parse({scene, "--frames", "1", "--dump", other}).dump, other);
 }
 
+// What the scene reads is known once it has loaded (viewer_app.cpp checks then, and again before
+// writing): an output over one of those files is a usage error too, one main() would report.
+TEST(ViewerOptions, OutputsAreNotWhatTheSceneReads) {
+    const sg::test::TempFolder dir("viewer_options");
+    const std::string texture = (dir / "tex.png").string();
+    std::ofstream(texture) << "png";
+    const std::string link = (dir / "link.png").string();
+    std::filesystem::create_symlink(texture, link);
+    const std::vector<std::filesystem::path> files = {dir / "scene.json", texture};
+    ViewerOptions options = parse({"--frames", "1", "--screenshot", link});
+    try {
+        checkOutputsAreNotRead(options, files);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_TRUE(isUsageError(e));
+        EXPECT_EQ(std::string(e.what()), "--screenshot '" + link +
+                                             "' is a file the scene reads ('" + texture +
+                                             "'): writing it would destroy the input");
+    }
+    options = parse({"--frames", "1", "--screenshot", (dir / "new.png").string()});
+    EXPECT_NO_THROW(checkOutputsAreNotRead(options, files));
+    EXPECT_FALSE(isUsageError(Error(ErrorCode::InvalidArgument, "another error")));
+}
+
 }  // namespace
 }  // namespace sg::viewer
