@@ -107,12 +107,15 @@ void writeWholeFile(const std::filesystem::path& path, std::span<const std::byte
         if (fd < 0 && errno != EEXIST)
             break;
     }
-    if (fd < 0)
-        fail("cannot create '" + path.string() + "'", std::strerror(errno));
+    if (fd < 0) {
+        const int error = errno;
+        fail("cannot create '" + path.string() + "'", std::strerror(error));
+    }
     Temporary temporary(std::move(name), fd);
-    // errno is read at once: the temporary's removal may set it too.
+    // errno is read first: building the message, and the temporary's removal, may set it too.
     const auto failWriting = [&] {
-        fail("cannot write '" + path.string() + "'", std::strerror(errno));
+        const int error = errno;
+        fail("cannot write '" + path.string() + "'", std::strerror(error));
     };
     if (!writeAll(temporary.fd(), bytes))
         failWriting();
