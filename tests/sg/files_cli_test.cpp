@@ -106,8 +106,6 @@ const std::vector<FileCase> kFileCases = {
      "sg export: -o './model.gltf' is the scene file ('model.gltf'): writing it would destroy the input (see sg export --help)\n"},
     // Nor over any other file the command reads, which for a scene is known once it has loaded
     // (a model's textures and buffers): refused then, before anything is drawn or written.
-    {"RenderATexturedModel", "render textured_scene.json --size 8x8 -o out.png", 0,
-     "sg render: wrote out.png (8x8, the framing camera, t = 0 s)\n"},
     {"RenderOverATexture", "render textured.gltf --size 8x8 -o tex.png", 2,
      "sg render: -o 'tex.png' is a file the scene reads ('tex.png'): writing it would destroy the input (see sg render --help)\n"},
     {"RenderOverAModelsTextureByALink", "render textured_scene.json --size 8x8 -o link_tex.png", 2,
@@ -168,6 +166,16 @@ TEST_P(SgFiles, RefuseOrReportAtOnce) {
     const sg::test::CommandOutcome run = sg::test::runCommand(command);
     EXPECT_EQ(run.status, c.status) << run.out;
     EXPECT_EQ(run.out, c.out);
+}
+
+// The model those cases use renders (so they are refused for the output alone). Standard output
+// only: under LeakSanitizer a render's exit prints the suppressions it used on stderr.
+TEST(SgFilesOutputs, TheTexturedModelRenders) {
+    const sg::test::CommandOutcome run =
+        sg::test::runCommand("cd '" + folder().string() + "' && timeout 20 '" + SG_TOOL +
+                             "' render textured_scene.json --size 8x8 -o out.png 2>/dev/null");
+    EXPECT_EQ(run.status, 0);
+    EXPECT_EQ(run.out, "sg render: wrote out.png (8x8, the framing camera, t = 0 s)\n");
 }
 
 // By an absolute name, and for a sequence whose first frames are free: refused before the first
