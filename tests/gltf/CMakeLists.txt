@@ -9,7 +9,7 @@ sg_add_test_suite(gltf_tests import_test.cpp import_geometry_test.cpp validation
                   overflow_test.cpp container_test.cpp json_limits_test.cpp)
 target_link_libraries(gltf_tests PRIVATE sg_gltf_test_support)
 target_include_directories(gltf_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
-# tests/gltf/json_limits_test.cpp tests a private check (io/gltf_extras_values.hpp).
+# tests/gltf/json_limits_test.cpp tests a private estimate (io/gltf_load_cost.hpp).
 target_include_directories(gltf_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(gltf_tests PRIVATE SG_TOOL="$<TARGET_FILE:sg>")
 add_dependencies(gltf_tests sg)

@@ -1,60 +1,121 @@
 // What a small glTF could otherwise make the importer hold without bound, before tinygltf sees
-// it: the values tinygltf keeps as tinygltf::Value (extras and extensions), and the bytes read
-// through the URIs of buffers and images, each reference on its own (a file named by many).
-// The values of every kind in all are the JSON reader's limit (tests/io/json_reader_test.cpp).
+// it: what its JSON values take to load (estimated value by value while the text is parsed,
+// io/gltf_load_cost.hpp), and the bytes read through the URIs of buffers and images, each
+// reference on its own (a file named by many). The JSON reader's own part is tested in
+// tests/io/json_reader_test.cpp.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "gltf_test_support.hpp"
-#include "io/gltf_extras_values.hpp"
+#include "io/gltf_load_cost.hpp"
 #include "support/temp_folder.hpp"
 
 namespace sg::test {
 namespace {
 
-using nlohmann::ordered_json;
-
-std::string extrasError(const std::string& text, std::size_t limit) {
-    gltf::Context context;
-    context.source = "t.gltf";
+// The message of our JSON reader with the glTF costs and a load limit of `limit` bytes.
+std::string loadError(const std::string& text, std::uint64_t limit) {
     try {
-        gltf::checkExtrasValues(ordered_json::parse(text), limit, context);
+        sg::json::parseJsonDocument(text, "t.gltf",
+                                    {kMaxGltfFileBytes, kMaxGltfJsonDepth, &gltf::gltfLoadCost,
+                                     limit, "kMaxGltfJsonLoadBytes"});
     } catch (const Error& e) {
         return e.what();
     }
     return "";
 }
 
-// Every value under an "extras" or "extensions" key at any level, the key's own value and
-// containers included, in file order; a key of that name inside one is not counted twice, and
-// other keys are not counted at all.
-TEST(GltfJsonLimits, ExtrasAndExtensionsValuesAreCountedAtAnyLevel) {
-    const std::string text = R"({"asset": {"version": "2.0", "extras": [1, 2]}, "other": [1, 2, 3],
-        "nodes": [{"name": "a", "extensions": {"X": {"a": [true, null]}}}]})";
-    EXPECT_EQ(extrasError(text, 8), "");
-    EXPECT_EQ(extrasError(text, 5),
-              "t.gltf: /nodes/0/extensions/X/a: more values in extras and extensions than the "
-              "limit of 5 (tinygltf keeps each as a tinygltf::Value)");
-    EXPECT_EQ(extrasError(text, 2),
-              "t.gltf: /asset/extras/1: more values in extras and extensions than the limit of 2 "
-              "(tinygltf keeps each as a tinygltf::Value)");
-    const std::string nested = R"({"extras": {"extensions": {"extras": [0]}}})";
-    EXPECT_EQ(extrasError(nested, 4), "");
-    EXPECT_EQ(extrasError(nested, 3),
-              "t.gltf: /extras/extensions/extras/0: more values in extras and extensions than the "
-              "limit of 3 (tinygltf keeps each as a tinygltf::Value)");
+// `text` is estimated at exactly `bytes`: it fits that limit, and one byte less refuses it at
+// `pointer`, the value that takes the sum past it (in file order).
+void expectCost(const std::string& text, std::uint64_t bytes, const std::string& pointer) {
+    char limit[32];
+    if (bytes - 1 >= 1000)
+        std::snprintf(limit, sizeof limit, "%.1f KB", double(bytes - 1) / 1e3);
+    else
+        std::snprintf(limit, sizeof limit, "%d bytes", int(bytes - 1));
+    EXPECT_EQ(loadError(text, bytes), "") << text;
+    EXPECT_EQ(loadError(text, bytes - 1), "t.gltf: " + pointer +
+                                              ": the document would take more than about " + limit +
+                                              " to load (the limit, kMaxGltfJsonLoadBytes)")
+        << text;
 }
 
-// The importer's limits are the documented ones, and the values' cap leaves room for the
-// containers' (each container is a value too).
-TEST(GltfJsonLimits, ValueCapsAreTheDocumentedOnes) {
-    EXPECT_EQ(kMaxGltfJsonValues, std::size_t(1) << 24);
-    EXPECT_EQ(kMaxGltfExtrasValues, std::size_t(1) << 22);
-    EXPECT_GT(kMaxGltfJsonValues, kMaxGltfJsonContainers);
+// The costs of docs/gltf.md: the document is an array's element (150), its members cost 200 a
+// scalar, 300 a string (and 6 a byte of it), 250 a container, and 5 a byte of a key past 15;
+// under extras and extensions 220 an element, 450 a scalar member, 510 a string or container
+// member.
+TEST(GltfJsonLimits, ValuesCostByKindAndPlace) {
+    expectCost(R"({"a": 1, "b": [true, null, "", []]})", 150 + 200 + 250 + 70 + 70 + 150 + 150,
+               "/b/3");
+    expectCost(R"({"asset": {"version": "2.0"}, "b": "abc"})", 150 + 250 + 318 + 318, "/b");
+    expectCost(R"({"a_key_of_20_bytes___": 0})", 150 + 200 + 5 * 20, "/a_key_of_20_bytes___");
+    expectCost(R"({"asset": {"version": "2.0", "extras": [0, 0]}})",
+               150 + 250 + 318 + 510 + 2 * 220, "/asset/extras/1");
+    expectCost(R"({"nodes": [{"extensions": {"X": {"a": [true, ""]}}}]})",
+               150 + 250 + 850 + 510 + 510 + 510 + 220 + 300, "/nodes/0/extensions/X/a/1");
+    // An "extras" key inside extras is extras again, no more.
+    expectCost(R"({"extras": {"extensions": {"extras": [0]}}})", 150 + 3 * 510 + 220,
+               "/extras/extensions/extras/0");
+}
+
+// An object that tinygltf makes a struct of costs the struct too: an element of "nodes" 700
+// more, of "materials" 2400, of a mesh's "primitives" 600, of KHR_lights_punctual's "lights"
+// 1000 (in extensions; "KHR_lights_punctual" is a long key); the same object elsewhere costs none
+// of it.
+TEST(GltfJsonLimits, ObjectsTinygltfKeepsCostTheirStruct) {
+    expectCost(R"({"nodes": [{}], "foo": [{}]})", 150 + 250 + 850 + 250 + 150, "/foo/0");
+    expectCost(R"({"materials": [{}, {}]})", 150 + 250 + 2 * 2550, "/materials/1");
+    expectCost(R"({"meshes": [{"primitives": [{}]}]})", 150 + 250 + 650 + 250 + 750,
+               "/meshes/0/primitives/0");
+    expectCost(R"({"foo": {"primitives": [{}]}})", 150 + 250 + 250 + 150, "/foo/primitives/0");
+    expectCost(R"({"extensions": {"KHR_lights_punctual": {"lights": [{}]}}})",
+               150 + 3 * 510 + 5 * 19 + 1300, "/extensions/KHR_lights_punctual/lights/0");
+    expectCost(R"({"nodes": {"a": {}}})", 150 + 250 + 250, "/nodes/a");  // not an array of them
+}
+
+// What the limit was chosen for, at a thousandth of the scale: a million nodes with a name,
+// translation, rotation, scale and a mesh (2.4 GB to load, measured; estimated at 2.9 GB) fit in
+// two thirds of it, not in half.
+TEST(GltfJsonLimits, AMillionNodesWithNameTrsAndMeshFit) {
+    std::string text = R"({"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes":
+        {"POSITION": 0}}]}], "scenes": [{"nodes": [)";
+    for (int i = 0; i < 1000; ++i)
+        text += (i ? ", " : "") + std::to_string(i);
+    text += R"(]}], "nodes": [)";
+    for (int i = 0; i < 1000; ++i) {
+        text += std::string(i ? ", " : "") + R"({"name": "node)" + std::to_string(100000 + i) +
+                R"(", "translation": [1, 2, 3], "rotation": [0, 0, 0, 1], "scale": [1, 1, 1],
+                "mesh": 0})";
+    }
+    text += "]}";
+    EXPECT_EQ(loadError(text, kMaxGltfJsonLoadBytes / 1000 * 2 / 3), "");
+    EXPECT_NE(loadError(text, kMaxGltfJsonLoadBytes / 1000 / 2), "");
+}
+
+TEST(GltfJsonLimits, LoadLimitIsTheDocumentedOne) {
+    EXPECT_EQ(kMaxGltfJsonLoadBytes, std::uint64_t(9) << 29);  // 4.5 GiB, "about 4.8 GB"
     EXPECT_EQ(kMaxGltfUriBytes, std::uint64_t(2) * kMaxGltfFileBytes);
+}
+
+// The import refuses a file past the limit before tinygltf sees it: 3 bytes of text, "{},", ask
+// for 2.5 KB as a material.
+TEST(GltfJsonLimits, ImportRefusesTheTextPastTheLimit) {
+    const std::uint64_t fixed = 150 + 250 + 318 + 250;  // the document, asset, "materials"
+    const std::uint64_t first = (kMaxGltfJsonLoadBytes - fixed) / 2550;  // the first past it
+    std::string text = R"({"asset": {"version": "2.0"}, "materials": [)";
+    for (std::uint64_t i = 0; i <= first; ++i)
+        text += i ? ",{}" : "{}";
+    text += "]}";
+    const std::string message = "m.gltf: /materials/" + std::to_string(first) +
+                                ": the document would take more than about 4.8 GB to load (the "
+                                "limit, kMaxGltfJsonLoadBytes)";
+    const std::vector<std::uint8_t> bytes(text.begin(), text.end());
+    EXPECT_EQ(validateGltfFromMemory(bytes, "m.gltf").errors, std::vector<std::string>{message});
 }
 
 // A folder holding `model.gltf` (`text`) and a 1 GiB `big.bin` of zeros, sparse: the URIs'

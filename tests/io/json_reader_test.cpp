@@ -19,34 +19,53 @@ std::string readError(const std::string& text, const json::DocumentLimits& limit
     return "";
 }
 
-// Arrays and objects are counted as they open, the document's own included: the count bounds
-// the memory a small text can ask for (`{}` is 3 bytes, and each costs far more to hold).
-TEST(JsonReader, CountsArraysAndObjectsAgainstTheirLimit) {
-    const json::DocumentLimits three{1000, 10, 3};
-    EXPECT_EQ(readError(R"({"a": [{}], "b": 1})", three), "");
-    EXPECT_EQ(readError(R"({"a": [{}, {}]})", three),
-              "t.json: /a/1: more arrays and objects than the limit of 3");
-    EXPECT_EQ(readError(R"([[], [], []])", three),
-              "t.json: /2: more arrays and objects than the limit of 3");
+// A cost function for the tests: 1 byte a scalar, 10 a container, 100 more a member of key
+// "big", and a string its length. Tags: a container under a key "t" (or under such a container)
+// gets tag 1, and its values cost double.
+json::ValueCost toyCost(const json::ValueSite& site) {
+    const bool tagged = site.parentTag == 1 || (site.member && site.key == "t");
+    const bool container =
+        site.kind == json::Json::value_t::object || site.kind == json::Json::value_t::array;
+    std::uint64_t bytes = container ? 10 : 1;
+    if (site.kind == json::Json::value_t::string)
+        bytes = site.length;
+    if (site.member && site.key == "big")
+        bytes += 100;
+    return {site.parentTag == 1 ? 2 * bytes : bytes, std::uint8_t(tagged && container ? 1 : 0)};
+}
+
+json::DocumentLimits costLimit(std::uint64_t bytes) {
+    return {10000, 10, &toyCost, bytes, "kToyLimit"};
+}
+
+// Every value is charged as it is read (a container as it opens), the document's own included,
+// and the text is refused at the value that takes the sum past the limit: a number is 2 bytes of
+// text ("0,") and far more to hold.
+TEST(JsonReader, ChargesEveryValueAgainstTheLoadLimit) {
+    EXPECT_EQ(readError(R"([1, "abc", null, []])", costLimit(25)), "");  // 10 + 1 + 3 + 1 + 10
+    EXPECT_EQ(readError(R"([1, "abcd", null, []])", costLimit(25)),
+              "t.json: /3: the document would take more than about 25 bytes to load (the limit, "
+              "kToyLimit)");
+    EXPECT_EQ(readError(R"({"a": 1, "big": true})", costLimit(112)), "");  // 10 + 1 + 101
+    EXPECT_EQ(readError(R"({"a": 1, "big": true})", costLimit(111)),
+              "t.json: /big: the document would take more than about 111 bytes to load (the "
+              "limit, kToyLimit)");
     EXPECT_EQ(readError(R"({"a": [{}, {}]})", {1000, 10}), "");  // no limit by default
 }
 
-// Values of every kind are counted as they are read (a container as it opens), the document's
-// own included: a number is 2 bytes of text ("0,") and far more to hold.
-TEST(JsonReader, CountsEveryValueAgainstTheLimit) {
-    json::DocumentLimits four{1000, 10};
-    four.maxValues = 4;
-    EXPECT_EQ(readError(R"([1, "a", null])", four), "");
-    EXPECT_EQ(readError(R"({"a": {"b": true, "c": 2}})", four), "");
-    EXPECT_EQ(readError(R"({"a": {"b": true, "c": 2, "d": 3}})", four),
-              "t.json: /a/d: more values (numbers, strings, booleans, nulls, arrays and objects) "
-              "than the limit of 4");
-    EXPECT_EQ(readError(R"([1, [true], null])", four),
-              "t.json: /2: more values (numbers, strings, booleans, nulls, arrays and objects) "
-              "than the limit of 4");
-    EXPECT_EQ(readError(R"([1, 2, [], {}])", four),
-              "t.json: /3: more values (numbers, strings, booleans, nulls, arrays and objects) "
-              "than the limit of 4");
+// A container's tag reaches its values' sites (and only theirs), so that what a value costs may
+// depend on where it is; the limit is printed in decimal units, rounded to a tenth.
+TEST(JsonReader, HandsAContainersTagToItsValues) {
+    // 10 + 10 ("t") + 2 * (10 + 1) + 10 ("u") + 1
+    const std::string text = R"({"t": [[1]], "u": [1]})";
+    EXPECT_EQ(readError(text, costLimit(53)), "");
+    EXPECT_EQ(readError(text, costLimit(52)),
+              "t.json: /u/0: the document would take more than about 52 bytes to load (the "
+              "limit, kToyLimit)");
+    EXPECT_EQ(readError(R"({"t": [[1]], "u": [1]})", costLimit(1234)), "");
+    EXPECT_EQ(readError(R"({"t": ")" + std::string(1300, 'a') + R"("})", costLimit(1234)),
+              "t.json: /t: the document would take more than about 1.2 KB to load (the limit, "
+              "kToyLimit)");
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <unordered_map>
 
 #include "core/in_quotes.hpp"
-#include "io/gltf_extras_values.hpp"
+#include "io/gltf_load_cost.hpp"
 #include "io/relative_path.hpp"
 #include "io/uri_decode.hpp"
 #include "sg/io/gltf_import.hpp"
@@ -132,7 +132,7 @@ GlbChunks checkGlb(std::span<const std::uint8_t> bytes, const Context& context) 
 
 // Adds the `size` bytes that `uri` reads to what the URIs read in all, which must stay within
 // kMaxGltfUriBytes: the URI that goes past it is refused (collecting, not each one after it).
-// No overflow: each is at most kMaxGltfFileBytes, and there are fewer than kMaxGltfJsonValues.
+// No overflow: each is at most kMaxGltfFileBytes, and the sum stops at the first past the limit.
 void countUriBytes(std::uint64_t size, const std::string& pointer, const std::string& uri,
                    ExternalFiles& files, const Context& context) {
     const bool within = files.uriBytes <= kMaxGltfUriBytes;
@@ -405,14 +405,14 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
         binary ? chunks.json
                : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
-    // parser of extras, which recurses per level, sees the text.
-    json::Json document = json::parseJsonDocument(
-        text, context.source,
-        {kMaxGltfFileBytes, kMaxGltfJsonDepth, kMaxGltfJsonContainers, kMaxGltfJsonValues});
+    // parser of extras, which recurses per level, sees the text; so is the load estimate, before
+    // our document is built past it.
+    json::Json document =
+        json::parseJsonDocument(text, context.source,
+                                {kMaxGltfFileBytes, kMaxGltfJsonDepth, &gltfLoadCost,
+                                 kMaxGltfJsonLoadBytes, "kMaxGltfJsonLoadBytes"});
     if (!document.is_object())
         context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
-    // Before any other check, which would be of a document tinygltf cannot be given anyway.
-    checkExtrasValues(document, kMaxGltfExtrasValues, context);
     ExternalFiles files;
     checkUri(document, "buffers", files, context);
     checkUri(document, "images", files, context);

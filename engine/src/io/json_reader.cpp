@@ -1,7 +1,9 @@
 #include "io/json_reader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <unordered_set>
 #include <utility>
@@ -71,6 +73,20 @@ std::string overflowError(const std::string& what) {
     return "number " + what.substr(open + 1, close - open - 1) + " is out of range (infinite)";
 }
 
+// "4.8 GB", "1.0 KB", "999 bytes": decimal units, rounded to a tenth (the limit is an estimate).
+std::string aboutBytes(std::uint64_t bytes) {
+    constexpr std::array<std::pair<double, const char*>, 3> kUnits{
+        {{1e9, "GB"}, {1e6, "MB"}, {1e3, "KB"}}};
+    for (const auto& [unit, name] : kUnits) {
+        if (double(bytes) >= unit) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.1f %s", double(bytes) / unit, name);
+            return text;
+        }
+    }
+    return std::to_string(bytes) + " bytes";
+}
+
 // Builds the document from nlohmann's SAX events, following it so that errors raised mid-parse
 // (and the checks nlohmann does not make: nesting depth, duplicate keys) can name the pointer
 // where they happened. Linear in the size of the text: nlohmann's own callback parser rescans a
@@ -82,8 +98,9 @@ class DocumentBuilder {
         : text_(text),
           source_(source),
           maxDepth_(limits.maxDepth),
-          maxContainers_(limits.maxContainers),
-          maxValues_(limits.maxValues),
+          cost_(limits.cost),
+          maxLoadBytes_(limits.maxLoadBytes),
+          loadLimitName_(limits.loadLimitName),
           nul_(firstNulOutsideStrings(text)) {}
 
     // The document, once sax_parse() has returned: a NUL after it is an error too (the parser
@@ -136,6 +153,7 @@ class DocumentBuilder {
         std::size_t nextIndex = 0;
         std::string key;
         std::unordered_set<std::string> keys;
+        std::uint8_t tag = 0;  // what cost() gave it
     };
 
     // Where the parser is: the innermost open container, or the element about to be read.
@@ -169,7 +187,7 @@ class DocumentBuilder {
     }
 
     bool add(Json value) {
-        countValue();
+        charge(value);
         insert(std::move(value));
         return true;
     }
@@ -180,30 +198,42 @@ class DocumentBuilder {
             fail(source_, pointer,
                  "nested more than " + std::to_string(maxDepth_) + " levels deep");
         }
-        if (containers_ == maxContainers_) {
-            fail(source_, pointer,
-                 "more arrays and objects than the limit of " + std::to_string(maxContainers_));
-        }
-        ++containers_;
-        countValue();
+        const std::uint8_t tag = charge(empty);
         Json& value = insert(std::move(empty));
         Container& opened = stack_.emplace_back();
         opened.value = &value;
         opened.object = object;
         opened.pointer = std::move(pointer);
+        opened.tag = tag;
         return true;
     }
 
-    // Every value, as it is read (a container as it opens), before it is inserted: the pointer
-    // is made only for the message.
-    void countValue() {
-        if (values_ == maxValues_) {
-            fail(source_, elementPointer(),
-                 "more values (numbers, strings, booleans, nulls, arrays and objects) than the "
-                 "limit of " +
-                     std::to_string(maxValues_));
+    // Every value, as it is read (a container as it opens, empty), before it is inserted: the
+    // pointer is made only for the message. No overflow: one value's cost is far below 2^60
+    // (a string's grows with its length, bounded by the text's), and the sum stops at the first
+    // past the limit. Returns the container's tag.
+    std::uint8_t charge(const Json& value) {
+        if (cost_ == nullptr)
+            return 0;
+        ValueSite site;
+        site.kind = value.type();
+        if (value.is_string())
+            site.length = value.get_ref<const Json::string_t&>().size();
+        if (!stack_.empty()) {
+            const Container& top = stack_.back();
+            site.member = top.object;
+            if (top.object)
+                site.key = top.key;
+            site.parentTag = top.tag;
         }
-        ++values_;
+        const ValueCost cost = cost_(site);
+        loadBytes_ += cost.bytes;
+        if (loadBytes_ > maxLoadBytes_) {
+            fail(source_, elementPointer(),
+                 "the document would take more than about " + aboutBytes(maxLoadBytes_) +
+                     " to load (the limit, " + std::string(loadLimitName_) + ")");
+        }
+        return cost.tag;
     }
 
     bool close() {
@@ -214,10 +244,10 @@ class DocumentBuilder {
     std::string_view text_;
     const std::string& source_;
     std::size_t maxDepth_;
-    std::size_t maxContainers_;
-    std::size_t containers_ = 0;
-    std::size_t maxValues_;
-    std::size_t values_ = 0;
+    ValueCost (*cost_)(const ValueSite&);
+    std::uint64_t maxLoadBytes_;
+    std::string_view loadLimitName_;
+    std::uint64_t loadBytes_ = 0;     // what the values read so far are estimated to take
     std::optional<std::size_t> nul_;  // the first NUL outside a string, where the parse stops
     Json root_;
     std::vector<Container> stack_;

@@ -24,13 +24,30 @@ namespace sg::json {
 // Ordered, so that "the first unknown key" is the first one in the file.
 using Json = nlohmann::ordered_json;
 
+// A value as the parser reads it (a container as it opens), for DocumentLimits::cost.
+struct ValueSite {
+    Json::value_t kind = Json::value_t::null;
+    bool member = false;         // an object's member; else an array's element, or the document
+    std::string_view key = {};   // a member's key
+    std::size_t length = 0;      // a string's length in bytes
+    std::uint8_t parentTag = 0;  // the tag cost() gave the container it is in; 0 for the document
+};
+
+struct ValueCost {
+    std::uint64_t bytes = 0;  // what holding the value is estimated to take
+    std::uint8_t tag = 0;     // a container's, handed to the sites of its values
+};
+
 struct DocumentLimits {
     std::size_t maxBytes = 0;
     std::size_t maxDepth = 0;  // nesting of arrays and objects; the top-level value is depth 1
-    std::size_t maxContainers = SIZE_MAX;  // arrays and objects in all, the top-level one included
-    // Values of every kind in all (numbers, strings, booleans and nulls, arrays and objects, the
-    // top-level one included): a number is 2 bytes of text ("0,") and far more to hold.
-    std::size_t maxValues = SIZE_MAX;
+    // What loading the document is estimated to take: each value is charged cost() of its site
+    // as it is read, and the text is refused at the value that takes the sum past maxLoadBytes
+    // (a number is 2 bytes of text, "0,", and far more to hold; what each kind costs, and where,
+    // is the caller's to say). No estimate without a cost function.
+    ValueCost (*cost)(const ValueSite&) = nullptr;
+    std::uint64_t maxLoadBytes = UINT64_MAX;
+    std::string_view loadLimitName = {};  // the constant the message names
 };
 
 // True when the double narrows to a finite float: below halfway between the largest float and
@@ -47,9 +64,10 @@ std::string escapePointerToken(std::string_view token);
 std::string displayPointer(const std::string& pointer);
 
 // Throws ParseError "<source>: <pointer>: <what>" for text over the size limit, invalid JSON
-// (with line and column; a NUL byte anywhere included), nesting deeper than the limit, more
-// arrays and objects than the limit, more values than the limit, a duplicate key, or a number too
-// large for a double. Keys and words from the text are quoted through sg::printable(), pointers too
+// (with line and column; a NUL byte anywhere included), nesting deeper than the limit, a
+// document that would take more than maxLoadBytes to load ("the document would take more than
+// about 4.8 GB to load (the limit, <loadLimitName>)"), a duplicate key, or a number too large for
+// a double. Keys and words from the text are quoted through sg::printable(), pointers too
 // (a key may hold any character, escaped as \u0000).
 Json parseJsonDocument(std::string_view text, const std::string& source,
                        const DocumentLimits& limits);

@@ -35,28 +35,18 @@ namespace sg {
 inline constexpr std::size_t kMaxGltfFileBytes = std::size_t(1) << 30;
 // Nesting of JSON arrays and objects (checked on the raw text before it is parsed).
 inline constexpr std::size_t kMaxGltfJsonDepth = 64;
-// JSON objects and arrays in all (checked while the text is parsed). Each costs some 0.6 to 1.1
-// KB to load (the parsed document, tinygltf's model, the scene: measured on files of a million
-// empty nodes, a balanced million-node tree and 100,000 meshes), which the file's size does not
-// bound: `{}` is 3 bytes, so a 1 GiB file of empty nodes would ask for some 300 GB. At this cap
-// a model loads in about 4.5 GB at most; a million nodes fit (2.5 containers a node in a
-// balanced tree), a million meshes of one primitive each (6 a node) do not.
-inline constexpr std::size_t kMaxGltfJsonContainers = std::size_t(1) << 22;
-// JSON values of every kind in all (numbers, strings, booleans, nulls, arrays and objects,
-// checked while the text is parsed), which the file's size does not bound either: `0,` is 2
-// bytes and costs some 70 bytes to load as an array's element, up to 300 as an object's member
-// (an empty string; our parsed document and tinygltf's both hold it: measured on 5,000,000 of
-// each), so a 1 GiB file could ask for 40 GB or more. At this cap the values take about 5 GB at
-// most (8.5 GB if 2^22 of them are containers at their worst, above); a million named nodes
-// with translation, rotation and scale (16 values a node, 2.2 GB) fit, with a mesh too they do
-// not.
-inline constexpr std::size_t kMaxGltfJsonValues = std::size_t(1) << 24;
-// Of those, the values under an "extras" or "extensions" key at any level (checked on the parsed
-// document), which tinygltf also keeps as tinygltf::Value (some 150 bytes each, with a copy of
-// an object's key): 220 bytes each to load as an array's number, 510 as an object's member (an
-// empty string; measured on 5,000,000 and 4,000,000). At this cap they take about 2.1 GB at
-// most, and the values in all 6 GB (the rest at 300 bytes).
-inline constexpr std::size_t kMaxGltfExtrasValues = std::size_t(1) << 22;
+// What loading the JSON may take, on top of the file's own bytes, estimated while our parser
+// reads the text (before tinygltf sees it), since the file's size does not bound it: `0,` is 2
+// bytes of text and takes some 60 to load, `{},` as a material 2.5 KB. Each value is charged
+// the measured worst-case cost of its kind where it is (io/gltf_load_cost.cpp, docs/gltf.md):
+// 70 bytes a number in an array, 150 an empty string, array or object there, 200 to 300 an
+// object's member; 220 to 510 in extras and extensions (which tinygltf keeps as tinygltf::Value
+// too); an object that tinygltf makes a struct of costs the struct too (700 a node, 2400 a
+// material); a string 6 bytes a byte, a key past 15 bytes 5. Files of the costliest shapes just
+// under the limit took 4.3 to 4.7 GB (peak RSS); a million nodes with a name, translation,
+// rotation, scale and a mesh, estimated at 2.9 GB, load in 2.4 GB. One string of the text
+// (a data URI) can be some 800 MB at most.
+inline constexpr std::uint64_t kMaxGltfJsonLoadBytes = std::uint64_t(9) << 29;  // 4.5 GiB
 // The bytes read for buffers and images through their URIs in all, each URI on its own (a file
 // that several URIs name is read once for each; a data URI counts its decoded bytes): the file
 // cap bounds one file, not a thousand references to it. What the import can use of them is
