@@ -70,11 +70,15 @@ struct Place {
     Costs element;
     Costs member;  // a short key's (what a longer key holds is charged by its length)
 };
+// Measured: 51 to 62 a scalar element, 148 an empty string, array or object one; 170, 270 and
+// 238 a number, empty-string and empty-array member; in asset.extras 193 a number element, 483
+// an empty-string member (the other extras costs are estimated from those).
 constexpr Place kPlainCosts{{70, 150, 150}, {200, 300, 250}};
 constexpr Place kExtrasCosts{{220, 300, 300}, {450, 510, 510}};
-// Copies of a string's bytes (the text's aside): our document, tinygltf's, its model, the scene;
-// and of a key's: our document, its duplicate-key check, tinygltf's document and a
-// tinygltf::Value's object in extras.
+// What a byte of a string takes, the text's aside: 5.7 measured for a node's name (our document,
+// tinygltf's, its model, the scene's name), 3.75 for an unknown property's; of a key past what
+// std::string holds in place, 3.9 in extras (our document, its duplicate-key check, tinygltf's
+// document, a tinygltf::Value's object).
 constexpr std::uint64_t kStringCopies = 6;
 constexpr std::uint64_t kKeyCopies = 5;
 
