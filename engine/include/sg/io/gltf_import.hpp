@@ -42,10 +42,10 @@ inline constexpr std::size_t kMaxGltfJsonDepth = 64;
 // 70 bytes a number in an array, 150 an empty string, array or object there, 200 to 300 an
 // object's member; 220 to 510 in extras and extensions (which tinygltf keeps as tinygltf::Value
 // too); an object that tinygltf makes a struct of costs the struct too (700 a node, 2400 a
-// material); a string 6 bytes a byte, a key past 15 bytes 5. Files of the costliest shapes just
-// under the limit took 4.3 to 4.7 GB (peak RSS); a million nodes with a name, translation,
-// rotation, scale and a mesh, estimated at 2.9 GB, load in 2.4 GB. One string of the text
-// (a data URI) can be some 800 MB at most.
+// material); a string 6 bytes a byte, a key longer than 15 bytes 5 a byte. Files of the
+// costliest shapes just under the limit took 4.3 to 4.7 GB (peak RSS); a million nodes with a
+// name, translation, rotation, scale and a mesh, estimated at 2.9 GB, load in 2.4 GB. One string
+// of the text (a data URI) can be some 800 MB at most.
 inline constexpr std::uint64_t kMaxGltfJsonLoadBytes = std::uint64_t(9) << 29;  // 4.5 GiB
 // The bytes read for buffers and images through their URIs in all, each URI on its own (a file
 // that several URIs name is read once for each; a data URI counts its decoded bytes): the file
