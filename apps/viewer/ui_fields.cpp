@@ -1,6 +1,12 @@
 #include "ui_fields.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
 
 #include <imgui.h>
 
@@ -60,15 +66,90 @@ bool applyLiveOrOnCommit(ImGuiID id, float* values, const float* edited, int cou
     return false;
 }
 
+// Where the digit of a "%.Nf" format's N is (the viewer's formats have one), or npos.
+std::size_t decimalsAt(const std::string& format) {
+    const std::size_t at = format.find("%.");
+    if (at == std::string::npos || at + 3 >= format.size() ||
+        !std::isdigit(static_cast<unsigned char>(format[at + 2])) || format[at + 3] != 'f')
+        return std::string::npos;
+    return at + 2;
+}
+
+// `format` with as many of its decimals as let every value fit its box in the next item (a
+// DragFloatN of `count` boxes): ImGui cuts off a number wider than its box, so that 0.7071 in a
+// narrow panel reads "0.70" and -0.4082 "-0.40", other numbers than the field holds. Rounded to
+// fewer decimals it stays the same number.
+std::string fittedFormat(const char* format, const float* values, int count) {
+    std::string fitted(format);
+    const std::size_t digit = decimalsAt(fitted);
+    if (digit == std::string::npos)
+        return fitted;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float box =
+        (ImGui::CalcItemWidth() - style.ItemInnerSpacing.x * float(count - 1)) / float(count) -
+        2.0f * style.FramePadding.x;
+    char text[64];
+    for (char decimals = fitted[digit]; decimals > '0'; --decimals) {
+        fitted[digit] = decimals;
+        bool fits = true;
+        for (int i = 0; i < count && fits; ++i) {
+            std::snprintf(text, sizeof text, fitted.c_str(), double(values[i]));
+            fits = ImGui::CalcTextSize(text).x <= box;
+        }
+        if (fits)
+            return fitted;
+    }
+    fitted[digit] = '0';
+    return fitted;
+}
+
+// What a box shows for `value` at this many decimals: a value that rounds to zero shows as 0,
+// since "-0.000" (float noise such as -1e-8 from a matrix product) reads as a sign error.
+float shownValue(float value, const std::string& format) {
+    const std::size_t digit = decimalsAt(format);
+    if (digit == std::string::npos)
+        return value;
+    const float half = 0.5f * std::pow(10.0f, -float(format[digit] - '0'));
+    return std::abs(value) < half ? 0.0f : value;
+}
+
 }  // namespace
 
 bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
                 const char* format) {
     count = std::clamp(count, 1, 4);
     const ImGuiID id = ImGui::GetID(label);
-    float edited[4] = {};
-    std::copy_n(values, count, edited);
-    const bool changed = dragField(label, edited, count, speed, min, max, format);
+    // Boxes too narrow for a number such as -88.89 (a narrow inspector, at 800x600) take the
+    // whole row, under their label, rather than show 0.7071 as "0.70" or "1". Decided by the
+    // width alone, so that a row does not jump while its number is dragged.
+    std::string hidden;
+    if (count > 1) {
+        std::string probe(format);
+        if (const std::size_t digit = decimalsAt(probe); digit != std::string::npos)
+            probe[digit] = std::min(probe[digit], '2');
+        char text[64];
+        std::snprintf(text, sizeof text, probe.c_str(), -88.888888);
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float box =
+            (ImGui::CalcItemWidth() - style.ItemInnerSpacing.x * float(count - 1)) / float(count) -
+            2.0f * style.FramePadding.x;
+        if (ImGui::CalcTextSize(text).x > box) {
+            ImGui::TextUnformatted(label);
+            ImGui::SetNextItemWidth(-FLT_MIN);
+            hidden = std::string("##") + label;
+            label = hidden.c_str();
+        }
+    }
+    const std::string fitted = fittedFormat(format, values, count);
+    float shown[4] = {}, edited[4] = {};
+    for (int i = 0; i < count; ++i)
+        shown[i] = edited[i] = shownValue(values[i], fitted);
+    const bool changed = dragField(label, edited, count, speed, min, max, fitted.c_str());
+    // A box the user left alone keeps its exact value, not the rounded one it showed.
+    for (int i = 0; i < count; ++i) {
+        if (edited[i] == shown[i])
+            edited[i] = values[i];
+    }
     return applyLiveOrOnCommit(id, values, edited, count, changed);
 }
 
@@ -77,6 +158,21 @@ bool colourEdit3(const char* label, float* rgb) {
     float edited[3] = {rgb[0], rgb[1], rgb[2]};
     const bool changed = ImGui::ColorEdit3(label, edited);
     return applyLiveOrOnCommit(id, rgb, edited, 3, changed);
+}
+
+void sameLineIfFits(float width) {
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+    if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+        ImGui::SameLine();
+}
+
+float buttonWidth(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
+float radioButtonWidth(const char* label) {
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+           ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
 bool clickedOnEmptyContent() {

@@ -14,10 +14,21 @@ namespace sg::viewer {
 bool dragFloats(const char* label, float* values, int count, float speed, float min, float max,
                 const char* format);
 
+// Every box shows its number whole: in a box too narrow for the format's decimals it has fewer
+// (rounded, not cut off), and a number that rounds to zero shows as 0, never -0.000. A box the
+// user leaves alone keeps its exact value when another is edited.
+//
 // ImGui::ColorEdit3 over `rgb`, applied as dragFloats applies: live while the mouse drags a
 // channel or the picker, a typed channel or hex code only when committed (typing 200 would
 // otherwise apply 2 and 20 first). Returns true when `rgb` should be applied now.
 bool colourEdit3(const char* label, float* rgb);
+
+// SameLine() when an item `width` wide still fits beside the last one in the panel; otherwise
+// the next item starts a new line, rather than be cut off at the panel's edge (a narrow window).
+void sameLineIfFits(float width);
+// The widths of ImGui::Button and ImGui::RadioButton with this label, for sameLineIfFits().
+float buttonWidth(const char* label);
+float radioButtonWidth(const char* label);
 
 // True when the left button went down this frame on empty space inside the current window's
 // content: not on an item, nor the title bar, the scroll bars or the window's edges (which move,
