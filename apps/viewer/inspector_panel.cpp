@@ -59,21 +59,22 @@ void conventionPicker(EulerConvention& convention) {
         }
         ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    // The frame's buttons go below the order in a narrow panel, rather than off its edge.
+    sameLineIfFits(radioButtonWidth("extrinsic"));
     int frame = int(convention.frame);
     ImGui::RadioButton("extrinsic", &frame, int(EulerFrame::Extrinsic));
-    ImGui::SameLine();
+    sameLineIfFits(radioButtonWidth("intrinsic"));
     ImGui::RadioButton("intrinsic", &frame, int(EulerFrame::Intrinsic));
     convention.frame = EulerFrame(frame);
 }
 
 // Rounding leaves -0.0001 where 0 was meant; "-0.00" in a field reads as a sign error.
+float tidy(float v) {
+    return std::abs(v) < 5e-4f ? 0.0f : v;
+}
+
 glm::vec3 tidy(glm::vec3 v) {
-    for (int i = 0; i < 3; ++i) {
-        if (std::abs(v[i]) < 5e-4f)
-            v[i] = 0.0f;
-    }
-    return v;
+    return {tidy(v.x), tidy(v.y), tidy(v.z)};
 }
 
 const char* axisName(Axis axis) {
@@ -174,9 +175,12 @@ void transformSection(ViewerSession& session, InspectorState& state, Transform& 
     }
     const glm::vec3 unity = tidy(unityEulerDegrees(node.rotation()));
     const glm::quat w = node.rotation();
+    ImGui::PushTextWrapPos(0.0f);  // a narrow panel would cut the lines off
     ImGui::TextDisabled("world rotation:");
-    ImGui::TextDisabled("  quat xyzw (%.3f, %.3f, %.3f, %.3f)", w.x, w.y, w.z, w.w);
+    ImGui::TextDisabled("  quat xyzw (%.3f, %.3f, %.3f, %.3f)", tidy(w.x), tidy(w.y), tidy(w.z),
+                        tidy(w.w));
     ImGui::TextDisabled("  Unity eulerAngles (%.1f, %.1f, %.1f)", unity.x, unity.y, unity.z);
+    ImGui::PopTextWrapPos();
 }
 
 void componentsSection(ViewerSession& session, Transform& node) {
@@ -197,7 +201,7 @@ void componentsSection(ViewerSession& session, Transform& node) {
     if (CameraComponent* camera = scene.cameras().find(h)) {
         const float fovBefore = camera->verticalFov;
         float fov = glm::degrees(fovBefore);
-        if (dragFloats("camera fov (deg)", &fov, 1, 0.5f, 1.0f, 179.0f, "%.1f")) {
+        if (dragFloats("fov (deg)", &fov, 1, 0.5f, 1.0f, 179.0f, "%.1f")) {
             tryEdit(
                 session, [&] { camera->verticalFov = cameraFovFromDegrees(fov); },
                 [&] { camera->verticalFov = fovBefore; });
@@ -230,7 +234,10 @@ void drawInspectorPanel(PanelContext& context, InspectorState& state) {
     ViewerSession& session = context.session;
     Transform node = session.hasScene() ? session.selected() : Transform();
     if (!node) {
+        // Wrapped: one line would be cut off at the panel's edge.
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("Nothing selected: click an object in the view or the hierarchy.");
+        ImGui::PopTextWrapPos();
         ImGui::End();
         return;
     }

@@ -28,9 +28,13 @@ float turnedDegrees(Path&& path, float t) {
 // The path's quaternion at t, and how far it has turned from its start plotted over all t.
 template <typename Path>
 void pathColumn(const char* title, const ImVec4& colour, Path&& path, float t) {
-    ImGui::TextColored(colour, "%s", title);
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    ImGui::TextWrapped("%s", title);
+    ImGui::PopStyleColor();
     const glm::quat q = path(t);
-    ImGui::Text("q (%.3f, %.3f, %.3f, %.3f)", q.x, q.y, q.z, q.w);
+    // Noise such as -1e-8 shows as 0, not -0.000.
+    const auto tidy = [](float v) { return std::abs(v) < 5e-4f ? 0.0f : v; };
+    ImGui::TextWrapped("q (%.3f, %.3f, %.3f, %.3f)", tidy(q.x), tidy(q.y), tidy(q.z), tidy(q.w));
     std::array<float, kSamples> curve{};
     for (int i = 0; i < kSamples; ++i)
         curve[std::size_t(i)] = turnedDegrees(path, float(i) / float(kSamples - 1));
@@ -60,9 +64,12 @@ void drawInterpolationPanel(PanelContext& context, InterpolationState& state) {
         ImGui::End();
         return;
     }
+    // Wrapped: on one line its end was cut off at the panel's edge at 1280x720 already.
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled(
         "Yellow: (0,180,0) -> (180,0,180), one orientation at both ends. "
         "Magenta: 180 about Y -> 180 about (1,0,1).");
+    ImGui::PopTextWrapPos();
     bool changed = ImGui::SliderFloat("t", &state.t, 0.0f, 1.0f, "t = %.3f");
     ImGui::SameLine();
     ImGui::Checkbox("animate", &state.animate);
@@ -84,12 +91,14 @@ void drawInterpolationPanel(PanelContext& context, InterpolationState& state) {
         ImGui::TableNextColumn();
         pathColumn("Yellow: Euler angles, linear", ImVec4(1.0f, 0.92f, 0.2f, 1.0f),
                    eulerPathRotation, state.t);
-        ImGui::Text("(x, y, z) (%.1f, %.1f, %.1f)%s", e.x, e.y, e.z,
-                    std::abs(e.x - 90.0f) < 0.5f ? " gimbal lock" : "");
+        ImGui::TextWrapped("(x, y, z) (%.1f, %.1f, %.1f)%s", e.x, e.y, e.z,
+                           std::abs(e.x - 90.0f) < 0.5f ? " gimbal lock" : "");
         ImGui::TableNextColumn();
         pathColumn("Magenta: quaternion slerp", ImVec4(1.0f, 0.3f, 1.0f, 1.0f), slerpPathRotation,
                    state.t);
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("shortest arc, constant speed");
+        ImGui::PopTextWrapPos();
         ImGui::EndTable();
     }
     ImGui::End();

@@ -11,6 +11,8 @@ void drawStatsPanel(PanelContext& context) {
         ImGui::End();
         return;
     }
+    // Wrapped, as the long lines would be cut off in a narrow column (a small window).
+    ImGui::PushTextWrapPos(0.0f);
     if (context.scripted) {
         // Measured times differ from run to run; a scripted screenshot must not.
         ImGui::TextDisabled("fixed step: timings not shown");
@@ -29,6 +31,7 @@ void drawStatsPanel(PanelContext& context) {
     ImGui::Text("draw calls: %d", context.renderStats.drawCalls);
     ImGui::Text("triangles: %lld", context.renderStats.triangles);
     ImGui::TextDisabled("%s", context.glRenderer.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::End();
 }
 

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "panels.hpp"
+#include "ui_fields.hpp"
 
 namespace sg::viewer {
 
@@ -19,13 +20,14 @@ void drawTimePanel(PanelContext& context) {
     TimeControl& time = session.time();
     if (ImGui::Button(time.paused() ? "Play" : "Pause"))
         session.run(ViewerCommand::TogglePause);
-    ImGui::SameLine();
+    // In a narrow column the buttons go on to a second line rather than off the panel's edge.
+    sameLineIfFits(buttonWidth("Step"));
     if (ImGui::Button("Step"))
         session.run(ViewerCommand::SingleStep);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Slower"));
     if (ImGui::Button("Slower"))
         session.run(ViewerCommand::Slower);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Faster"));
     if (ImGui::Button("Faster"))
         session.run(ViewerCommand::Faster);
     ImGui::Text("speed %gx%s", time.speed(), time.paused() ? ", paused" : "");
