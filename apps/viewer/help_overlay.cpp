@@ -32,9 +32,15 @@ void table(const char* id, const char* title, auto&& rows) {
 }  // namespace
 
 void drawHelpOverlay(PanelContext& context) {
-    // Centred on the view (the scene the keys act on), not on the window.
+    // Centred on the view (the scene the keys act on), not on the window, and kept between the
+    // menu and status bars: a help taller than that band (a small window) scrolls instead of
+    // covering the menu bar with its title.
+    const PanelMetrics metrics = panelMetrics(context.uiScale);
+    const float top = metrics.menuHeight;
+    const float band = std::max(1.0f, context.displaySize.y - metrics.statusHeight - top);
     const glm::vec2 centre = context.view.pos + 0.5f * context.view.size;
     ImGui::SetNextWindowPos({centre.x, centre.y}, ImGuiCond_Always, {0.5f, 0.5f});
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {context.displaySize.x, band});
     ImGui::SetNextWindowBgAlpha(0.92f);
     bool open = true;
     if (!ImGui::Begin("Help (H or F1 closes)", &open,
@@ -43,10 +49,11 @@ void drawHelpOverlay(PanelContext& context) {
         ImGui::End();
         return;
     }
-    // A help larger than the view (a small window) stays inside the window all the same.
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-    const ImVec2 kept{std::clamp(pos.x, 0.0f, std::max(0.0f, context.displaySize.x - size.x)),
-                      std::clamp(pos.y, 0.0f, std::max(0.0f, context.displaySize.y - size.y))};
+    const ImVec2 kept{
+        std::clamp(pos.x, 0.0f, std::max(0.0f, context.displaySize.x - size.x)),
+        std::clamp(pos.y, top,
+                   std::max(top, context.displaySize.y - metrics.statusHeight - size.y))};
     if (kept.x != pos.x || kept.y != pos.y)
         ImGui::SetWindowPos(kept);
     table("viewer", "Viewer keys", [] {
