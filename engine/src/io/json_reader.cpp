@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <unordered_set>
 #include <utility>
@@ -92,6 +93,12 @@ std::string aboutBytes(std::uint64_t bytes) {
 // where they happened. Linear in the size of the text: nlohmann's own callback parser rescans a
 // container's elements each time one of them ends, which made a list of n nodes take O(n^2), and
 // its objects find each key by a linear search; here each value is appended once.
+//
+// Per value it allocates no more than the value itself: a container's values are gathered in a
+// buffer kept per nesting level (reused by the next container at that level) and become the
+// container, sized exactly, when it closes. Growing an ordered_json object in place copied every
+// member each time its vector grew (a pair with a const key cannot be moved), deep copies of
+// their values included. Pointers are made from the open levels only for a message.
 class DocumentBuilder {
   public:
     DocumentBuilder(std::string_view text, const std::string& source, const DocumentLimits& limits)
@@ -121,15 +128,15 @@ class DocumentBuilder {
     }
     bool string(Json::string_t& value) { return add(Json(std::move(value))); }
     bool binary(Json::binary_t& value) { return add(Json::binary(std::move(value))); }
-    bool start_object(std::size_t /*elements*/) { return open(Json::object(), true); }
-    bool start_array(std::size_t /*elements*/) { return open(Json::array(), false); }
+    bool start_object(std::size_t /*elements*/) { return open(Json::value_t::object); }
+    bool start_array(std::size_t /*elements*/) { return open(Json::value_t::array); }
     bool end_object() { return close(); }
     bool end_array() { return close(); }
     bool key(Json::string_t& key) {
-        Container& top = stack_.back();
+        Container& top = stack_[depth_ - 1];
         top.key = key;
-        if (!top.keys.insert(top.key).second) {
-            fail(source_, top.pointer + "/" + escapePointerToken(top.key),
+        if (isDuplicate(top)) {
+            fail(source_, containerPointer() + "/" + escapePointerToken(top.key),
                  "duplicate key " + inQuotes(top.key));
         }
         return true;
@@ -146,64 +153,74 @@ class DocumentBuilder {
     }
 
   private:
+    // An open container: its values so far, and the key of the value being read. A value is
+    // added to it once read (a container once closed), so while a value is read, the key and the
+    // element count here are where it goes: the pointer of every open level.
     struct Container {
-        Json* value = nullptr;
         bool object = false;
-        std::string pointer;
-        std::size_t nextIndex = 0;
+        Json::array_t elements;
+        std::vector<std::pair<std::string, Json>> members;
         std::string key;
-        std::unordered_set<std::string> keys;
-        std::uint8_t tag = 0;  // what cost() gave it
+        std::unordered_set<std::string> keys;  // members' keys, once there are kLinearKeys
+        std::uint8_t tag = 0;                  // what cost() gave it
     };
+    // Up to this many members a key is looked for among them; past it, in `keys`.
+    static constexpr std::size_t kLinearKeys = 16;
 
-    // Where the parser is: the innermost open container, or the element about to be read.
-    std::string containerPointer() const { return stack_.empty() ? "" : stack_.back().pointer; }
-    std::string elementPointer() const {
-        if (stack_.empty())
-            return "";
-        const Container& top = stack_.back();
-        return top.pointer + "/" +
-               (top.object ? escapePointerToken(top.key) : std::to_string(top.nextIndex));
+    static bool isDuplicate(Container& top) {
+        if (top.members.size() < kLinearKeys) {
+            return std::any_of(top.members.begin(), top.members.end(),
+                               [&](const auto& member) { return member.first == top.key; });
+        }
+        for (std::size_t i = top.keys.size(); i < top.members.size(); ++i)
+            top.keys.insert(top.members[i].first);
+        return top.keys.contains(top.key);
     }
 
-    // Appends to the open container (keys are unique: key() refused duplicates, so no search),
-    // or is the document itself. The returned element stays put while it is the open container:
-    // only the innermost container grows.
-    Json& insert(Json value) {
-        if (stack_.empty()) {
+    static std::string token(const Container& c) {
+        return c.object ? escapePointerToken(c.key) : std::to_string(c.elements.size());
+    }
+    // Where the parser is: the innermost open container, or the element about to be read.
+    std::string containerPointer() const {
+        std::string pointer;
+        for (std::size_t level = 0; level + 1 < depth_; ++level)
+            pointer += "/" + token(stack_[level]);
+        return pointer;
+    }
+    std::string elementPointer() const {
+        return depth_ == 0 ? "" : containerPointer() + "/" + token(stack_[depth_ - 1]);
+    }
+
+    // Adds a value to the open container (keys are unique: key() refused duplicates, so no
+    // search), or makes it the document.
+    void insert(Json value) {
+        if (depth_ == 0) {
             root_ = std::move(value);
-            return root_;
+            return;
         }
-        Container& top = stack_.back();
-        if (top.object) {
-            auto& members = top.value->get_ref<Json::object_t&>();
-            members.emplace_back(top.key, std::move(value));
-            return members.back().second;
-        }
-        ++top.nextIndex;
-        auto& elements = top.value->get_ref<Json::array_t&>();
-        elements.push_back(std::move(value));
-        return elements.back();
+        Container& top = stack_[depth_ - 1];
+        if (top.object)
+            top.members.emplace_back(std::move(top.key), std::move(value));
+        else
+            top.elements.push_back(std::move(value));
     }
 
     bool add(Json value) {
-        charge(value);
+        charge(value.type(), value.is_string() ? value.get_ref<const Json::string_t&>().size() : 0);
         insert(std::move(value));
         return true;
     }
 
-    bool open(Json empty, bool object) {
-        std::string pointer = elementPointer();
-        if (stack_.size() >= maxDepth_) {
-            fail(source_, pointer,
+    bool open(Json::value_t kind) {
+        if (depth_ >= maxDepth_) {
+            fail(source_, elementPointer(),
                  "nested more than " + std::to_string(maxDepth_) + " levels deep");
         }
-        const std::uint8_t tag = charge(empty);
-        Json& value = insert(std::move(empty));
-        Container& opened = stack_.emplace_back();
-        opened.value = &value;
-        opened.object = object;
-        opened.pointer = std::move(pointer);
+        const std::uint8_t tag = charge(kind, 0);
+        if (depth_ == stack_.size())
+            stack_.emplace_back();
+        Container& opened = stack_[depth_++];
+        opened.object = kind == Json::value_t::object;
         opened.tag = tag;
         return true;
     }
@@ -212,15 +229,14 @@ class DocumentBuilder {
     // pointer is made only for the message. No overflow: one value's cost is far below 2^60
     // (a string's grows with its length, bounded by the text's), and the sum stops at the first
     // past the limit. Returns the container's tag.
-    std::uint8_t charge(const Json& value) {
+    std::uint8_t charge(Json::value_t kind, std::size_t length) {
         if (cost_ == nullptr)
             return 0;
         ValueSite site;
-        site.kind = value.type();
-        if (value.is_string())
-            site.length = value.get_ref<const Json::string_t&>().size();
-        if (!stack_.empty()) {
-            const Container& top = stack_.back();
+        site.kind = kind;
+        site.length = length;
+        if (depth_ > 0) {
+            const Container& top = stack_[depth_ - 1];
             site.member = top.object;
             if (top.object)
                 site.key = top.key;
@@ -236,8 +252,26 @@ class DocumentBuilder {
         return cost.tag;
     }
 
+    // The container becomes a value of the one it is in, its buffers left for the next one.
     bool close() {
-        stack_.pop_back();
+        Container& top = stack_[--depth_];
+        Json value;
+        if (top.object) {
+            value = Json(Json::value_t::object);
+            auto& members = value.get_ref<Json::object_t&>();
+            members.reserve(top.members.size());
+            for (auto& [key, member] : top.members)
+                members.emplace_back(std::move(key), std::move(member));
+            top.members.clear();
+            top.keys.clear();
+        } else {
+            value = Json(Json::value_t::array);
+            auto& elements = value.get_ref<Json::array_t&>();
+            elements.reserve(top.elements.size());
+            std::move(top.elements.begin(), top.elements.end(), std::back_inserter(elements));
+            top.elements.clear();
+        }
+        insert(std::move(value));
         return true;
     }
 
@@ -250,7 +284,8 @@ class DocumentBuilder {
     std::uint64_t loadBytes_ = 0;     // what the values read so far are estimated to take
     std::optional<std::size_t> nul_;  // the first NUL outside a string, where the parse stops
     Json root_;
-    std::vector<Container> stack_;
+    std::vector<Container> stack_;  // the open containers are the first depth_
+    std::size_t depth_ = 0;
 };
 
 }  // namespace
