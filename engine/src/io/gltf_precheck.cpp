@@ -145,8 +145,20 @@ class Precheck {
             return;
         if (!list->is_array())
             fail(at + "/" + key, "expected an array of indices, got " + got(*list));
-        for (std::size_t k = 0; k < list->size(); ++k)
-            index((*list)[k], at + "/" + key + "/" + str(k));
+        // The pointer is made only for a message: a list may name a million nodes.
+        for (std::size_t k = 0; k < list->size(); ++k) {
+            if (!isIndex((*list)[k]))
+                index((*list)[k], at + "/" + key + "/" + str(k));
+        }
+    }
+    // What index() accepts.
+    static bool isIndex(const Json& value) {
+        if (value.is_number_unsigned())
+            return value.get<std::uint64_t>() <= std::uint64_t(std::numeric_limits<int>::max());
+        if (!value.is_number_integer())
+            return false;
+        const std::int64_t v = value.get<std::int64_t>();
+        return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
     }
     std::size_t arraySize(const char* name) const {
         const auto found = document_.find(name);

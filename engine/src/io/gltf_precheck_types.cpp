@@ -187,9 +187,9 @@ bool fitsInt(const Json& value) {
     return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
 }
 
-void walk(const Json& object, Schema schema, const std::string& at, const Context& context);
+void walk(const Json& object, Schema schema, std::string& at, const Context& context);
 
-void checkValue(const Json& value, const Property& property, const std::string& at,
+void checkValue(const Json& value, const Property& property, std::string& at,
                 const Context& context) {
     const auto expected = [&](std::string_view what) {
         context.fail(at, "expected " + std::string(what) + ", got " + got(value));
@@ -263,11 +263,18 @@ void checkValue(const Json& value, const Property& property, const std::string& 
     }
 }
 
-void walk(const Json& object, Schema schema, const std::string& at, const Context& context) {
+// `at` is the object's pointer, extended by each property's name while it is checked and cut
+// back after: one buffer for a whole object, not a new string per property.
+void walk(const Json& object, Schema schema, std::string& at, const Context& context) {
     for (const Property& property : schema) {
         const auto found = object.find(property.name);
-        if (found != object.end())
-            checkValue(*found, property, at + "/" + std::string(property.name), context);
+        if (found == object.end())
+            continue;
+        const std::size_t length = at.size();
+        at += '/';
+        at += property.name;
+        checkValue(*found, property, at, context);
+        at.resize(length);
     }
 }
 
@@ -279,7 +286,8 @@ void checkPropertyTypes(const json::Json& object, std::string_view kind, const s
         return;
     for (const Kind& k : kKinds) {
         if (k.name == kind) {
-            walk(object, k.schema, at, context);
+            std::string pointer = at;
+            walk(object, k.schema, pointer, context);
             return;
         }
     }

@@ -77,10 +77,22 @@ void validateExtensions(const tinygltf::Model& model, const Context& context) {
 void validateNode(const tinygltf::Model& model, std::size_t i, bool animated,
                   const Context& context) {
     const tinygltf::Node& node = model.nodes[i];
-    checkNumbers(node.translation, 3, ptr("nodes", i, "translation"), context);
-    checkNumbers(node.rotation, 4, ptr("nodes", i, "rotation"), context);
-    checkNumbers(node.scale, 3, ptr("nodes", i, "scale"), context);
-    checkNumbers(node.matrix, 16, ptr("nodes", i, "matrix"), context);
+    // The pointer is made only when a check fails: for every node of a large file, building
+    // the eight of them was most of what this costs.
+    const auto numbers = [&](const std::vector<double>& values, std::size_t size,
+                             const char* property) {
+        if (numbersFail(values, size))
+            checkNumbers(values, size, ptr("nodes", i, property), context);
+    };
+    const auto index = [&](int value, std::size_t size, const char* property,
+                           std::string_view kind) {
+        if (indexFails(value, size))
+            checkIndex(value, size, ptr("nodes", i, property), kind, context);
+    };
+    numbers(node.translation, 3, "translation");
+    numbers(node.rotation, 4, "rotation");
+    numbers(node.scale, 3, "scale");
+    numbers(node.matrix, 16, "matrix");
     if (node.rotation.size() == 4) {
         double length = 0.0;
         for (double c : node.rotation)
@@ -89,12 +101,12 @@ void validateNode(const tinygltf::Model& model, std::size_t i, bool animated,
             context.fail(ptr("nodes", i, "rotation"), "rotation is a zero quaternion");
     }
     checkNodeTrs(model, i, animated, context);
-    checkIndex(node.mesh, model.meshes.size(), ptr("nodes", i, "mesh"), "mesh", context);
-    checkIndex(node.camera, model.cameras.size(), ptr("nodes", i, "camera"), "camera", context);
-    checkIndex(node.skin, model.skins.size(), ptr("nodes", i, "skin"), "skin", context);
+    index(node.mesh, model.meshes.size(), "mesh", "mesh");
+    index(node.camera, model.cameras.size(), "camera", "camera");
+    index(node.skin, model.skins.size(), "skin", "skin");
     if (node.skin >= 0 && node.mesh < 0)
         context.fail(ptr("nodes", i, "skin"), "a skin needs a mesh on the same node");
-    checkNumbers(node.weights, node.weights.size(), ptr("nodes", i, "weights"), context);
+    numbers(node.weights, node.weights.size(), "weights");
     if (!node.weights.empty()) {
         const std::size_t targets =
             node.mesh >= 0 ? morphTargetCount(model.meshes[std::size_t(node.mesh)]) : 0;
@@ -143,20 +155,23 @@ std::vector<int> validateGraph(const tinygltf::Model& model, const Context& cont
     checkDepth(links, context);
     context.check(
         [&] { checkIndex(model.defaultScene, model.scenes.size(), "/scene", "scene", context); });
+    // seenIn[node] is the last scene that listed it: one array for all scenes, not a set per
+    // scene (a node allocated apiece). Pointers are made only for a message.
+    std::vector<std::size_t> seenIn(n, SIZE_MAX);
     for (std::size_t s = 0; s < model.scenes.size(); ++s) {
-        std::set<int> seen;
         const std::vector<int>& roots = model.scenes[s].nodes;
         for (std::size_t k = 0; k < roots.size(); ++k) {
             context.check([&] {
-                const std::string at = ptr("scenes", s, "nodes", k);
-                checkIndex(roots[k], n, at, "node", context, false);
+                const auto at = [&] { return ptr("scenes", s, "nodes", k); };
+                if (indexFails(roots[k], n, false))
+                    checkIndex(roots[k], n, at(), "node", context, false);
                 if (parent[std::size_t(roots[k])] >= 0) {
-                    context.fail(at, "node " + std::to_string(roots[k]) + " is a child of node " +
-                                         std::to_string(parent[std::size_t(roots[k])]) +
-                                         ", so it cannot be a scene root");
+                    context.fail(at(), "node " + std::to_string(roots[k]) + " is a child of node " +
+                                           std::to_string(parent[std::size_t(roots[k])]) +
+                                           ", so it cannot be a scene root");
                 }
-                if (!seen.insert(roots[k]).second)
-                    context.fail(at, "node " + std::to_string(roots[k]) + " is listed twice");
+                if (std::exchange(seenIn[std::size_t(roots[k])], s) == s)
+                    context.fail(at(), "node " + std::to_string(roots[k]) + " is listed twice");
             });
         }
     }
@@ -488,11 +503,19 @@ std::size_t morphTargetCount(const tinygltf::Mesh& mesh) {
     return mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
 }
 
+bool indexFails(int index, std::size_t size, bool optional) {
+    return !(index == -1 && optional) && (index < 0 || std::size_t(index) >= size);
+}
+
+bool numbersFail(const std::vector<double>& values, std::size_t size, bool required) {
+    if ((required || !values.empty()) && values.size() != size)
+        return true;
+    return !std::all_of(values.begin(), values.end(), json::fitsFloat);
+}
+
 void checkIndex(int index, std::size_t size, const std::string& pointer, std::string_view kind,
                 const Context& context, bool optional) {
-    if (index == -1 && optional)
-        return;
-    if (index < 0 || std::size_t(index) >= size) {
+    if (indexFails(index, size, optional)) {
         context.fail(pointer, std::string(kind) + " " + std::to_string(index) +
                                   " does not exist (there are " + str(size) + ")");
     }

@@ -51,6 +51,10 @@ void checkIndex(int index, std::size_t size, const std::string& pointer, std::st
 // `required`).
 void checkNumbers(const std::vector<double>& values, std::size_t size, const std::string& pointer,
                   const Context& context, bool required = false);
+// Whether checkIndex() / checkNumbers() would fail, without the pointer: checks run for every
+// node test first, so that the pointer string is made only for a message.
+bool indexFails(int index, std::size_t size, bool optional = true);
+bool numbersFail(const std::vector<double>& values, std::size_t size, bool required = false);
 // Fails unless `value` is finite and in [low, high].
 void checkRange(double value, double low, double high, const std::string& pointer,
                 const Context& context);
