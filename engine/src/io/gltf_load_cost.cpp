@@ -1,10 +1,11 @@
 // The glTF document's load estimate (kMaxGltfJsonLoadBytes). A value is held several times over
-// while a model loads: in our parsed document, in tinygltf's (both alive while tinygltf parses),
-// in tinygltf's model when it knows the property, as a tinygltf::Value too in extras and
-// extensions, and in the scene. What each costs was measured (peak RSS of `sg validate`, less
-// that of a small file, over the count) on a file of millions of the cheapest text that makes
-// it, in the place where it costs most (docs/gltf.md has the table); the sum of what the values
-// cost bounds the peak from above, since the document's copies are gone before the scene is built.
+// while a model loads: in our parsed document, in tinygltf's (both were alive while tinygltf parsed
+// when this was measured; ours is now freed first, so the estimate errs high), in tinygltf's model
+// when it knows the property, as a tinygltf::Value too in extras and extensions, and in the scene.
+// What each costs was measured (peak RSS of `sg validate`, less that of a small file, over the
+// count) on a file of millions of the cheapest text that makes it, in the place where it costs most
+// (docs/gltf.md has the table); the sum of what the values cost bounds the peak from above, since
+// the document's copies are gone before the scene is built.
 #include "io/gltf_load_cost.hpp"
 
 #include <array>

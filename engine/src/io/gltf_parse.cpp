@@ -408,29 +408,32 @@ ParsedGltf parseGltf(std::span<const std::uint8_t> bytes, const Context& context
     const std::string_view text =
         binary ? chunks.json
                : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
-    // parser of extras, which recurses per level, sees the text; so is the load estimate, before
-    // our document is built past it.
-    json::Json document =
-        json::parseJsonDocument(text, context.source,
-                                {kMaxGltfFileBytes, kMaxGltfJsonDepth, &gltfLoadCost,
-                                 kMaxGltfJsonLoadBytes, "kMaxGltfJsonLoadBytes"});
-    if (!document.is_object())
-        context.fail("", "expected an object, got " + std::string(json::describeKind(document)));
     ExternalFiles files;
     files.read = context.files;
-    checkUri(document, "buffers", files, context);
-    checkUri(document, "images", files, context);
-    checkBeforeTinygltf(document, binary, context);
-
     ParsedGltf parsed;
     std::vector<std::uint8_t> stub;
     std::span<const std::uint8_t> glb = bytes;
-    if (binary) {
-        if (const std::uint64_t length = binChunkBufferLength(document, chunks, context)) {
-            parsed.binChunk = chunks.bin.first(std::size_t(length));
-            stub = glbWithStubBinChunk(document);
-            glb = stub;
+    {
+        // Depth is checked while parsing (nlohmann's parser does not recurse), before tinygltf's
+        // parser of extras, which recurses per level, sees the text; so is the load estimate,
+        // before our document is built past it. The document serves only the checks before
+        // tinygltf: it is freed before tinygltf builds its own, so the two are never held at once.
+        json::Json document =
+            json::parseJsonDocument(text, context.source,
+                                    {kMaxGltfFileBytes, kMaxGltfJsonDepth, &gltfLoadCost,
+                                     kMaxGltfJsonLoadBytes, "kMaxGltfJsonLoadBytes"});
+        if (!document.is_object())
+            context.fail("",
+                         "expected an object, got " + std::string(json::describeKind(document)));
+        checkUri(document, "buffers", files, context);
+        checkUri(document, "images", files, context);
+        checkBeforeTinygltf(document, binary, context);
+        if (binary) {
+            if (const std::uint64_t length = binChunkBufferLength(document, chunks, context)) {
+                parsed.binChunk = chunks.bin.first(std::size_t(length));
+                stub = glbWithStubBinChunk(document);
+                glb = stub;
+            }
         }
     }
     // tinygltf refuses the rules checked above without a pointer, or reads the refused files:
