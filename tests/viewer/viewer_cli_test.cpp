@@ -32,40 +32,45 @@ struct ViewerRun {
     }
 };
 
-TEST(ViewerOutputs, ScreenshotOverATextureIsAUsageError) {
-    const ViewerRun viewer;
-    const sg::test::CommandOutcome run =
-        viewer.run("textured.gltf --frames 1 --screenshot tex.png");
-    EXPECT_EQ(run.status, 2) << run.out;
-    EXPECT_EQ(run.out,
-              "sgview: --screenshot 'tex.png' is a file the scene reads ('tex.png'): writing it "
-              "would destroy the input (see sgview --help)\n");
-    EXPECT_EQ(viewer.bytes("tex.png"), viewer.bytes(fs::path(SG_DIFF_DIR) / "base.png"));
-}
+// {name, arguments, the whole output, the input file the output names}: each run exits 2 and
+// leaves that input as it was.
+struct OutputCase {
+    const char* name;
+    const char* args;
+    const char* out;
+    const char* input;
+};
+const OutputCase kOutputCases[] = {
+    {"screenshot over a texture", "textured.gltf --frames 1 --screenshot tex.png",
+     "sgview: --screenshot 'tex.png' is a file the scene reads ('tex.png'): writing it would "
+     "destroy the input (see sgview --help)\n",
+     "tex.png"},
+    {"screenshot over a model's texture through a link",
+     "textured_scene.json --frames 1 --screenshot link_tex.png",
+     "sgview: --screenshot 'link_tex.png' is a file the scene reads ('tex.png'): writing it "
+     "would destroy the input (see sgview --help)\n",
+     "tex.png"},
+    {"dump over a scene file's model", "textured_scene.json --frames 1 --dump textured.gltf",
+     "sgview: --dump 'textured.gltf' is a file the scene reads ('textured.gltf'): writing it "
+     "would destroy the input (see sgview --help)\n",
+     "textured.gltf"},
+    {"dump over a model's buffer", "textured.gltf --frames 1 --dump ./tri.bin",
+     "sgview: --dump './tri.bin' is a file the scene reads ('tri.bin'): writing it would "
+     "destroy the input (see sgview --help)\n",
+     "tri.bin"},
+};
 
-TEST(ViewerOutputs, ScreenshotOverAModelsTextureByALinkIsAUsageError) {
-    const ViewerRun viewer;
-    const sg::test::CommandOutcome run =
-        viewer.run("textured_scene.json --frames 1 --screenshot link_tex.png");
-    EXPECT_EQ(run.status, 2) << run.out;
-    EXPECT_EQ(run.out,
-              "sgview: --screenshot 'link_tex.png' is a file the scene reads ('tex.png'): writing "
-              "it would destroy the input (see sgview --help)\n");
-}
-
-TEST(ViewerOutputs, DumpOverAModelOrBufferIsAUsageError) {
-    const ViewerRun viewer;
-    sg::test::CommandOutcome run =
-        viewer.run("textured_scene.json --frames 1 --dump textured.gltf");
-    EXPECT_EQ(run.status, 2) << run.out;
-    EXPECT_EQ(run.out,
-              "sgview: --dump 'textured.gltf' is a file the scene reads ('textured.gltf'): "
-              "writing it would destroy the input (see sgview --help)\n");
-    run = viewer.run("textured.gltf --frames 1 --dump ./tri.bin");
-    EXPECT_EQ(run.status, 2) << run.out;
-    EXPECT_EQ(run.out,
-              "sgview: --dump './tri.bin' is a file the scene reads ('tri.bin'): writing it "
-              "would destroy the input (see sgview --help)\n");
+TEST(ViewerOutputs, AnOutputOverAFileTheSceneReadsIsAUsageError) {
+    for (const OutputCase& c : kOutputCases) {
+        SCOPED_TRACE(c.name);
+        const ViewerRun viewer;
+        const std::string before = viewer.bytes(c.input);
+        ASSERT_FALSE(before.empty());
+        const sg::test::CommandOutcome run = viewer.run(c.args);
+        EXPECT_EQ(run.status, 2) << run.out;
+        EXPECT_EQ(run.out, c.out);
+        EXPECT_EQ(viewer.bytes(c.input), before);
+    }
 }
 
 }  // namespace
