@@ -56,7 +56,7 @@ const std::string kArm = R"([{"name": "A", "model": "arm.gltf"}])";
 // clang-format off
 const std::vector<Case> kCases = {
     // The model's path.
-    {"MissingModelFile", withNodes(R"([{"name": "A", "model": "nope.gltf"}])"), "/nodes/0/model: 'nope.gltf': no such file"},
+    {"MissingModelFile", withNodes(R"([{"name": "A", "model": "nope.gltf"}])"), "/nodes/0/model: 'nope.gltf': no such file (looked for '{dir}/nope.gltf')"},
     {"ParentFolder", withNodes(R"([{"name": "A", "model": "../gltf/arm.gltf"}])"),
      "/nodes/0/model: '../gltf/arm.gltf': '..' is not allowed: a model must stay inside the scene file's folder"},
     {"ParentFolderInside", withNodes(R"([{"name": "A", "model": "x/../arm.gltf"}])"),
@@ -267,15 +267,19 @@ TEST(SceneFileModel, ASceneFileInTheCurrentFolderFindsItsModels) {
     fs::copy_file(kDir + "/arm.gltf", folder / "arm.gltf");
     const fs::path before = fs::current_path();
     fs::current_path(folder);
+    const std::string here = fs::current_path().string();  // where the models are looked for
     struct Row {
         const char* model;
         std::string outcome;
     };
     const std::vector<Row> rows = {
         {"arm.gltf", "loaded"},
-        {"nope.gltf", "s.json: /nodes/0/model: 'nope.gltf': no such file"},
-        {"sub/nope.gltf", "s.json: /nodes/0/model: 'sub/nope.gltf': no such file"},
-        {"./nope.gltf", "s.json: /nodes/0/model: './nope.gltf': no such file"},
+        {"nope.gltf",
+         "s.json: /nodes/0/model: 'nope.gltf': no such file (looked for '" + here + "/nope.gltf')"},
+        {"sub/nope.gltf", "s.json: /nodes/0/model: 'sub/nope.gltf': no such file (looked for '" +
+                              here + "/sub/nope.gltf')"},
+        {"./nope.gltf", "s.json: /nodes/0/model: './nope.gltf': no such file (looked for '" + here +
+                            "/nope.gltf')"},
         {"../arm.gltf",
          "s.json: /nodes/0/model: '../arm.gltf': '..' is not allowed: a model must stay inside "
          "the scene file's folder"},
@@ -310,9 +314,44 @@ TEST(SceneFileModel, ASceneFileOpenedThroughALinkFindsModelsNextToTheLink) {
     const fs::path link = folder / "linked" / "s.json";
     const auto load = [&] { return loadSceneFile(link, BehaviourRegistry::withBuiltins()); };
     EXPECT_TRUE(test::throwsError(load, ErrorCode::ParseError,
-                                  link.string() + ": /nodes/0/model: 'arm.gltf': no such file"));
+                                  link.string() +
+                                      ": /nodes/0/model: 'arm.gltf': no such file (looked for '" +
+                                      (folder / "linked" / "arm.gltf").string() + "')"));
     fs::copy_file(kDir + "/arm.gltf", folder / "linked" / "arm.gltf");
     EXPECT_TRUE(load().find("A/Base/Arm/Hand"));
+}
+
+// Every path that names no model says, absolute, where it was looked for: what the file wrote,
+// in the scene file's folder, with "./" dropped. Read from another working directory, the path
+// as written does not tell that folder.
+TEST(SceneFileModel, APathThatNamesNoModelSaysWhereItLooked) {
+    namespace fs = std::filesystem;
+    const test::TempFolder folder;
+    fs::create_directories(folder / "scenes" / "folder.gltf");
+    fs::copy_file(kDir + "/arm.gltf", folder / "arm.gltf");
+    fs::create_symlink("../arm.gltf", folder / "scenes" / "outside.gltf");
+    const std::string scenes = (folder / "scenes").string();
+    struct Row {
+        const char* model;
+        std::string message;
+    };
+    const std::vector<Row> rows = {
+        {"./sub/nope.gltf",
+         "'./sub/nope.gltf': no such file (looked for '" + scenes + "/sub/nope.gltf')"},
+        {"folder.gltf",
+         "'folder.gltf': not a regular file (looked for '" + scenes + "/folder.gltf')"},
+        {"outside.gltf", "'outside.gltf': resolves outside the scene file's folder (looked for '" +
+                             scenes + "/outside.gltf')"},
+    };
+    const fs::path file = folder / "scenes" / "s.json";
+    for (const Row& row : rows) {
+        std::ofstream(file) << withNodes(R"([{"name": "A", "model": ")" + std::string(row.model) +
+                                         R"("}])");
+        EXPECT_TRUE(test::throwsError(
+            [&] { loadSceneFile(file, BehaviourRegistry::withBuiltins()); }, ErrorCode::ParseError,
+            file.string() + ": /nodes/0/model: " + row.message))
+            << row.model;
+    }
 }
 
 TEST(SceneFileModel, TheAssetSceneLoads) {

@@ -279,9 +279,27 @@ sg_scene_data_test(validate orbit_cycle 0
                    "^warning: orbit_cycle.json: /nodes/1/behaviours/0/objectToOrbit: 'B' is moved by a behaviour of 'B', which follows 'A' in turn \\(the references form a cycle, which no order of the frame satisfies\\), so this one sees it where it was a step before\nwarning: orbit_cycle.json: /nodes/3/behaviours/0/objectToOrbit: 'D/Kid' is moved by a behaviour of 'D', which follows 'C' in turn [^\n]*\nok\n$"
                    orbit_cycle.json)
 # A scene file named without a folder looks for its models in the current folder.
+string(REGEX REPLACE "([][+.*?()^$|\\])" "\\\\\\1" SG_SCENE_DATA_REGEX "${SG_SCENE_DATA}")
 sg_scene_data_test(validate missing_model_here 1
-                   "error: missing_model.json: /nodes/0/model: 'nope.gltf': no such file"
+                   "^error: missing_model.json: /nodes/0/model: 'nope.gltf': no such file \\(looked for '${SG_SCENE_DATA_REGEX}/nope.gltf'\\)\n$"
                    missing_model.json)
+# Named from another folder, it still looks next to itself, and each command that reads scene
+# files says where it looked.
+foreach(command dump validate render)
+    set(shown "sg ${command}: ")
+    set(args ${command}|scenes/missing_model.json)
+    if(command STREQUAL "validate")
+        set(shown "error: ")
+    elseif(command STREQUAL "render")
+        set(args ${args}|-o|${SG_RENDER_OUT}/missing_model.png)
+    endif()
+    add_test(NAME cli.${command}.missing_model_elsewhere
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sg> "-DARGS=${args}" -DEXPECT_EXIT=1
+                     "-DEXPECT_OUTPUT=^${shown}scenes/missing_model.json: /nodes/0/model: 'nope.gltf': no such file \\(looked for '${SG_SCENE_DATA_REGEX}/nope.gltf'\\)\n$"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data)
+    set_tests_properties(cli.${command}.missing_model_elsewhere PROPERTIES LABELS cli)
+endforeach()
 
 # sg render: exit statuses (0 written, 1 failed, 2 usage) and messages; what it draws is checked
 # by tests/golden, and two tests here check that the tool draws the same (sg diff against a

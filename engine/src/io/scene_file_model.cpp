@@ -14,6 +14,26 @@ namespace {
 
 using json::JsonValue;
 
+// Where the file system was asked for the model, absolute and quoted: the folder is the scene
+// file's (the link's, for a scene opened through one), which a reader of the message, perhaps in
+// another working directory, cannot tell from the path as written. Lexically normal ("./" and
+// doubled separators dropped; ".." was refused before). In full unless the path as written is so
+// long that its own quotation was cut.
+std::string triedPath(const std::filesystem::path& folder, const std::string& path) {
+    std::error_code error;
+    std::filesystem::path base = std::filesystem::absolute(folder.empty() ? "." : folder, error);
+    if (error)
+        base = folder;
+    const std::string tried = (base / path).lexically_normal().string();
+    if (path.size() > kQuotedBytes)
+        return inQuotes(tried);
+    std::string out;
+    out += '\'';
+    out += printable(tried);
+    out += '\'';
+    return out;
+}
+
 // The same rules as for a glTF's file URIs: relative, no "..", resolving (symbolic links
 // followed) inside the folder to a regular file.
 std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOptions& options) {
@@ -36,7 +56,7 @@ std::filesystem::path resolveModelPath(const JsonValue& model, const SceneFileOp
     std::filesystem::path file = folder / path;  // not const: returned by move
     if (const std::string problem = io::fileInsideProblem(folder, file, "the scene file's folder");
         !problem.empty())
-        fail(problem);
+        fail(problem + " (looked for " + triedPath(folder, path) + ")");
     return file;
 }
 
