@@ -285,13 +285,15 @@ sg_scene_data_test(validate missing_model_here 1
                    missing_model.json)
 # Named from another folder, it still looks next to itself, and each command that reads scene
 # files says where it looked.
-foreach(command dump validate render)
+foreach(command dump validate render export)
     set(shown "sg ${command}: ")
     set(args ${command}|scenes/missing_model.json)
     if(command STREQUAL "validate")
         set(shown "error: ")
     elseif(command STREQUAL "render")
         set(args ${args}|-o|${SG_RENDER_OUT}/missing_model.png)
+    elseif(command STREQUAL "export")
+        set(args ${args}|-o|${SG_RENDER_OUT}/missing_model.glb)
     endif()
     add_test(NAME cli.${command}.missing_model_elsewhere
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:sg> "-DARGS=${args}" -DEXPECT_EXIT=1
