@@ -33,7 +33,7 @@ line through a pipe and read its answer before sending the next.
                   [7.016709298534876e-15, 180.0, 0.0], with --digits 6 as [0.0, 180.0, 0.0]).
                   Trailing zeros are dropped (one is kept after the point), and what rounds to
                   0 is 0, never -0. Rounding comes last: an angle just below 360 or 180 may
-                  show as 360.0 or 180.0. Ids are echoed as written. Also --digits=N.
+                  show as 360.0 or 180.0. Ids are not rounded. Also --digits=N.
 
 Exit status: 0 every line answered, 1 a line failed (its error is in the output) or stdin could
 not be read (a folder, say) or stdout not written, 2 usage error.
