@@ -218,7 +218,7 @@ void gpuUpload(benchmark::State& state) {
         for (const sg::MeshComponent& mesh : scene.meshes().values()) {
             for (const sg::MeshPrimitive& primitive : mesh.asset->primitives) {
                 uploaded.push_back(std::make_unique<sg::render::GpuPrimitive>(
-                    gpu.gl, primitive.geometry, "gltf_import_bench"));
+                    gpu.gl, *primitive.geometry, "gltf_import_bench"));
             }
         }
         gpu.gl.Finish();

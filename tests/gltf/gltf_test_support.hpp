@@ -82,7 +82,7 @@ inline const MeshData& primitiveGeometry(Scene& scene, const std::string& path,
                                          std::size_t primitive = 0) {
     const MeshComponent* mesh = scene.meshes().find(scene.find(path).handle());
     EXPECT_NE(mesh, nullptr) << path;
-    return mesh->asset->primitives.at(primitive).geometry;
+    return *mesh->asset->primitives.at(primitive).geometry;
 }
 
 // Overwrites bytes of the binary buffer at a bufferView's start.

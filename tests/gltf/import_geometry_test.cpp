@@ -99,6 +99,45 @@ TEST(GltfImport, PrimitivesSharingVerticesKeepOnlyThoseTheyUse) {
     EXPECT_EQ(other.indices, (std::vector<std::uint32_t>{2, 0, 3, 3, 0, 1}));
 }
 
+// Primitives with the same accessors and mode (sg export writes a shape's vertices once for all
+// its colours) share one MeshData, whatever their material and mesh; one that differs in a
+// single accessor, or in its mode, has its own.
+TEST(GltfImport, PrimitivesWithTheSameAccessorsShareTheirGeometry) {
+    GltfBuilder b;
+    const int positions = b.addAccessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int normals = b.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+    const int indices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
+    const int otherIndices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
+    const json attributes = {{"POSITION", positions}, {"NORMAL", normals}};
+    b.doc["materials"] = json::array({json::object(), json::object()});
+    const struct {
+        const char* name;
+        int indices;
+        int mode;
+        int material;
+    } nodes[] = {{"Red", indices, 4, 0},
+                 {"Green", indices, 4, 1},
+                 {"Reindexed", otherIndices, 4, 0},
+                 {"Points", indices, 0, 0}};
+    for (const auto& n : nodes) {
+        const int mesh = b.addMesh(attributes, n.indices, n.mode);
+        b.doc["meshes"][mesh]["primitives"][0]["material"] = n.material;
+        b.addRoot(b.addNode({{"name", n.name}, {"mesh", mesh}}));
+    }
+    Scene scene = load(b);
+    const auto primitive = [&](const char* name) -> const MeshPrimitive& {
+        return scene.meshes()
+            .find(scene.find(std::string("test/") + name).handle())
+            ->asset->primitives.at(0);
+    };
+    EXPECT_EQ(primitive("Red").geometry, primitive("Green").geometry);
+    EXPECT_NE(primitive("Red").material, primitive("Green").material);
+    EXPECT_NE(primitive("Red").geometry, primitive("Reindexed").geometry);
+    EXPECT_NE(primitive("Red").geometry, primitive("Points").geometry);
+    EXPECT_EQ(primitive("Green").geometry->indices, (std::vector<std::uint32_t>{0, 1, 2}));
+    EXPECT_EQ(primitive("Reindexed").geometry->indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
 TEST(GltfImport, StripsLoopsAndFansBecomeLists) {
     GltfBuilder b;
     const int positions =

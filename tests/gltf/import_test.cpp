@@ -340,7 +340,7 @@ TEST(GltfImport, SkinsAndMorphWeights) {
     const MeshComponent& skinned = *scene.meshes().find(scene.find("test/Skinned").handle());
     EXPECT_EQ(skinned.morphWeights, std::vector<float>{0.75f});
     EXPECT_EQ(skinned.asset->defaultWeights, std::vector<float>{0.25f});
-    EXPECT_EQ(skinned.asset->primitives[0].geometry.morphTargets[0].positions[2],
+    EXPECT_EQ(skinned.asset->primitives[0].geometry->morphTargets[0].positions[2],
               glm::vec3(0, 0, 1));
     EXPECT_TRUE(scene.meshes().find(scene.find("test/Default").handle())->morphWeights.empty());
 }

@@ -30,32 +30,39 @@ std::string firstError(const std::string& text) {
     return imported;
 }
 
-// One accessor of 2^24 - 1 VEC3s with no bufferView (no byte in the file), used by 40
-// primitives without normals: the accessor is decoded once (201 MB), but each primitive expands
-// its vertices to one per corner (940 MB).
+// One accessor of 2^24 - 1 VEC3s with no bufferView (no byte in the file), used by two
+// primitives without normals (triangles and points: of one mode, they would share their
+// geometry): the accessor is decoded once (201 MB), but each primitive expands its vertices to
+// one per corner (940 MB).
 TEST(GltfLimits, DecodingBudgetIsCheckedBeforeDecoding) {
     json doc = {{"asset", {{"version", "2.0"}}},
                 {"scenes", {{{"nodes", {0}}}}},
                 {"nodes", {{{"mesh", 0}}}},
                 {"accessors", {{{"componentType", 5126}, {"count", 16777215}, {"type", "VEC3"}}}}};
     doc["meshes"] = {{{"primitives", json::array()}}};
-    for (int p = 0; p < 40; ++p)
-        doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", 0}}}});
+    for (int mode : {4, 0})
+        doc["meshes"][0]["primitives"].push_back(
+            {{"attributes", {{"POSITION", 0}}}, {"mode", mode}});
     EXPECT_EQ(firstError(doc.dump()),
               "test.gltf: /meshes/0/primitives/0: decoding the model up to here takes 1140850620 "
               "bytes, which exceeds the model's budget of 1073741824 bytes");
 }
 
 // Primitives that index 3 vertices of one accessor of `count` VEC3s without a bufferView (zeros:
-// no byte in the file), as POSITION and NORMAL.
+// no byte in the file), as POSITION and NORMAL, each through indices of its own (with the same
+// ones they would share their geometry).
 std::string sharedVertices(int primitives, int count) {
     GltfBuilder b;
-    const int indices = b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR");
     b.doc["accessors"].push_back({{"componentType", 5126}, {"count", count}, {"type", "VEC3"}});
     const int vertices = int(b.doc["accessors"].size()) - 1;
-    const int mesh = b.addMesh({{"POSITION", vertices}, {"NORMAL", vertices}}, indices);
-    for (int p = 1; p < primitives; ++p)
-        b.doc["meshes"][mesh]["primitives"].push_back(b.doc["meshes"][mesh]["primitives"][0]);
+    const json attributes = {{"POSITION", vertices}, {"NORMAL", vertices}};
+    const int mesh =
+        b.addMesh(attributes, b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR"));
+    for (int p = 1; p < primitives; ++p) {
+        b.doc["meshes"][mesh]["primitives"].push_back(
+            {{"attributes", attributes},
+             {"indices", b.addAccessor(std::vector<std::uint16_t>{0, 1, 2}, "SCALAR")}});
+    }
     b.addRoot(b.addNode({{"mesh", mesh}}));
     return b.gltf();
 }
@@ -90,6 +97,28 @@ TEST(GltfLimits, PickingOutVerticesCountsWhatItHolds) {
     b.addRoot(b.addNode({{"mesh", mesh}}));
     EXPECT_EQ(firstError(b.gltf()),
               "test.gltf: /meshes/0/primitives/0: decoding the model up to here takes 1140850904 "
+              "bytes, which exceeds the model's budget of 1073741824 bytes");
+}
+
+// Primitives of two meshes with the same accessors (sg export's one shape in two colours) are
+// decoded once, and counted once: 999 vertices' POSITION and NORMAL (one accessor without a
+// bufferView, 11,988 bytes decoded) and 31,968 for the primitive. A third mesh, 2^24 points of
+// POSITION and COLOR_0 without normals (1.48 GB), then goes past the budget on top of those
+// 43,956 bytes, not 75,924.
+TEST(GltfLimits, SharedGeometryCountsOnce) {
+    GltfBuilder b;
+    const auto unbacked = [&](int count, const char* type) {
+        b.doc["accessors"].push_back({{"componentType", 5126}, {"count", count}, {"type", type}});
+        return int(b.doc["accessors"].size()) - 1;
+    };
+    const int small = unbacked(999, "VEC3");
+    for (int copy = 0; copy < 2; ++copy)
+        b.addRoot(b.addNode({{"mesh", b.addMesh({{"POSITION", small}, {"NORMAL", small}})}}));
+    const int big = b.addMesh(
+        {{"POSITION", unbacked(1 << 24, "VEC3")}, {"COLOR_0", unbacked(1 << 24, "VEC4")}}, -1, 0);
+    b.addRoot(b.addNode({{"mesh", big}}));
+    EXPECT_EQ(firstError(b.gltf()),
+              "test.gltf: /meshes/2/primitives/0: decoding the model up to here takes 1476438964 "
               "bytes, which exceeds the model's budget of 1073741824 bytes");
 }
 

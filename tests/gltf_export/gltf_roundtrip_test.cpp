@@ -24,7 +24,9 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "gltf_export/gltf_file.hpp"
 #include "sg/io/gltf_export.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/input_script.hpp"
 #include "sg/io/scene_file.hpp"
 #include "sg/io/scene_loader.hpp"
@@ -111,6 +113,32 @@ TEST(GltfRoundTrip, AmbientAndBackgroundComeBack) {
     const Scene imported = loadScene(out, BehaviourRegistry::withBuiltins());
     EXPECT_EQ(imported.ambient, original.ambient);
     EXPECT_EQ(imported.background, original.background);
+}
+
+// Built-in shapes' vertices are written once per shape, for all their colours; the importer
+// shares what the file shares, and the next export writes it once again: export, import and
+// export give the same buffer (it grew by a copy per colour each round, and a file of 60,000
+// spheres did not load back).
+TEST(GltfRoundTrip, SharedGeometryIsWrittenOnceAgain) {
+    Scene original;
+    for (int i = 0; i < 4; ++i) {
+        MeshComponent sphere;
+        sphere.mesh = i < 3 ? BuiltinMesh::Sphere : BuiltinMesh::Cube;
+        sphere.color = glm::vec3(0.25f * float(i), 0.5f, 1.0f);
+        original.meshes().set(original.create("S" + std::to_string(i)).handle(), sphere);
+    }
+    const std::vector<std::uint8_t> bytes = encodeGltf(original, GltfContainer::Binary);
+    const test::GltfFile first = test::parseGltfBytes(bytes);
+    Scene imported = importGltfFromMemory(bytes, "spheres.glb");
+    const auto geometry = [&](const char* name) {
+        return imported.meshes().find(imported.find(name).handle())->asset->primitives[0].geometry;
+    };
+    EXPECT_EQ(geometry("spheres/S0"), geometry("spheres/S2"));
+    EXPECT_NE(geometry("spheres/S0"), geometry("spheres/S3"));
+    const test::GltfFile second = test::parseGltfBytes(encodeGltf(imported, GltfContainer::Binary));
+    EXPECT_EQ(second.bin.size(), first.bin.size());
+    EXPECT_EQ(second.json["accessors"].size(), first.json["accessors"].size());
+    EXPECT_EQ(second.json["meshes"].size(), 4u);
 }
 
 TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {

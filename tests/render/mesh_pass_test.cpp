@@ -1,7 +1,8 @@
-// The glTF pass's GPU caches: one upload per primitive and per image use, and entries dropped
+// The glTF pass's GPU caches: one upload per geometry and per image use, and entries dropped
 // once the asset is freed (the renderer holds weak references only).
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
 
 #include "pbr_scenes.hpp"
@@ -36,6 +37,19 @@ TEST(MeshPass, UploadsEachPrimitiveAndImageUseOnce) {
     p.pass.prepare(sg::test::orthoFrame(items));  // the next frame uploads nothing new
     EXPECT_EQ(p.pass.cachedPrimitives(), 1u);
     EXPECT_EQ(p.pass.cachedTextures(), 2u);
+}
+
+// Geometry that meshes share (a glTF file's primitives with the same accessors, each mesh of
+// another material) is one upload.
+TEST(MeshPass, SharedGeometryIsUploadedOnce) {
+    Pass p;
+    const auto red = sg::test::meshOf(sg::test::quad(), sg::test::unlit(glm::vec4(1, 0, 0, 1)));
+    auto green = std::make_shared<sg::Mesh>(*red);
+    green->primitives[0].material =
+        std::make_shared<const sg::Material>(sg::test::unlit(glm::vec4(0, 1, 0, 1)));
+    const std::vector<MeshDrawItem> items = {sg::test::itemOf(red), sg::test::itemOf(green)};
+    p.pass.prepare(sg::test::orthoFrame(items));
+    EXPECT_EQ(p.pass.cachedPrimitives(), 1u);
 }
 
 TEST(MeshPass, DropsTheCopiesOfFreedAssets) {

@@ -8,7 +8,9 @@
 // a bufferView costs nothing in the file, so a file of a few kilobytes could otherwise ask for any
 // amount of memory.
 #include <algorithm>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "io/gltf_validate.hpp"
@@ -74,9 +76,14 @@ std::size_t listIndices(int mode, std::size_t n) {
 class Budget {
   public:
     Budget(const tinygltf::Model& model, const Context& context)
-        : model_(model), context_(context), uses_(vertexAccessorUses(model)) {}
+        : model_(model),
+          context_(context),
+          uses_(vertexAccessorUses(model)),
+          same_(sameGeometryAs(model)) {}
 
     void primitive(std::size_t m, std::size_t p) {
+        if (same_[m][p] != PrimitiveAt{m, p})
+            return;  // shares an earlier primitive's geometry
         const tinygltf::Primitive& primitive = model_.meshes[m].primitives[p];
         const auto position = primitive.attributes.find("POSITION");
         if (position == primitive.attributes.end())
@@ -158,17 +165,37 @@ class Budget {
     const tinygltf::Model& model_;
     const Context& context_;
     std::vector<int> uses_;
+    std::vector<std::vector<PrimitiveAt>> same_;
     std::vector<bool> counted_ = std::vector<bool>(model_.accessors.size(), false);
     std::size_t total_ = 0;
 };
 
 }  // namespace
 
+std::vector<std::vector<PrimitiveAt>> sameGeometryAs(const tinygltf::Model& model) {
+    const auto less = [](const tinygltf::Primitive* a, const tinygltf::Primitive* b) {
+        return std::tie(a->attributes, a->indices, a->mode, a->targets) <
+               std::tie(b->attributes, b->indices, b->mode, b->targets);
+    };
+    std::map<const tinygltf::Primitive*, PrimitiveAt, decltype(less)> first(less);
+    std::vector<std::vector<PrimitiveAt>> out(model.meshes.size());
+    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+        const std::vector<tinygltf::Primitive>& primitives = model.meshes[m].primitives;
+        out[m].reserve(primitives.size());
+        for (std::size_t p = 0; p < primitives.size(); ++p)
+            out[m].push_back(first.try_emplace(&primitives[p], PrimitiveAt{m, p}).first->second);
+    }
+    return out;
+}
+
 std::vector<int> vertexAccessorUses(const tinygltf::Model& model) {
     std::vector<int> uses(model.accessors.size(), 0);
-    for (const tinygltf::Mesh& mesh : model.meshes) {
-        for (const tinygltf::Primitive& primitive : mesh.primitives) {
-            forEachVertexAccessor(primitive, [&](int accessor, std::size_t) {
+    const std::vector<std::vector<PrimitiveAt>> same = sameGeometryAs(model);
+    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+        for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
+            if (same[m][p] != PrimitiveAt{m, p})
+                continue;
+            forEachVertexAccessor(model.meshes[m].primitives[p], [&](int accessor, std::size_t) {
                 if (accessor >= 0 && std::size_t(accessor) < uses.size())
                     ++uses[std::size_t(accessor)];
             });

@@ -90,7 +90,7 @@ void checkSkins(const tinygltf::Model& model, const std::vector<int>& nodes,
         }
         const Mesh& mesh = *prepared.meshes[std::size_t(n.mesh)];
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            for (const glm::u16vec4& joints : mesh.primitives[p].geometry.joints) {
+            for (const glm::u16vec4& joints : mesh.primitives[p].geometry->joints) {
                 const std::size_t top = std::max({joints.x, joints.y, joints.z, joints.w});
                 if (top >= skin.joints.size()) {
                     context.fail(ptr("meshes", n.mesh, "primitives", p, "attributes", "JOINTS_0"),

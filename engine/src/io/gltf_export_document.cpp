@@ -211,7 +211,7 @@ class DocumentBuilder {
     static std::size_t morphTargetCount(const MeshComponent& mesh) {
         std::size_t count = 0;
         for (const MeshPrimitive& p : mesh.asset->primitives)
-            count = std::max(count, p.geometry.morphTargets.size());
+            count = std::max(count, p.geometry->morphTargets.size());
         return count;
     }
 

@@ -83,6 +83,7 @@ class MeshWriter {
     std::map<std::pair<BuiltinMesh, int>, int> builtinMeshes_;
     std::map<ColorKey, int> builtinMaterials_;
     std::unordered_map<const Mesh*, int> assetMeshes_;
+    std::unordered_map<const MeshData*, Json> assetPrimitives_;  // without material
     std::unordered_map<const Material*, int> assetMaterials_;
     std::unordered_map<const Texture*, int> texturesByAddress_;
     std::unordered_map<const Image*, int> imagesByAddress_;

@@ -203,9 +203,9 @@ int MeshWriter::meshFor(const MeshComponent& component, const Transform& node) {
         if (mesh.primitives.empty())
             throw Error(ErrorCode::InvalidArgument, what + ": no primitives");
         // glTF: every primitive has as many morph targets, and the weights are one per target.
-        const std::size_t targets = mesh.primitives[0].geometry.morphTargets.size();
+        const std::size_t targets = mesh.primitives[0].geometry->morphTargets.size();
         for (std::size_t i = 1; i < mesh.primitives.size(); ++i) {
-            const std::size_t count = mesh.primitives[i].geometry.morphTargets.size();
+            const std::size_t count = mesh.primitives[i].geometry->morphTargets.size();
             if (count != targets) {
                 throw Error(ErrorCode::InvalidArgument,
                             what + ": primitive " + std::to_string(i) + " has " +
@@ -225,7 +225,17 @@ int MeshWriter::meshFor(const MeshComponent& component, const Transform& node) {
         Json primitives = Json::array();
         for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
             const MeshPrimitive& p = mesh.primitives[i];
-            Json json = primitive(p.geometry, what + " primitive " + std::to_string(i));
+            // Geometry that meshes share (the importer shares what a file's accessors do) is
+            // written once, so that import and export again keeps the file's size.
+            auto written = assetPrimitives_.find(p.geometry.get());
+            if (written == assetPrimitives_.end()) {
+                written =
+                    assetPrimitives_
+                        .emplace(p.geometry.get(),
+                                 primitive(*p.geometry, what + " primitive " + std::to_string(i)))
+                        .first;
+            }
+            Json json = written->second;
             if (p.material)
                 json["material"] = material(*p.material);
             primitives.push_back(std::move(json));

@@ -271,15 +271,27 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
     std::vector<std::shared_ptr<const Mesh>> meshes;
     meshes.reserve(model.meshes.size());
     VertexAccessors accessors(parsed, context);
+    const std::vector<std::vector<PrimitiveAt>> same = sameGeometryAs(model);
+    std::vector<std::vector<std::shared_ptr<const MeshData>>> decoded(model.meshes.size());
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const tinygltf::Mesh& source = model.meshes[m];
         auto mesh = std::make_shared<Mesh>();
         mesh->name = source.name;
+        decoded[m].resize(source.primitives.size());
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             MeshPrimitive& primitive = mesh->primitives.emplace_back();
-            // Collecting, a primitive that fails is left empty (nothing is built then).
-            context.check(
-                [&] { primitive.geometry = preparePrimitive(parsed, accessors, m, p, context); });
+            std::shared_ptr<const MeshData>& geometry = decoded[m][p];
+            geometry = decoded[same[m][p].mesh][same[m][p].primitive];
+            // Collecting, a primitive that fails is left empty (nothing is built then), and one
+            // that shares its geometry is decoded, and reported, again.
+            if (geometry == nullptr) {
+                context.check([&] {
+                    geometry = std::make_shared<const MeshData>(
+                        preparePrimitive(parsed, accessors, m, p, context));
+                });
+            }
+            if (geometry != nullptr)
+                primitive.geometry = geometry;
             const int material = source.primitives[p].material;
             if (material >= 0)
                 primitive.material = materials[std::size_t(material)];

@@ -40,7 +40,18 @@ void checkDecodingBudget(const tinygltf::Model& model, const Context& context);
 // target (gltf_vertex_accessors.hpp decodes one used more than once only once), and whether one
 // of a primitive's is used more than once: such a primitive keeps only the vertices its indices
 // use (gltf_mesh.cpp), so that primitives sharing a vertex buffer do not each hold all of it.
+// A primitive whose geometry is another's (the same attribute, index and morph target accessors
+// and mode; the material aside) is not decoded or counted again: the meshes share the first
+// one's MeshData (sg export writes a shape's vertices once for all its colours).
 std::vector<int> vertexAccessorUses(const tinygltf::Model& model);
+struct PrimitiveAt {
+    std::size_t mesh = 0;
+    std::size_t primitive = 0;
+    bool operator==(const PrimitiveAt&) const = default;
+};
+// Per mesh and primitive: the first primitive, in file order, with the same geometry (itself
+// when there is none before it).
+std::vector<std::vector<PrimitiveAt>> sameGeometryAs(const tinygltf::Model& model);
 bool sharesVertexAccessors(const tinygltf::Primitive& primitive, const std::vector<int>& uses);
 
 // Fails unless `index` names one of `size` objects of `kind` ("accessor"); -1 (absent) passes

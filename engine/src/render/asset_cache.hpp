@@ -1,5 +1,5 @@
-// render/asset_cache.hpp (private): GPU copies of shared CPU assets (meshes, images), keyed by
-// the asset's address and a small variant number (a primitive index, sRGB or linear).
+// render/asset_cache.hpp (private): GPU copies of shared CPU assets (geometry, images), keyed by
+// the asset's address and a small variant number (sRGB or linear).
 //
 // Assets are immutable and shared (std::shared_ptr<const T>), so the address names the content
 // for as long as the asset lives. The cache holds only a weak_ptr to each asset: it never keeps

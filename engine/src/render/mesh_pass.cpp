@@ -134,8 +134,9 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
     }
 
     const MeshPrimitive& primitive = item.mesh->primitives[item.primitive];
-    const GpuPrimitive& gpu = primitives_.get(item.mesh, int(item.primitive), [&] {
-        return std::make_unique<GpuPrimitive>(gl_, primitive.geometry,
+    // Keyed by the geometry, which meshes may share (one upload for every material it is drawn in).
+    const GpuPrimitive& gpu = primitives_.get(primitive.geometry, 0, [&] {
+        return std::make_unique<GpuPrimitive>(gl_, *primitive.geometry,
                                               std::string(kWhere) + ": " + label());
     });
     Draw draw;

@@ -77,7 +77,7 @@ class MeshPass {
     std::unique_ptr<PbrProgram> program_;
     std::unique_ptr<SamplerObjects> samplers_;
     std::unique_ptr<GpuTexture> white_;  // 1x1, stands in for missing textures
-    AssetCache<Mesh, GpuPrimitive> primitives_;
+    AssetCache<MeshData, GpuPrimitive> primitives_;
     AssetCache<Image, GpuTexture> textures_;
     GLuint itemBuffer_ = 0;
     GLuint itemTexture_ = 0;

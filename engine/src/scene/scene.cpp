@@ -24,7 +24,7 @@ Bounds localBounds(const MeshComponent& mesh) {
         mesh.morphWeights.empty() ? mesh.asset->defaultWeights : mesh.morphWeights;
     Bounds box;
     for (const MeshPrimitive& primitive : mesh.asset->primitives) {
-        const MeshData& geometry = primitive.geometry;
+        const MeshData& geometry = *primitive.geometry;
         const std::size_t targets = std::min(weights.size(), geometry.morphTargets.size());
         for (std::size_t v = 0; v < geometry.positions.size(); ++v) {
             // Where the renderer draws the vertex: its position plus each target's weighted

@@ -2,11 +2,13 @@
 //
 // A Mesh is glTF's mesh: primitives, each with its own geometry and material, plus default morph
 // weights. Meshes are immutable once built and shared (std::shared_ptr<const Mesh>) by every
-// node that instances them, so a renderer can key its GPU copies by the Mesh's address.
+// node that instances them, and so is each primitive's geometry, so a renderer can key its GPU
+// copies by the geometry's address.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -17,8 +19,19 @@
 
 namespace sg {
 
+// The geometry is immutable and shared too: glTF meshes whose primitives use the same accessors
+// (one shape's vertices under several materials, as sg export writes them) hold one MeshData,
+// which memory, the import's budget and the renderer's GPU copies count once.
 struct MeshPrimitive {
-    MeshData geometry;
+    MeshPrimitive() = default;
+    MeshPrimitive(MeshData data, std::shared_ptr<const Material> material = nullptr)
+        : geometry(std::make_shared<const MeshData>(std::move(data))),
+          material(std::move(material)) {}
+    MeshPrimitive(std::shared_ptr<const MeshData> geometry,
+                  std::shared_ptr<const Material> material)
+        : geometry(std::move(geometry)), material(std::move(material)) {}
+
+    std::shared_ptr<const MeshData> geometry = std::make_shared<const MeshData>();  // never null
     std::shared_ptr<const Material> material;  // null: glTF's default material
 };
 
