@@ -13,6 +13,7 @@
 #include "command_scene.hpp"
 #include "commands.hpp"
 #include "input_files.hpp"
+#include "sg/behaviours/gltf_animation.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_export.hpp"
 #include "sg/io/input_script.hpp"
@@ -165,6 +166,31 @@ std::size_t channelCount(const BakedAnimation& animation) {
     return n;
 }
 
+// Without --bake the motion is left out: said at the time, not only in the docs. "" when the
+// scene has no behaviour.
+std::string unbakedMotionWarning(Scene& scene) {
+    if (scene.behaviourCount() == 0)
+        return "";
+    std::size_t clips = 0, others = 0;
+    for (Transform node : scene.transforms().hierarchyOrder()) {
+        for (const Behaviour* behaviour : scene.behavioursOf(node)) {
+            if (const auto* animation = dynamic_cast<const GltfAnimation*>(behaviour))
+                clips += animation->clips.size();
+            else
+                ++others;
+        }
+    }
+    std::string what;
+    if (clips > 0)
+        what = counted(clips, "animation clip");
+    if (others > 0)
+        what += (what.empty() ? "" : " and ") + counted(others, "behaviour");
+    if (what.empty())
+        return "";
+    return "warning: " + what + " left out (glTF holds no behaviours: the scene is written " +
+           "as it loaded); use --bake T0:T1 to write the motion as an animation";
+}
+
 }  // namespace
 
 int runExport(Arguments args) {
@@ -194,6 +220,10 @@ int runExport(Arguments args) {
             animation = bakeAnimation(scene, bake);
             for (const std::string& warning : warnings)
                 reportError("export", "warning: " + warning);
+        }
+        if (!options.bake) {
+            if (const std::string warning = unbakedMotionWarning(scene); !warning.empty())
+                reportError("export", warning);
         }
         GltfExportOptions exportOptions;
         exportOptions.animation = animation ? &*animation : nullptr;

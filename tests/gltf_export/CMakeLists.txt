@@ -62,6 +62,14 @@ sg_export_test(bake_time_digits 0
 sg_export_test(weights_not_baked 0
                "warning: bakeAnimation\\(\\): GltfAnimation on 'skinned_animated', clip 'animation0', channel 2: the morph weights of 'skinned_animated/Skinned' are not baked"
                ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/skinned_animated.gltf --bake 0:1 -o skinned.glb)
+# Without --bake the motion is left out, and the export says so: a glTF file's clips, a scene
+# file's behaviours.
+sg_export_test(clips_left_out 0
+               "^sg export: wrote noanim.gltf \\([0-9]+ nodes, [0-9]+ bytes\\)\nsg export: warning: 1 animation clip left out \\(glTF holds no behaviours: the scene is written as it loaded\\); use --bake T0:T1 to write the motion as an animation\n$"
+               ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/skinned_animated.gltf -o noanim.gltf)
+sg_export_test(behaviours_left_out 0
+               "\nsg export: warning: 5 behaviours left out \\(glTF holds no behaviours"
+               ${SG_EXPORT_SCENES}/simple_solar.json -o still_solar.glb)
 sg_export_test(no_scene 2 "sg export: give a scene file \\(see sg export --help\\)" -o x.glb)
 sg_export_test(two_scenes 2 "too many arguments \\('b.json'\\): give one scene file"
                a.json b.json -o x.glb)

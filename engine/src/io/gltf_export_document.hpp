@@ -51,8 +51,10 @@ class MeshWriter {
   public:
     MeshWriter(BufferBuilder& buffer, const std::string& where) : buffer_(buffer), where_(where) {}
 
-    // The glTF mesh index for a node's MeshComponent; `node` names it in messages (its path is
-    // only built for one: it costs O(depth), and a deep chain has a mesh on every node).
+    // The glTF mesh index for a node's MeshComponent; `node` names it in messages. Its path is
+    // built for each built-in shape's node (the colour check's message) and for an imported
+    // mesh's first node: O(depth) each, the depth at most kMaxGltfNodeDepth, as build() checks
+    // before it writes any node.
     int meshFor(const MeshComponent& component, const Transform& node);
 
     // Moves "meshes", "materials", "textures", "images", "samplers" (the non-empty ones) into
