@@ -141,6 +141,23 @@ TEST(GltfRoundTrip, SharedGeometryIsWrittenOnceAgain) {
     EXPECT_EQ(second.json["meshes"].size(), 4u);
 }
 
+// The glTF scene's name is written back, so that a file exported from a scene picked by name
+// offers it by that name too.
+TEST(GltfRoundTrip, TheScenesNameComesBack) {
+    Scene named;
+    named.create("Empty");
+    named.name = "Day";
+    const std::vector<std::uint8_t> bytes = encodeGltf(named, GltfContainer::Json);
+    EXPECT_EQ(test::parseGltfBytes(bytes).json["scenes"][0]["name"], "Day");
+    GltfImportOptions options;
+    options.scene = std::string("Day");
+    const Scene imported = importGltfFromMemory(bytes, "day.gltf", {}, options);
+    EXPECT_EQ(imported.name, "Day");
+    EXPECT_FALSE(test::parseGltfBytes(encodeGltf(Scene(), GltfContainer::Json))
+                     .json["scenes"][0]
+                     .contains("name"));
+}
+
 TEST(GltfRoundTrip, BakedMotionReplaysTheBehavioursAtTheKeys) {
     constexpr double kEnd = 4.0;
     // Key times (30 fps), the last one (the clip's duration) included: a looping clip shows its

@@ -369,6 +369,7 @@ void readSceneExtras(Scene& scene, const tinygltf::Model& model, int chosen,
                      const Context& context) {
     if (chosen < 0)
         return;
+    scene.name = model.scenes[std::size_t(chosen)].name;
     // (tinygltf's Value::Get() asserts that the value is an object: asked in that order.)
     const tinygltf::Value& extras = model.scenes[std::size_t(chosen)].extras;
     if (!extras.IsObject() || !extras.Has("sg") || !extras.Get("sg").IsObject())

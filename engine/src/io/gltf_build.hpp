@@ -31,8 +31,9 @@ LoadedGltf loadGltf(std::span<const std::uint8_t> bytes, const Context& context,
 int buildGltfScene(Scene& scene, const Transform& parent, const LoadedGltf& loaded,
                    const GltfSceneChoice& choice, const Context& context);
 
-// What sg's exporter keeps in scenes[chosen].extras.sg (ambient and background, sRGB), read back
-// into `scene`; for a file imported as a scene of its own, not into another one.
+// The chosen scene's name, and what sg's exporter keeps in scenes[chosen].extras.sg (ambient and
+// background, sRGB), read back into `scene`; for a file imported as a scene of its own, not into
+// another one.
 void readSceneExtras(Scene& scene, const tinygltf::Model& model, int chosen,
                      const Context& context);
 

@@ -65,6 +65,8 @@ class DocumentBuilder {
         for (Transform root : scene_.transforms().roots())
             roots.push_back(index_.at(root.handle()));
         Json sceneJson = Json::object();
+        if (!scene_.name.empty())
+            sceneJson["name"] = scene_.name;
         if (!roots.empty())
             sceneJson["nodes"] = std::move(roots);
         // Not glTF, but lets a reader that knows us restore what glTF has no place for.

@@ -141,6 +141,9 @@ class Scene {
     // Unity's Camera.main: the first camera in hierarchy order; null when there is none. O(1) for
     // one camera; with several, a walk of the hierarchy up to the first of them.
     Transform mainCamera();
+    // The glTF scene's name when the scene is a glTF file's ("" otherwise, or unnamed), which
+    // sg export writes back, so that --scene NAME picks it from the exported file too.
+    std::string name;
     glm::vec3 ambient{0.2f};                   // sRGB ambient light colour
     glm::vec3 background{0.19f, 0.3f, 0.47f};  // sRGB clear colour (Unity's default skybox blue)
 
