@@ -4,10 +4,13 @@ set(SG_EXPORT_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes)
 set(SG_EXPORT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 add_executable(gltf_export_tests gltf_writer_test.cpp gltf_writer_material_test.cpp
-               gltf_bake_test.cpp gltf_roundtrip_test.cpp)
+               gltf_writer_limits_test.cpp gltf_bake_test.cpp gltf_roundtrip_test.cpp)
 target_link_libraries(gltf_export_tests PRIVATE sg::engine nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main sg_build_flags)
 target_include_directories(gltf_export_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# gltf_writer_limits_test.cpp reaches the size limit through a private seam
+# (io/gltf_export_document.hpp).
+target_include_directories(gltf_export_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(gltf_export_tests PRIVATE SG_SCENES_DIR="${SG_EXPORT_SCENES}"
                            SG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/scenes"
                            SG_EXPORT_TEST_DATA="${SG_EXPORT_DATA}")

@@ -460,9 +460,10 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
     ortho.projection = CameraComponent::Projection::Orthographic;
     ortho.farPlane = std::numeric_limits<float>::infinity();
     endless.cameras().set(endless.create("Ortho").handle(), ortho);
-    EXPECT_TRUE(
-        test::throwsError([&] { encodeGltf(endless, GltfContainer::Binary); }, ErrorCode::NonFinite,
-                          "encodeGltf(): node 'Ortho': camera has a NaN or infinite value"));
+    EXPECT_TRUE(test::throwsError(
+        [&] { encodeGltf(endless, GltfContainer::Binary); }, ErrorCode::NonFinite,
+        "encodeGltf(): node 'Ortho': orthographic camera has an infinite far plane, and glTF "
+        "needs a finite zfar for one (only a perspective camera may leave it out)"));
 
     // Numbers beyond glTF's ranges as sg's validator reads them: the file would not load.
     const struct {

@@ -8,9 +8,11 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "io/gltf_export_document.hpp"
 #include "sg/core/error.hpp"
+#include "sg/io/gltf_import.hpp"
 #include "sg/io/whole_file.hpp"
 
 namespace sg {
@@ -63,16 +65,27 @@ void appendU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
         out.push_back(std::uint8_t(v >> shift));
 }
 
-std::vector<std::uint8_t> glb(const gltfexport::GltfDocument& document, const std::string& where) {
+// The export never writes a file the importer refuses for its size (kMaxGltfFileBytes, well
+// under the 4 GiB a .glb's 32-bit length can say).
+void refuseOversized(std::size_t bytes, bool atLeast, std::size_t maxFileBytes,
+                     const std::string& where) {
+    if (bytes <= maxFileBytes)
+        return;
+    throw Error(ErrorCode::Unsupported, where + ": the file would be " +
+                                            (atLeast ? "at least " : "") + std::to_string(bytes) +
+                                            " bytes, more than the " +
+                                            std::to_string(maxFileBytes) +
+                                            " that sg reads of a glTF file; split the scene");
+}
+
+std::vector<std::uint8_t> glb(const gltfexport::GltfDocument& document, std::size_t maxFileBytes,
+                              const std::string& where) {
     std::string json = dumpJson(document.json, -1);
     json.resize((json.size() + 3) & ~std::size_t(3), ' ');  // JSON chunk padded with spaces
     const std::size_t binPadded = (document.bin.size() + 3) & ~std::size_t(3);
     const std::size_t total = 12 + 8 + json.size() + (document.bin.empty() ? 0 : 8 + binPadded);
-    if (total > std::numeric_limits<std::uint32_t>::max()) {
-        throw Error(ErrorCode::Unsupported, where + ": " + std::to_string(total) +
-                                                " bytes is more than a .glb can hold (4 GiB); "
-                                                "split the scene");
-    }
+    static_assert(kMaxGltfFileBytes <= std::numeric_limits<std::uint32_t>::max());
+    refuseOversized(total, false, maxFileBytes, where);  // callers pass at most kMaxGltfFileBytes
     std::vector<std::uint8_t> out;
     out.reserve(total);
     appendU32(out, kGlbMagic);
@@ -126,8 +139,13 @@ void refuseNonFinite(const Json& json, const std::string& where) {
                 where + ": " + at + node + ": NaN or infinite, which glTF cannot hold");
 }
 
-std::vector<std::uint8_t> encode(const Scene& scene, GltfContainer container,
-                                 const GltfExportOptions& options, const std::string& where) {
+}  // namespace
+
+namespace gltfexport {
+
+std::vector<std::uint8_t> encodeWithin(const Scene& scene, GltfContainer container,
+                                       const GltfExportOptions& options, const std::string& where,
+                                       std::size_t maxFileBytes) {
     // TransformTree's traversal is non-const only because it may rebuild its layout cache;
     // nothing observable about the scene changes here.
     Scene& readable = const_cast<Scene&>(scene);
@@ -135,21 +153,27 @@ std::vector<std::uint8_t> encode(const Scene& scene, GltfContainer container,
     refuseNonFinite(document.json, where);
     if (!document.bin.empty()) {
         Json buffer = {{"byteLength", document.bin.size()}};
-        if (container == GltfContainer::Json)
-            buffer["uri"] = "data:application/octet-stream;base64," + base64(document.bin);
+        if (container == GltfContainer::Json) {
+            // The buffer's text alone may be over the limit: refused before it is made.
+            constexpr std::string_view kPrefix = "data:application/octet-stream;base64,";
+            refuseOversized(kPrefix.size() + (document.bin.size() + 2) / 3 * 4, true, maxFileBytes,
+                            where);
+            buffer["uri"] = std::string(kPrefix) + base64(document.bin);
+        }
         document.json["buffers"] = Json::array({std::move(buffer)});
     }
     if (container == GltfContainer::Binary)
-        return glb(document, where);
+        return glb(document, maxFileBytes, where);
     const std::string text = dumpJson(document.json, 2) + "\n";
+    refuseOversized(text.size(), false, maxFileBytes, where);
     return {text.begin(), text.end()};
 }
 
-}  // namespace
+}  // namespace gltfexport
 
 std::vector<std::uint8_t> encodeGltf(const Scene& scene, GltfContainer container,
                                      const GltfExportOptions& options) {
-    return encode(scene, container, options, "encodeGltf()");
+    return gltfexport::encodeWithin(scene, container, options, "encodeGltf()", kMaxGltfFileBytes);
 }
 
 void exportGltf(const Scene& scene, const std::filesystem::path& out,
@@ -162,7 +186,8 @@ void exportGltf(const Scene& scene, const std::filesystem::path& out,
                                                 "' (expected .gltf or .glb)");
     }
     const GltfContainer container = ext == ".glb" ? GltfContainer::Binary : GltfContainer::Json;
-    const std::vector<std::uint8_t> bytes = encode(scene, container, options, where);
+    const std::vector<std::uint8_t> bytes =
+        gltfexport::encodeWithin(scene, container, options, where, kMaxGltfFileBytes);
     writeWholeFile(out, std::as_bytes(std::span(bytes)), where, MissingFolders::Create);
 }
 

@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "io/gltf_export_document.hpp"
+#include "io/gltf_node_trs.hpp"
 #include "sg/core/error.hpp"
 #include "sg/io/gltf_import.hpp"
 #include "sg/io/lens_limits.hpp"
@@ -164,12 +165,27 @@ class DocumentBuilder {
         }
         if (t != glm::vec3(0.0f))
             json["translation"] = vec3Json(t);
+        TRS<float> written{t, quatXYZW(0.0f, 0.0f, 0.0f, 1.0f), s};
         if (r != glm::quat(1.0f, 0.0f, 0.0f, 0.0f)) {
             const glm::quat u = unitQuaternion(r);
             json["rotation"] = {jsonNumber(u.x), jsonNumber(u.y), jsonNumber(u.z), jsonNumber(u.w)};
+            written.rotation = u;
         }
         if (s != glm::vec3(1.0f))
             json["scale"] = vec3Json(s);
+        // Finite TRS can still multiply to an infinite world matrix (scales of 1e30 on a node
+        // and its parent), which the importer refuses: computed as it computes it, parents
+        // first (hierarchy order), under the identity its file's root node has.
+        const Transform parent = node.parent();
+        worlds_.push_back(gltf::worldOf(
+            parent ? worlds_[std::size_t(index_.at(parent.handle()))] : affine::identity(),
+            written));
+        if (const std::string problem = gltf::worldProblem(worlds_.back()); !problem.empty()) {
+            fail(ErrorCode::OutOfRange, node,
+                 "world matrix overflows 32-bit floats (" + problem +
+                     "): the translations and scales of the node and its ancestors are too "
+                     "large together, and glTF readers (sg's among them) refuse the file");
+        }
 
         const TransformHandle handle = node.handle();
         if (const MeshComponent* mesh = scene_.meshes().find(handle)) {
@@ -233,6 +249,12 @@ class DocumentBuilder {
                                  c.farPlane == std::numeric_limits<float>::infinity();
         const float values[5] = {c.verticalFov, c.orthoHalfHeight, c.aspect, c.nearPlane,
                                  infiniteFar ? 0.0f : c.farPlane};
+        if (c.projection == CameraComponent::Projection::Orthographic &&
+            c.farPlane == std::numeric_limits<float>::infinity()) {
+            fail(ErrorCode::NonFinite, node,
+                 "orthographic camera has an infinite far plane, and glTF needs a finite zfar "
+                 "for one (only a perspective camera may leave it out)");
+        }
         if (!isFinite(values))
             fail(ErrorCode::NonFinite, node, "camera has a NaN or infinite value");
         if (c.farPlane <= c.nearPlane || c.aspect < 0.0f)
@@ -373,6 +395,7 @@ class DocumentBuilder {
     MeshWriter meshes_;
     std::vector<Transform> order_;
     NodeIndex index_;
+    std::vector<affine::Affine> worlds_;  // of the nodes written so far, as the importer has them
     std::unordered_map<TransformHandle, const BakedTrack*> tracks_;
     Json cameras_ = Json::array();
     Json lights_ = Json::array();

@@ -35,6 +35,12 @@ struct GltfDocument {
 GltfDocument buildDocument(Scene& scene, const GltfExportOptions& options,
                            const std::string& where);
 
+// encodeGltf() with the file size limit as a parameter (kMaxGltfFileBytes there, which the
+// importer holds files to), so that tests can reach it without writing a gibibyte.
+std::vector<std::uint8_t> encodeWithin(const Scene& scene, GltfContainer container,
+                                       const GltfExportOptions& options, const std::string& where,
+                                       std::size_t maxFileBytes);
+
 // "<field> 2 is outside glTF's range (0 to 1)": the refusal of a number `sg validate` would
 // refuse, the same words for nodes' cameras and lights and for materials.
 std::string outsideGltfRange(const char* field, double value, double low, double high);

@@ -81,7 +81,8 @@ std::string trsProblem(const TRS<float>& trs) {
     return "";
 }
 
-// "translation (inf, 0, 0)": the first non-finite column of a world matrix, "" for none.
+}  // namespace
+
 std::string worldProblem(const affine::Affine& world) {
     static constexpr const char* kNames[] = {"x axis", "y axis", "z axis"};
     if (!finite(affine::translation(world)))
@@ -93,7 +94,10 @@ std::string worldProblem(const affine::Affine& world) {
     return "";
 }
 
-}  // namespace
+affine::Affine worldOf(const affine::Affine& parentWorld, const TRS<float>& local) {
+    return affine::multiply(
+        parentWorld, affine::compose(local.translation, stored(local.rotation), local.scale));
+}
 
 std::vector<char> animatedNodes(const tinygltf::Model& model) {
     std::vector<char> animated(model.nodes.size(), 0);
@@ -212,9 +216,7 @@ void checkWorldMatrices(const tinygltf::Model& model, const std::vector<int>& pa
         if (!nodeOk[i])
             continue;  // reported by its own checks; its numbers are not to be trusted
         const NodeTrs trs = nodeTrs(model, i, animated[i]);
-        affine::Affine world = affine::multiply(
-            pending.parentWorld,
-            affine::compose(trs.outer.translation, stored(trs.outer.rotation), trs.outer.scale));
+        affine::Affine world = worldOf(pending.parentWorld, trs.outer);
         if (trs.form == NodeTrs::Form::KeptMatrix) {
             world = affine::multiply(
                 world, affine::compose(glm::vec3(0.0f), stored(trs.inner), glm::vec3(1.0f)));

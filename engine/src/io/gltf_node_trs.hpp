@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "io/gltf_context.hpp"
+#include "scene/affine.hpp"
 #include "sg/math/trs.hpp"
 
 namespace sg::gltf {
@@ -47,6 +48,12 @@ std::string shortRotationProblem(std::span<const double, 4> q, bool floats);
 // (a matrix with shear whose singular values overflow, say).
 void checkNodeTrs(const tinygltf::Model& model, std::size_t index, bool animated,
                   const Context& context);
+
+// A node's world matrix as the engine makes it from the node's TRS (its rotation normalized as
+// Transform::setLocalRotation() does), and the first non-finite part of one, as "translation
+// (inf, 0, 0)" ("" for none). The exporter checks what it writes with these too.
+affine::Affine worldOf(const affine::Affine& parentWorld, const TRS<float>& local);
+std::string worldProblem(const affine::Affine& world);
 
 // Every node's world matrix, computed as the engine computes it (float, parent * local, each
 // local T * R * S; a file's scene roots under an identity), finite: each node whose world matrix

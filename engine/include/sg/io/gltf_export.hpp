@@ -94,7 +94,9 @@ struct GltfExportOptions {
 // The file's bytes. Throws InvalidArgument for data glTF cannot hold (an inconsistent mesh, a
 // camera, light or material number outside glTF's range as sg's validator reads files, a skin
 // joint outside the scene, a node with both a directional and a punctual light), NonFinite
-// naming the node or mesh with a NaN or infinite value, Unsupported for a .glb over 4 GiB.
+// naming the node or mesh with a NaN or infinite value, OutOfRange for a node deeper than
+// kMaxGltfNodeDepth or whose world matrix overflows floats, Unsupported for a file over
+// kMaxGltfFileBytes: nothing that sg's importer would refuse.
 // The scene is only read (its tree may rebuild its layout cache, as any traversal does).
 std::vector<std::uint8_t> encodeGltf(const Scene& scene, GltfContainer container,
                                      const GltfExportOptions& options = {});
