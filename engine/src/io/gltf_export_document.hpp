@@ -35,6 +35,12 @@ struct GltfDocument {
 GltfDocument buildDocument(Scene& scene, const GltfExportOptions& options,
                            const std::string& where);
 
+// encodeGltf() with the file size limit as a parameter (kMaxGltfFileBytes there, which the
+// importer holds files to), so that tests can reach it without writing a gibibyte.
+std::vector<std::uint8_t> encodeWithin(const Scene& scene, GltfContainer container,
+                                       const GltfExportOptions& options, const std::string& where,
+                                       std::size_t maxFileBytes);
+
 // "<field> 2 is outside glTF's range (0 to 1)": the refusal of a number `sg validate` would
 // refuse, the same words for nodes' cameras and lights and for materials.
 std::string outsideGltfRange(const char* field, double value, double low, double high);
@@ -51,8 +57,10 @@ class MeshWriter {
   public:
     MeshWriter(BufferBuilder& buffer, const std::string& where) : buffer_(buffer), where_(where) {}
 
-    // The glTF mesh index for a node's MeshComponent; `node` names it in messages (its path is
-    // only built for one: it costs O(depth), and a deep chain has a mesh on every node).
+    // The glTF mesh index for a node's MeshComponent; `node` names it in messages. Its path is
+    // built for each built-in shape's node (the colour check's message) and for an imported
+    // mesh's first node: O(depth) each, the depth at most kMaxGltfNodeDepth, as build() checks
+    // before it writes any node.
     int meshFor(const MeshComponent& component, const Transform& node);
 
     // Moves "meshes", "materials", "textures", "images", "samplers" (the non-empty ones) into
@@ -83,6 +91,7 @@ class MeshWriter {
     std::map<std::pair<BuiltinMesh, int>, int> builtinMeshes_;
     std::map<ColorKey, int> builtinMaterials_;
     std::unordered_map<const Mesh*, int> assetMeshes_;
+    std::unordered_map<const MeshData*, Json> assetPrimitives_;  // without material
     std::unordered_map<const Material*, int> assetMaterials_;
     std::unordered_map<const Texture*, int> texturesByAddress_;
     std::unordered_map<const Image*, int> imagesByAddress_;
