@@ -17,6 +17,14 @@
 //   paired/render_vs_floor/10000
 //                               stress/render and the floor in turns, timed each iteration,
 //                               so that both see the same machine load; reports their ratio.
+//   paired/render_vs_floor/10000/4_more_lights
+//                               the same with four further lights (two point, a spot and a
+//                               directional light) beside the key light: the shader's light loop.
+//   paired/pbr_vs_floor/144/key_light, paired/pbr_vs_floor/144/4_more_lights
+//                               a frame of 144 glTF (PBR) spheres in a 16x9 grid over the middle
+//                               quarter of the picture, against the same floor in turns; the PBR
+//                               shader's cost per pixel, under the key light alone and with four
+//                               more lights.
 // glFinish ends every GL case: llvmpipe draws in threads, and a frame is done when it is drawn,
 // not when render() returns. No readback: that is the same for every case and the floor.
 // After the runs a summary prints the ratios of the stress cases to the floor, from this run.
@@ -28,16 +36,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -49,6 +58,7 @@
 #include "sg/math/euler.hpp"
 #include "sg/math/look_rotation.hpp"
 #include "sg/platform/osmesa/osmesa_context.hpp"
+#include "sg/render/camera.hpp"
 #include "sg/render/gl_functions.hpp"
 #include "sg/render/renderer.hpp"
 #include "sg/render/scene_frame.hpp"
@@ -335,14 +345,16 @@ BENCHMARK(floorSingleDraw)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// render() and the floor in turns, each iteration timing both (in alternating order), so that
-// both see the same load: on a shared machine the separate cases above can each catch a
+// render() of `frame` and the floor in turns, each iteration timing both (in alternating order),
+// so that both see the same load: on a shared machine the separate cases above can each catch a
 // different neighbour's compile. The counters are mean milliseconds and their ratio.
-void pairedRenderVsFloor(benchmark::State& state) {
+void pairedWithFloor(benchmark::State& state, const sg::render::Frame& frame) {
     using Clock = std::chrono::steady_clock;
     Stress& s = Stress::get();
     const Floor floor(s.gl, s.frame.frame, s.renderer.samples());
     floor.draw();
+    s.renderer.render(frame);  // llvmpipe compiles the variants this frame needs
+    s.gl.Finish();
     double renderSeconds = 0.0, floorSeconds = 0.0;
     bool renderFirst = true;
     for (auto _ : state) {
@@ -352,7 +364,7 @@ void pairedRenderVsFloor(benchmark::State& state) {
             return std::chrono::duration<double>(Clock::now() - start).count();
         };
         const auto renderOnce = [&] {
-            s.renderer.render(s.frame.frame);
+            s.renderer.render(frame);
             s.gl.Finish();
         };
         double r = 0.0, f = 0.0;
@@ -373,8 +385,120 @@ void pairedRenderVsFloor(benchmark::State& state) {
     state.counters["floor_ms"] = floorSeconds / n * 1e3;
     state.counters["ratio"] = renderSeconds / floorSeconds;
 }
+
+// Four lights beside the key light, over the stress scene's disc (radius 4..40, the camera at
+// (0, 38, 52)) and reaching all of it, so that every pixel runs the loop over them in full.
+std::vector<sg::render::PunctualLight> fourMoreLights() {
+    using Light = sg::render::PunctualLight;
+    Light pointA, pointB, spot, directional;
+    pointA.position = glm::vec3(-20.0f, 10.0f, 10.0f);
+    pointA.color = glm::vec3(1.0f, 0.6f, 0.3f);
+    pointA.intensity = 200.0f;
+    pointB.position = glm::vec3(20.0f, 10.0f, -10.0f);
+    pointB.color = glm::vec3(0.3f, 0.6f, 1.0f);
+    pointB.intensity = 200.0f;
+    pointB.range = 60.0f;
+    spot.type = Light::Type::Spot;
+    spot.position = glm::vec3(0.0f, 40.0f, 0.0f);
+    spot.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+    spot.intensity = 800.0f;
+    spot.innerConeAngle = 0.5f;
+    spot.outerConeAngle = 0.9f;
+    directional.type = Light::Type::Directional;
+    directional.direction = glm::vec3(1.0f, -1.0f, -1.0f);
+    directional.color = glm::vec3(0.2f, 0.2f, 0.3f);
+    return {pointA, pointB, spot, directional};
+}
+
+void pairedRenderVsFloor(benchmark::State& state) {
+    pairedWithFloor(state, Stress::get().frame.frame);
+}
 BENCHMARK(pairedRenderVsFloor)
     ->Name("paired/render_vs_floor/10000")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+
+void pairedRenderMoreLightsVsFloor(benchmark::State& state) {
+    const std::vector<sg::render::PunctualLight> lights = fourMoreLights();
+    sg::render::Frame frame = Stress::get().frame.frame;
+    frame.lights = lights;
+    pairedWithFloor(state, frame);
+}
+BENCHMARK(pairedRenderMoreLightsVsFloor)
+    ->Name("paired/render_vs_floor/10000/4_more_lights")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+
+// --- PBR -------------------------------------------------------------------------------------
+
+// 144 glTF items: a sphere mesh with a plain metallic-roughness material (no textures), in a
+// 16x9 grid of touching spheres over the middle quarter of the 16:9 picture, seen head-on from
+// z = 10 under the stress scene's key light and ambient: the PBR shader runs for a quarter of
+// the pixels (the whole picture took llvmpipe over a second a frame, too few turns to time).
+struct PbrGrid {
+    std::shared_ptr<const sg::Mesh> mesh = makeMesh();
+    std::vector<sg::render::MeshDrawItem> items;
+    sg::render::Frame frame;
+
+    static std::shared_ptr<const sg::Mesh> makeMesh() {
+        auto material = std::make_shared<sg::Material>();
+        material->baseColorFactor = glm::vec4(0.8f, 0.7f, 0.6f, 1.0f);
+        material->metallicFactor = 0.3f;
+        material->roughnessFactor = 0.5f;
+        auto mesh = std::make_shared<sg::Mesh>();
+        mesh->name = "sphere";
+        mesh->primitives.push_back({sg::makeBuiltinMesh(sg::BuiltinMesh::Sphere), material});
+        return mesh;
+    }
+
+    PbrGrid() {
+        constexpr int kColumns = 16, kRows = 9;
+        for (int row = 0; row < kRows; ++row) {
+            for (int column = 0; column < kColumns; ++column) {
+                sg::render::MeshDrawItem item;
+                item.mesh = mesh;
+                const glm::vec3 centre(float(column) - 7.5f, float(row) - 4.0f, 0.0f);
+                item.world = glm::translate(glm::mat4(1.0f), centre);
+                items.push_back(item);
+            }
+        }
+        const sg::render::Frame& stress = Stress::get().frame.frame;
+        // 9 rows of 1 m over half the height from 10 m away: a field of view of 2 atan(0.92).
+        frame.view = sg::render::viewFromCameraWorld(
+            glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, 10.0f)));
+        frame.projection = sg::render::perspective(2.0f * std::atan(0.92f),
+                                                   float(kWidth) / float(kHeight), 0.1f, 100.0f);
+        frame.light = stress.light;
+        frame.ambient = stress.ambient;
+        frame.clearColor = stress.clearColor;
+        frame.meshItems = items;
+    }
+    static PbrGrid& get() {
+        static PbrGrid grid;
+        return grid;
+    }
+};
+
+void pairedPbrKeyLightVsFloor(benchmark::State& state) {
+    pairedWithFloor(state, PbrGrid::get().frame);
+}
+BENCHMARK(pairedPbrKeyLightVsFloor)
+    ->Name("paired/pbr_vs_floor/144/key_light")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+
+void pairedPbrMoreLightsVsFloor(benchmark::State& state) {
+    std::vector<sg::render::PunctualLight> lights = fourMoreLights();
+    // In front of the grid (16 m wide, at z = 0), the spot aimed at its centre.
+    for (sg::render::PunctualLight& light : lights)
+        light.position = light.position * glm::vec3(0.5f, 0.2f, 0.0f) + glm::vec3(0, 0, 8);
+    lights[2].direction = -lights[2].position;
+    sg::render::Frame frame = PbrGrid::get().frame;
+    frame.lights = lights;
+    pairedWithFloor(state, frame);
+}
+BENCHMARK(pairedPbrMoreLightsVsFloor)
+    ->Name("paired/pbr_vs_floor/144/4_more_lights")
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime();
 
@@ -390,8 +514,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                 continue;
             seconds_[run.benchmark_name()] = run.real_accumulated_time / double(run.iterations);
             if (run.counters.count("ratio") != 0) {
-                paired_ = Paired{run.counters.at("render_ms"), run.counters.at("floor_ms"),
-                                 run.counters.at("ratio")};
+                paired_.push_back({run.benchmark_name(), run.counters.at("render_ms"),
+                                   run.counters.at("floor_ms"), run.counters.at("ratio")});
             }
         }
     }
@@ -407,17 +531,18 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                                 it->second / floor->second);
             }
         }
-        if (paired_)
-            std::printf("paired, in turns: render %.2f ms, floor %.2f ms: %.2fx\n", paired_->render,
-                        paired_->floor, paired_->ratio);
+        for (const Paired& paired : paired_)
+            std::printf("paired, in turns: %s: render %.2f ms, floor %.2f ms: %.2fx\n",
+                        paired.name.c_str(), paired.render, paired.floor, paired.ratio);
     }
 
   private:
     struct Paired {
+        std::string name;
         double render, floor, ratio;
     };
     std::map<std::string, double> seconds_;
-    std::optional<Paired> paired_;
+    std::vector<Paired> paired_;
 };
 
 }  // namespace
