@@ -8,16 +8,24 @@
 uniform vec3 uKeyToLight;   // unit, from the surface toward the light
 uniform vec3 uKeyRadiance;  // colour * intensity
 
-// The further lights: type 0 directional, 1 point, 2 spot. Radiance is colour * intensity.
-// A black key light leaves its slot to them: kMaxShaderLights in all (light_uniforms.hpp).
-const int kMaxLights = 9;
+// The further lights, in a uniform block (std140, so that light_uniforms.cpp can lay it out):
+// 256 of 64 bytes fill the 16 KiB that OpenGL 3.3 guarantees a block (GL_MAX_UNIFORM_BLOCK_SIZE),
+// where the default block's guaranteed 1024 fragment components would hold a few dozen. Only
+// the first uLightCount are read. A black key light leaves its slot to them: kMaxShaderLights in
+// all (light_uniforms.hpp).
+const int kMaxLights = 256;
+struct Light {
+    vec3 position;   // world space; point and spot
+    float range;     // 0: unlimited
+    vec3 direction;  // unit, the way the light travels
+    int type;        // 0 directional, 1 point, 2 spot
+    vec3 radiance;   // colour * intensity
+    vec2 cone;       // spot: scale and offset on cos(angle)
+};
+layout(std140) uniform Lights {
+    Light uLights[kMaxLights];
+};
 uniform int uLightCount;
-uniform int uLightType[kMaxLights];
-uniform vec3 uLightPosition[kMaxLights];
-uniform vec3 uLightDirection[kMaxLights];  // unit, the way the light travels
-uniform vec3 uLightRadiance[kMaxLights];
-uniform float uLightRange[kMaxLights];      // 0: unlimited
-uniform vec2 uLightCone[kMaxLights];        // spot: scale and offset on cos(angle)
 
 // The glTF specification's recommended falloffs (KHR_lights_punctual).
 float rangeAttenuation(float distance, float range) {
@@ -27,8 +35,8 @@ float rangeAttenuation(float distance, float range) {
 }
 
 float spotAttenuation(vec3 toLight, int i) {
-    float cd = dot(uLightDirection[i], -toLight);
-    float t = clamp(cd * uLightCone[i].x + uLightCone[i].y, 0.0, 1.0);
+    float cd = dot(uLights[i].direction, -toLight);
+    float t = clamp(cd * uLights[i].cone.x + uLights[i].cone.y, 0.0, 1.0);
     return t * t;
 }
 
@@ -40,16 +48,16 @@ int lightCount() {
 // reaches the point (colour * intensity, times the falloffs of a point or spot light). False
 // for a point or spot light at the point itself, which has no direction.
 bool lightAt(int i, vec3 position, out vec3 toLight, out vec3 radiance) {
-    toLight = -uLightDirection[i];
+    toLight = -uLights[i].direction;
     float attenuation = 1.0;
-    if (uLightType[i] != 0) {
-        vec3 offset = uLightPosition[i] - position;
+    if (uLights[i].type != 0) {
+        vec3 offset = uLights[i].position - position;
         float distance = length(offset);
         if (distance <= 0.0) return false;
         toLight = offset / distance;
-        attenuation = rangeAttenuation(distance, uLightRange[i]);
-        if (uLightType[i] == 2) attenuation *= spotAttenuation(toLight, i);
+        attenuation = rangeAttenuation(distance, uLights[i].range);
+        if (uLights[i].type == 2) attenuation *= spotAttenuation(toLight, i);
     }
-    radiance = uLightRadiance[i] * attenuation;
+    radiance = uLights[i].radiance * attenuation;
     return true;
 }

@@ -34,9 +34,9 @@ GltfBuilder lamps(int points, double key = -1.0) {
     return b;
 }
 
-const std::string kTenLights =
-    "test.gltf: /scenes/0: the scene has 10 lights; the renderer draws at most 9, so it will not "
-    "render";
+const std::string kOneTooMany =
+    "test.gltf: /scenes/0: the scene has 257 lights; the renderer draws at most 256, so it will "
+    "not render";
 
 struct LightLimitCase {
     const char* name;
@@ -46,9 +46,9 @@ struct LightLimitCase {
 
 const std::vector<LightLimitCase>& lightLimitCases() {
     static const std::vector<LightLimitCase> list = {
-        {"NinePoints", lamps(9), {}},           {"TenPoints", lamps(10), {kTenLights}},
-        {"KeyAndEight", lamps(8, 1.0), {}},     {"KeyAndNine", lamps(9, 1.0), {kTenLights}},
-        {"BlackKeyAndNine", lamps(9, 0.0), {}},
+        {"Points256", lamps(256), {}},           {"Points257", lamps(257), {kOneTooMany}},
+        {"KeyAnd255", lamps(255, 1.0), {}},      {"KeyAnd256", lamps(256, 1.0), {kOneTooMany}},
+        {"BlackKeyAnd256", lamps(256, 0.0), {}}, {"Points12", lamps(12), {}},
     };
     return list;
 }

@@ -35,17 +35,18 @@ struct LightLimitCase {
     std::vector<std::string> warnings;
 };
 
-const std::string kTenLights =
-    "test.json: /nodes: the scene has 10 lights; the renderer draws at most 9, so it will not "
+const std::string kOneTooMany =
+    "test.json: /nodes: the scene has 257 lights; the renderer draws at most 256, so it will not "
     "render";
 
 const std::vector<LightLimitCase> kLightLimitCases = {
-    {"Nine", lightNodes(9), {}},
-    {"Ten", lightNodes(10), {kTenLights}},
-    {"TenWithABlackKey", lightNodes(10, 0.0), {}},
-    {"ElevenWithABlackKey", lightNodes(11, 0.0), {kTenLights}},
-    {"EightAndAModelLamp", lightNodes(8, 1.0, "pbr_scene.gltf"), {}},
-    {"NineAndAModelLamp", lightNodes(9, 1.0, "pbr_scene.gltf"), {kTenLights}},
+    {"Twelve", lightNodes(12), {}},
+    {"All256", lightNodes(256), {}},
+    {"OneMore", lightNodes(257), {kOneTooMany}},
+    {"OneMoreWithABlackKey", lightNodes(257, 0.0), {}},
+    {"TwoMoreWithABlackKey", lightNodes(258, 0.0), {kOneTooMany}},
+    {"Light255AndAModelLamp", lightNodes(255, 1.0, "pbr_scene.gltf"), {}},
+    {"Light256AndAModelLamp", lightNodes(256, 1.0, "pbr_scene.gltf"), {kOneTooMany}},
 };
 
 class SceneFileLightLimit : public testing::TestWithParam<LightLimitCase> {};

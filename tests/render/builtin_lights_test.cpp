@@ -112,21 +112,21 @@ TEST(BuiltinLights, APointLightFallsOffWithTheSquareOfTheDistance) {
     EXPECT_NEAR(image.pixel(32, 32)[0], srgbByte(0.5f + 0.25f * 0.5f), 2);
 }
 
-// The shaders hold 9 lights: the key light and 8 more, or 9 more when the key light is black
-// (a scene of point lights only), since a black key light takes no slot. A frame with more is
-// refused rather than drawn with some of its lights left out; one that fits is drawn with all of
-// them: the last light alone is white, the others black, and the sphere's centre is lit.
-TEST(BuiltinLights, TheShadersTakeNineLightsAndAFrameWithMoreIsRefused) {
+// The shaders hold 256 lights: the key light and 255 more, or 256 more when the key light is
+// black (a scene of point lights only), since a black key light takes no slot. A frame with more
+// is refused rather than drawn with some of its lights left out; one that fits is drawn with all
+// of them: the last light alone is white, the others black, and the sphere's centre is lit.
+TEST(BuiltinLights, TheShadersTake256LightsAndAFrameWithMoreIsRefused) {
     struct Case {
         float keyIntensity;
         std::size_t further;
         const char* error;  // nullptr: drawn
     };
     const Case cases[] = {
-        {1.0f, 8, nullptr},
-        {1.0f, 9, "Renderer::render(): the frame has 10 lights; the shaders take at most 9"},
-        {0.0f, 9, nullptr},
-        {0.0f, 10, "Renderer::render(): the frame has 10 lights; the shaders take at most 9"},
+        {1.0f, 255, nullptr},
+        {1.0f, 256, "Renderer::render(): the frame has 257 lights; the shaders take at most 256"},
+        {0.0f, 256, nullptr},
+        {0.0f, 257, "Renderer::render(): the frame has 257 lights; the shaders take at most 256"},
     };
     Headless h;
     for (const Case& c : cases) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -52,64 +53,111 @@ void checkLights(const DirectionalLight& key, std::span<const PunctualLight> lig
     }
 }
 
-LightUniforms::LightUniforms(const ShaderProgram& program, Lights lights)
-    : keyToLight_(program.uniform("uKeyToLight")),
-      keyRadiance_(program.uniform("uKeyRadiance")),
-      hasList_(lights == Lights::All) {
-    const auto list = [&](const char* name) { return hasList_ ? program.uniform(name) : -1; };
-    count_ = list("uLightCount");
-    type_ = list("uLightType");
-    position_ = list("uLightPosition");
-    direction_ = list("uLightDirection");
-    radiance_ = list("uLightRadiance");
-    range_ = list("uLightRange");
-    cone_ = list("uLightCone");
+namespace {
+
+// One element of lights.frag's uLights, as std140 lays it out: each vec3 on a 16-byte boundary
+// with the scalar after it in its last 4 bytes, the vec2 on an 8-byte one, the struct rounded up
+// to 16.
+struct LightRecord {
+    glm::vec3 position;
+    float range;
+    glm::vec3 direction;
+    GLint type;
+    glm::vec3 radiance;
+    float padding0;
+    glm::vec2 cone;
+    float padding1[2];
+};
+static_assert(sizeof(LightRecord) == 64 && offsetof(LightRecord, direction) == 16 &&
+              offsetof(LightRecord, type) == 28 && offsetof(LightRecord, radiance) == 32 &&
+              offsetof(LightRecord, cone) == 48);
+// The whole block: GL 3.3's guaranteed GL_MAX_UNIFORM_BLOCK_SIZE, filled exactly.
+constexpr GLsizeiptr kBlockBytes = GLsizeiptr(sizeof(LightRecord)) * kMaxShaderLights;
+static_assert(kBlockBytes == 16384);
+
+LightRecord recordOf(const PunctualLight& light) {
+    LightRecord r{};
+    r.type = GLint(light.type);
+    r.position = light.position;
+    r.direction = light.type == PunctualLight::Type::Point ? glm::vec3(0.0f, 0.0f, -1.0f)
+                                                           : normalizedAnyLength(light.direction);
+    r.radiance = light.color * light.intensity;
+    r.range = std::max(light.range, 0.0f);
+    // KHR_lights_punctual's smooth cone: t = clamp(cos * scale + offset, 0, 1), squared.
+    const float cosOuter = std::cos(light.outerConeAngle);
+    const float cosInner = std::cos(light.innerConeAngle);
+    const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
+    r.cone = glm::vec2(scale, -cosOuter * scale);
+    return r;
 }
 
-void LightUniforms::set(const gl::Functions& gl, const DirectionalLight& key,
-                        std::span<const PunctualLight> lights) const {
+}  // namespace
+
+LightUniforms::LightUniforms(const gl::Functions& gl, const ShaderProgram& program, Lights lights)
+    : gl_(gl),
+      keyToLight_(program.uniform("uKeyToLight")),
+      keyRadiance_(program.uniform("uKeyRadiance")),
+      hasList_(lights == Lights::All) {
+    if (!hasList_)
+        return;
+    count_ = program.uniform("uLightCount");
+    const GLuint block = gl_.GetUniformBlockIndex(program.id(), "Lights");
+    if (block == GL_INVALID_INDEX) {
+        throw Error(ErrorCode::NotFound,
+                    "LightUniforms::LightUniforms(): the program has no active uniform block "
+                    "'Lights'");
+    }
+    // lights.frag's kMaxLights and LightRecord must agree with kMaxShaderLights and this layout.
+    GLint bytes = 0;
+    gl_.GetActiveUniformBlockiv(program.id(), block, GL_UNIFORM_BLOCK_DATA_SIZE, &bytes);
+    if (bytes != kBlockBytes) {
+        throw Error(ErrorCode::Unsupported,
+                    "LightUniforms::LightUniforms(): the uniform block 'Lights' is " +
+                        std::to_string(bytes) + " bytes, and light_uniforms.cpp lays out " +
+                        std::to_string(kBlockBytes));
+    }
+    gl_.UniformBlockBinding(program.id(), block, kLightsBinding);
+    gl_.GenBuffers(1, &buffer_);
+    gl_.BindBuffer(GL_UNIFORM_BUFFER, buffer_);
+    gl_.BufferData(GL_UNIFORM_BUFFER, kBlockBytes, nullptr, GL_STREAM_DRAW);
+    gl_.BindBuffer(GL_UNIFORM_BUFFER, 0);
+}
+
+LightUniforms::~LightUniforms() {
+    if (buffer_ != 0)
+        gl_.DeleteBuffers(1, &buffer_);
+}
+
+void LightUniforms::set(const DirectionalLight& key, std::span<const PunctualLight> lights) const {
     if (!hasList_ && !lights.empty()) {
         throw Error(ErrorCode::InvalidArgument,
                     "LightUniforms::set(): the program was built for the key light only, and "
                     "the frame has " +
                         std::to_string(lights.size()) + " further lights");
     }
-    std::array<GLint, kMaxShaderLights> type{};
-    std::array<glm::vec3, kMaxShaderLights> position{}, direction{}, radiance{};
-    std::array<float, kMaxShaderLights> range{};
-    std::array<glm::vec2, kMaxShaderLights> cone{};
     // The key light has uniforms of its own (black when the frame has none); the list holds
     // the others, up to kMaxShaderLights - 1 beside a key light, kMaxShaderLights without one.
     const glm::vec3 keyToLight = -normalizedAnyLength(key.direction);
     const glm::vec3 keyRadiance = key.color * key.intensity;
-    const std::size_t room = std::size_t(kMaxShaderLights) - (isBlack(key) ? 0 : 1);
-    int count = 0;
-    for (const PunctualLight& light : lights.first(std::min(lights.size(), room))) {
-        const int i = count++;
-        type[i] = GLint(light.type);
-        position[i] = light.position;
-        direction[i] = light.type == PunctualLight::Type::Point
-                           ? glm::vec3(0.0f, 0.0f, -1.0f)
-                           : normalizedAnyLength(light.direction);
-        radiance[i] = light.color * light.intensity;
-        range[i] = std::max(light.range, 0.0f);
-        // KHR_lights_punctual's smooth cone: t = clamp(cos * scale + offset, 0, 1), squared.
-        const float cosOuter = std::cos(light.outerConeAngle);
-        const float cosInner = std::cos(light.innerConeAngle);
-        const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
-        cone[i] = glm::vec2(scale, -cosOuter * scale);
-    }
-    gl.Uniform3fv(keyToLight_, 1, glm::value_ptr(keyToLight));
-    gl.Uniform3fv(keyRadiance_, 1, glm::value_ptr(keyRadiance));
+    gl_.Uniform3fv(keyToLight_, 1, glm::value_ptr(keyToLight));
+    gl_.Uniform3fv(keyRadiance_, 1, glm::value_ptr(keyRadiance));
     if (!hasList_)
         return;
-    gl.Uniform1i(count_, count);
-    gl.Uniform1iv(type_, kMaxShaderLights, type.data());
-    gl.Uniform3fv(position_, kMaxShaderLights, glm::value_ptr(position[0]));
-    gl.Uniform3fv(direction_, kMaxShaderLights, glm::value_ptr(direction[0]));
-    gl.Uniform3fv(radiance_, kMaxShaderLights, glm::value_ptr(radiance[0]));
-    gl.Uniform1fv(range_, kMaxShaderLights, range.data());
-    gl.Uniform2fv(cone_, kMaxShaderLights, glm::value_ptr(cone[0]));
+    const std::size_t room = std::size_t(kMaxShaderLights) - (isBlack(key) ? 0 : 1);
+    const std::span<const PunctualLight> drawn = lights.first(std::min(lights.size(), room));
+    std::array<LightRecord, kMaxShaderLights> records;
+    std::transform(drawn.begin(), drawn.end(), records.begin(), recordOf);
+    gl_.Uniform1i(count_, GLint(drawn.size()));
+    // Orphaning the store (BufferData) gives this frame fresh memory rather than wait for the
+    // last frame's draws; only the lights the shader reads are written.
+    gl_.BindBuffer(GL_UNIFORM_BUFFER, buffer_);
+    gl_.BufferData(GL_UNIFORM_BUFFER, kBlockBytes, nullptr, GL_STREAM_DRAW);
+    if (!drawn.empty()) {
+        gl_.BufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(drawn.size() * sizeof(LightRecord)),
+                          records.data());
+    }
+    gl_.BindBuffer(GL_UNIFORM_BUFFER, 0);
+    gl_.BindBufferBase(GL_UNIFORM_BUFFER, kLightsBinding, buffer_);
 }
 
 }  // namespace sg::render

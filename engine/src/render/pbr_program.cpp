@@ -30,7 +30,7 @@ PbrProgram::PbrProgram(const gl::Functions& gl)
     : gl_(gl),
       program_(gl, "pbr.vert", embeddedShader("pbr.vert"), "pbr.frag", embeddedShader("pbr.frag"),
                "lights.frag", embeddedShader("lights.frag")),
-      lights_(program_) {
+      lights_(gl, program_) {
     const ShaderProgram& p = program_;
     u_ = {.viewProjection = p.uniform("uViewProjection"),
           .world = p.uniform("uWorld"),
@@ -78,7 +78,7 @@ void PbrProgram::setFrame(const PbrFrameState& state, const DirectionalLight& ke
     gl_.Uniform3fv(u_.toCamera, 1, glm::value_ptr(state.toCamera));
     gl_.Uniform3fv(u_.ambient, 1, glm::value_ptr(state.ambient));
 
-    lights_.set(gl_, key, lights);
+    lights_.set(key, lights);
 }
 
 void PbrProgram::setMaterial(const Material& m) const {

@@ -95,7 +95,7 @@ struct BlinnPhong {
                     .cameraPosition = p.uniform("uCameraPosition"),
                     .orthographic = p.uniform("uOrthographic"),
                     .toCamera = p.uniform("uToCamera")};
-        lights = std::make_unique<LightUniforms>(p, which);
+        lights = std::make_unique<LightUniforms>(gl, p, which);
     }
 };
 
@@ -269,7 +269,7 @@ void Renderer::render(const Frame& frame) {
     const glm::vec3 cameraPosition(cameraWorld[3]);
     gl.UniformMatrix4fv(u.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
     gl.Uniform3fv(u.ambient, 1, glm::value_ptr(frame.ambient));
-    blinnPhong.lights->set(gl, frame.light, frame.lights);
+    blinnPhong.lights->set(frame.light, frame.lights);
     gl.Uniform3fv(u.cameraPosition, 1, glm::value_ptr(cameraPosition));
     gl.Uniform1i(u.orthographic, isOrthographic(frame.projection) ? 1 : 0);
     gl.Uniform3fv(u.toCamera, 1, glm::value_ptr(towardOrthographicCamera(cameraWorld)));

@@ -142,7 +142,11 @@ using PFNGLDRAWARRAYSPROC = void(APIENTRY*)(GLenum mode, GLint first, GLsizei co
     X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                         \
     X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)                     \
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
-    X(PFNGLBUFFERSUBDATAPROC, BufferSubData)
+    X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                   \
+    X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)                     \
+    X(PFNGLGETACTIVEUNIFORMBLOCKIVPROC, GetActiveUniformBlockiv)               \
+    X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                       \
+    X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)
 
 struct Functions {
     // Loads every row of SG_GL_FUNCTIONS through `getProcAddress`. Throws InvalidArgument for a
