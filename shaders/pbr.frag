@@ -162,11 +162,15 @@ void main() {
     if (uKeyRadiance != vec3(0.0)) {
         color += uKeyRadiance * brdf(n, v, uKeyToLight, diffuseColor, f0, alphaRoughness);
     }
+#ifndef SG_KEY_LIGHT_ONLY
+    // Compiled out of the program for frames with no further lights, as in blinn_phong.frag
+    // (mesh_pass.cpp builds both): the loop costs even with no light to visit (performance.md).
     for (int i = 0; i < lightCount(); ++i) {
         vec3 l, radiance;
         if (!lightAt(i, vWorldPosition, l, radiance)) continue;
         color += radiance * brdf(n, v, l, diffuseColor, f0, alphaRoughness);
     }
+#endif
 
     // Occlusion darkens indirect light only, as glTF says.
     float occlusion = 1.0 + uOcclusionStrength * (texture(uOcclusionTexture, uvFor(3)).r - 1.0);

@@ -76,4 +76,32 @@ TEST(ManyLights, TwentyPointLightsEachLightTheirOwnQuad) {
     }
 }
 
+// The renderer compiles pbr.frag's loop over further lights out of the program it uses for
+// frames without them (as for built-in shapes): one renderer given a glTF quad under the key
+// light alone and with a red point light as well, in turns, draws each as it should.
+TEST(ManyLights, GltfFramesWithAndWithoutFurtherLightsInTurns) {
+    sg::test::Headless h;
+    const std::vector<MeshDrawItem> items = {sg::test::itemOf(
+        sg::test::meshOf(sg::test::quad(), sg::test::pbr(glm::vec4(1), 0.0f, 1.0f)))};
+    sg::render::Frame frame = sg::test::orthoFrame(items);
+    frame.light = {glm::vec3(0, 0, -1), glm::vec3(0, 1, 0), 2.0f};  // green, head-on
+    PunctualLight red;
+    red.position = glm::vec3(0, 0, 1);
+    red.color = glm::vec3(1, 0, 0);
+    red.intensity = 2.0f;
+    const std::vector<PunctualLight> lights = {red};
+    const sg::Image keyOnly = h.renderer.renderToImage(frame);
+    EXPECT_EQ(keyOnly.pixel(32, 32)[0], 0) << "no red light";
+    EXPECT_GT(keyOnly.pixel(32, 32)[1], 100) << "the green key light";
+    for (int turn = 0; turn < 2; ++turn) {
+        SCOPED_TRACE("turn " + std::to_string(turn));
+        frame.lights = lights;
+        const sg::Image both = h.renderer.renderToImage(frame);
+        EXPECT_GT(both.pixel(32, 32)[0], 100) << "the red light";
+        EXPECT_EQ(both.pixel(32, 32)[1], keyOnly.pixel(32, 32)[1]) << "the green key light";
+        frame.lights = {};
+        EXPECT_EQ(h.renderer.renderToImage(frame).pixels, keyOnly.pixels);
+    }
+}
+
 }  // namespace

@@ -63,16 +63,22 @@ MeshPass::~MeshPass() {
     gl_.DeleteBuffers(1, &itemBuffer_);
 }
 
-void MeshPass::ensureResources() {
-    if (program_ != nullptr)
+void MeshPass::ensureResources(const Frame& frame) {
+    // The program for this frame's lights, compiled when a frame first needs it.
+    const bool keyOnly = frame.lights.empty();
+    std::unique_ptr<PbrProgram>& program = keyOnly ? keyLightOnly_ : allLights_;
+    if (program == nullptr) {
+        program = std::make_unique<PbrProgram>(
+            gl_, keyOnly ? LightUniforms::Lights::KeyOnly : LightUniforms::Lights::All);
+    }
+    if (white_ != nullptr)
         return;
-    auto program = std::make_unique<PbrProgram>(gl_);
     samplers_ = std::make_unique<SamplerObjects>(gl_);
-    white_ = std::make_unique<GpuTexture>(gl_, makeImage(1, 1, {255, 255, 255, 255}), false,
-                                          "MeshPass: the white texture");
+    auto white = std::make_unique<GpuTexture>(gl_, makeImage(1, 1, {255, 255, 255, 255}), false,
+                                              "MeshPass: the white texture");
     gl_.GenBuffers(1, &itemBuffer_);
     gl_.GenTextures(1, &itemTexture_);
-    program_ = std::move(program);  // last: a throw above leaves the pass to try again
+    white_ = std::move(white);  // last: a throw above leaves the pass to try again
 }
 
 void MeshPass::prepare(const Frame& frame) {
@@ -82,7 +88,7 @@ void MeshPass::prepare(const Frame& frame) {
     itemData_.clear();
     if (frame.meshItems.empty())
         return;
-    ensureResources();
+    ensureResources(frame);
     for (std::size_t i = 0; i < frame.meshItems.size(); ++i)
         prepareItem(frame, i);
     std::stable_sort(draws_.begin(), draws_.end(), [](const Draw& a, const Draw& b) {
@@ -190,14 +196,15 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
     Counts counts;
     if (draws_.empty())
         return counts;
-    gl_.UseProgram(program_->id());
+    const PbrProgram& program = frame.lights.empty() ? *keyLightOnly_ : *allLights_;
+    gl_.UseProgram(program.id());
     PbrFrameState state;
     state.viewProjection = viewProjection;
     state.cameraPosition = glm::vec3(cameraWorld[3]);
     state.orthographic = isOrthographic(frame.projection);
     state.toCamera = towardOrthographicCamera(cameraWorld);
     state.ambient = frame.ambient;
-    program_->setFrame(state, frame.light, frame.lights);
+    program.setFrame(state, frame.light, frame.lights);
     gl_.ActiveTexture(GL_TEXTURE0 + kItemDataUnit);
     gl_.BindTexture(GL_TEXTURE_BUFFER, itemTexture_);
 
@@ -222,7 +229,7 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
         // windsClockwise(), with the skin's mirror counted.
         gl_.FrontFace(draw.mirrored != isMirrored(frame.view) ? GL_CW : GL_CCW);
         if (&material != current) {
-            program_->setMaterial(material);
+            program.setMaterial(material);
             current = &material;
         }
         for (int unit = 0; unit < kTextureSlots; ++unit) {
@@ -232,14 +239,14 @@ MeshPass::Counts MeshPass::draw(const Frame& frame, const glm::mat4& viewProject
         }
         gl_.ActiveTexture(GL_TEXTURE0 + kMorphUnit);
         gl_.BindTexture(GL_TEXTURE_BUFFER, draw.gpu->morphTexture());
-        program_->setItem({.world = draw.item->world,
-                           .hasColors = draw.gpu->hasColors(),
-                           .hasTangents = draw.gpu->hasTangents(),
-                           .mirrored = draw.mirrored,
-                           .jointCount = draw.jointCount,
-                           .morphTargets = draw.morphTargets,
-                           .vertexCount = draw.gpu->vertexCount(),
-                           .itemBase = draw.itemBase});
+        program.setItem({.world = draw.item->world,
+                         .hasColors = draw.gpu->hasColors(),
+                         .hasTangents = draw.gpu->hasTangents(),
+                         .mirrored = draw.mirrored,
+                         .jointCount = draw.jointCount,
+                         .morphTargets = draw.morphTargets,
+                         .vertexCount = draw.gpu->vertexCount(),
+                         .itemBase = draw.itemBase});
         draw.gpu->draw();
         throttle.drew(draw.gpu->primitiveCount());
         counts.drawCalls += 1;

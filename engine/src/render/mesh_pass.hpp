@@ -71,10 +71,11 @@ class MeshPass {
     };
 
     void prepareItem(const Frame& frame, std::size_t index);
-    void ensureResources();
+    void ensureResources(const Frame& frame);
 
     const gl::Functions& gl_;
-    std::unique_ptr<PbrProgram> program_;
+    // pbr.frag with the loop over further lights, and without it for frames that have none.
+    std::unique_ptr<PbrProgram> allLights_, keyLightOnly_;
     std::unique_ptr<SamplerObjects> samplers_;
     std::unique_ptr<GpuTexture> white_;  // 1x1, stands in for missing textures
     AssetCache<Mesh, GpuPrimitive> primitives_;

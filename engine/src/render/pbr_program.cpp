@@ -1,6 +1,8 @@
 #include "render/pbr_program.hpp"
 
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -26,11 +28,21 @@ std::array<const TextureSlot*, kTextureSlots> textureSlots(const Material& m) {
             &m.emissiveTexture};
 }
 
-PbrProgram::PbrProgram(const gl::Functions& gl)
+namespace {
+
+std::string pbrFragment(LightUniforms::Lights lights) {
+    const std::string_view source = embeddedShader("pbr.frag");
+    return lights == LightUniforms::Lights::All ? std::string(source)
+                                                : withDefine(source, "SG_KEY_LIGHT_ONLY");
+}
+
+}  // namespace
+
+PbrProgram::PbrProgram(const gl::Functions& gl, LightUniforms::Lights lights)
     : gl_(gl),
-      program_(gl, "pbr.vert", embeddedShader("pbr.vert"), "pbr.frag", embeddedShader("pbr.frag"),
+      program_(gl, "pbr.vert", embeddedShader("pbr.vert"), "pbr.frag", pbrFragment(lights),
                "lights.frag", embeddedShader("lights.frag")),
-      lights_(gl, program_) {
+      lights_(gl, program_, lights) {
     const ShaderProgram& p = program_;
     u_ = {.viewProjection = p.uniform("uViewProjection"),
           .world = p.uniform("uWorld"),

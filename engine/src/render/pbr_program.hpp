@@ -55,8 +55,10 @@ struct PbrItemState {
 
 class PbrProgram {
   public:
-    // Compiles and links (ParseError with the log on failure) and fixes the texture units.
-    explicit PbrProgram(const gl::Functions& gl);
+    // Compiles and links (ParseError with the log on failure) and fixes the texture units;
+    // KeyOnly compiles pbr.frag with SG_KEY_LIGHT_ONLY, without the loop over further lights.
+    explicit PbrProgram(const gl::Functions& gl,
+                        LightUniforms::Lights lights = LightUniforms::Lights::All);
 
     GLuint id() const { return program_.id(); }
     // The key light (skipped when black) and the others (see light_uniforms.hpp).
