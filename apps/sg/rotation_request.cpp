@@ -77,9 +77,6 @@ double checkedAngle(double angle, Unit unit, const std::string& where) {
     return angle;
 }
 
-double toRadians(double angle, Unit unit) {
-    return unit == Unit::Degrees ? reducedRadians(angle) : angle;
-}
 double fromRadians(double angle, Unit unit) {
     return unit == Unit::Degrees ? degrees(angle) : angle;
 }
@@ -180,17 +177,16 @@ Quat parseEuler(const Json& request, const Json& value) {
     const EulerFrame frame =
         parseFrame(stringField(request, "frame", "extrinsic"), "field 'frame'");
     const Unit unit = parseUnit(stringField(request, "unit", "deg"), "field 'unit'");
-    const auto a = threeAngles(value, unit);
-    EulerAngles<double> euler;
-    euler.angles = {toRadians(a[0], unit), toRadians(a[1], unit), toRadians(a[2], unit)};
-    euler.convention = {order, frame};
-    return toQuat(euler);
+    const glm::dvec3 a = vec3(threeAngles(value, unit));
+    const EulerConvention convention{order, frame};
+    return unit == Unit::Degrees ? eulerDegreesToQuat(a, convention)
+                                 : toQuat(EulerAngles<double>{a, convention});
 }
 
 // Unity's Quaternion.Euler(x, y, z), in degrees: extrinsic ZXY (z, x, y), as unityEuler() and
 // scene files read it, so that a learner types the lecture's numbers as they stand.
 Quat parseUnity(const Json& value) {
-    return toQuat(unityEuler(vec3(threeAngles(value, Unit::Degrees))));
+    return unityEulerToQuat(vec3(threeAngles(value, Unit::Degrees)));
 }
 
 Quat parseQuat(const Json& value) {
@@ -232,10 +228,11 @@ Quat parseAxisAngle(const Json& request, const Json& value) {
     const Unit unit = parseUnit(stringField(request, "unit", "deg"), "field 'unit'");
     const double degreesOrRadians =
         checkedAngle(finiteNumber(*angle, "value.angle"), unit, "field 'value.angle'");
-    AxisAngle<double> axisAngle{vec3(numberArray<3>(*axis, "value.axis")),
-                                toRadians(degreesOrRadians, unit)};
+    const glm::dvec3 direction = vec3(numberArray<3>(*axis, "value.axis"));
     bool degenerate = false;
-    const Quat q = toQuat(axisAngle, &degenerate);
+    const Quat q = unit == Unit::Degrees
+                       ? axisAngleDegreesToQuat(direction, degreesOrRadians, &degenerate)
+                       : toQuat(AxisAngle<double>{direction, degreesOrRadians}, &degenerate);
     if (degenerate)
         fail("field 'value.axis': zero-length axis");
     return q;

@@ -31,7 +31,7 @@ void RotateFromTo::update(BehaviourContext& context) {
         detail::requireFiniteParameter(where, "smooth", context.transform, smooth, "per second");
     detail::requireFiniteParameter(where, state ? "toRotation" : "fromRotation", context.transform,
                                    state ? toRotation : fromRotation, "degrees");
-    const glm::dquat target = toQuat(unityEuler(state ? toRotation : fromRotation));
+    const glm::dquat target = unityEulerToQuat(state ? toRotation : fromRotation);
     // -expm1 keeps the digits of 1 - exp(-x) for the small x of high frame rates. A step of 0
     // moves nothing, also for an infinite smooth (whose product with it is NaN).
     const double rateTimesStep = double(smooth) * context.frame.deltaTime;

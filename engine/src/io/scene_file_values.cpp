@@ -52,15 +52,6 @@ AngleUnit angleUnit(JsonObject& rotation) {
     unit->fail("unknown unit " + inQuotes(name) + " (expected deg or rad)");
 }
 
-// Degrees are reduced exactly before they become radians (reducedRadians), so that a huge angle
-// that is a whole number of turns is no turn at all.
-double toRadians(double angle, AngleUnit unit) {
-    return unit == AngleUnit::Degrees ? reducedRadians(angle) : angle;
-}
-glm::dvec3 toRadians(const glm::dvec3& angles, AngleUnit unit) {
-    return {toRadians(angles.x, unit), toRadians(angles.y, unit), toRadians(angles.z, unit)};
-}
-
 std::string orderNames() {
     std::string out;
     for (EulerOrder order : kAllEulerOrders) {
@@ -83,8 +74,10 @@ glm::quat readEuler(JsonObject& rotation) {
                 "needs an \"order\" too; without one the angles are Unity's (x, y, z)");
         }
         // Unity's Quaternion.Euler(x, y, z) is extrinsic ZXY (z, x, y), as unityEuler() builds.
-        const glm::dvec3 r = toRadians(angles, unit);
-        return glm::quat(toQuat(EulerAngles<double>{{r.z, r.x, r.y}, kUnityEuler}));
+        return glm::quat(
+            unit == AngleUnit::Degrees
+                ? unityEulerToQuat(angles)
+                : toQuat(EulerAngles<double>{{angles.z, angles.x, angles.y}, kUnityEuler}));
     }
     const std::string orderName = orderValue->string();
     const std::optional<EulerOrder> order = parseEulerOrder(orderName);
@@ -102,7 +95,9 @@ glm::quat readEuler(JsonObject& rotation) {
         frameValue->fail("unknown frame " + inQuotes(frameName) +
                          " (expected extrinsic or intrinsic)");
     }
-    return glm::quat(toQuat(EulerAngles<double>{toRadians(angles, unit), {*order, *frame}}));
+    const EulerConvention convention{*order, *frame};
+    return glm::quat(unit == AngleUnit::Degrees ? eulerDegreesToQuat(angles, convention)
+                                                : toQuat(EulerAngles<double>{angles, convention}));
 }
 
 // A huge (3e38) or tiny (1e-40, 1e-50) but finite quaternion, axis or behaviour direction is
@@ -146,8 +141,9 @@ glm::quat readAxisAngle(JsonObject& rotation) {
     const AngleUnit unit = angleUnit(rotation);
     const double angle = readAngle(angleValue, unit);
     bool degenerate = false;
-    const glm::dquat q =
-        toQuat(AxisAngle<double>{glm::dvec3(direction), toRadians(angle, unit)}, &degenerate);
+    const glm::dquat q = unit == AngleUnit::Degrees
+                             ? axisAngleDegreesToQuat(glm::dvec3(direction), angle, &degenerate)
+                             : toQuat(AxisAngle<double>{glm::dvec3(direction), angle}, &degenerate);
     if (degenerate)
         axis.fail("zero axis: it has no direction");
     return glm::quat(q);

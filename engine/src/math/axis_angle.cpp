@@ -5,6 +5,7 @@
 
 #include "math/matrix_rows.hpp"
 #include "math/stable_length.hpp"
+#include "sg/math/angle.hpp"
 
 namespace sg {
 
@@ -25,19 +26,30 @@ glm::qua<T> identityQuat() {
     return glm::qua<T>(T(1), T(0), T(0), T(0));  // (w, x, y, z)
 }
 
-}  // namespace
-
-template <typename T>
-glm::qua<T> toQuat(const AxisAngle<T>& axisAngle, bool* degenerate) {
-    const bool unusable = !detail::hasDirection(axisAngle.axis) || !std::isfinite(axisAngle.angle);
+// The turn about `axis` whose half angle halfOf(angle) gives the sine and cosine of, in its unit.
+template <typename T, typename HalfAngle>
+glm::qua<T> axisTurn(const glm::vec<3, T>& axis, T angle, bool* degenerate, HalfAngle halfOf) {
+    const bool unusable = !detail::hasDirection(axis) || !std::isfinite(angle);
     if (degenerate)
         *degenerate = unusable;
     if (unusable)
         return identityQuat<T>();
-    const T half = axisAngle.angle / T(2);
+    const SinCos<T> half = halfOf(angle);
     // The unit axis first: sin / |axis| overflows for a subnormal axis, and |axis| for a huge one.
-    const glm::vec<3, T> v = detail::stableUnit(axisAngle.axis) * std::sin(half);
-    return glm::qua<T>(std::cos(half), v.x, v.y, v.z);
+    const glm::vec<3, T> v = detail::stableUnit(axis) * half.sin;
+    return glm::qua<T>(half.cos, v.x, v.y, v.z);
+}
+
+}  // namespace
+
+template <typename T>
+glm::qua<T> toQuat(const AxisAngle<T>& axisAngle, bool* degenerate) {
+    return axisTurn(axisAngle.axis, axisAngle.angle, degenerate, halfAngleSinCos<T>);
+}
+
+template <typename T>
+glm::qua<T> axisAngleDegreesToQuat(const glm::vec<3, T>& axis, T angleDegrees, bool* degenerate) {
+    return axisTurn(axis, angleDegrees, degenerate, halfAngleSinCosDegrees<T>);
 }
 
 template <typename T>
@@ -98,11 +110,12 @@ glm::mat<3, 3, T> toMat3(const AxisAngle<T>& axisAngle) {
                                      c + a.z * a.z * k);
 }
 
-#define SG_INSTANTIATE_AXIS_ANGLE(T)                                    \
-    template glm::qua<T> toQuat<T>(const AxisAngle<T>&, bool*);         \
-    template glm::qua<T> toQuat<T>(const RotationVector<T>&);           \
-    template AxisAngle<T> toAxisAngle<T>(const glm::qua<T>&);           \
-    template RotationVector<T> toRotationVector<T>(const glm::qua<T>&); \
+#define SG_INSTANTIATE_AXIS_ANGLE(T)                                                 \
+    template glm::qua<T> toQuat<T>(const AxisAngle<T>&, bool*);                      \
+    template glm::qua<T> axisAngleDegreesToQuat<T>(const glm::vec<3, T>&, T, bool*); \
+    template glm::qua<T> toQuat<T>(const RotationVector<T>&);                        \
+    template AxisAngle<T> toAxisAngle<T>(const glm::qua<T>&);                        \
+    template RotationVector<T> toRotationVector<T>(const glm::qua<T>&);              \
     template glm::mat<3, 3, T> toMat3<T>(const AxisAngle<T>&);
 SG_INSTANTIATE_AXIS_ANGLE(float)
 SG_INSTANTIATE_AXIS_ANGLE(double)

@@ -74,9 +74,10 @@ ExtrinsicTurns<T> extrinsicTurns(const EulerAngles<T>& euler) {
     return turns;
 }
 
+// The turn about one axis whose half angle has sine s and cosine c.
 template <typename T>
-glm::qua<T> elementaryQuat(Axis axis, T angle) {
-    const T c = std::cos(angle / T(2)), s = std::sin(angle / T(2));
+glm::qua<T> elementaryQuat(Axis axis, SinCos<T> half) {
+    const T c = half.cos, s = half.sin;
     switch (axis) {
         case Axis::X:
             return glm::qua<T>(c, s, T(0), T(0));  // (w, x, y, z)
@@ -85,6 +86,15 @@ glm::qua<T> elementaryQuat(Axis axis, T angle) {
         default:  // Axis::Z; the axes come from kOrders
             return glm::qua<T>(c, T(0), T(0), s);
     }
+}
+
+// The product of the three turns, last turn on the left; `half` gives each angle's half-angle
+// sine and cosine, in its unit.
+template <typename T, typename HalfAngle>
+glm::qua<T> turnsQuat(const ExtrinsicTurns<T>& turns, HalfAngle half) {
+    return elementaryQuat(turns.axes[2], half(turns.angles[2])) *
+           elementaryQuat(turns.axes[1], half(turns.angles[1])) *
+           elementaryQuat(turns.axes[0], half(turns.angles[0]));
 }
 
 }  // namespace
@@ -149,11 +159,20 @@ glm::vec<3, T> unityEulerDegrees(const glm::qua<T>& rotation) {
 }
 
 template <typename T>
+glm::qua<T> unityEulerToQuat(const glm::vec<3, T>& xyzDegrees) {
+    return eulerDegreesToQuat(glm::vec<3, T>(xyzDegrees.z, xyzDegrees.x, xyzDegrees.y),
+                              kUnityEuler);
+}
+
+template <typename T>
+glm::qua<T> eulerDegreesToQuat(const glm::vec<3, T>& degrees, EulerConvention convention) {
+    return turnsQuat(extrinsicTurns(EulerAngles<T>{degrees, convention}),
+                     halfAngleSinCosDegrees<T>);
+}
+
+template <typename T>
 glm::qua<T> toQuat(const EulerAngles<T>& euler) {
-    const ExtrinsicTurns<T> turns = extrinsicTurns(euler);
-    return elementaryQuat(turns.axes[2], turns.angles[2]) *
-           elementaryQuat(turns.axes[1], turns.angles[1]) *
-           elementaryQuat(turns.axes[0], turns.angles[0]);
+    return turnsQuat(extrinsicTurns(euler), halfAngleSinCos<T>);
 }
 
 template <typename T>
@@ -298,16 +317,18 @@ EulerAngles<T> wrap(const EulerAngles<T>& euler, AngleRange range) {
     return wrapped;
 }
 
-#define SG_INSTANTIATE_EULER(T)                                                    \
-    template EulerAngles<T> unityEuler<T>(const glm::vec<3, T>&);                  \
-    template glm::vec<3, T> unityEulerDegrees<T>(const glm::qua<T>&);              \
-    template glm::qua<T> toQuat<T>(const EulerAngles<T>&);                         \
-    template glm::mat<3, 3, T> toMat3<T>(const EulerAngles<T>&);                   \
-    template EulerAngles<T> toEuler<T>(const glm::qua<T>&, EulerConvention);       \
-    template EulerAngles<T> toEuler<T>(const glm::mat<3, 3, T>&, EulerConvention); \
-    template EulerAngles<T> toEuler<T>(const EulerAngles<T>&, EulerConvention);    \
-    template T gimbalLockDistance<T>(const EulerAngles<T>&);                       \
-    template bool isGimbalLocked<T>(const EulerAngles<T>&, T);                     \
+#define SG_INSTANTIATE_EULER(T)                                                         \
+    template EulerAngles<T> unityEuler<T>(const glm::vec<3, T>&);                       \
+    template glm::vec<3, T> unityEulerDegrees<T>(const glm::qua<T>&);                   \
+    template glm::qua<T> unityEulerToQuat<T>(const glm::vec<3, T>&);                    \
+    template glm::qua<T> eulerDegreesToQuat<T>(const glm::vec<3, T>&, EulerConvention); \
+    template glm::qua<T> toQuat<T>(const EulerAngles<T>&);                              \
+    template glm::mat<3, 3, T> toMat3<T>(const EulerAngles<T>&);                        \
+    template EulerAngles<T> toEuler<T>(const glm::qua<T>&, EulerConvention);            \
+    template EulerAngles<T> toEuler<T>(const glm::mat<3, 3, T>&, EulerConvention);      \
+    template EulerAngles<T> toEuler<T>(const EulerAngles<T>&, EulerConvention);         \
+    template T gimbalLockDistance<T>(const EulerAngles<T>&);                            \
+    template bool isGimbalLocked<T>(const EulerAngles<T>&, T);                          \
     template EulerAngles<T> wrap<T>(const EulerAngles<T>&, AngleRange);
 SG_INSTANTIATE_EULER(float)
 SG_INSTANTIATE_EULER(double)

@@ -26,12 +26,55 @@ constexpr T radians(T degrees) {
 // is exact in floating point, so a huge angle keeps its rotation (7.2e17 degrees, a whole number
 // of turns, gives 0), where radians() would scale its rounding by pi / 180 and turn it into noise.
 // Modulo 720 and not 360, so that the half-angle quaternion keeps its sign (360 degrees is
-// q = -1). Non-finite in, the same out (an infinite angle stays infinite, not NaN). The edges that
-// read degrees (scene files, `sg rotation`, unityEuler) use this.
+// q = -1). Non-finite in, the same out (an infinite angle stays infinite, not NaN). unityEuler
+// uses this; the edges that build a quaternion from degrees use halfAngleSinCosDegrees() below.
 template <std::floating_point T>
 T reducedRadians(T degrees) {
     const bool reduce = std::fabs(degrees) >= T(720) && std::isfinite(degrees);
     return radians(reduce ? std::fmod(degrees, T(720)) : degrees);
+}
+
+// The sine and cosine of half an angle, as a rotation's quaternion is made of them.
+template <std::floating_point T>
+struct SinCos {
+    T sin;
+    T cos;
+};
+// For radians: sin and cos of angle / 2, what toQuat() of an EulerAngles or AxisAngle uses.
+template <std::floating_point T>
+SinCos<T> halfAngleSinCos(T radians) {
+    return {std::sin(radians / T(2)), std::cos(radians / T(2))};
+}
+
+// For an angle given in degrees, for the edges that take degrees (unityEulerToQuat,
+// eulerDegreesToQuat, axisAngleDegreesToQuat). radians() would scale the angle by the rounded pi<T>
+// / 180 and give sin and cos an argument of up to 4 pi rad, whose rounding costs 4 to 4.6 epsilon
+// per component past 180 degrees, and turns a quarter turn's zeros into noise (cos(pi<T> / 2)
+// is 4.4e-8 in float). Here the half angle (halving is exact) loses its nearest multiple of 90
+// degrees first, exactly (remquo), sin and cos see at most 45 degrees, and the quarter turns only
+// swap and negate them: within about 1.3 epsilon per component, and multiples of 90 degrees give
+// exactly 0 and +-1 (and sqrt(1/2), correctly rounded, for both at 45 degrees of half angle:
+// in double, sin(pi<T> / 4) is an ulp below it). Exact for any finite angle however many
+// turns it holds; NaN for a non-finite one.
+template <std::floating_point T>
+SinCos<T> halfAngleSinCosDegrees(T degrees) {
+    int quotient = 0;  // its low bits: the quarter turns of the half angle (remquo keeps three)
+    const T remainder = std::remquo(degrees / T(2), T(90), &quotient);  // in [-45, 45]
+    T s = std::sin(radians(remainder)), c = std::cos(radians(remainder));
+    if (std::fabs(remainder) == T(45)) {
+        c = std::sqrt(T(0.5));
+        s = std::copysign(c, remainder);
+    }
+    switch (((quotient % 4) + 4) % 4) {
+        case 0:
+            return {s, c};
+        case 1:
+            return {c, -s};
+        case 2:
+            return {-s, -c};
+        default:
+            return {-c, s};
+    }
 }
 
 // The largest angle that the edges reading angles from text (scene files, `sg rotation`) accept,

@@ -27,6 +27,12 @@ struct RotationVector {
 // identity and sets *degenerate (when given) to true; otherwise *degenerate is set to false.
 template <typename T>
 glm::qua<T> toQuat(const AxisAngle<T>& axisAngle, bool* degenerate = nullptr);
+// The same for an angle given in degrees, computed from the degrees (halfAngleSinCosDegrees in
+// angle.hpp): multiples of 90 degrees give exact quarter turns. The scene files and `sg rotation`
+// use it.
+template <typename T>
+glm::qua<T> axisAngleDegreesToQuat(const glm::vec<3, T>& axis, T angleDegrees,
+                                   bool* degenerate = nullptr);
 // Accurate for tiny vectors too: sin(x)/x comes from its series where that is exact to rounding,
 // so the zero vector gives exactly the identity.
 template <typename T>

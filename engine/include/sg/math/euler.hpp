@@ -71,9 +71,20 @@ struct EulerAngles {
 
 // Unity's Quaternion.Euler(x, y, z) with x, y, z in degrees, as our extrinsic ZXY (z, x, y)
 // radians, each reduced modulo 720 degrees (reducedRadians in angle.hpp), so huge angles keep
-// their exact rotation.
+// their exact rotation. For the quaternion itself, unityEulerToQuat(xyzDegrees) is more accurate
+// than toQuat(unityEuler(xyzDegrees)): radians hold a quarter turn only to the rounding of pi<T>.
 template <typename T>
 EulerAngles<T> unityEuler(const glm::vec<3, T>& xyzDegrees);
+// Unity's Quaternion.Euler(x, y, z), degrees, computed from the degrees (halfAngleSinCosDegrees in
+// angle.hpp): within about 1.3 epsilon per component for any finite angles, and multiples of
+// 90 degrees give the exact quarter-turn quaternions, so Euler(180, 0, 180) reads back through
+// unityEulerDegrees as exactly (0, 180, 0). The scene files and `sg rotation` use it.
+template <typename T>
+glm::qua<T> unityEulerToQuat(const glm::vec<3, T>& xyzDegrees);
+// toQuat() of Euler angles given in degrees (in the order of convention's axes), as
+// unityEulerToQuat() computes them.
+template <typename T>
+glm::qua<T> eulerDegreesToQuat(const glm::vec<3, T>& degrees, EulerConvention convention);
 // Unity's Quaternion.eulerAngles: (x, y, z) degrees, each wrapped to [0, 360). At x = +-90 degrees
 // (gimbal lock) y is 0 and z carries the turn, by the rule above.
 template <typename T>
