@@ -29,8 +29,8 @@ line through a pipe and read its answer before sending the next.
 
   --digits N      round every number of the answers to N decimal places, 0..17 (default: each
                   the shortest text that reads back as the computed double, which shows
-                  rounding noise: Unity's (180, 0, 180) comes back as "unity"
-                  [7.016709298534876e-15, 180.0, 0.0], with --digits 6 as [0.0, 180.0, 0.0]).
+                  rounding noise: Unity's (30, 0, 0) comes back as "unity"
+                  [30.000000000000004, 0.0, 0.0], with --digits 6 as [30.0, 0.0, 0.0]).
                   Trailing zeros are dropped (one is kept after the point), and what rounds to
                   0 is 0, never -0. Rounding comes last: an angle just below 360 or 180 may
                   show as 360.0 or 180.0. Ids are not rounded. Also --digits=N.

@@ -51,8 +51,9 @@ sg_cli_test(rotation.help_with_value 2
 sg_cli_test(rotation.all_good 0
             "\"id\":2,\"quat\":\\[0\\.0,0\\.70710678118654[0-9]*,0\\.0,0\\.70710678118654[0-9]*\\]"
             rotation STDIN ${SG_CLI_DATA}/rotations_good.jsonl)
-# --digits rounds the answers (Unity's (180, 0, 180) gave [7.016709298534876e-15, 180.0, 0.0]).
-sg_cli_test(rotation.digits 0 "^{\"id\":\"flip\",\"unity\":\\[0\\.0,180\\.0,0\\.0\\]}\n$"
+# --digits rounds the answers (Unity's (30, 0, 0) gives [30.000000000000004, 0.0, 0.0]); the
+# quarter turns of (180, 0, 180) are exact either way.
+sg_cli_test(rotation.digits 0 "^{\"id\":\"flip\",\"unity\":\\[0\\.0,180\\.0,0\\.0\\]}\n{\"id\":\"thirty\",\"unity\":\\[30\\.0,0\\.0,0\\.0\\]}\n$"
             rotation --digits=6 STDIN ${SG_CLI_DATA}/rotation_unity_flip.jsonl)
 sg_cli_test(rotation.bad_digits 2
             "^sg rotation: --digits wants a whole number of decimal places in 0..17, not '18' \\(see sg rotation --help\\)\n$"

@@ -56,15 +56,19 @@ TEST(RotationDigits, WithoutDigitsNumbersReadBackExactly) {
     EXPECT_EQ(writtenRounded(-0.0, std::nullopt), "{\"x\":0.0}");
 }
 
-// The learner's case: Unity's (180, 0, 180) is (0, 180, 0), which exact output shows with the
-// noise of the arithmetic. (The quaternion's w is that noise too, 3.7e-33 > 0, so the w >= 0
-// answer is the y = -1 one.)
+// The learner's case: Unity's (180, 0, 180) is (0, 180, 0), exactly (quarter turns in degrees
+// are exact quaternions), while (30, 0, 0) shows the noise of the arithmetic until rounded.
 TEST(RotationDigits, RoundsEveryTargetsNumbers) {
+    const std::string noisy = R"({"id": 1, "from": "unity", "value": [30, 0, 0], "to": ["unity"]})";
+    EXPECT_EQ(sg::tool::answerRotationRequest(noisy).json,
+              R"({"id":1,"unity":[30.000000000000004,0.0,0.0]})");
+    EXPECT_EQ(sg::tool::answerRotationRequest(noisy, 6).json, R"({"id":1,"unity":[30.0,0.0,0.0]})");
     const std::string request =
         R"({"id": 0.123456789, "from": "unity", "value": [180, 0, 180], "to": ["unity", "quat",)"
         R"( "matrix", "axis_angle", "rotvec", "euler:XYZ:intrinsic:rad"]})";
     const sg::tool::RotationResponse exact = sg::tool::answerRotationRequest(request);
-    EXPECT_NE(exact.json.find(R"("unity":[7.016709298534876e-15,180.0,0.0])"), std::string::npos)
+    EXPECT_NE(exact.json.find(R"("unity":[0.0,180.0,0.0],"quat":[0.0,-1.0,0.0,0.0])"),
+              std::string::npos)
         << exact.json;
     const sg::tool::RotationResponse rounded = sg::tool::answerRotationRequest(request, 4);
     EXPECT_FALSE(rounded.failed);
