@@ -38,7 +38,7 @@ sg::Scene buildSimpleSolar() {
     sg::Scene scene;
     sg::Transform solar = scene.create("SimpleSolar");
     sg::Transform sun = scene.create("Sun", solar);
-    sun.setLocalRotation(sg::toQuat(sg::unityEuler(glm::vec3(10.0f, 0.0f, 10.0f))));
+    sun.setLocalRotation(sg::unityEulerToQuat(glm::vec3(10.0f, 0.0f, 10.0f)));
     sg::Transform sunObject = scene.create("SunObject", sun);
     sunObject.setLocalScale(glm::vec3(2.0f));
     addCube(scene, sunObject, {1.0f, 0.92f, 0.016f});

@@ -12,7 +12,7 @@ glm::vec3 eulerPathDegrees(float t) {
 }
 
 glm::quat eulerPathRotation(float t) {
-    return toQuat(unityEuler(eulerPathDegrees(t)));
+    return unityEulerToQuat(eulerPathDegrees(t));
 }
 
 glm::quat slerpFrom() {

@@ -96,15 +96,7 @@ T largestEntryDifference(const glm::mat<3, 3, T>& a, const glm::mat<3, 3, T>& b)
     return largest;
 }
 
-std::vector<EulerConvention> allConventions() {
-    std::vector<EulerConvention> conventions;
-    for (EulerFrame frame : {EulerFrame::Extrinsic, EulerFrame::Intrinsic}) {
-        for (EulerOrder order : kAllEulerOrders)
-            conventions.push_back({order, frame});
-    }
-    return conventions;
-}
-
+using test::allConventions;
 using test::conventionName;
 
 // toEuler's documented ranges: first and third in [-pi, pi]; middle in [-pi/2, pi/2] (Tait-Bryan)

@@ -25,15 +25,7 @@ namespace {
 
 using LongQuat = glm::qua<long double>;
 
-// The 24 conventions: 12 orders, each extrinsic and intrinsic.
-std::vector<EulerConvention> allConventions() {
-    std::vector<EulerConvention> all;
-    for (EulerOrder order : kAllEulerOrders) {
-        for (EulerFrame frame : {EulerFrame::Extrinsic, EulerFrame::Intrinsic})
-            all.push_back({order, frame});
-    }
-    return all;
-}
+using test::allConventions;
 
 // The exact quaternion of one turn, in long double: the degrees reduced modulo 720 (exact), then
 // converted. Its error, some 1e-19 relative, is a thousandth of a double epsilon.

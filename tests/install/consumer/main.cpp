@@ -8,7 +8,7 @@ int main() {
     sg::Transform car = tree.create("SimpleCar");
     sg::Transform wheel = tree.create("Wheel1", car);
     car.setLocalPosition({0.0f, 0.0f, 5.0f});
-    car.setLocalRotation(sg::toQuat(sg::unityEuler(glm::vec3(0.0f, 90.0f, 0.0f))));  // degrees
+    car.setLocalRotation(sg::unityEulerToQuat(glm::vec3(0.0f, 90.0f, 0.0f)));  // degrees
     wheel.setLocalPosition({-1.0f, -0.5f, -1.0f});
     tree.update();  // all world matrices in one pass; reads before it are right, only slower
 
