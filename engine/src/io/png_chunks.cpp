@@ -52,6 +52,81 @@ std::string typeName(const std::uint8_t* p) {
     return inQuotes(std::string_view(reinterpret_cast<const char*>(p), 4));
 }
 
+// What an IHDR's data (13 bytes) says of the pixel data that follows it.
+struct PngHeader {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint8_t bitDepth = 0;
+    std::uint8_t colourType = 0;
+    std::uint8_t interlace = 0;
+};
+
+PngHeader readHeader(const std::uint8_t* data) {
+    return {bigEndian(data), bigEndian(data + 4), data[8], data[9], data[12]};
+}
+
+// Deflate spends at least one bit on every Huffman code, and a match (a length code and a
+// distance code) gives at most 258 bytes: 2 bits for 258 bytes, 1032 bytes out for a byte in.
+// Stored blocks and literals give less, and the zlib header and checksum nothing. zlib's own
+// best is about 1029:1 (all zeros at level 9); a stream built for 1032:1 is in the tests.
+constexpr std::uint64_t kMaxInflateRatio = 1032;
+
+// Bits a pixel of the image takes, or nothing for a colour type, bit depth or interlace method
+// PNG does not define: stb_image refuses those itself, naming them.
+std::optional<std::uint64_t> bitsPerPixel(const PngHeader& h) {
+    // Samples a pixel by colour type: grey, -, RGB, palette index, grey + alpha, -, RGBA.
+    static constexpr std::uint64_t kChannels[7] = {1, 0, 3, 1, 2, 0, 4};
+    if (h.colourType > 6 || kChannels[h.colourType] == 0)
+        return std::nullopt;
+    const std::uint8_t d = h.bitDepth;
+    if ((d != 1 && d != 2 && d != 4 && d != 8 && d != 16) || h.interlace > 1)
+        return std::nullopt;
+    return kChannels[h.colourType] * d;
+}
+
+// The inflated size of a PNG's pixel data: each row a filter byte and then its pixels packed to
+// whole bytes, over the seven reduced images of Adam7 interlacing (those that have pixels) or
+// the one whole image. Exact up to 2^64 bytes: within the image caps, which callers check first
+// (a header can state 2^32 - 1 a side, up to 2^68 bytes).
+std::uint64_t pixelDataBytes(const PngHeader& h, std::uint64_t bits) {
+    const auto image = [&](std::uint64_t columns, std::uint64_t rows) -> std::uint64_t {
+        return columns == 0 ? 0 : rows * (1 + (columns * bits + 7) / 8);
+    };
+    if (h.interlace == 0)
+        return image(h.width, h.height);
+    // Adam7: pass p holds the pixels at (x0 + i dx, y0 + j dy).
+    static constexpr std::uint64_t kPasses[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8},
+                                                    {2, 0, 4, 4}, {0, 2, 2, 4}, {1, 0, 2, 2},
+                                                    {0, 1, 1, 2}};
+    const auto count = [](std::uint64_t size, std::uint64_t first, std::uint64_t step) {
+        return size > first ? (size - first + step - 1) / step : 0;
+    };
+    std::uint64_t total = 0;
+    for (const auto& [x0, y0, dx, dy] : kPasses)
+        total += image(count(h.width, x0, dx), count(h.height, y0, dy));
+    return total;
+}
+
+// stb_image allocates the whole decoded image before it finds the data short, so a 100-byte file
+// declaring 8192x8192 16-bit RGBA reserves a gigabyte (and fails as "outofmem" under a memory
+// limit); refusing here costs nothing. No valid file is refused: the bound is deflate's own.
+void checkDataLength(const PngHeader& header, std::uint64_t dataBytes, const std::string& where) {
+    const std::optional<std::uint64_t> bits = bitsPerPixel(header);
+    if (!bits)
+        return;
+    const std::uint64_t needed = pixelDataBytes(header, *bits);
+    const std::uint64_t most = dataBytes * kMaxInflateRatio;
+    if (most >= needed)
+        return;
+    throw Error(ErrorCode::ParseError,
+                where + ": corrupt PNG data: " + std::to_string(dataBytes) +
+                    " bytes in 'IDAT' inflate to at most " + std::to_string(most) +
+                    ", fewer than the " + std::to_string(needed) + " bytes of a " +
+                    std::to_string(header.width) + "x" + std::to_string(header.height) +
+                    (header.interlace ? " interlaced" : "") + " image of " + std::to_string(*bits) +
+                    "-bit pixels");
+}
+
 }  // namespace
 
 std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
@@ -76,9 +151,10 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
                     where + ": corrupt PNG at byte " + std::to_string(at) + ": " + what);
     };
     std::size_t at = kSignatureBytes;
-    std::uint8_t colourType = 0;
+    PngHeader header;
     std::uint32_t paletteEntries = 0;  // 0: no PLTE yet
     bool haveData = false;
+    std::uint64_t dataBytes = 0;  // of all IDAT chunks
     for (int index = 0;; ++index) {
         if (bytes.size() - at < 12)
             fail(at, index == 0 ? "no IHDR chunk" : "no IEND chunk: the file ends early");
@@ -101,7 +177,7 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
             if (kind != "IHDR" || length != 13)
                 fail(at, "the first chunk is " + typeName(type) + " of " + std::to_string(length) +
                              " bytes, not a 13-byte 'IHDR'");
-            colourType = bytes[at + 8 + 9];
+            header = readHeader(&bytes[at + 8]);
         } else if (kind == "PLTE") {
             // stb_image would take the last one into the palette array it does not clear, so a
             // pixel index past a short second palette would read the first one's colours, and
@@ -112,20 +188,22 @@ void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& wher
                 fail(at, name() + " of " + std::to_string(length) +
                              " bytes is not 1 to 256 RGB entries");
             paletteEntries = length / 3;
-        } else if (kind == "tRNS" && colourType == kPaletteColourType && paletteEntries > 0 &&
-                   length > paletteEntries) {
+        } else if (kind == "tRNS" && header.colourType == kPaletteColourType &&
+                   paletteEntries > 0 && length > paletteEntries) {
             // stb_image refuses this ("bad tRNS len"), but only against the PLTE it sees, and
             // padPalette() gives it 256 entries.
             fail(at, name() + " of " + std::to_string(length) +
                          " bytes holds more alpha values than the palette's " +
                          std::to_string(paletteEntries) + " entries");
         } else if (kind == "IDAT") {
-            if (colourType == kPaletteColourType && paletteEntries == 0)
+            if (header.colourType == kPaletteColourType && paletteEntries == 0)
                 fail(at, "a palette image has no 'PLTE' chunk before its pixel data");
             haveData = true;
+            dataBytes += length;
         } else if (kind == "IEND") {
             if (!haveData)
                 fail(at, "no 'IDAT' chunk (pixel data) before 'IEND'");
+            checkDataLength(header, dataBytes, where);
             return;
         }
         at += 12 + length;

@@ -15,7 +15,8 @@ namespace sg {
 // Throws ParseError "<where>: corrupt PNG at byte 41: chunk 'IDAT': ..." for a chunk that runs past
 // the end of the file, a CRC that does not match, a first chunk other than a 13-byte IHDR, a
 // palette image without a PLTE of 1..256 entries or with a tRNS of more alpha values than its
-// PLTE has entries, a second PLTE, no IDAT, or no IEND. Bytes after IEND are
+// PLTE has entries, a second PLTE, no IDAT, or no IEND; and "<where>: corrupt PNG data: ..." for
+// IDAT chunks too short to inflate to the image IHDR declares. Bytes after IEND are
 // ignored, as decoders do. The 8-byte signature is the caller's to check.
 void checkPngChunks(std::span<const std::uint8_t> bytes, const std::string& where);
 

@@ -50,7 +50,8 @@ void flipRows(Image& image);
 
 // PNG files. Any PNG that stb_image decodes (grey, grey+alpha, RGB, palette, 16-bit) is
 // converted to RGBA8; files that are not PNG (by signature), truncated, corrupt (a chunk's CRC,
-// length or order wrong, data that does not inflate, a palette index past the palette) or over
+// length or order wrong, data that does not inflate, 'IDAT' chunks too short to inflate to the
+// declared image even at deflate's densest, 1032:1, a palette index past the palette) or over
 // the caps throw ParseError naming the path and the reason; unreadable or unwritable files throw
 // IoError. A palette of fewer than 256 entries costs a second decode (to find such indices).
 // writePng() writes the file whole or not at all (sg/io/whole_file.hpp): a failed
