@@ -22,6 +22,7 @@ add_library(sg_viewer_core STATIC
     orbit_camera.cpp
     overlay_geometry.cpp
     picking.cpp
+    render_size.cpp
     time_control.cpp
     viewer_options.cpp
     viewer_session.cpp

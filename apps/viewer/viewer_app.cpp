@@ -1,5 +1,6 @@
 #include "viewer_app.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "imgui_layer.hpp"
 #include "panel_layout.hpp"
 #include "panels.hpp"
+#include "render_size.hpp"
 #include "screenshot.hpp"
 #include "sg/core/error.hpp"
 #include "sg/core/number_text.hpp"
@@ -65,6 +67,14 @@ void closeOnSignals() {
     std::signal(SIGTERM, onCloseSignal);
 }
 
+// The largest side the driver draws, as the renderer checks it.
+int driverMaxSide(const gl::Functions& gl) {
+    GLint renderbuffer = 0, viewport[2] = {0, 0};
+    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+    gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    return std::min({renderbuffer, viewport[0], viewport[1]});
+}
+
 class App {
   public:
     App(const ViewerOptions& options, const fs::path& assets)
@@ -104,8 +114,8 @@ class App {
         window.onDrop = [this](const std::vector<std::string>& paths) { onDrop(paths); };
         const gl::Functions gl(&GlfwWindow::getProcAddress);
         glm::ivec2 size = window.framebufferSize();
-        render::Renderer renderer(&GlfwWindow::getProcAddress, std::max(size.x, 1),
-                                  std::max(size.y, 1));
+        render::Renderer renderer(&GlfwWindow::getProcAddress, 1, 1);  // sized by fitRenderer()
+        maxRenderSide_ = driverMaxSide(gl);
         ImGuiLayer ui(window.handle(), window.uiScale());
         applyStartOptions(window, ui.uiScale());
 
@@ -144,7 +154,7 @@ class App {
             session_.advance(seconds);
             // Where this frame goes: keys and the mouse may have changed the UI or the scene.
             viewRect_ = viewRect(display, size, panelMetrics(ui.uiScale()), viewSurround(session_));
-            const glm::ivec2 viewSize = viewRect_.pixelSize;
+            const glm::ivec2 viewSize = fitRenderer(renderer, viewRect_.pixelSize);
             const bool haveFrame = flatten(viewSize);
             PanelContext context{session_,
                                  sceneFrame_.frame,
@@ -159,8 +169,6 @@ class App {
             ui.finish();
             const double cpuMs = millisecondsSince(start);
 
-            if (renderer.width() != viewSize.x || renderer.height() != viewSize.y)
-                renderer.resize(viewSize.x, viewSize.y);
             if (haveFrame && drawFrame(renderer))
                 presentView(gl, renderer, viewRect_, size);
             else
@@ -226,6 +234,33 @@ class App {
             reportNewError(0);
         }
         session_.applyCameraOption(options_.camera, viewRect_.pixelSize);
+    }
+
+    // Sizes the renderer for a view of `wanted` pixels and returns the size it draws at: that,
+    // or the largest size it can draw (render_size.hpp), said in the status bar. A size the
+    // renderer still refuses (the driver out of memory) leaves it at the size it had, said once:
+    // the frame is shown scaled either way, and the viewer goes on.
+    glm::ivec2 fitRenderer(render::Renderer& renderer, glm::ivec2 wanted) {
+        const glm::ivec2 drawable = drawableSize(wanted, maxRenderSide_);
+        const glm::ivec2 current(renderer.width(), renderer.height());
+        if (drawable == current || drawable == refusedSize_)
+            return current;
+        try {
+            renderer.resize(drawable.x, drawable.y);
+        } catch (const Error& e) {
+            refusedSize_ = drawable;
+            session_.fail(std::string("Cannot draw the view at its size: ") + e.what() +
+                          "; drawn at " + std::to_string(current.x) + "x" +
+                          std::to_string(current.y) + " and shown scaled");
+            // A failed allocation leaves the renderer without a target: the old size, which
+            // fitted a moment ago, again (if even that fails, the viewer cannot go on).
+            renderer.resize(current.x, current.y);
+            return current;
+        }
+        refusedSize_ = glm::ivec2(0);
+        if (drawable != wanted)
+            session_.inform(scaledViewNote(wanted, drawable));
+        return drawable;
     }
 
     // The scene as the camera in use sees it; false when there is nothing to draw (no scene, or
@@ -328,6 +363,8 @@ class App {
     ViewRect viewRect_;                     // where the frame on screen is (panel_layout.hpp)
     FrameTimings timings_{options_.stats};  // percentiles only for --stats
     std::string renderFailure_;             // what the renderer last refused, said once
+    int maxRenderSide_ = 0;                 // the driver's limit (render_size.hpp)
+    glm::ivec2 refusedSize_{0};             // a size Renderer::resize() refused, not tried again
     std::uint64_t reportedErrorSerial_ = 0;
     bool scriptedRunFailed_ = false;
     bool startFailed_ = false;  // the scene to open at the start did not open

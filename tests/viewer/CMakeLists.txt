@@ -15,6 +15,7 @@ add_executable(viewer_tests
     overlay_geometry_test.cpp
     panel_layout_test.cpp
     picking_test.cpp
+    render_size_test.cpp
     time_control_test.cpp
     ui_fields_test.cpp
     viewer_options_test.cpp
