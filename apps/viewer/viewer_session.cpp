@@ -10,10 +10,12 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "arguments.hpp"  // apps/sg: kMaxSimulationSteps, the cap sg dump takes
 #include "asset_locator.hpp"
 #include "load_viewer_scene.hpp"
 #include "picking.hpp"
 #include "sg/core/error.hpp"
+#include "sg/core/number_text.hpp"
 #include "sg/render/scene_frame.hpp"
 #include "sg/scene/simulation.hpp"
 
@@ -223,7 +225,18 @@ void ViewerSession::advance(double frameSeconds) {
 void ViewerSession::scrubTo(double time) {
     if (!scene_ || !(time >= 0.0))
         return;
-    if (time < scene_->time() && !reload())
+    // The steps sg dump would take to get there, under its cap: a time typed into the slider
+    // (1e9 s) ran 1/60 s steps for days. Refused before anything changes, so the scene is kept.
+    const bool back = time < scene_->time();
+    if ((time - (back ? 0.0 : scene_->time())) / TimeControl::kDefaultStep >
+        tool::kMaxSimulationSteps) {
+        fail("Refused to scrub to " + numberText(time) + " s: that is more than " +
+             std::to_string(static_cast<long long>(tool::kMaxSimulationSteps)) + " steps of " +
+             numberText(TimeControl::kDefaultStep) + " s (sg dump's cap); kept the scene at " +
+             numberText(scene_->time()) + " s");
+        return;
+    }
+    if (back && !reload())
         return;
     try {
         Input keys;  // keys held now are not replayed from the past

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "sg/behaviours/orbit.hpp"
 #include "sg/behaviours/spinner.hpp"
@@ -193,6 +194,25 @@ TEST(ViewerSession, ScrubbingBackAndForthGivesTheSameScene) {
     session.scrubTo(2.0);  // back: reload and run again
     EXPECT_EQ(session.scene().time(), 2.0);
     EXPECT_EQ(session.scene().find("SimpleSolar/Earth").position(), at2);
+}
+
+// A time typed into the slider is stepped to at 1/60 s: 1e9 s ran for days. Past sg dump's cap of
+// ten million steps it is refused, before anything changes.
+TEST(ViewerSession, ScrubbingPastTheStepCapIsRefusedKeepingTheScene) {
+    ViewerSession session = openSolar();
+    session.scrubTo(2.0);
+    const glm::vec3 at2 = session.scene().find("SimpleSolar/Earth").position();
+    for (const double time :
+         {1e9, 2.0 + 1e7 / 60.0 + 1.0, std::numeric_limits<double>::infinity()}) {
+        session.scrubTo(time);
+        EXPECT_EQ(session.scene().time(), 2.0) << time;
+        EXPECT_EQ(session.scene().find("SimpleSolar/Earth").position(), at2);
+        EXPECT_EQ(session.message().kind, MessageKind::Error);
+    }
+    session.scrubTo(1e9);
+    EXPECT_EQ(session.message().text,
+              "Refused to scrub to 1e+09 s: that is more than 10000000 steps of "
+              "0.016666666666666666 s (sg dump's cap); kept the scene at 2 s");
 }
 
 TEST(ViewerSession, FrameSelectionSwitchesToTheOrbitCamera) {
