@@ -1,7 +1,11 @@
 #include "edit_checks.hpp"
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
+
+#include <glm/trigonometric.hpp>
 
 #include "sg/core/error.hpp"
 #include "sg/io/lens_limits.hpp"
@@ -64,6 +68,19 @@ glm::quat rotationFromAxisAngle(const glm::vec3& axis, float degrees) {
         throw Error(ErrorCode::InvalidArgument, "axis " + text(&axis.x, 3) + ", angle " +
                                                     text(degrees) +
                                                     " deg is no rotation; kept the old one");
+    }
+    return q;
+}
+
+glm::quat rotationFromEuler(const glm::vec3& degrees, EulerConvention convention) {
+    const glm::quat q = toQuat(EulerAngles<float>{glm::radians(degrees), convention});
+    if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w))) {
+        const std::array<Axis, 3> axes = eulerAxes(convention.order);
+        std::string label = "Euler ";
+        for (const Axis axis : axes)
+            label += "XYZ"[int(axis)];
+        throw Error(ErrorCode::InvalidArgument,
+                    label + " " + text(&degrees.x, 3) + " deg is no rotation; kept the old one");
     }
     return q;
 }

@@ -9,6 +9,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "sg/math/euler.hpp"
+
 namespace sg::viewer {
 
 // The camera's vertical field of view from degrees: strictly between 0 and 180 (and not so
@@ -25,5 +27,9 @@ glm::quat rotationFromQuaternion(const float xyzw[4]);
 // Likewise for an axis (any length) and an angle in degrees: refused for a zero or non-finite
 // axis, or an angle that is not finite.
 glm::quat rotationFromAxisAngle(const glm::vec3& axis, float degrees);
+// Likewise for Euler angles in degrees, in the convention's axis order (the inspector's Euler
+// boxes): refused when an angle is not finite (a typed 1e39 reaches the box as infinity). The
+// engine refused the NaN rotation such angles make, but named the NaN, not what was typed.
+glm::quat rotationFromEuler(const glm::vec3& degrees, EulerConvention convention);
 
 }  // namespace sg::viewer

@@ -7,6 +7,7 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "edit_checks.hpp"
 #include "sg/math/quaternion.hpp"
 
 namespace sg::viewer {
@@ -24,12 +25,16 @@ glm::vec3 unitAxis(Axis axis) {
 // turn, even a slow Spinner's in one frame, is hundreds of times larger than this.
 bool sameRotation(const glm::quat& a, const glm::quat& b) {
     constexpr float kRounding = 1e-6f;
-    float plus = 0.0f, minus = 0.0f;
-    for (int i = 0; i < 4; ++i) {
-        plus = std::max(plus, std::abs(a[i] - b[i]));
-        minus = std::max(minus, std::abs(a[i] + b[i]));
-    }
-    return std::min(plus, minus) < kRounding;
+    // Every component within rounding, either way; a NaN is within nothing (std::max(0, NaN)
+    // is 0, which said yes to a NaN rotation).
+    const auto within = [&](float sign) {
+        for (int i = 0; i < 4; ++i) {
+            if (!(std::abs(a[i] - sign * b[i]) < kRounding))
+                return false;
+        }
+        return true;
+    };
+    return within(1.0f) || within(-1.0f);
 }
 
 }  // namespace
@@ -43,10 +48,13 @@ glm::vec3 EulerEditor::displayedDegrees(TransformHandle node, const glm::quat& r
 
 glm::quat EulerEditor::edit(TransformHandle node, const glm::vec3& degrees,
                             EulerConvention convention) {
+    // Checked first: angles that name no rotation (an infinite one) are not kept, or the boxes
+    // would go on showing them over whatever the node did next.
+    const glm::quat rotation = rotationFromEuler(degrees, convention);
     node_ = node;
     convention_ = convention;
     degrees_ = degrees;
-    rotation_ = toQuat(EulerAngles<float>{glm::radians(degrees), convention});
+    rotation_ = rotation;
     valid_ = true;
     return rotation_;
 }

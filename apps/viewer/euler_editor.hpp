@@ -26,6 +26,8 @@ class EulerEditor {
     glm::vec3 displayedDegrees(TransformHandle node, const glm::quat& rotation,
                                EulerConvention convention) const;
     // The user set these angles: returns the rotation to give the node, and remembers them.
+    // Angles that name no rotation (one not finite) are refused as rotationFromEuler()
+    // (edit_checks.hpp) refuses them, and nothing is remembered.
     glm::quat edit(TransformHandle node, const glm::vec3& degrees, EulerConvention convention);
 
   private:

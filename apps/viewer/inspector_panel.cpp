@@ -124,7 +124,11 @@ void rotationSection(ViewerSession& session, InspectorState& state, Transform& n
             },
             [&] { node.setLocalRotation(rotation); });
     }
-    gimbalWarning(EulerAngles<float>{glm::radians(degrees), state.convention});
+    // For the angles the boxes show next frame: an edit refused above left its typed ones in
+    // `degrees` (an infinite one had the warning compute with it).
+    const glm::vec3 shown =
+        state.euler.displayedDegrees(node.handle(), node.localRotation(), state.convention);
+    gimbalWarning(EulerAngles<float>{glm::radians(shown), state.convention});
 
     glm::quat q = node.localRotation();
     float xyzw[4] = {q.x, q.y, q.z, q.w};

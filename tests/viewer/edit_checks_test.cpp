@@ -74,5 +74,27 @@ TEST(EditChecks, ATypedQuaternionOrAxisAngleMustNameARotation) {
         "axis (1, 0, 0), angle inf deg is no rotation; kept the old one"));
 }
 
+// 1e39 typed into a box reaches it as infinity: refused naming it, as the other rotation fields
+// do, where the node's own refusal named the NaN rotation it made ("-nan").
+TEST(EditChecks, TypedEulerAnglesMustBeFinite) {
+    // In the sequence's order: ZXY's first box is Z.
+    const EulerConvention intrinsicXyz{EulerOrder::XYZ, EulerFrame::Intrinsic};
+    EXPECT_NEAR(sg::angleBetween(rotationFromEuler({90.0f, 0.0f, 0.0f}, kUnityEuler),
+                                 glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1))),
+                0.0f, 1e-6f);
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] {
+            rotationFromEuler({0.0f, 0.0f, kInf}, kUnityEuler);
+        },
+        ErrorCode::InvalidArgument, "Euler ZXY (0, 0, inf) deg is no rotation; kept the old one"));
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] {
+            rotationFromEuler({-kInf, 30.0f, std::numeric_limits<float>::quiet_NaN()},
+                              intrinsicXyz);
+        },
+        ErrorCode::InvalidArgument,
+        "Euler XYZ (-inf, 30, nan) deg is no rotation; kept the old one"));
+}
+
 }  // namespace
 }  // namespace sg::viewer

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "euler_editor.hpp"
 #include "sg/math/quaternion.hpp"
+#include "support/expect_error.hpp"
 
 namespace sg::viewer {
 namespace {
@@ -43,6 +45,28 @@ TEST(EulerEditor, TypedAnglesStayAtTheLock) {
     EXPECT_NE(other, shown);
     const glm::quat turned = set * glm::angleAxis(0.1f, glm::vec3(0, 0, 1));
     EXPECT_NE(editor.displayedDegrees(kNode, turned, kIntrinsicXYZ), shown);
+}
+
+// An infinite angle (1e39 typed) is refused and not kept: the boxes showed "Z inf" from then on,
+// over every turn of the node, since a NaN rotation compared as the same as any.
+TEST(EulerEditor, RefusedAnglesAreNotKept) {
+    EulerEditor editor;
+    const glm::quat set = editor.edit(kNode, {30.0f, 90.0f, 20.0f}, kIntrinsicXYZ);
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] {
+            editor.edit(kNode, {30.0f, 90.0f, std::numeric_limits<float>::infinity()},
+                        kIntrinsicXYZ);
+        },
+        ErrorCode::InvalidArgument,
+        "Euler XYZ (30, 90, inf) deg is no rotation; kept the old one"));
+    EXPECT_EQ(editor.displayedDegrees(kNode, set, kIntrinsicXYZ), glm::vec3(30.0f, 90.0f, 20.0f));
+    const glm::quat turned = glm::angleAxis(0.5f, glm::vec3(1, 0, 0));
+    EXPECT_NEAR(editor.displayedDegrees(kNode, turned, kIntrinsicXYZ).x, glm::degrees(0.5f), 1e-3f);
+    // Nor is a NaN rotation the one the editor gave.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const glm::vec3 shown =
+        editor.displayedDegrees(kNode, glm::quat(nan, nan, nan, nan), kIntrinsicXYZ);
+    EXPECT_NE(shown, glm::vec3(30.0f, 90.0f, 20.0f));
 }
 
 TEST(EulerEditor, EditGivesTheConventionsRotation) {
