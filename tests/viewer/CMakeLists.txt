@@ -262,3 +262,11 @@ sg_viewer_test(golden_car_wireframe_help DISPLAY
                       --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_car_wireframe_help.png
                ARGS ${SG_SCENES}/simple_car.json --frames 30 --size 1280x720
                     --script ${SG_VIEWER_DATA}/wireframe_help.txt)
+# The help is centred on the view but kept between the bars: in simple_transform, whose view ends
+# above the demo's panel, it was moved inside ImGui::Begin(), which drew its title bar over the
+# menus and cut its last row off.
+sg_viewer_test(golden_transform_help DISPLAY
+               CHECKS --screenshot transform_help.png ${SG_GOLDEN_CHECKS}
+                      --golden ${CMAKE_CURRENT_SOURCE_DIR}/viewer_transform_help.png
+               ARGS ${SG_SCENES}/simple_transform.json --frames 30 --size 1280x720
+                    --script ${SG_VIEWER_DATA}/help.txt)
