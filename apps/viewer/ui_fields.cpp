@@ -207,6 +207,10 @@ bool colourEdit3(const char* label, float* rgb) {
     const ImGuiID id = ImGui::GetID(label);
     float edited[3] = {rgb[0], rgb[1], rgb[2]};
     const bool changed = ImGui::ColorEdit3(label, edited);
+    // A channel's range limits its drag only: typed, 300 or -5 got through (as 1.18 and -0.02),
+    // a colour no scene file may hold (they take 0..1). Clamped, as the box's 0..255 says.
+    for (float& channel : edited)
+        channel = std::clamp(channel, 0.0f, 1.0f);
     return applyLiveOrOnCommit(id, rgb, edited, 3, changed);
 }
 

@@ -27,7 +27,10 @@ bool dragFloats(const char* label, float* values, int count, float speed, float 
 //
 // ImGui::ColorEdit3 over `rgb`, applied as dragFloats applies: live while the mouse drags a
 // channel or the picker, a typed channel or hex code only when committed (typing 200 would
-// otherwise apply 2 and 20 first). Returns true when `rgb` should be applied now.
+// otherwise apply 2 and 20 first). A channel typed outside 0..255 is clamped into it (300 is 255,
+// -5 is 0); the boxes take digits and signs only (Dear ImGui drops an 'e' as it is typed, so
+// "1e39" reads 139 in the box before it is committed). Returns true when `rgb` should be applied
+// now.
 bool colourEdit3(const char* label, float* rgb);
 
 // ImGui::InputText over `text`, of any length: true when Enter is pressed in it, with what it

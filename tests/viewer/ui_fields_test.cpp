@@ -252,6 +252,24 @@ TEST(UiFields, ATypedColourChannelAppliesOnceWhenCommitted) {
     EXPECT_EQ(field.rgb[1], 0.0f) << "only the red channel was typed";
 }
 
+// A channel's 0..255 held for dragging only: typed, 300 and -5 reached the mesh as 1.18 and
+// -0.02, which no scene file may hold. An 'e' is dropped as it is typed (the box shows 139).
+TEST(UiFields, ATypedColourChannelIsClampedTo0To255) {
+    const struct {
+        const char* typed;
+        float red;
+    } cases[] = {
+        {"300", 1.0f}, {"-5", 0.0f}, {"100000", 1.0f}, {"255", 1.0f}, {"1e39", 139.0f / 255.0f}};
+    for (const auto& c : cases) {
+        HeadlessImGui ui;
+        ColourField field;
+        typeInto(ui, field, c.typed);
+        press(ui, field, kEnterKey);
+        ASSERT_EQ(field.appliedRed.size(), 1u) << c.typed;
+        EXPECT_FLOAT_EQ(field.appliedRed[0], c.red) << c.typed;
+    }
+}
+
 TEST(UiFields, EscapeDropsATypedColourChannel) {
     HeadlessImGui ui;
     ColourField field;
