@@ -59,11 +59,11 @@ void drawRow(ViewerSession& session, Scene& scene, const HierarchyRow& row, int 
     ImGui::SetNextItemOpen(!collapsed.contains(h), ImGuiCond_Always);
     const std::string label = depthPrefix(row.depth, maxIndentSteps) + n.name() + badges(scene, n);
     ImGui::TreeNodeEx("node", flags, "%s", label.c_str());
-    // A row cut off at the panel's edge shows in full under the mouse.
-    if (ImGui::IsItemHovered() &&
-        ImGui::GetTreeNodeToLabelSpacing() + ImGui::CalcTextSize(label.c_str()).x >
-            ImGui::GetItemRectSize().x) {
-        ImGui::SetTooltip("%s", label.c_str());
+    // A row cut off at the panel's edge shows in full under the mouse, wrapped: a glTF node's
+    // long name ran off the screen in one line.
+    if (ImGui::GetTreeNodeToLabelSpacing() + ImGui::CalcTextSize(label.c_str()).x >
+        ImGui::GetItemRectSize().x) {
+        wholeTextOnHover(label);
     }
     if (ImGui::IsItemToggledOpen()) {
         if (!collapsed.erase(h))
