@@ -104,6 +104,10 @@ bool ViewerSession::load(const fs::path& path, bool keepView) {
         return false;
     }
     const std::string selectedPath = keepView && selected() ? selected_.path() : std::string();
+    // The scene camera in use, by the path the last frame found it at (viewDrawn_: one was drawn
+    // since it was chosen), to be looked for in the reloaded file.
+    const std::string cameraPath =
+        keepView && !orbiting_ && viewDrawn_ ? sceneCamera_ : std::string();
     scene_ = std::make_unique<Scene>(std::move(loaded.scene));
     scenePath_ = path;
     for (fs::path& file : loaded.files) {
@@ -117,6 +121,15 @@ bool ViewerSession::load(const fs::path& path, bool keepView) {
     drawFailure_.clear();
     selected_ = selectedPath.empty() ? Transform() : scene_->find(selectedPath);
     lateReferences_ = lateReferencesOf(*scene_);
+    // A camera in use that the reloaded file no longer has is said here, with the selection
+    // lost (often the same node), rather than by the next frame, whose error replaced this
+    // message: the view goes back to the main camera either way.
+    std::string lostCamera;
+    if (!cameraPath.empty()) {
+        const Transform camera = scene_->find(cameraPath);
+        if (!camera || scene_->cameras().find(camera.handle()) == nullptr)
+            lostCamera = std::exchange(sceneCamera_, std::string());
+    }
     if (!keepView) {
         viewDrawn_ = false;
         sceneCamera_.clear();
@@ -130,11 +143,18 @@ bool ViewerSession::load(const fs::path& path, bool keepView) {
     // emptying without a word looks like a click that missed. Not an error: the scene loaded.
     if (!selectedPath.empty() && !selected_)
         text += "; the selected '" + selectedPath + "' is not in it any more";
+    if (!lostCamera.empty())
+        text += "; the camera in use, '" + lostCamera +
+                "', is not in it any more: back to the main camera";
     if (!loaded.warnings.empty()) {
         text += "; " + std::to_string(loaded.warnings.size()) +
                 " warning(s), the first: " + loaded.warnings.front();
     }
-    inform(std::move(text));
+    // An error when the view changed unasked, as the frame that found the camera gone said it.
+    if (lostCamera.empty())
+        inform(std::move(text));
+    else
+        fail(std::move(text));
     return true;
 }
 

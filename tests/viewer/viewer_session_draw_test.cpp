@@ -138,6 +138,40 @@ TEST(ViewerSessionDraw, TheOrbitOptionStartsFromTheSceneCamerasPose) {
     EXPECT_EQ(named.sceneCamera(), "Main Camera");
 }
 
+// Home on a file that lost the selected node, which was also the camera in use: both are said.
+// The next frame's "Camera 'Rig/Cam': ... no camera" replaced the load's message, so the lost
+// selection went unsaid.
+TEST(ViewerSessionDraw, AResetThatLosesTheCameraInUseSaysSoWithTheSelection) {
+    const sg::test::TempFolder dir("viewer_lost_camera");
+    const std::filesystem::path file = dir / "rig.json";
+    std::ofstream(file) << R"({"format": "sg-scene", "version": 1, "nodes": [
+        {"name": "Main Camera", "position": [0, 0, 5], "camera": {}},
+        {"name": "Rig", "children": [{"name": "Cam", "position": [0, 0, 9], "camera": {}}]}]})";
+    ViewerSession session(kDrawAssets, 1.0 / 64.0);
+    ASSERT_TRUE(session.open(file)) << session.message().text;
+    ASSERT_TRUE(session.selectPath("Rig/Cam"));
+    session.useSceneCamera("Rig/Cam");
+    render::SceneFrame frame;
+    ASSERT_TRUE(session.flatten(kDrawSize, frame));
+    std::ofstream(file) << R"({"format": "sg-scene", "version": 1, "nodes": [
+        {"name": "Main Camera", "position": [0, 0, 5], "camera": {}}, {"name": "Rig"}]})";
+    ASSERT_TRUE(session.reload());
+    EXPECT_TRUE(session.sceneCamera().empty());
+    ASSERT_TRUE(session.flatten(kDrawSize, frame));
+    EXPECT_EQ(frame.cameraPath, "Main Camera");
+    EXPECT_EQ(session.message().kind, MessageKind::Error);
+    EXPECT_EQ(session.message().text,
+              "Reset rig.json (2 nodes); the selected 'Rig/Cam' is not in it any more; the camera "
+              "in use, 'Rig/Cam', is not in it any more: back to the main camera");
+    // A camera the file still has stays in use, and nothing is said of it.
+    session.useSceneCamera("Main Camera");
+    ASSERT_TRUE(session.flatten(kDrawSize, frame));
+    ASSERT_TRUE(session.reload());
+    EXPECT_EQ(session.sceneCamera(), "Main Camera");
+    EXPECT_EQ(session.message().text, "Reset rig.json (2 nodes)");
+    EXPECT_EQ(session.message().kind, MessageKind::Info);
+}
+
 // A scene camera under a world scale whose inverse is beyond float (1e-39) loads, and cannot be
 // looked through; the orbit camera, which does not need it, draws the scene all the same, chosen
 // after the failure (the first drag) or from the start (--camera orbit, with nothing to report),
