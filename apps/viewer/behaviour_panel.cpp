@@ -7,7 +7,9 @@
 
 #include <imgui.h>
 
+#include "edit_checks.hpp"
 #include "panels.hpp"
+#include "sg/core/error.hpp"
 #include "ui_fields.hpp"
 
 namespace sg::viewer {
@@ -17,6 +19,19 @@ namespace {
 void tooltip(std::string_view text) {
     if (!text.empty() && ImGui::IsItemHovered())
         ImGui::SetTooltip("%.*s", int(text.size()), text.data());
+}
+
+// False, with the reason in the status bar, for numbers typed that no parameter may hold
+// (checkParameterNumbers, edit_checks.hpp).
+bool acceptsNumbers(ViewerSession& session, const std::string& label, const float* values,
+                    int count) {
+    try {
+        checkParameterNumbers(label, values, count);
+        return true;
+    } catch (const Error& e) {
+        session.fail(e.what());
+        return false;
+    }
 }
 
 // A reference is shown as its path; typing another path (Enter) retargets it, unless the
@@ -51,6 +66,8 @@ void vectorField(ViewerSession& session, const std::string& label, const Paramet
                     parameter.eulerDegrees ? "%.1f deg" : "%.3f")) {
         return;
     }
+    if (!acceptsNumbers(session, label, &edited.x, 3))
+        return;
     Vector next = vector;
     for (int i = 0; i < 3; ++i) {
         if (edited[i] != shown[i])
@@ -68,8 +85,10 @@ void parameterField(ViewerSession& session, const Parameter& parameter, const Tr
     const std::string label(parameter.name);
     if (float* const* value = std::get_if<float*>(&parameter.value)) {
         float edited = **value;
-        if (dragFloats(label.c_str(), &edited, 1, 0.1f, 0.0f, 0.0f, "%.3f"))
+        if (dragFloats(label.c_str(), &edited, 1, 0.1f, 0.0f, 0.0f, "%.3f") &&
+            acceptsNumbers(session, label, &edited, 1)) {
             **value = edited;
+        }
     } else if (bool* const* flag = std::get_if<bool*>(&parameter.value)) {
         ImGui::Checkbox(label.c_str(), *flag);
     } else if (glm::vec3* const* vector = std::get_if<glm::vec3*>(&parameter.value)) {

@@ -85,4 +85,15 @@ glm::quat rotationFromEuler(const glm::vec3& degrees, EulerConvention convention
     return q;
 }
 
+void checkParameterNumbers(std::string_view name, const float* values, int count) {
+    for (int i = 0; i < count; ++i) {
+        if (!std::isfinite(values[i])) {
+            throw Error(ErrorCode::InvalidArgument,
+                        std::string(name) + " " +
+                            (count == 1 ? text(values[0]) : text(values, count)) +
+                            " is not a finite number; kept the old one");
+        }
+    }
+}
+
 }  // namespace sg::viewer

@@ -6,6 +6,8 @@
 // in the status bar and leaves the value as it was).
 #pragma once
 
+#include <string_view>
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
@@ -31,5 +33,11 @@ glm::quat rotationFromAxisAngle(const glm::vec3& axis, float degrees);
 // boxes): refused when an angle is not finite (a typed 1e39 reaches the box as infinity). The
 // engine refused the NaN rotation such angles make, but named the NaN, not what was typed.
 glm::quat rotationFromEuler(const glm::vec3& degrees, EulerConvention convention);
+
+// A behaviour's number or vector parameter as typed (`count` numbers, 1 or 3), named `name`:
+// refused when a number is not finite, as a scene file refuses a number beyond float's range,
+// rather than taken and refused by the behaviour's next step, which paused the scene (a Spinner's
+// speed typed as 1e39, on Play).
+void checkParameterNumbers(std::string_view name, const float* values, int count);
 
 }  // namespace sg::viewer

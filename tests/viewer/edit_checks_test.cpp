@@ -96,5 +96,20 @@ TEST(EditChecks, TypedEulerAnglesMustBeFinite) {
         "Euler XYZ (-inf, 30, nan) deg is no rotation; kept the old one"));
 }
 
+// Any behaviour's number or vector, alike: a Spinner's speed typed as 1e39 was taken, and the
+// scene paused on Play with the Spinner's refusal.
+TEST(EditChecks, ATypedParameterNumberMustBeFinite) {
+    const float speed = 90.0f, axis[3] = {0.0f, 1e30f, -3.0f};
+    EXPECT_NO_THROW(checkParameterNumbers("speed", &speed, 1));
+    EXPECT_NO_THROW(checkParameterNumbers("axis", axis, 3));
+    EXPECT_TRUE(sg::test::throwsError([&] { checkParameterNumbers("speed", &kInf, 1); },
+                                      ErrorCode::InvalidArgument,
+                                      "speed inf is not a finite number; kept the old one"));
+    const float bad[3] = {0.0f, -kInf, 1.0f};
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] { checkParameterNumbers("axis", bad, 3); }, ErrorCode::InvalidArgument,
+        "axis (0, -inf, 1) is not a finite number; kept the old one"));
+}
+
 }  // namespace
 }  // namespace sg::viewer
