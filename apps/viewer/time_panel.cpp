@@ -40,7 +40,7 @@ void drawTimePanel(PanelContext& context) {
             std::min(std::max(10.0, std::ceil((now + 1.0) / 10.0) * 10.0), kMaxRange);
         float t = float(std::min(now, range));
         ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::SliderFloat("##time", &t, 0.0f, float(range), "t = %.3f s"))
+        if (sliderFloat("##time", &t, 0.0f, float(range), "t = %.3f s"))
             session.scrubTo(double(t));
     }
     ImGui::End();

@@ -214,6 +214,13 @@ bool colourEdit3(const char* label, float* rgb) {
     return applyLiveOrOnCommit(id, rgb, edited, 3, changed);
 }
 
+bool sliderFloat(const char* label, float* value, float min, float max, const char* format) {
+    const ImGuiID id = ImGui::GetID(label);
+    float edited = *value;
+    const bool changed = ImGui::SliderFloat(label, &edited, min, max, format);
+    return applyLiveOrOnCommit(id, value, &edited, 1, changed);
+}
+
 bool enteredText(const char* label, std::string& text) {
     return ImGui::InputText(label, &text, ImGuiInputTextFlags_EnterReturnsTrue);
 }

@@ -33,6 +33,11 @@ bool dragFloats(const char* label, float* values, int count, float speed, float 
 // now.
 bool colourEdit3(const char* label, float* rgb);
 
+// ImGui::SliderFloat over `value`, applied as dragFloats applies: live while the mouse drags it,
+// a typed number (Ctrl+click) only when committed. The Time slider scrubbed at every keystroke:
+// typing 1e39 ran the scene to 1 s, then 1000 s, before the refusal.
+bool sliderFloat(const char* label, float* value, float min, float max, const char* format);
+
 // ImGui::InputText over `text`, of any length: true when Enter is pressed in it, with what it
 // holds then in `text`. (A fixed buffer cut a node path of 256 bytes or more, a deep glTF
 // bone's, so that Enter on it unchanged looked up another path.)

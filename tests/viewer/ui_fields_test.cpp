@@ -181,6 +181,32 @@ TEST(UiFields, ATypedNumberAppliesOnceWhenCommitted) {
 
 // A labelled box is one of the field's boxes, under the same rules; what is typed into it is the
 // number alone ("3.00", not "Y 3.00"), so that a digit added at its end still reads as a number.
+// The Time slider, typed into: 1 and 10 were scrubbed to on the way to 100.
+struct SliderField {
+    float value = 0.0f;
+    std::vector<float> applied;
+    ImVec2 centre;
+
+    void draw() {
+        float edited = value;
+        if (sliderFloat("##time", &edited, 0.0f, 10.0f, "t = %.3f s")) {
+            applied.push_back(edited);
+            value = edited;
+        }
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        centre = ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y));
+    }
+};
+
+TEST(UiFields, ATypedSliderValueAppliesOnceWhenCommitted) {
+    HeadlessImGui ui;
+    SliderField field;
+    typeInto(ui, field, "100");
+    EXPECT_TRUE(field.applied.empty()) << "applied " << field.applied.front() << " while typing";
+    press(ui, field, kEnterKey);
+    EXPECT_EQ(field.applied, std::vector<float>{100.0f});
+}
+
 TEST(UiFields, ABoxLabelIsNotPartOfATypedNumber) {
     HeadlessImGui ui;
     LabelledField field;
