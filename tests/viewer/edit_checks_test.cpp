@@ -74,5 +74,42 @@ TEST(EditChecks, ATypedQuaternionOrAxisAngleMustNameARotation) {
         "axis (1, 0, 0), angle inf deg is no rotation; kept the old one"));
 }
 
+// 1e39 typed into a box reaches it as infinity: refused naming it, as the other rotation fields
+// do, where the node's own refusal named the NaN rotation it made ("-nan").
+TEST(EditChecks, TypedEulerAnglesMustBeFinite) {
+    // In the sequence's order: ZXY's first box is Z.
+    const EulerConvention intrinsicXyz{EulerOrder::XYZ, EulerFrame::Intrinsic};
+    EXPECT_NEAR(sg::angleBetween(rotationFromEuler({90.0f, 0.0f, 0.0f}, kUnityEuler),
+                                 glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 0, 1))),
+                0.0f, 1e-6f);
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] {
+            rotationFromEuler({0.0f, 0.0f, kInf}, kUnityEuler);
+        },
+        ErrorCode::InvalidArgument, "Euler ZXY (0, 0, inf) deg is no rotation; kept the old one"));
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] {
+            rotationFromEuler({-kInf, 30.0f, std::numeric_limits<float>::quiet_NaN()},
+                              intrinsicXyz);
+        },
+        ErrorCode::InvalidArgument,
+        "Euler XYZ (-inf, 30, nan) deg is no rotation; kept the old one"));
+}
+
+// Any behaviour's number or vector, alike: a Spinner's speed typed as 1e39 was taken, and the
+// scene paused on Play with the Spinner's refusal.
+TEST(EditChecks, ATypedParameterNumberMustBeFinite) {
+    const float speed = 90.0f, axis[3] = {0.0f, 1e30f, -3.0f};
+    EXPECT_NO_THROW(checkParameterNumbers("speed", &speed, 1));
+    EXPECT_NO_THROW(checkParameterNumbers("axis", axis, 3));
+    EXPECT_TRUE(sg::test::throwsError([&] { checkParameterNumbers("speed", &kInf, 1); },
+                                      ErrorCode::InvalidArgument,
+                                      "speed inf is not a finite number; kept the old one"));
+    const float bad[3] = {0.0f, -kInf, 1.0f};
+    EXPECT_TRUE(sg::test::throwsError(
+        [&] { checkParameterNumbers("axis", bad, 3); }, ErrorCode::InvalidArgument,
+        "axis (0, -inf, 1) is not a finite number; kept the old one"));
+}
+
 }  // namespace
 }  // namespace sg::viewer

@@ -181,6 +181,32 @@ TEST(UiFields, ATypedNumberAppliesOnceWhenCommitted) {
 
 // A labelled box is one of the field's boxes, under the same rules; what is typed into it is the
 // number alone ("3.00", not "Y 3.00"), so that a digit added at its end still reads as a number.
+// The Time slider, typed into: 1 and 10 were scrubbed to on the way to 100.
+struct SliderField {
+    float value = 0.0f;
+    std::vector<float> applied;
+    ImVec2 centre;
+
+    void draw() {
+        float edited = value;
+        if (sliderFloat("##time", &edited, 0.0f, 10.0f, "t = %.3f s")) {
+            applied.push_back(edited);
+            value = edited;
+        }
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        centre = ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y));
+    }
+};
+
+TEST(UiFields, ATypedSliderValueAppliesOnceWhenCommitted) {
+    HeadlessImGui ui;
+    SliderField field;
+    typeInto(ui, field, "100");
+    EXPECT_TRUE(field.applied.empty()) << "applied " << field.applied.front() << " while typing";
+    press(ui, field, kEnterKey);
+    EXPECT_EQ(field.applied, std::vector<float>{100.0f});
+}
+
 TEST(UiFields, ABoxLabelIsNotPartOfATypedNumber) {
     HeadlessImGui ui;
     LabelledField field;
@@ -250,6 +276,24 @@ TEST(UiFields, ATypedColourChannelAppliesOnceWhenCommitted) {
     ASSERT_EQ(field.appliedRed.size(), 1u);
     EXPECT_FLOAT_EQ(field.appliedRed[0], 200.0f / 255.0f);
     EXPECT_EQ(field.rgb[1], 0.0f) << "only the red channel was typed";
+}
+
+// A channel's 0..255 held for dragging only: typed, 300 and -5 reached the mesh as 1.18 and
+// -0.02, which no scene file may hold. An 'e' is dropped as it is typed (the box shows 139).
+TEST(UiFields, ATypedColourChannelIsClampedTo0To255) {
+    const struct {
+        const char* typed;
+        float red;
+    } cases[] = {
+        {"300", 1.0f}, {"-5", 0.0f}, {"100000", 1.0f}, {"255", 1.0f}, {"1e39", 139.0f / 255.0f}};
+    for (const auto& c : cases) {
+        HeadlessImGui ui;
+        ColourField field;
+        typeInto(ui, field, c.typed);
+        press(ui, field, kEnterKey);
+        ASSERT_EQ(field.appliedRed.size(), 1u) << c.typed;
+        EXPECT_FLOAT_EQ(field.appliedRed[0], c.red) << c.typed;
+    }
 }
 
 TEST(UiFields, EscapeDropsATypedColourChannel) {
