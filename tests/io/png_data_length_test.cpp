@@ -180,6 +180,22 @@ TEST(PngDataLength, DeflateAtItsDensestStillDecodes) {
     EXPECT_EQ(image.pixel(2047, 2047), (sg::Rgba8{0, 0, 0, 0}));
 }
 
+// stb gives no reason for a deflate block of the reserved type 3, and its reason was then the one
+// that stbi_info's try of the JPEG format had left: "corrupt PNG data (no SOI)".
+TEST(PngDataLength, AFailureStbGivesNoReasonForSaysSo) {
+    Bytes png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    Bytes header;
+    put32(header, 1);
+    put32(header, 1);
+    header.insert(header.end(), {8, 0, 0, 0, 0});  // 8-bit grey
+    appendChunk(png, "IHDR", header);
+    appendChunk(png, "IDAT", {0x78, 0x01, 0x07, 0, 0, 0, 0, 0});  // final block, type 3
+    appendChunk(png, "IEND", {});
+    EXPECT_TRUE(
+        sg::test::throwsError([&] { sg::decodePng(png, "type3.png"); }, sg::ErrorCode::ParseError,
+                              "decodePng(): 'type3.png': corrupt PNG data (no reason given)"));
+}
+
 TEST(PngDataLength, ABlackImageOfOurOwnEncoderDecodes) {
     const sg::Image black = sg::makeImage(1024, 1024, {0, 0, 0, 255});
     EXPECT_EQ(sg::decodePng(sg::encodePng(black), "black.png").pixels, black.pixels);

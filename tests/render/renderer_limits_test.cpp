@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "sg/platform/osmesa/osmesa_context.hpp"
+#include "sg/render/frame.hpp"
 #include "sg/render/gl_functions.hpp"
 #include "sg/render/renderer.hpp"
 #include "support/expect_error.hpp"
@@ -45,6 +46,20 @@ void* noResolveMemory(const char* name) {
     return OsMesaContext::getProcAddress(name);
 }
 
+// Storage for 256 pixels a side at most, as a driver with little memory left.
+void APIENTRY smallMultisampleStorage(GLenum target, GLsizei samples, GLenum format, GLsizei width,
+                                      GLsizei height) {
+    if (width <= 256 && height <= 256) {
+        reinterpret_cast<PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC>(OsMesaContext::getProcAddress(
+            "glRenderbufferStorageMultisample"))(target, samples, format, width, height);
+    }
+}
+void* littleMemory(const char* name) {
+    if (std::string_view(name) == "glRenderbufferStorageMultisample")
+        return reinterpret_cast<void*>(&smallMultisampleStorage);
+    return OsMesaContext::getProcAddress(name);
+}
+
 TEST(RendererLimits, ASizePastTheDriversLimitNamesTheLimit) {
     OsMesaContext context;
     EXPECT_TRUE(throwsError(
@@ -66,6 +81,26 @@ TEST(RendererLimits, BuffersThatCannotBeAllocatedSaySo) {
         [] { sg::render::Renderer r(&noResolveMemory, 1024, 512); }, ErrorCode::Unsupported,
         "OffscreenTarget::OffscreenTarget(): out of memory: the resolved colour buffer of the "
         "1024x512 target (about 2 MiB, of 18 MiB for its three buffers) could not be allocated"));
+}
+
+// It freed the old target and kept none: width() then read through a null pointer, and the
+// viewer, resized past the memory it has, lost its picture for good.
+TEST(RendererLimits, AResizeThatCannotBeAllocatedKeepsTheOldSize) {
+    OsMesaContext context;
+    sg::render::Renderer renderer(&littleMemory, 64, 32);
+    EXPECT_TRUE(throwsError(
+        [&] { renderer.resize(1024, 512); }, ErrorCode::Unsupported,
+        "OffscreenTarget::OffscreenTarget(): out of memory: the 4-sample colour buffer of the "
+        "1024x512 target (about 8 MiB, of 18 MiB for its three buffers) could not be allocated"));
+    EXPECT_EQ(renderer.width(), 64);
+    EXPECT_EQ(renderer.height(), 32);
+    sg::render::Frame frame;
+    frame.clearColor = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+    const sg::Image image = renderer.renderToImage(frame);
+    ASSERT_EQ(image.width, 64);
+    ASSERT_EQ(image.height, 32);
+    EXPECT_EQ(image.pixels[0], 255);  // the red background, drawn at the old size
+    EXPECT_EQ(image.pixels[1], 0);
 }
 
 }  // namespace

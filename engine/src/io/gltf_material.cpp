@@ -65,7 +65,7 @@ std::size_t checkImageHeader(std::span<const std::uint8_t> bytes, const std::str
     int height = 0;
     int channels = 0;
     if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels))
-        context.fail(at, std::string("corrupt image header (") + stbi_failure_reason() + ")");
+        context.fail(at, "corrupt image header (" + stbFailureReason() + ")");
     checkCap(std::uint64_t(std::max(width, 0)), std::uint64_t(std::max(height, 0)));
     return std::size_t(width) * std::size_t(height);
 }
@@ -107,11 +107,12 @@ std::shared_ptr<const Image> decodeImage(const ParsedGltf& parsed, std::size_t i
     int height = 0;
     int channels = 0;
     stbi_set_flip_vertically_on_load_thread(0);  // glTF's first row is the top one, as ours
+    clearStbFailureReason();
     std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
         stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4),
         stbi_image_free);
     if (!pixels) {
-        const std::string reason = stbi_failure_reason();
+        const std::string reason = stbDecodeFailureReason();
         if (reason == "outofmem")
             context.fail(at, "out of memory decoding the image of " + std::to_string(width) + "x" +
                                  std::to_string(height) + " pixels");

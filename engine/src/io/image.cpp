@@ -133,6 +133,28 @@ void flipRows(Image& image) {
 }
 
 namespace {
+// What stb says of an empty buffer, which clearStbFailureReason() gives it: no decode of a file
+// that stb took for an image ends with this.
+constexpr std::string_view kClearedReason = "unknown image type";
+}  // namespace
+
+void clearStbFailureReason() {
+    const stbi_uc none = 0;
+    int width = 0, height = 0, channels = 0;
+    stbi_info_from_memory(&none, 0, &width, &height, &channels);
+}
+
+std::string stbFailureReason() {
+    const char* reason = stbi_failure_reason();
+    return reason == nullptr || *reason == '\0' ? "no reason given" : reason;
+}
+
+std::string stbDecodeFailureReason() {
+    const std::string reason = stbFailureReason();
+    return reason == kClearedReason ? "no reason given" : reason;
+}
+
+namespace {
 
 // stb's decoding of a file whose size and chunks are checked.
 Image decodeChecked(std::span<const std::uint8_t> bytes, const std::string& where) {
@@ -141,7 +163,7 @@ Image decodeChecked(std::span<const std::uint8_t> bytes, const std::string& wher
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
         throw Error(ErrorCode::ParseError,
-                    where + ": corrupt PNG header (" + stbi_failure_reason() + ")");
+                    where + ": corrupt PNG header (" + stbFailureReason() + ")");
     }
     try {
         checkImageSize(width, height, where);
@@ -151,12 +173,13 @@ Image decodeChecked(std::span<const std::uint8_t> bytes, const std::string& wher
     // stb's flip-on-load is process-wide state that other libstb users (a glTF importer) may
     // set; the per-thread override keeps rows top first here whatever they chose.
     stbi_set_flip_vertically_on_load_thread(0);
+    clearStbFailureReason();
     std::unique_ptr<stbi_uc, void (*)(void*)> data(
         stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4),
         stbi_image_free);
     if (!data) {
         throw Error(ErrorCode::ParseError,
-                    where + ": corrupt PNG data (" + stbi_failure_reason() + ")");
+                    where + ": corrupt PNG data (" + stbDecodeFailureReason() + ")");
     }
     Image image{width, height, {}};
     image.pixels.assign(data.get(), data.get() + std::size_t(width) * std::size_t(height) * 4);

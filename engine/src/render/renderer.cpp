@@ -122,6 +122,16 @@ struct Renderer::Impl {
 
     explicit Impl(gl::ProcAddressFn getProcAddress);
     ~Impl();
+
+    OffscreenTarget& drawingTarget(const char* where) const {
+        if (target == nullptr) {
+            throw Error(ErrorCode::Unsupported,
+                        std::string(where) +
+                            ": the renderer has no target: a resize() failed "
+                            "and its old size could not be allocated again");
+        }
+        return *target;
+    }
     Impl(const Impl&) = delete;
     Impl& operator=(const Impl&) = delete;
     void checkErrors(const char* where) const;
@@ -206,16 +216,37 @@ Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {
     impl_->checkSize(width, height, "Renderer::resize()");
-    impl_->target.reset();  // free the old target first: both at once may not fit
-    impl_->target = std::make_unique<OffscreenTarget>(*impl_->gl, width, height, impl_->samples);
-    impl_->checkErrors("Renderer::resize()");
+    Impl& impl = *impl_;
+    const auto allocate = [&impl](int w, int h) {
+        impl.target = std::make_unique<OffscreenTarget>(*impl.gl, w, h, impl.samples);
+        impl.checkErrors("Renderer::resize()");
+    };
+    if (impl.target == nullptr) {  // the constructor's first size
+        allocate(width, height);
+        return;
+    }
+    const int oldWidth = impl.target->width(), oldHeight = impl.target->height();
+    impl.target.reset();  // free the old target first: both at once may not fit
+    try {
+        allocate(width, height);
+    } catch (const Error&) {
+        // The old size fitted before, so the renderer goes on at it: a failed resize (out of
+        // memory for a huge window) leaves a renderer that draws. Should even that fail, the
+        // renderer is left without a target, which drawing then reports (drawingTarget()).
+        try {
+            allocate(oldWidth, oldHeight);
+        } catch (const Error&) {
+            impl.target.reset();
+        }
+        throw;
+    }
 }
 
 int Renderer::width() const {
-    return impl_->target->width();
+    return impl_->target ? impl_->target->width() : 0;
 }
 int Renderer::height() const {
-    return impl_->target->height();
+    return impl_->target ? impl_->target->height() : 0;
 }
 int Renderer::samples() const {
     return impl_->samples;
@@ -247,7 +278,7 @@ void Renderer::render(const Frame& frame) {
     const BlinnPhong& blinnPhong = frame.lights.empty() ? *impl_->keyLightOnly : *impl_->allLights;
     const Uniforms& u = blinnPhong.uniforms;
 
-    impl_->target->bindForDrawing();
+    impl_->drawingTarget("Renderer::render()").bindForDrawing();
     // Everything the result depends on is set here, each frame, not assumed from defaults.
     gl.Enable(GL_FRAMEBUFFER_SRGB);
     gl.Enable(GL_MULTISAMPLE);
@@ -325,7 +356,7 @@ void Renderer::render(const Frame& frame) {
 }
 
 Image Renderer::readPixels() {
-    Image image = impl_->target->read();
+    Image image = impl_->drawingTarget("Renderer::readPixels()").read();
     impl_->checkErrors("Renderer::readPixels()");
     return image;
 }
@@ -345,7 +376,7 @@ void Renderer::blitTo(unsigned framebuffer, int x, int y, int width, int height)
         throw Error(ErrorCode::InvalidArgument, "Renderer::blitTo(): corner (" + std::to_string(x) +
                                                     ", " + std::to_string(y) + ") is negative");
     }
-    impl_->target->blitTo(GLuint(framebuffer), x, y, width, height);
+    impl_->drawingTarget("Renderer::blitTo()").blitTo(GLuint(framebuffer), x, y, width, height);
     impl_->checkErrors("Renderer::blitTo()");
 }
 

@@ -42,6 +42,8 @@ class Renderer {
     Renderer& operator=(const Renderer&) = delete;
 
     // Reallocates the target; the previous frame's pixels are lost. Same size checks as above.
+    // If the new target cannot be allocated (Unsupported, out of memory), the renderer keeps a
+    // target of its old size and throws.
     void resize(int width, int height);
     int width() const;
     int height() const;
