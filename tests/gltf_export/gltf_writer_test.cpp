@@ -405,6 +405,20 @@ TEST(GltfWriter, RefusesWhatGltfCannotHold) {
         [&] { encodeGltf(scene, GltfContainer::Binary); }, ErrorCode::InvalidArgument,
         "encodeGltf(): mesh 'Broken' (on node 'N') primitive 0: normals: 3 values for 4 vertices"));
 
+    // MeshPrimitive's constructor refuses a null geometry, but the member can still be cleared.
+    Scene hollow;
+    auto hollowMesh = std::make_shared<Mesh>();
+    hollowMesh->name = "Hollow";
+    hollowMesh->primitives.push_back({makeBuiltinMesh(BuiltinMesh::Quad), nullptr});
+    hollowMesh->primitives.push_back({makeBuiltinMesh(BuiltinMesh::Quad), nullptr});
+    hollowMesh->primitives[1].geometry = nullptr;
+    MeshComponent hollowComponent;
+    hollowComponent.asset = hollowMesh;
+    hollow.meshes().set(hollow.create("H").handle(), hollowComponent);
+    EXPECT_TRUE(test::throwsError(
+        [&] { encodeGltf(hollow, GltfContainer::Binary); }, ErrorCode::InvalidArgument,
+        "encodeGltf(): mesh 'Hollow' (on node 'H'): primitive 1 has no geometry"));
+
     Scene nan;
     auto nanMesh = std::make_shared<Mesh>();
     nanMesh->name = "Nan";

@@ -536,6 +536,13 @@ TEST(PbrRenderer, RejectsBadItemsBeforeDrawing) {
     EXPECT_TRUE(throwsError(
         [&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
         "Renderer::render(): mesh item 0 ('test', primitive 1): the mesh has 1 primitives"));
+    // MeshPrimitive's constructor refuses a null geometry, but the member can still be cleared.
+    auto hollow = std::make_shared<sg::Mesh>(*good[0].mesh);
+    hollow->primitives[0].geometry = nullptr;
+    items = {itemOf(hollow)};
+    EXPECT_TRUE(
+        throwsError([&] { renderItems(h, items); }, ErrorCode::InvalidArgument,
+                    "Renderer::render(): mesh item 0 ('test', primitive 0) has no geometry"));
     items = good;
     items[0].world[3][0] = std::numeric_limits<float>::quiet_NaN();
     EXPECT_TRUE(throwsError([&] { renderItems(h, items); }, ErrorCode::NonFinite,

@@ -218,6 +218,24 @@ TEST(FlattenSceneGltf, AnAssetsBoundsJoinItsPrimitives) {
     EXPECT_NEAR(bounds.radius, std::sqrt(1.0f + 1.0f + 1.5f * 1.5f), 1e-5f);
 }
 
+// A primitive has geometry unless its member is cleared: the constructor refuses a null one, and
+// a cleared one adds nothing to the box (the renderer and the exporter refuse it, naming it).
+TEST(FlattenSceneGltf, APrimitiveWithoutGeometryIsRefusedOrAddsNothing) {
+    EXPECT_TRUE(sg::test::throwsError(
+        [] { sg::MeshPrimitive(std::shared_ptr<const sg::MeshData>(), nullptr); },
+        sg::ErrorCode::InvalidArgument, "MeshPrimitive::MeshPrimitive(): geometry is null"));
+
+    auto mesh = std::make_shared<sg::Mesh>();
+    mesh->primitives.push_back({sg::test::quad(1.0f), nullptr});
+    mesh->primitives.push_back({sg::test::quad(0.5f, 3.0f), nullptr});
+    mesh->primitives[0].geometry = nullptr;
+    sg::MeshComponent component;
+    component.asset = mesh;
+    const sg::Bounds box = sg::localBounds(component);
+    EXPECT_EQ(box.min, glm::vec3(-0.5f, -0.5f, 3));
+    EXPECT_EQ(box.max, glm::vec3(0.5f, 0.5f, 3));
+}
+
 // glTF places a skinned mesh by its joints alone, so the framing camera must too: a quad whose
 // node sits at x = 100 but whose joints hold it elsewhere used to be framed at x = 100, leaving
 // the picture empty. Bind-pose box (-1..1, -1..1, 0) under each case's joints.

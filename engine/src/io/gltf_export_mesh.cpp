@@ -202,6 +202,12 @@ int MeshWriter::meshFor(const MeshComponent& component, const Transform& node) {
             where_ + ": mesh '" + mesh.name + "' (on node '" + node.path() + "')";
         if (mesh.primitives.empty())
             throw Error(ErrorCode::InvalidArgument, what + ": no primitives");
+        for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
+            if (mesh.primitives[i].geometry == nullptr) {
+                throw Error(ErrorCode::InvalidArgument,
+                            what + ": primitive " + std::to_string(i) + " has no geometry");
+            }
+        }
         // glTF: every primitive has as many morph targets, and the weights are one per target.
         const std::size_t targets = mesh.primitives[0].geometry->morphTargets.size();
         for (std::size_t i = 1; i < mesh.primitives.size(); ++i) {

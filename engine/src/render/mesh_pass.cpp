@@ -128,6 +128,9 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
                                              std::to_string(item.mesh->primitives.size()) +
                                              " primitives");
     }
+    const MeshPrimitive& primitive = item.mesh->primitives[item.primitive];
+    if (primitive.geometry == nullptr)
+        fail(ErrorCode::InvalidArgument, label() + " has no geometry");
     if (!isFinite(item.world))
         fail(ErrorCode::NonFinite, "the world matrix of " + label() + " is NaN or infinite");
     for (const glm::mat4& joint : item.joints) {
@@ -139,7 +142,6 @@ void MeshPass::prepareItem(const Frame& frame, std::size_t index) {
             fail(ErrorCode::NonFinite, "a morph weight of " + label() + " is NaN or infinite");
     }
 
-    const MeshPrimitive& primitive = item.mesh->primitives[item.primitive];
     // Keyed by the geometry, which meshes may share (one upload for every material it is drawn in).
     const GpuPrimitive& gpu = primitives_.get(primitive.geometry, 0, [&] {
         return std::make_unique<GpuPrimitive>(gl_, *primitive.geometry,

@@ -24,6 +24,10 @@ Bounds localBounds(const MeshComponent& mesh) {
         mesh.morphWeights.empty() ? mesh.asset->defaultWeights : mesh.morphWeights;
     Bounds box;
     for (const MeshPrimitive& primitive : mesh.asset->primitives) {
+        // A primitive without geometry draws nothing: the renderer refuses it, naming it, and
+        // the box is what the others draw, as for an asset without vertices.
+        if (primitive.geometry == nullptr)
+            continue;
         const MeshData& geometry = *primitive.geometry;
         const std::size_t targets = std::min(weights.size(), geometry.morphTargets.size());
         for (std::size_t v = 0; v < geometry.positions.size(); ++v) {

@@ -27,11 +27,13 @@ struct MeshPrimitive {
     MeshPrimitive(MeshData data, std::shared_ptr<const Material> material = nullptr)
         : geometry(std::make_shared<const MeshData>(std::move(data))),
           material(std::move(material)) {}
+    // Throws InvalidArgument for a null geometry.
     MeshPrimitive(std::shared_ptr<const MeshData> geometry,
-                  std::shared_ptr<const Material> material)
-        : geometry(std::move(geometry)), material(std::move(material)) {}
+                  std::shared_ptr<const Material> material);
 
-    std::shared_ptr<const MeshData> geometry = std::make_shared<const MeshData>();  // never null
+    // Null only when assigned so: the exporter and the renderer refuse such a primitive, naming
+    // it, and sg::localBounds counts it as no vertices.
+    std::shared_ptr<const MeshData> geometry = std::make_shared<const MeshData>();
     std::shared_ptr<const Material> material;  // null: glTF's default material
 };
 

@@ -51,9 +51,10 @@ struct MeshComponent {
 
 // The box around what the component draws, in its node's frame: the built-in shape's, or the
 // union of its asset's primitives with the component's morph weights applied (its own, else the
-// asset's defaults) and no skin (empty for an asset without vertices). Computed on each call,
-// linear in an asset's vertices times its weighted targets. Pitfall: the framing camera of a
-// scene without one and the viewer's grid ask for it every frame.
+// asset's defaults) and no skin (empty for an asset without vertices; a primitive without
+// geometry adds none). Computed on each call, linear in an asset's vertices times its weighted
+// targets. Pitfall: the framing camera of a scene without one and the viewer's grid ask for it
+// every frame.
 Bounds localBounds(const MeshComponent& mesh);
 
 // A camera looking down its node's local -Z, +Y up (OpenGL, glTF). Unity's defaults.
