@@ -138,8 +138,9 @@ struct AngleClass {
 
 // Past 180 degrees radians() hands sin and cos an argument of up to 4 pi, whose rounding cost 4.0
 // to 4.6 epsilon per component (measured over 1e5 samples a class, float and double); the
-// reduction to at most 45 degrees of half angle keeps every class within 1.25 to 1.32. 2 epsilon
-// leaves room for another libm's sin and cos (each within an ulp) below what radians gave.
+// reduction to at most 45 degrees of half angle keeps every class within 1.5 (1.04 to 1.47, the
+// most in double). 2 epsilon leaves room for another libm's sin and cos (each within an ulp)
+// below what radians gave.
 constexpr long double kToleranceEpsilon = 2.0L;
 const AngleClass kAngleClasses[] = {
     {"within a half turn", -180, 180, 0},

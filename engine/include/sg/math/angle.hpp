@@ -52,7 +52,7 @@ SinCos<T> halfAngleSinCos(T radians) {
 // per component past 180 degrees, and turns a quarter turn's zeros into noise (cos(pi<T> / 2)
 // is 4.4e-8 in float). Here the half angle (halving is exact) loses its nearest multiple of 90
 // degrees first, exactly (remquo), sin and cos see at most 45 degrees, and the quarter turns only
-// swap and negate them: within about 1.3 epsilon per component, and multiples of 90 degrees give
+// swap and negate them: within 1.5 epsilon per component, and multiples of 90 degrees give
 // exactly 0 and +-1 (and sqrt(1/2), correctly rounded, for both at 45 degrees of half angle:
 // in double, sin(pi<T> / 4) is an ulp below it). Exact for any finite angle however many
 // turns it holds; NaN for a non-finite one.

@@ -76,7 +76,7 @@ struct EulerAngles {
 template <typename T>
 EulerAngles<T> unityEuler(const glm::vec<3, T>& xyzDegrees);
 // Unity's Quaternion.Euler(x, y, z), degrees, computed from the degrees (halfAngleSinCosDegrees in
-// angle.hpp): within about 1.3 epsilon per component for any finite angles, and multiples of
+// angle.hpp): within 1.5 epsilon per component for any finite angles, and multiples of
 // 90 degrees give the exact quarter-turn quaternions, so Euler(180, 0, 180) reads back through
 // unityEulerDegrees as exactly (0, 180, 0). The scene files and `sg rotation` use it.
 template <typename T>
