@@ -9,6 +9,7 @@
 #include <string>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
 namespace sg::viewer {
@@ -71,15 +72,37 @@ bool dragField(const char* label, float* values, int count, float speed, float m
     }
 }
 
+// Whether the active item takes typed text this frame: a drag or slider's entry (Ctrl+click,
+// double-click) or an InputText (a colour's hex code). Not io.WantTextInput, which is the last
+// frame's: a slider grabbed the frame after another field was typed into read as typed, and its
+// first changes overwrote that field's entry.
+bool activeItemTakesText() {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (g.ActiveId == 0)
+        return false;
+    if (g.TempInputId == g.ActiveId)
+        return true;
+    // An InputText of its own (the hex code) claims Home and End while it is active; the claim
+    // goes with the next item made active. (ImGui's text state stays with the last item typed
+    // into, a drag too once its entry is committed, so it does not tell.)
+    return ImGui::IsActiveIdUsingKey(ImGuiKey_Home);
+}
+
 // Whether `edited`, what the widget `id` (the last item) left in its copy of `values` this
 // frame, applies now; writes it to `values` when it does.
 bool applyLiveOrOnCommit(ImGuiID id, float* values, const float* edited, int count, bool changed) {
     // A drag holds the left button and no text cursor; a typed entry has the text cursor (and
     // the button is up, or down only to place that cursor).
     const bool dragging = ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
-                          !ImGui::GetIO().WantTextInput;
+                          !activeItemTakesText();
     TypedEntry& typed = typedEntry();
-    if (changed && dragging) {
+    if (dragging) {
+        // An entry of this field's own left uncommitted (its panel closed while typing) would
+        // otherwise apply on the drag's release, in place of where the drag ended.
+        if (typed.id == id)
+            typed.id = 0;
+        if (!changed)
+            return false;
         std::copy_n(edited, count, values);
         return true;
     }

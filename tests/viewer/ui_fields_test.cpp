@@ -179,8 +179,6 @@ TEST(UiFields, ATypedNumberAppliesOnceWhenCommitted) {
     EXPECT_EQ(field.applied, std::vector<float>{25.0f});
 }
 
-// A labelled box is one of the field's boxes, under the same rules; what is typed into it is the
-// number alone ("3.00", not "Y 3.00"), so that a digit added at its end still reads as a number.
 // The Time slider, typed into: 1 and 10 were scrubbed to on the way to 100.
 struct SliderField {
     float value = 0.0f;
@@ -207,6 +205,78 @@ TEST(UiFields, ATypedSliderValueAppliesOnceWhenCommitted) {
     EXPECT_EQ(field.applied, std::vector<float>{100.0f});
 }
 
+// A field and the Time slider in one panel, in either order; `centre` is the field's.
+struct FieldAndSlider {
+    bool fieldFirst = true;
+    Field field;
+    SliderField slider;
+    ImVec2 centre;
+
+    void draw() {
+        if (fieldFirst)
+            field.draw();
+        slider.draw();
+        if (!fieldFirst)
+            field.draw();
+        centre = field.centre;
+    }
+};
+
+// Presses the mouse at `at` and moves it 20 pixels right a frame, three times, the button still
+// down.
+template <typename AnyField>
+void dragFrom(HeadlessImGui& ui, AnyField& panel, ImVec2 at) {
+    const auto draw = [&] { panel.draw(); };
+    ui.io().MousePos = at;
+    ui.frame(draw);
+    ui.io().MouseDown[0] = true;
+    ui.frame(draw);
+    for (int i = 0; i < 3; ++i) {
+        ui.io().MousePos.x += 20.0f;
+        ui.frame(draw);
+    }
+}
+
+// A number typed into a field and, without Enter, the slider dragged at once: the field's entry
+// applies (the click elsewhere commits it) and the slider scrubs live to where the drag ends. The
+// slider's first changes read as typed (io.WantTextInput is the last frame's), took the place of
+// the field's entry, and on release put the scene back where the drag began.
+TEST(UiFields, ADragRightAfterTypingElsewhereScrubsLive) {
+    for (const bool fieldFirst : {true, false}) {
+        SCOPED_TRACE(fieldFirst ? "the field drawn first" : "the slider drawn first");
+        HeadlessImGui ui;
+        FieldAndSlider panel;
+        panel.fieldFirst = fieldFirst;
+        typeInto(ui, panel, "42");
+        dragFrom(ui, panel, panel.slider.centre);
+        const std::vector<float> live = panel.slider.applied;
+        ASSERT_FALSE(live.empty()) << "nothing applied while the button was down";
+        ui.io().MouseDown[0] = false;
+        ui.frame([&] { panel.draw(); }, 3);
+        EXPECT_EQ(panel.field.applied, std::vector<float>{42.0f});
+        EXPECT_EQ(panel.slider.applied, live) << "applied on release";
+        EXPECT_EQ(panel.slider.value, live.back());
+    }
+}
+
+// An entry left uncommitted when its field went (its panel closed while typing) does not apply
+// on the release of a later drag of the field, which would jump back to the typed number.
+TEST(UiFields, AnEntryLeftByAFieldThatWentDoesNotEndItsNextDrag) {
+    HeadlessImGui ui;
+    Field field;
+    typeInto(ui, field, "5");
+    ui.frame([] {}, 30);  // half a second: the next press is not a double-click
+    ui.frame([&] { field.draw(); });
+    dragFrom(ui, field, field.centre);
+    ASSERT_FALSE(field.applied.empty()) << "nothing applied while the button was down";
+    const std::vector<float> live = field.applied;
+    ui.io().MouseDown[0] = false;
+    ui.frame([&] { field.draw(); }, 2);
+    EXPECT_EQ(field.applied, live) << "applied on release";
+}
+
+// A labelled box is one of the field's boxes, under the same rules; what is typed into it is the
+// number alone ("3.00", not "Y 3.00"), so that a digit added at its end still reads as a number.
 TEST(UiFields, ABoxLabelIsNotPartOfATypedNumber) {
     HeadlessImGui ui;
     LabelledField field;
