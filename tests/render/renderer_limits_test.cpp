@@ -60,8 +60,34 @@ void* littleMemory(const char* name) {
     return OsMesaContext::getProcAddress(name);
 }
 
+// littleMemory, from a driver that queues an error for each buffer it could not allocate, as
+// the GL spec lets a driver hold several error flags at once (Mesa holds one).
+int queuedOutOfMemory = 0;
+void APIENTRY queueingMultisampleStorage(GLenum target, GLsizei samples, GLenum format,
+                                         GLsizei width, GLsizei height) {
+    smallMultisampleStorage(target, samples, format, width, height);
+    if (width > 256 || height > 256)
+        ++queuedOutOfMemory;
+}
+GLenum APIENTRY getQueuedError() {
+    if (queuedOutOfMemory > 0) {
+        --queuedOutOfMemory;
+        return GL_OUT_OF_MEMORY;
+    }
+    return reinterpret_cast<sg::gl::PFNGLGETERRORPROC>(
+        OsMesaContext::getProcAddress("glGetError"))();
+}
+void* littleMemoryQueueingErrors(const char* name) {
+    if (std::string_view(name) == "glRenderbufferStorageMultisample")
+        return reinterpret_cast<void*>(&queueingMultisampleStorage);
+    if (std::string_view(name) == "glGetError")
+        return reinterpret_cast<void*>(&getQueuedError);
+    return OsMesaContext::getProcAddress(name);
+}
+
 TEST(RendererLimits, ASizePastTheDriversLimitNamesTheLimit) {
     OsMesaContext context;
+    EXPECT_EQ(sg::render::Renderer(&smallRenderbuffers, 64, 64).maxSize(), 256);
     EXPECT_TRUE(throwsError(
         [] { sg::render::Renderer r(&smallRenderbuffers, 512, 128); }, ErrorCode::InvalidArgument,
         "Renderer::resize(): size 512x128 exceeds this driver's limit of 256 per side "
@@ -101,6 +127,20 @@ TEST(RendererLimits, AResizeThatCannotBeAllocatedKeepsTheOldSize) {
     ASSERT_EQ(image.height, 32);
     EXPECT_EQ(image.pixels[0], 255);  // the red background, drawn at the old size
     EXPECT_EQ(image.pixels[1], 0);
+}
+
+// The errors left queued by the failed allocation were taken for the old size's own: the
+// renderer was left without a target, though resize() keeps the old size.
+TEST(RendererLimits, ErrorsQueuedByAFailedResizeDoNotLoseTheOldSize) {
+    OsMesaContext context;
+    sg::render::Renderer renderer(&littleMemoryQueueingErrors, 64, 32);
+    EXPECT_TRUE(throwsError([&] { renderer.resize(1024, 512); }, ErrorCode::Unsupported,
+                            "OffscreenTarget::OffscreenTarget(): out of memory: the 4-sample "
+                            "colour buffer of the 1024x512 target (about 8 MiB, of 18 MiB for "
+                            "its three buffers) could not be allocated (GL_OUT_OF_MEMORY)"));
+    EXPECT_EQ(renderer.width(), 64);
+    EXPECT_EQ(renderer.height(), 32);
+    EXPECT_EQ(renderer.renderToImage(sg::render::Frame{}).width, 64);
 }
 
 }  // namespace

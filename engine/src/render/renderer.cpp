@@ -135,6 +135,8 @@ struct Renderer::Impl {
     Impl(const Impl&) = delete;
     Impl& operator=(const Impl&) = delete;
     void checkErrors(const char* where) const;
+    // Empties the driver's error queue (a driver may hold several errors at once).
+    void discardErrors() const;
     void checkSize(int width, int height, const char* where) const;
 };
 
@@ -188,12 +190,15 @@ Renderer::Impl::~Impl() {
 void Renderer::Impl::checkErrors(const char* where) const {
     const GLenum error = gl->GetError();
     if (error != GL_NO_ERROR) {
-        // Drain the queue so that the next check reports only new errors.
-        while (gl->GetError() != GL_NO_ERROR) {
-        }
+        discardErrors();  // so that the next check reports only new errors
         throw Error(ErrorCode::Unsupported, std::string(where) + ": OpenGL reported " +
                                                 gl::errorName(error) + " (" + renderer + ", " +
                                                 version + ")");
+    }
+}
+
+void Renderer::Impl::discardErrors() const {
+    while (gl->GetError() != GL_NO_ERROR) {
     }
 }
 
@@ -233,6 +238,9 @@ void Renderer::resize(int width, int height) {
         // The old size fitted before, so the renderer goes on at it: a failed resize (out of
         // memory for a huge window) leaves a renderer that draws. Should even that fail, the
         // renderer is left without a target, which drawing then reports (drawingTarget()).
+        // The failure may have left errors queued that the old size's own check would take for
+        // its own: OffscreenTarget reads one, to say why.
+        impl.discardErrors();
         try {
             allocate(oldWidth, oldHeight);
         } catch (const Error&) {
@@ -247,6 +255,9 @@ int Renderer::width() const {
 }
 int Renderer::height() const {
     return impl_->target ? impl_->target->height() : 0;
+}
+int Renderer::maxSize() const {
+    return impl_->maxSize;
 }
 int Renderer::samples() const {
     return impl_->samples;

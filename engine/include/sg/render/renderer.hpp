@@ -48,6 +48,9 @@ class Renderer {
     int width() const;
     int height() const;
     int samples() const;  // the sample count actually used
+    // The largest side the driver draws, which resize() checks: the smaller of
+    // GL_MAX_RENDERBUFFER_SIZE and GL_MAX_VIEWPORT_DIMS.
+    int maxSize() const;
 
     // Draws the frame into the target, replacing what was there. Throws, before drawing
     // anything, NonFinite for NaN or infinite matrices, colours or light values (naming the
