@@ -67,14 +67,6 @@ void closeOnSignals() {
     std::signal(SIGTERM, onCloseSignal);
 }
 
-// The largest side the driver draws, as the renderer checks it.
-int driverMaxSide(const gl::Functions& gl) {
-    GLint renderbuffer = 0, viewport[2] = {0, 0};
-    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
-    gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
-    return std::min({renderbuffer, viewport[0], viewport[1]});
-}
-
 class App {
   public:
     App(const ViewerOptions& options, const fs::path& assets)
@@ -115,7 +107,7 @@ class App {
         const gl::Functions gl(&GlfwWindow::getProcAddress);
         glm::ivec2 size = window.framebufferSize();
         render::Renderer renderer(&GlfwWindow::getProcAddress, 1, 1);  // sized by fitRenderer()
-        maxRenderSide_ = driverMaxSide(gl);
+        maxRenderSide_ = renderer.maxSize();
         ImGuiLayer ui(window.handle(), window.uiScale());
         applyStartOptions(window, ui.uiScale());
 
@@ -166,6 +158,7 @@ class App {
                                  options_.scripted(),
                                  ui.uiScale()};
             drawPanels(context, panels_);
+            shownMessageSerial_ = session_.message().serial;
             ui.finish();
             const double cpuMs = millisecondsSince(start);
 
@@ -238,8 +231,8 @@ class App {
 
     // Sizes the renderer for a view of `wanted` pixels and returns the size it draws at: that,
     // or the largest size it can draw (render_size.hpp), said in the status bar. A size the
-    // renderer still refuses (the driver out of memory) leaves it at the size it had, said once:
-    // the frame is shown scaled either way, and the viewer goes on.
+    // renderer still refuses (the driver out of memory) leaves it at the size it had (resize()
+    // keeps that), said once: the frame is shown scaled either way, and the viewer goes on.
     glm::ivec2 fitRenderer(render::Renderer& renderer, glm::ivec2 wanted) {
         const glm::ivec2 drawable = drawableSize(wanted, maxRenderSide_);
         const glm::ivec2 current(renderer.width(), renderer.height());
@@ -249,18 +242,32 @@ class App {
             renderer.resize(drawable.x, drawable.y);
         } catch (const Error& e) {
             refusedSize_ = drawable;
-            session_.fail(std::string("Cannot draw the view at its size: ") + e.what() +
-                          "; drawn at " + std::to_string(current.x) + "x" +
-                          std::to_string(current.y) + " and shown scaled");
-            // A failed allocation leaves the renderer without a target: the old size, which
-            // fitted a moment ago, again (if even that fails, the viewer cannot go on).
-            renderer.resize(current.x, current.y);
+            sayAfterUnseen(std::string("Cannot draw the view at its size: ") + e.what() +
+                               "; drawn at " + std::to_string(current.x) + "x" +
+                               std::to_string(current.y) + " and shown scaled",
+                           MessageKind::Error);
             return current;
         }
         refusedSize_ = glm::ivec2(0);
         if (drawable != wanted)
-            session_.inform(scaledViewNote(wanted, drawable));
+            sayAfterUnseen(scaledViewNote(wanted, drawable), MessageKind::Info);
         return drawable;
+    }
+
+    // Says `text` in the status bar after the message there when that one has not been on screen
+    // yet, rather than in its place: a view too big on the first frame replaced "Opened x.json
+    // (...; 2 warning(s) ...)" before it was ever seen. An error either way stays an error.
+    void sayAfterUnseen(std::string text, MessageKind kind) {
+        const ViewerMessage& current = session_.message();
+        if (current.serial != shownMessageSerial_ && !current.text.empty()) {
+            text = current.text + "; " + text;
+            if (current.kind == MessageKind::Error)
+                kind = MessageKind::Error;
+        }
+        if (kind == MessageKind::Error)
+            session_.fail(std::move(text));
+        else
+            session_.inform(std::move(text));
     }
 
     // The scene as the camera in use sees it; false when there is nothing to draw (no scene, or
@@ -366,6 +373,7 @@ class App {
     int maxRenderSide_ = 0;                 // the driver's limit (render_size.hpp)
     glm::ivec2 refusedSize_{0};             // a size Renderer::resize() refused, not tried again
     std::uint64_t reportedErrorSerial_ = 0;
+    std::uint64_t shownMessageSerial_ = 0;  // the message the status bar last drew
     bool scriptedRunFailed_ = false;
     bool startFailed_ = false;  // the scene to open at the start did not open
 };
