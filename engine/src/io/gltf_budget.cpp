@@ -78,8 +78,8 @@ class Budget {
     Budget(const tinygltf::Model& model, const Context& context)
         : model_(model),
           context_(context),
-          uses_(vertexAccessorUses(model)),
-          same_(sameGeometryAs(model)) {}
+          same_(sameGeometryAs(model)),
+          uses_(vertexAccessorUses(model, same_)) {}
 
     void primitive(std::size_t m, std::size_t p) {
         if (same_[m][p] != PrimitiveAt{m, p})
@@ -164,21 +164,21 @@ class Budget {
 
     const tinygltf::Model& model_;
     const Context& context_;
+    SameGeometry same_;  // before uses_, which is counted from it
     std::vector<int> uses_;
-    std::vector<std::vector<PrimitiveAt>> same_;
     std::vector<bool> counted_ = std::vector<bool>(model_.accessors.size(), false);
     std::size_t total_ = 0;
 };
 
 }  // namespace
 
-std::vector<std::vector<PrimitiveAt>> sameGeometryAs(const tinygltf::Model& model) {
+SameGeometry sameGeometryAs(const tinygltf::Model& model) {
     const auto less = [](const tinygltf::Primitive* a, const tinygltf::Primitive* b) {
         return std::tie(a->attributes, a->indices, a->mode, a->targets) <
                std::tie(b->attributes, b->indices, b->mode, b->targets);
     };
     std::map<const tinygltf::Primitive*, PrimitiveAt, decltype(less)> first(less);
-    std::vector<std::vector<PrimitiveAt>> out(model.meshes.size());
+    SameGeometry out(model.meshes.size());
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const std::vector<tinygltf::Primitive>& primitives = model.meshes[m].primitives;
         out[m].reserve(primitives.size());
@@ -188,9 +188,8 @@ std::vector<std::vector<PrimitiveAt>> sameGeometryAs(const tinygltf::Model& mode
     return out;
 }
 
-std::vector<int> vertexAccessorUses(const tinygltf::Model& model) {
+std::vector<int> vertexAccessorUses(const tinygltf::Model& model, const SameGeometry& same) {
     std::vector<int> uses(model.accessors.size(), 0);
-    const std::vector<std::vector<PrimitiveAt>> same = sameGeometryAs(model);
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
             if (same[m][p] != PrimitiveAt{m, p})

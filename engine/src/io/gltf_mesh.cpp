@@ -270,8 +270,8 @@ std::vector<std::shared_ptr<const Mesh>> prepareMeshes(
     const tinygltf::Model& model = parsed.model;
     std::vector<std::shared_ptr<const Mesh>> meshes;
     meshes.reserve(model.meshes.size());
-    VertexAccessors accessors(parsed, context);
-    const std::vector<std::vector<PrimitiveAt>> same = sameGeometryAs(model);
+    const SameGeometry same = sameGeometryAs(model);
+    VertexAccessors accessors(parsed, same, context);
     std::vector<std::vector<std::shared_ptr<const MeshData>>> decoded(model.meshes.size());
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
         const tinygltf::Mesh& source = model.meshes[m];

@@ -33,6 +33,16 @@ void validateBuffersAndAccessors(const ParsedGltf& parsed, const Context& contex
 void validateMaterials(const tinygltf::Model& model, const Context& context);
 void validateCamerasAndLights(const tinygltf::Model& model, const Context& context);
 
+struct PrimitiveAt {
+    std::size_t mesh = 0;
+    std::size_t primitive = 0;
+    bool operator==(const PrimitiveAt&) const = default;
+};
+using SameGeometry = std::vector<std::vector<PrimitiveAt>>;
+// Per mesh and primitive: the first primitive, in file order, with the same geometry (itself
+// when there is none before it).
+SameGeometry sameGeometryAs(const tinygltf::Model& model);
+
 // gltf_budget.cpp: what decoding the model would allocate, from the accessors' counts, within
 // kMaxGltfDecodedBytes; reported at the primitive, animation sampler or skin that goes past it.
 void checkDecodingBudget(const tinygltf::Model& model, const Context& context);
@@ -43,15 +53,8 @@ void checkDecodingBudget(const tinygltf::Model& model, const Context& context);
 // A primitive whose geometry is another's (the same attribute, index and morph target accessors
 // and mode; the material aside) is not decoded or counted again: the meshes share the first
 // one's MeshData (sg export writes a shape's vertices once for all its colours).
-std::vector<int> vertexAccessorUses(const tinygltf::Model& model);
-struct PrimitiveAt {
-    std::size_t mesh = 0;
-    std::size_t primitive = 0;
-    bool operator==(const PrimitiveAt&) const = default;
-};
-// Per mesh and primitive: the first primitive, in file order, with the same geometry (itself
-// when there is none before it).
-std::vector<std::vector<PrimitiveAt>> sameGeometryAs(const tinygltf::Model& model);
+// `same` is sameGeometryAs(model), which its callers compute for their own use too.
+std::vector<int> vertexAccessorUses(const tinygltf::Model& model, const SameGeometry& same);
 bool sharesVertexAccessors(const tinygltf::Primitive& primitive, const std::vector<int>& uses);
 
 // Fails unless `index` names one of `size` objects of `kind` ("accessor"); -1 (absent) passes

@@ -66,10 +66,10 @@ std::vector<V> gathered(const std::vector<V>& values, const std::vector<std::uin
 
 class VertexAccessors {
   public:
-    VertexAccessors(const ParsedGltf& parsed, const Context& context)
+    VertexAccessors(const ParsedGltf& parsed, const SameGeometry& same, const Context& context)
         : parsed_(parsed),
           context_(context),
-          uses_(vertexAccessorUses(parsed.model)),
+          uses_(vertexAccessorUses(parsed.model, same)),
           left_(uses_) {}
 
     // Whether the primitive shares a vertex accessor (then it keeps only the vertices it uses).
